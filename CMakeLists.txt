@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(vgyro VERSION 0.1.0 DESCRIPTION "Virtual gyroscope: Kalman fusion of MEMS gyro arrays" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+# Installed programs keep the RUNPATH to libraries outside the system directories (Qwt in
+# /usr/local/qwt-<v>/lib); the build tree gets it anyway.
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
+option(VGYRO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(VGYRO_BUILD_UI "Build the Qt user interface" ON)
+option(VGYRO_BUILD_TESTS "Build the tests" ON)
+option(VGYRO_BUILD_BENCHMARKS "Build the benchmarks (bench target)" ON)
+
+include(VgyroWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+
+add_subdirectory(core)
+if(VGYRO_BUILD_UI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+
+if(VGYRO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(VGYRO_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,1 @@
+# vgyro-cli

@@ -1,0 +1,21 @@
+# The core: pure C++ and Eigen, no Qt. One static library per concept folder, so each can
+# be tested, fuzzed and benchmarked alone; vgyro::core bundles them.
+
+function(vgyro_core_library name folder)
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
+  add_library(vgyro_${name} STATIC ${sources})
+  add_library(vgyro::${name} ALIAS vgyro_${name})
+  target_include_directories(vgyro_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(vgyro_${name} PUBLIC Eigen3::Eigen ${ARGN} PRIVATE vgyro_build_options)
+endfunction()
+
+vgyro_core_library(model model)
+vgyro_core_library(sim sim vgyro::model)
+vgyro_core_library(io io vgyro::model)
+vgyro_core_library(filters filters vgyro::model)
+vgyro_core_library(analysis analysis vgyro::model vgyro::filters)
+
+add_library(vgyro_core INTERFACE)
+add_library(vgyro::core ALIAS vgyro_core)
+target_link_libraries(vgyro_core INTERFACE vgyro::model vgyro::sim vgyro::io vgyro::filters
+                                           vgyro::analysis)

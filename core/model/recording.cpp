@@ -1,0 +1,51 @@
+#include "model/recording.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace vgyro {
+
+void Recording::validate() const {
+    if (gyroCount() < 2) {
+        throw std::invalid_argument("a recording needs at least 2 gyro channels, got " +
+                                    std::to_string(gyroCount()));
+    }
+    if (!(fsHz > 0.0) || !std::isfinite(fsHz)) {
+        throw std::invalid_argument("sample rate fs must be > 0 Hz");
+    }
+    if (timeS.size() != sampleCount()) {
+        throw std::invalid_argument("recording has " + std::to_string(timeS.size()) +
+                                    " time stamps for " + std::to_string(sampleCount()) +
+                                    " samples");
+    }
+    if (referenceDps && referenceDps->size() != sampleCount()) {
+        throw std::invalid_argument("reference has " + std::to_string(referenceDps->size()) +
+                                    " samples, gyros have " + std::to_string(sampleCount()));
+    }
+    if (!channelNames.empty() && static_cast<int>(channelNames.size()) != gyroCount()) {
+        throw std::invalid_argument("recording has " + std::to_string(channelNames.size()) +
+                                    " channel names for " + std::to_string(gyroCount()) +
+                                    " channels");
+    }
+    if (!ratesDps.allFinite() || !timeS.allFinite() ||
+        (referenceDps && !referenceDps->allFinite())) {
+        throw std::invalid_argument("recording contains NaN or infinite values");
+    }
+}
+
+Eigen::VectorXd Recording::uniformTimeS(Eigen::Index sampleCount, double fsHz) {
+    return Eigen::VectorXd::NullaryExpr(sampleCount, [fsHz](Eigen::Index k) {
+               return static_cast<double>(k) / fsHz;
+           });
+}
+
+std::vector<std::string> Recording::defaultChannelNames(int gyroCount) {
+    std::vector<std::string> names;
+    names.reserve(static_cast<std::size_t>(gyroCount));
+    for (int i = 0; i < gyroCount; ++i) {
+        names.push_back("gyro" + std::to_string(i + 1));
+    }
+    return names;
+}
+
+} // namespace vgyro

@@ -1,0 +1,228 @@
+#include "sim/rate_profile.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace vgyro {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+
+void requireFinite(double value, const char* what) {
+    if (!std::isfinite(value)) {
+        throw std::invalid_argument(std::string("rate profile: ") + what + " must be finite");
+    }
+}
+
+void requirePositive(double value, const char* what) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+        throw std::invalid_argument(std::string("rate profile: ") + what +
+                                    " must be finite and > 0");
+    }
+}
+
+void validate(const rate::Constant& p) {
+    requireFinite(p.rateDps, "constant rate");
+}
+
+void validate(const rate::Sine& p) {
+    requireFinite(p.amplitudeDps, "sine amplitude");
+    requirePositive(p.frequencyHz, "sine frequency");
+    requireFinite(p.phaseRad, "sine phase");
+    requireFinite(p.offsetDps, "sine offset");
+}
+
+void validate(const rate::Swing& p) {
+    requireFinite(p.angleAmplitudeDeg, "swing angle amplitude");
+    requirePositive(p.frequencyHz, "swing frequency");
+}
+
+void validate(const rate::Step& p) {
+    requireFinite(p.rateBeforeDps, "rate before the step");
+    requireFinite(p.rateAfterDps, "rate after the step");
+    requireFinite(p.stepTimeS, "step time");
+}
+
+void validate(const rate::Ramp& p) {
+    requireFinite(p.startRateDps, "ramp start rate");
+    requireFinite(p.slopeDpsPerS, "ramp slope");
+    requireFinite(p.startTimeS, "ramp start time");
+}
+
+void validate(const rate::Chirp& p) {
+    requireFinite(p.amplitudeDps, "chirp amplitude");
+    requirePositive(p.startFrequencyHz, "chirp start frequency");
+    requirePositive(p.endFrequencyHz, "chirp end frequency");
+    requirePositive(p.sweepDurationS, "chirp sweep duration");
+}
+
+void validate(const rate::Table& p) {
+    if (p.timesS.empty()) {
+        throw std::invalid_argument("rate profile table needs at least 1 point");
+    }
+    if (p.timesS.size() != p.ratesDps.size()) {
+        throw std::invalid_argument("rate profile table has " + std::to_string(p.timesS.size()) +
+                                    " times but " + std::to_string(p.ratesDps.size()) + " rates");
+    }
+    for (std::size_t i = 0; i < p.timesS.size(); ++i) {
+        if (!std::isfinite(p.timesS[i]) || !std::isfinite(p.ratesDps[i])) {
+            throw std::invalid_argument("rate profile table: point " + std::to_string(i + 1) +
+                                        " is not finite");
+        }
+        if (i > 0 && !(p.timesS[i] > p.timesS[i - 1])) {
+            throw std::invalid_argument("rate profile table: times must be strictly increasing "
+                                        "(point " +
+                                        std::to_string(i + 1) + ")");
+        }
+    }
+}
+
+double rateAt(const rate::Constant& p, double) {
+    return p.rateDps;
+}
+
+double rateAt(const rate::Sine& p, double timeS) {
+    return p.offsetDps + p.amplitudeDps * std::sin(kTwoPi * p.frequencyHz * timeS + p.phaseRad);
+}
+
+double rateAt(const rate::Swing& p, double timeS) {
+    return p.rateAmplitudeDps() * std::sin(kTwoPi * p.frequencyHz * timeS);
+}
+
+double rateAt(const rate::Step& p, double timeS) {
+    return timeS < p.stepTimeS ? p.rateBeforeDps : p.rateAfterDps;
+}
+
+double rateAt(const rate::Ramp& p, double timeS) {
+    return timeS < p.startTimeS ? p.startRateDps
+                                : p.startRateDps + p.slopeDpsPerS * (timeS - p.startTimeS);
+}
+
+double rateAt(const rate::Chirp& p, double timeS) {
+    const double f0 = p.startFrequencyHz;
+    const double f1 = p.endFrequencyHz;
+    const double d = p.sweepDurationS;
+    double cycles = 0.0;
+    if (timeS <= 0.0) {
+        cycles = f0 * timeS;
+    } else if (timeS <= d) {
+        cycles = f0 * timeS + (f1 - f0) * timeS * timeS / (2.0 * d);
+    } else {
+        cycles = (f0 + f1) * d / 2.0 + f1 * (timeS - d);
+    }
+    return p.amplitudeDps * std::sin(kTwoPi * cycles);
+}
+
+double rateAt(const rate::Table& p, double timeS) {
+    if (timeS <= p.timesS.front()) {
+        return p.ratesDps.front();
+    }
+    if (timeS >= p.timesS.back()) {
+        return p.ratesDps.back();
+    }
+    const auto upper = std::upper_bound(p.timesS.begin(), p.timesS.end(), timeS);
+    const auto i = static_cast<std::size_t>(upper - p.timesS.begin());
+    const double fraction = (timeS - p.timesS[i - 1]) / (p.timesS[i] - p.timesS[i - 1]);
+    return p.ratesDps[i - 1] + fraction * (p.ratesDps[i] - p.ratesDps[i - 1]);
+}
+
+void describeTo(std::ostream& out, const rate::Constant& p) {
+    out << "constant " << p.rateDps << " deg/s";
+}
+
+void describeTo(std::ostream& out, const rate::Sine& p) {
+    out << "sine " << p.amplitudeDps << " deg/s, " << p.frequencyHz << " Hz";
+    if (p.phaseRad != 0.0) {
+        out << ", phase " << p.phaseRad << " rad";
+    }
+    if (p.offsetDps != 0.0) {
+        out << ", offset " << p.offsetDps << " deg/s";
+    }
+}
+
+void describeTo(std::ostream& out, const rate::Swing& p) {
+    out << "swing " << p.angleAmplitudeDeg << " deg at " << p.frequencyHz << " Hz (rate amplitude "
+        << p.rateAmplitudeDps() << " deg/s)";
+}
+
+void describeTo(std::ostream& out, const rate::Step& p) {
+    out << "step " << p.rateBeforeDps << " -> " << p.rateAfterDps << " deg/s at " << p.stepTimeS
+        << " s";
+}
+
+void describeTo(std::ostream& out, const rate::Ramp& p) {
+    out << "ramp from " << p.startRateDps << " deg/s at " << p.startTimeS << " s, slope "
+        << p.slopeDpsPerS << " deg/s^2";
+}
+
+void describeTo(std::ostream& out, const rate::Chirp& p) {
+    out << "chirp " << p.amplitudeDps << " deg/s, " << p.startFrequencyHz << " -> "
+        << p.endFrequencyHz << " Hz over " << p.sweepDurationS << " s";
+}
+
+void describeTo(std::ostream& out, const rate::Table& p) {
+    out << "table of " << p.timesS.size() << " points, " << p.timesS.front() << " .. "
+        << p.timesS.back() << " s";
+}
+
+} // namespace
+
+double rate::Swing::rateAmplitudeDps() const {
+    return angleAmplitudeDeg * kTwoPi * frequencyHz;
+}
+
+RateProfile::RateProfile(Kind kind)
+    : kind_(std::move(kind)) {
+    std::visit([](const auto& p) { validate(p); }, kind_);
+}
+
+RateProfile RateProfile::constant(double rateDps) {
+    return RateProfile(rate::Constant{rateDps});
+}
+
+RateProfile RateProfile::sine(double amplitudeDps, double frequencyHz, double phaseRad,
+                              double offsetDps) {
+    return RateProfile(rate::Sine{amplitudeDps, frequencyHz, phaseRad, offsetDps});
+}
+
+RateProfile RateProfile::swingFromAngle(double angleAmplitudeDeg, double frequencyHz) {
+    return RateProfile(rate::Swing{angleAmplitudeDeg, frequencyHz});
+}
+
+RateProfile RateProfile::swingFromRate(double rateAmplitudeDps, double frequencyHz) {
+    // Checked before it becomes a divisor.
+    requirePositive(frequencyHz, "swing frequency");
+    return swingFromAngle(rateAmplitudeDps / (kTwoPi * frequencyHz), frequencyHz);
+}
+
+RateProfile RateProfile::step(double rateBeforeDps, double rateAfterDps, double stepTimeS) {
+    return RateProfile(rate::Step{rateBeforeDps, rateAfterDps, stepTimeS});
+}
+
+RateProfile RateProfile::ramp(double startRateDps, double slopeDpsPerS, double startTimeS) {
+    return RateProfile(rate::Ramp{startRateDps, slopeDpsPerS, startTimeS});
+}
+
+RateProfile RateProfile::chirp(double amplitudeDps, double startFrequencyHz, double endFrequencyHz,
+                               double sweepDurationS) {
+    return RateProfile(rate::Chirp{amplitudeDps, startFrequencyHz, endFrequencyHz, sweepDurationS});
+}
+
+RateProfile RateProfile::table(std::vector<double> timesS, std::vector<double> ratesDps) {
+    return RateProfile(rate::Table{std::move(timesS), std::move(ratesDps)});
+}
+
+double RateProfile::rateDps(double timeS) const {
+    return std::visit([timeS](const auto& p) { return rateAt(p, timeS); }, kind_);
+}
+
+std::string RateProfile::describe() const {
+    std::ostringstream out;
+    std::visit([&out](const auto& p) { describeTo(out, p); }, kind_);
+    return out.str();
+}
+
+} // namespace vgyro
