@@ -1,0 +1,58 @@
+#pragma once
+// A report table (statistics, sweeps, Bode data) with three renderings: aligned text for
+// terminals, CSV for other programs and Markdown for documents.
+
+#include <ostream>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace vgyro::io {
+
+class Table {
+public:
+    // A cell holds text or a number; NaN means "no value".
+    using Cell = std::variant<std::string, double>;
+
+    struct Column {
+        std::string header;        // carries the unit, e.g. "1-sigma error [deg/s]"
+        int significantDigits = 6; // used for every number in this column, 1..17
+    };
+
+    // Throws std::invalid_argument for no columns, a bad digit count or multi-line text.
+    Table(std::string title, std::vector<Column> columns);
+
+    // Provenance shown with the table, e.g. "source: sim seed=7" (written without "# ").
+    void addComment(std::string line);
+    // Throws std::invalid_argument unless there is one cell per column.
+    void addRow(std::vector<Cell> cells);
+
+    const std::string& title() const { return title_; }
+    const std::vector<Column>& columns() const { return columns_; }
+    const std::vector<std::vector<Cell>>& rows() const { return rows_; }
+    const std::vector<std::string>& comments() const { return comments_; }
+
+    // Title, "# " comment lines, then the header underlined with dashes; numbers are
+    // right-aligned, text left-aligned, NaN shows as "-".
+    void writeAligned(std::ostream& out) const;
+    // "# " title and comment lines, header row, rows; RFC 4180 quoting, NaN as empty field.
+    void writeCsv(std::ostream& out) const;
+    // "### title", the comments as a list, then a pipe table aligned like writeAligned.
+    void writeMarkdown(std::ostream& out) const;
+
+private:
+    enum class Missing { Dash, Empty };
+    std::string cellText(const Cell& cell, std::size_t column, Missing missing) const;
+    bool isNumericColumn(std::size_t column) const;
+    // Display text of every cell, row by row, with NaN as "-".
+    std::vector<std::vector<std::string>> displayTexts() const;
+    // Display width of each column: the widest of header and cells.
+    std::vector<std::size_t> columnWidths(const std::vector<std::vector<std::string>>& texts) const;
+
+    std::string title_;
+    std::vector<Column> columns_;
+    std::vector<std::vector<Cell>> rows_;
+    std::vector<std::string> comments_;
+};
+
+} // namespace vgyro::io

@@ -1,0 +1,852 @@
+// Tests of core/io: atomic files, report tables, the CSV reader and writer.
+
+#include "io/atomic_file.hpp"
+#include "io/csv_reader.hpp"
+#include "io/csv_writer.hpp"
+#include "io/table.hpp"
+
+#include <bit>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <unistd.h>
+
+namespace vgyro::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// A fresh directory per test, removed afterwards.
+class TempDir {
+public:
+    TempDir() {
+        static int counter = 0;
+        path_ = fs::temp_directory_path() /
+                ("vgyro_io_test_" + std::to_string(::getpid()) + "_" + std::to_string(++counter));
+        fs::create_directories(path_);
+    }
+    ~TempDir() { fs::remove_all(path_); }
+    TempDir(const TempDir&) = delete;
+    TempDir& operator=(const TempDir&) = delete;
+
+    std::string file(const std::string& name) const { return (path_ / name).string(); }
+    std::vector<std::string> entries() const {
+        std::vector<std::string> names;
+        for (const auto& entry : fs::directory_iterator(path_)) {
+            names.push_back(entry.path().filename().string());
+        }
+        std::sort(names.begin(), names.end());
+        return names;
+    }
+
+private:
+    fs::path path_;
+};
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+void writeText(const std::string& path, const std::string& text) {
+    std::ofstream(path, std::ios::binary) << text;
+}
+
+CsvReadOptions withFs(double fsHz) {
+    CsvReadOptions options;
+    options.fsHz = fsHz;
+    return options;
+}
+
+// Runs parse and checks that it throws a CsvError at the given place with the given text.
+template <typename Parse>
+void expectCsvError(Parse parse, std::size_t line, std::size_t column, const std::string& what) {
+    try {
+        parse();
+        FAIL() << "no CsvError, expected: " << what;
+    } catch (const CsvError& error) {
+        EXPECT_EQ(error.line(), line) << error.what();
+        EXPECT_EQ(error.column(), column) << error.what();
+        EXPECT_EQ(std::string(error.what()), what);
+    }
+}
+
+std::uint64_t bitsOf(double value) {
+    return std::bit_cast<std::uint64_t>(value);
+}
+
+// ---------------------------------------------------------------------------- round trip
+
+// Values that stress shortest round-trip formatting: ordinary rates, tiny, huge, negative,
+// subnormal and negative zero.
+double stressValue(std::mt19937_64& random, std::size_t k) {
+    std::normal_distribution<double> normal(0.0, 1.0);
+    switch (k % 6) {
+    case 0:
+        return 40.0 + normal(random);
+    case 1:
+        return normal(random) * 1e-300;
+    case 2:
+        return normal(random) * 1e300;
+    case 3:
+        return -std::exp(20.0 * normal(random));
+    case 4:
+        return std::numeric_limits<double>::denorm_min() * static_cast<double>(random() % 1000);
+    default:
+        return -0.0;
+    }
+}
+
+TEST(CsvRoundTrip, WriterOutputReadsBackBitExactly) {
+    TempDir dir;
+    std::mt19937_64 random(12345);
+    Recording original;
+    original.fsHz = 123.456;
+    constexpr Eigen::Index kSamples = 600;
+    original.timeS = Recording::uniformTimeS(kSamples, original.fsHz);
+    original.ratesDps.resize(4, kSamples);
+    std::size_t n = 0;
+    for (Eigen::Index k = 0; k < kSamples; ++k) {
+        for (Eigen::Index i = 0; i < 4; ++i) {
+            original.ratesDps(i, k) = stressValue(random, n++);
+        }
+    }
+    original.referenceDps = Eigen::VectorXd(kSamples);
+    for (Eigen::Index k = 0; k < kSamples; ++k) {
+        (*original.referenceDps)[k] = stressValue(random, n++);
+    }
+    original.channelNames = {"x1", "x2", "gyro, \"odd\"", "x4"};
+    original.provenance = "sim: seed=12345";
+    const std::string path = dir.file("rec.csv");
+    writeRecordingCsv(path, original, {"note: round trip"});
+
+    const CsvReadResult result = readCsvFile(path, {});
+    const Recording& read = result.recording;
+    EXPECT_EQ(bitsOf(read.fsHz), bitsOf(original.fsHz));
+    EXPECT_FALSE(result.report.fsEstimated);
+    EXPECT_EQ(read.channelNames, original.channelNames);
+    EXPECT_EQ(read.provenance, "csv:" + path);
+    ASSERT_EQ(read.ratesDps.rows(), 4);
+    ASSERT_EQ(read.sampleCount(), kSamples);
+    ASSERT_TRUE(read.referenceDps.has_value());
+    for (Eigen::Index k = 0; k < kSamples; ++k) {
+        EXPECT_EQ(bitsOf(read.timeS[k]), bitsOf(original.timeS[k])) << "sample " << k;
+        EXPECT_EQ(bitsOf((*read.referenceDps)[k]), bitsOf((*original.referenceDps)[k]));
+        for (Eigen::Index i = 0; i < 4; ++i) {
+            EXPECT_EQ(bitsOf(read.ratesDps(i, k)), bitsOf(original.ratesDps(i, k)))
+                << "gyro " << i << " sample " << k;
+        }
+    }
+}
+
+TEST(CsvWriter, WritesCommentsHeaderAndShortestNumbers) {
+    TempDir dir;
+    Recording recording;
+    recording.fsHz = 200.0;
+    recording.timeS = Recording::uniformTimeS(2, 200.0);
+    recording.ratesDps.resize(2, 2);
+    recording.ratesDps << 40.123456789, 0.1, -1.5, 1e-7;
+    recording.provenance = "test";
+    const std::string path = dir.file("out.csv");
+    writeRecordingCsv(path, recording, {"operator: me"});
+    EXPECT_EQ(readText(path), "# provenance: test\n"
+                              "# fs_hz=200\n"
+                              "# operator: me\n"
+                              "time_s,gyro1_dps,gyro2_dps\n"
+                              "0,40.123456789,-1.5\n"
+                              "0.005,0.1,1e-07\n");
+}
+
+TEST(CsvWriter, GenericColumnsShareTheFormat) {
+    const Eigen::VectorXd time = Eigen::Vector2d(0.0, 0.5);
+    const Eigen::VectorXd fused = Eigen::Vector2d(25.25, -3.0);
+    std::ostringstream out;
+    writeColumnsCsv(out, {"fused"}, {CsvColumn("time_s", time), CsvColumn("direct_dps", fused)});
+    EXPECT_EQ(out.str(), "# fused\ntime_s,direct_dps\n0,25.25\n0.5,-3\n");
+}
+
+TEST(CsvWriter, RejectsBadColumnsWithoutTouchingTheTarget) {
+    TempDir dir;
+    const std::string path = dir.file("out.csv");
+    writeText(path, "old\n");
+    const Eigen::VectorXd good = Eigen::Vector2d(1.0, 2.0);
+    const Eigen::VectorXd withNaN = Eigen::Vector2d(1.0, kNaN);
+    const Eigen::VectorXd shorter = Eigen::VectorXd::Ones(1);
+    EXPECT_THROW(writeColumnsCsv(path, {}, {CsvColumn("a", good), CsvColumn("b", withNaN)}),
+                 std::invalid_argument);
+    EXPECT_THROW(writeColumnsCsv(path, {}, {CsvColumn("a", good), CsvColumn("b", shorter)}),
+                 std::invalid_argument);
+    EXPECT_THROW(writeColumnsCsv(path, {"two\nlines"}, {CsvColumn("a", good)}),
+                 std::invalid_argument);
+    EXPECT_EQ(readText(path), "old\n");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.csv"});
+}
+
+TEST(CsvWriter, RefusesChannelNamesThatWouldReadBackAsTimeOrReference) {
+    TempDir dir;
+    Recording recording;
+    recording.fsHz = 10.0;
+    recording.timeS = Recording::uniformTimeS(1, 10.0);
+    recording.ratesDps = Eigen::MatrixXd::Zero(2, 1);
+    recording.channelNames = {"gyro1", "reference"};
+    EXPECT_THROW(writeRecordingCsv(dir.file("out.csv"), recording, {}), std::invalid_argument);
+    EXPECT_TRUE(dir.entries().empty());
+}
+
+// ----------------------------------------------------------------------- layout detection
+
+struct DelimiterCase {
+    const char* separator;
+    Delimiter expected;
+};
+
+class CsvDelimiterTest : public ::testing::TestWithParam<DelimiterCase> {};
+
+TEST_P(CsvDelimiterTest, DetectsDelimiterWithHeader) {
+    const std::string s = GetParam().separator;
+    const std::string text = "time_s" + s + "a" + s + "b\n" +  //
+                             "0" + s + "1.5" + s + "-2.25\n" + //
+                             "0.5" + s + "3.125" + s + "4\n";
+    const CsvReadResult result = parseCsv(text, "mem", {});
+    EXPECT_EQ(result.report.delimiter, GetParam().expected);
+    EXPECT_TRUE(result.report.hasHeader);
+    EXPECT_EQ(result.report.timeColumn, std::optional<std::size_t>(1));
+    EXPECT_EQ(result.recording.channelNames, (std::vector<std::string>{"a", "b"}));
+    EXPECT_EQ(result.recording.ratesDps, (Eigen::Matrix2d() << 1.5, 3.125, -2.25, 4.0).finished());
+    EXPECT_EQ(result.recording.timeS, Eigen::Vector2d(0.0, 0.5));
+    EXPECT_EQ(result.recording.fsHz, 2.0);
+}
+
+TEST_P(CsvDelimiterTest, DetectsDelimiterWithoutHeader) {
+    const std::string s = GetParam().separator;
+    const std::string text = "1.5" + s + "-2.25" + s + "7\n" + "3.125" + s + "4" + s + "8\n";
+    const CsvReadResult result = parseCsv(text, "mem", withFs(100.0));
+    EXPECT_EQ(result.report.delimiter, GetParam().expected);
+    EXPECT_FALSE(result.report.hasHeader);
+    EXPECT_FALSE(result.report.timeColumn.has_value());
+    EXPECT_EQ(result.recording.channelNames, (std::vector<std::string>{"gyro1", "gyro2", "gyro3"}));
+    const Eigen::MatrixXd expected =
+        (Eigen::Matrix<double, 3, 2>() << 1.5, 3.125, -2.25, 4.0, 7.0, 8.0).finished();
+    EXPECT_EQ(result.recording.ratesDps, expected);
+    EXPECT_EQ(result.recording.timeS, Eigen::Vector2d(0.0, 0.01));
+}
+
+INSTANTIATE_TEST_SUITE_P(Separators, CsvDelimiterTest,
+                         ::testing::Values(DelimiterCase{",", Delimiter::Comma},
+                                           DelimiterCase{";", Delimiter::Semicolon},
+                                           DelimiterCase{"\t", Delimiter::Tab},
+                                           DelimiterCase{"   ", Delimiter::Whitespace},
+                                           DelimiterCase{" \t ", Delimiter::Tab}));
+
+TEST(CsvReader, SemicolonWinsOverDecimalCommas) {
+    // A European export: ';' separates fields, ',' would be the decimal separator.
+    expectCsvError([] { parseCsv("a;b\n1,5;2,5\n", "mem", withFs(1.0)); }, 2, 1,
+                   "mem:2:1: expected a number, found '1,5'");
+}
+
+TEST(CsvReader, PaddedFieldsCrlfAndByteOrderMark) {
+    const std::string text = "\xEF\xBB\xBFt, g1 ,g2\r\n0, 1 ,+2\r\n0.25 ,3, 4\r\n";
+    const CsvReadResult result = parseCsv(text, "mem", {});
+    EXPECT_EQ(result.report.columnNames, (std::vector<std::string>{"t", "g1", "g2"}));
+    EXPECT_EQ(result.recording.ratesDps, (Eigen::Matrix2d() << 1, 3, 2, 4).finished());
+    EXPECT_EQ(result.recording.fsHz, 4.0);
+}
+
+TEST(CsvReader, QuotedHeaderNames) {
+    const std::string text = "\"time, s\",\"gyro \"\"A\"\"\",gyro_b_dps\n0,1,2\n1,3,4\n";
+    const CsvReadResult result = parseCsv(text, "mem", {});
+    EXPECT_EQ(result.report.columnNames,
+              (std::vector<std::string>{"time, s", "gyro \"A\"", "gyro_b_dps"}));
+    EXPECT_EQ(result.recording.channelNames, (std::vector<std::string>{"gyro \"A\"", "gyro_b"}));
+}
+
+TEST(CsvReader, HeaderForcedOffReportsTheHeaderAsBadData) {
+    CsvReadOptions options = withFs(1.0);
+    options.hasHeader = false;
+    expectCsvError([&] { parseCsv("a,b\n1,2\n", "mem", options); }, 1, 1,
+                   "mem:1:1: expected a number, found 'a'");
+}
+
+TEST(CsvReader, NanInTheFirstLineIsDataNotAHeader) {
+    expectCsvError([] { parseCsv("1,nan\n1,2\n", "mem", withFs(1.0)); }, 1, 2,
+                   "mem:1:2: expected a finite number, found 'nan'");
+}
+
+// ------------------------------------------------------------------------------ comments
+
+TEST(CsvReader, SkipsCommentsAndBlankLinesAnywhere) {
+    const std::string text = "# recorded on the turntable\n"
+                             "\n"
+                             "time_s,a,b\n"
+                             "  # a comment after blanks\n"
+                             "0,1,2\n"
+                             "\n"
+                             "# between data lines\n"
+                             "0.1,3,4\n";
+    const CsvReadResult result = parseCsv(text, "mem", {});
+    EXPECT_EQ(result.report.dataLines, 2U);
+    EXPECT_EQ(result.report.skippedLines, 0U);
+    EXPECT_EQ(result.recording.ratesDps, (Eigen::Matrix2d() << 1, 3, 2, 4).finished());
+}
+
+TEST(CsvReader, CustomCommentPrefix) {
+    CsvReadOptions options = withFs(1.0);
+    options.commentPrefix = "//";
+    const CsvReadResult result = parseCsv("// note\n1 2\n// # note\n3 4\n", "mem", options);
+    EXPECT_EQ(result.report.dataLines, 2U);
+}
+
+TEST(CsvReader, FsCommentSuppliesTheSampleRate) {
+    const CsvReadResult result = parseCsv("# fs_hz = 250\na,b\n1,2\n3,4\n", "mem", {});
+    EXPECT_EQ(result.recording.fsHz, 250.0);
+    EXPECT_FALSE(result.report.fsEstimated);
+    EXPECT_EQ(result.recording.timeS, Eigen::Vector2d(0.0, 1.0 / 250.0));
+}
+
+TEST(CsvReader, OptionFsOverridesTheComment) {
+    const CsvReadResult result = parseCsv("# fs_hz=250\n1,2\n3,4\n", "mem", withFs(100.0));
+    EXPECT_EQ(result.recording.fsHz, 100.0);
+}
+
+TEST(CsvReader, BadOrConflictingFsComments) {
+    expectCsvError([] { parseCsv("# fs_hz=abc\n1,2\n", "mem", {}); }, 1, 0,
+                   "mem:1: invalid sample rate in comment, found 'abc'");
+    expectCsvError([] { parseCsv("# fs_hz=-5\n1,2\n", "mem", {}); }, 1, 0,
+                   "mem:1: invalid sample rate in comment, found '-5'");
+    expectCsvError([] { parseCsv("# fs_hz=100\n# fs_hz=200\n1,2\n", "mem", {}); }, 2, 0,
+                   "mem:2: conflicting sample rates in comments: 100 and 200 Hz");
+}
+
+// -------------------------------------------------------------------------------- columns
+
+const std::string kFiveColumns = "time_s,g1,g2,g3,true_rate\n"
+                                 "0,1,2,3,10\n"
+                                 "0.5,4,5,6,20\n";
+
+TEST(CsvReader, DetectsTimeAndReferenceColumnsByName) {
+    const CsvReadResult result = parseCsv(kFiveColumns, "mem", {});
+    EXPECT_EQ(result.report.timeColumn, std::optional<std::size_t>(1));
+    EXPECT_EQ(result.report.referenceColumn, std::optional<std::size_t>(5));
+    EXPECT_EQ(result.report.gyroColumns, (std::vector<std::size_t>{2, 3, 4}));
+    ASSERT_TRUE(result.recording.referenceDps.has_value());
+    EXPECT_EQ(*result.recording.referenceDps, Eigen::Vector2d(10.0, 20.0));
+}
+
+TEST(CsvReader, SelectsColumnsByNameAndIndexInTheGivenOrder) {
+    CsvReadOptions options;
+    options.gyroColumns = {ColumnRef::byName("g3"), ColumnRef::byIndex(2)};
+    options.referenceColumn = NoColumn{};
+    const CsvReadResult result = parseCsv(kFiveColumns, "mem", options);
+    EXPECT_EQ(result.recording.channelNames, (std::vector<std::string>{"g3", "g1"}));
+    EXPECT_EQ(result.recording.ratesDps, (Eigen::Matrix2d() << 3, 6, 1, 4).finished());
+    EXPECT_FALSE(result.recording.referenceDps.has_value());
+}
+
+TEST(CsvReader, ExplicitTimeAndReferenceColumns) {
+    CsvReadOptions options;
+    options.timeColumn = ColumnRef::byIndex(5);
+    options.referenceColumn = ColumnRef::byName("g1");
+    const std::string text = "a,g1,b,c,stamp\n1,2,3,4,0\n5,6,7,8,0.25\n";
+    const CsvReadResult result = parseCsv(text, "mem", options);
+    EXPECT_EQ(result.recording.timeS, Eigen::Vector2d(0.0, 0.25));
+    EXPECT_EQ(*result.recording.referenceDps, Eigen::Vector2d(2.0, 6.0));
+    EXPECT_EQ(result.recording.channelNames, (std::vector<std::string>{"a", "b", "c"}));
+}
+
+TEST(CsvReader, NoTimeColumnTurnsATimeNamedColumnIntoAGyro) {
+    CsvReadOptions options = withFs(10.0);
+    options.timeColumn = NoColumn{};
+    const CsvReadResult result = parseCsv("time_s,g\n0,1\n1,2\n", "mem", options);
+    EXPECT_EQ(result.recording.channelNames, (std::vector<std::string>{"time_s", "g"}));
+}
+
+TEST(CsvReader, UnselectedColumnsMayHoldText) {
+    CsvReadOptions options = withFs(10.0);
+    options.hasHeader = false;
+    options.gyroColumns = {ColumnRef::byIndex(1), ColumnRef::byIndex(3)};
+    const CsvReadResult result = parseCsv("1,ok,2\n3,fault,4\n", "mem", options);
+    EXPECT_EQ(result.recording.ratesDps, (Eigen::Matrix2d() << 1, 3, 2, 4).finished());
+}
+
+TEST(CsvReader, ColumnSelectionErrors) {
+    const auto parseWith = [](CsvReadOptions options) {
+        return [options] { parseCsv(kFiveColumns, "mem", options); };
+    };
+    CsvReadOptions unknown;
+    unknown.gyroColumns = {ColumnRef::byName("g1"), ColumnRef::byName("gyro9")};
+    expectCsvError(parseWith(unknown), 1, 0,
+                   "mem:1: unknown column 'gyro9' (columns are: time_s, g1, g2, g3, true_rate)");
+    CsvReadOptions outOfRange;
+    outOfRange.referenceColumn = ColumnRef::byIndex(6);
+    expectCsvError(parseWith(outOfRange), 1, 0,
+                   "mem:1: column 6 out of range (the file has 5 columns)");
+    CsvReadOptions twice;
+    twice.gyroColumns = {ColumnRef::byName("g1"), ColumnRef::byIndex(2)};
+    expectCsvError(parseWith(twice), 1, 0,
+                   "mem:1: column 2 ('g1') is selected as gyro and as gyro");
+    CsvReadOptions timeAsGyro;
+    timeAsGyro.timeColumn = ColumnRef::byName("g1");
+    timeAsGyro.gyroColumns = {ColumnRef::byName("g1"), ColumnRef::byName("g2")};
+    expectCsvError(parseWith(timeAsGyro), 1, 0,
+                   "mem:1: column 2 ('g1') is selected as time and as gyro");
+    CsvReadOptions oneGyro;
+    oneGyro.gyroColumns = {ColumnRef::byName("g2")};
+    expectCsvError(parseWith(oneGyro), 1, 0, "mem:1: at least 2 gyro columns needed, found 1");
+    EXPECT_THROW(ColumnRef::byIndex(0), std::invalid_argument);
+    EXPECT_THROW(ColumnRef::byName(""), std::invalid_argument);
+}
+
+TEST(CsvReader, FewerThanTwoGyrosAfterTimeAndReference) {
+    expectCsvError([] { parseCsv("# c\ntime,gyro,ref\n0,1,2\n1,2,3\n", "mem", {}); }, 2, 0,
+                   "mem:2: at least 2 gyro columns needed, found 1");
+}
+
+TEST(CsvReader, NameWithoutHeaderAndAmbiguousDetection) {
+    CsvReadOptions byName = withFs(1.0);
+    byName.gyroColumns = {ColumnRef::byName("a"), ColumnRef::byName("b")};
+    expectCsvError([&] { parseCsv("1,2\n", "mem", byName); }, 1, 0,
+                   "mem:1: column 'a' given by name, but the file has no header line");
+    expectCsvError([] { parseCsv("time_s,timestamp,a,b\n0,0,1,2\n", "mem", {}); }, 1, 0,
+                   "mem:1: several time columns: column 1 ('time_s') and column 2 "
+                   "('timestamp') (choose one in the options)");
+}
+
+TEST(CsvReader, TimeNameDetectionRules) {
+    EXPECT_TRUE(looksLikeTimeColumn("time_s"));
+    EXPECT_TRUE(looksLikeTimeColumn("Timestamp"));
+    EXPECT_TRUE(looksLikeTimeColumn("t"));
+    EXPECT_TRUE(looksLikeTimeColumn("t [s]"));
+    EXPECT_FALSE(looksLikeTimeColumn("temperature"));
+    EXPECT_FALSE(looksLikeTimeColumn("gyro_t"));
+    EXPECT_TRUE(looksLikeReferenceColumn("Reference_dps"));
+    EXPECT_TRUE(looksLikeReferenceColumn("true rate"));
+    EXPECT_FALSE(looksLikeReferenceColumn("gyro_ref"));
+}
+
+// ---------------------------------------------------------------------- sample rate
+
+TEST(CsvReader, EstimatesFsFromTheMedianStep) {
+    // Steps 0.005, 0.005, 0.006, 0.005: median 0.005 s.
+    const std::string text = "t,a,b\n0,1,1\n0.005,1,1\n0.01,1,1\n0.016,1,1\n0.021,1,1\n";
+    const CsvReadResult result = parseCsv(text, "mem", {});
+    EXPECT_TRUE(result.report.fsEstimated);
+    EXPECT_NEAR(result.recording.fsHz, 200.0, 1e-9);
+}
+
+TEST(CsvReader, GivenFsIsUsedAndChecked) {
+    const std::string text = "t,a,b\n0,1,1\n0.005,1,1\n0.01,1,1\n";
+    const CsvReadResult result = parseCsv(text, "mem", withFs(200.0));
+    EXPECT_FALSE(result.report.fsEstimated);
+    EXPECT_EQ(result.recording.fsHz, 200.0);
+    expectCsvError([&] { parseCsv(text, "mem", withFs(250.0)); }, 0, 0,
+                   "mem: the time stamps' median step of 0.005 s (200 Hz) disagrees with the "
+                   "sample rate of 250 Hz");
+    expectCsvError([&] { parseCsv(text, "mem", withFs(-1.0)); }, 0, 0,
+                   "mem: sample rate must be > 0 Hz, got -1");
+}
+
+TEST(CsvReader, NoTimeColumnAndNoFs) {
+    expectCsvError([] { parseCsv("a,b\n1,2\n", "mem", {}); }, 0, 0,
+                   "mem: no time column and no sample rate given (use fs)");
+}
+
+TEST(CsvReader, OneTimeStampCannotGiveFs) {
+    expectCsvError([] { parseCsv("t,a,b\n0,1,2\n", "mem", {}); }, 0, 0,
+                   "mem: at least 2 samples needed to estimate the sample rate (use fs)");
+}
+
+TEST(CsvReader, EmptyInput) {
+    expectCsvError([] { parseCsv("# only a comment\n\n", "mem", withFs(1.0)); }, 0, 0,
+                   "mem: no data lines");
+    expectCsvError([] { parseCsv("a,b\n", "mem", withFs(1.0)); }, 0, 0, "mem: no data lines");
+}
+
+// --------------------------------------------------------------------- scale and offset
+
+TEST(CsvReader, AppliesScaleAndOffsetPerChannel) {
+    CsvReadOptions options = withFs(1.0);
+    options.scale = {0.5, -2.0};
+    options.offset = {1.0, 0.25};
+    const CsvReadResult result = parseCsv("10,3\n-4,0.5\n", "mem", options);
+    const Eigen::Matrix2d expected =
+        (Eigen::Matrix2d() << 10 * 0.5 + 1.0, -4 * 0.5 + 1.0, 3 * -2.0 + 0.25, 0.5 * -2.0 + 0.25)
+            .finished();
+    EXPECT_EQ(result.recording.ratesDps, expected);
+}
+
+TEST(CsvReader, ScaleOfTheWrongSize) {
+    CsvReadOptions options = withFs(1.0);
+    options.scale = {1.0, 2.0, 3.0};
+    expectCsvError([&] { parseCsv("1,2\n", "mem", options); }, 0, 0,
+                   "mem: 3 scale values given for 2 gyro channels");
+}
+
+// ---------------------------------------------------------------------------- bad fields
+
+TEST(CsvReader, BadFieldsCarryLineAndColumn) {
+    const std::string header = "# comment\ntime_s,a,b,c\n0,1,2,3\n";
+    const auto parse = [&](const std::string& badLine) {
+        return [text = header + badLine + "\n"] { parseCsv(text, "f.csv", {}); };
+    };
+    expectCsvError(parse("0.1,1,abc,3"), 4, 3, "f.csv:4:3: expected a number, found 'abc'");
+    expectCsvError(parse("0.1,1,2.5x,3"), 4, 3, "f.csv:4:3: expected a number, found '2.5x'");
+    expectCsvError(parse("0.1,1,,3"), 4, 3, "f.csv:4:3: expected a number, found an empty field");
+    expectCsvError(parse("0.1,1,2"), 4, 4, "f.csv:4:4: expected 4 fields, found 3");
+    expectCsvError(parse("0.1,1,2,3,4,5"), 4, 5, "f.csv:4:5: expected 4 fields, found 6");
+    expectCsvError(parse("0.1,1,2,3,"), 4, 5, "f.csv:4:5: expected 4 fields, found 5");
+    expectCsvError(parse("0.1,nan,2,3"), 4, 2, "f.csv:4:2: expected a finite number, found 'nan'");
+    expectCsvError(parse("0.1,1,-inf,3"), 4, 3,
+                   "f.csv:4:3: expected a finite number, found '-inf'");
+    expectCsvError(parse("0.1,1,2,1e999"), 4, 4, "f.csv:4:4: number out of range, found '1e999'");
+    expectCsvError(parse("0.1,1,2,+-3"), 4, 4, "f.csv:4:4: expected a number, found '+-3'");
+}
+
+TEST(CsvReader, WhitespaceSeparatedFieldCounts) {
+    const std::string header = "t a b\n0 1 2\n";
+    expectCsvError([&] { parseCsv(header + "  1   2\n", "w", {}); }, 3, 3,
+                   "w:3:3: expected 3 fields, found 2");
+    expectCsvError([&] { parseCsv(header + "1 2 3 4 5 \n", "w", {}); }, 3, 4,
+                   "w:3:4: expected 3 fields, found 5");
+}
+
+TEST(CsvReader, DecreasingTimeIsAnError) {
+    const std::string text = "g1,g2,time_s\n1,2,0\n1,2,0.02\n1,2,0.01\n";
+    expectCsvError([&] { parseCsv(text, "mem", {}); }, 4, 3,
+                   "mem:4:3: time stamps not increasing: 0.01 s after 0.02 s at line 3");
+}
+
+TEST(CsvReader, SkipPolicyCountsAndReportsBadLines) {
+    std::string text = "a,b\n";
+    std::vector<std::size_t> expectedFirst;
+    for (int k = 0; k < 30; ++k) {
+        const bool bad = k % 2 == 1;
+        text += bad ? "1,x\n" : std::to_string(k) + ",1\n";
+        if (bad && expectedFirst.size() < kMaxReportedSkippedLines) {
+            expectedFirst.push_back(static_cast<std::size_t>(k) + 2); // line 1 is the header
+        }
+    }
+    CsvReadOptions options = withFs(1.0);
+    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+    const CsvReadResult result = parseCsv(text, "mem", options);
+    EXPECT_EQ(result.report.skippedLines, 15U);
+    EXPECT_EQ(result.report.dataLines, 15U);
+    EXPECT_EQ(result.report.firstSkippedLineNumbers, expectedFirst);
+    for (Eigen::Index k = 0; k < 15; ++k) {
+        EXPECT_EQ(result.recording.ratesDps(0, k), static_cast<double>(2 * k));
+    }
+}
+
+TEST(CsvReader, SkipPolicyDropsNanAndShortLines) {
+    CsvReadOptions options = withFs(1.0);
+    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+    const CsvReadResult result = parseCsv("1,2\nnan,2\n3\n4,5\n1,inf\n", "mem", options);
+    EXPECT_EQ(result.report.firstSkippedLineNumbers, (std::vector<std::size_t>{2, 3, 5}));
+    EXPECT_EQ(result.recording.ratesDps, (Eigen::Matrix2d() << 1, 4, 2, 5).finished());
+}
+
+TEST(CsvReader, AllLinesBad) {
+    CsvReadOptions options = withFs(1.0);
+    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+    expectCsvError([&] { parseCsv("a,b\n1,x\n", "mem", options); }, 0, 0,
+                   "mem: no data lines (bad lines skipped: 1)");
+}
+
+// --------------------------------------------------------------------------- time stamps
+
+TEST(CsvReader, CountsGapsJitterAndNonMonotonicSteps) {
+    // Steps: 0.01, 0.01, 0.0101, 0.0099, 0.03 (gap), 0.01, 0 (not increasing), 0.0099,
+    // 0.016 (gap: just over 1.5 T), 0.0149 (not a gap: just under).
+    const std::vector<double> times = {0.0,  0.01, 0.02,   0.0301, 0.04,  0.07,
+                                       0.08, 0.08, 0.0899, 0.1059, 0.1208};
+    std::string text = "t,a,b\n";
+    for (const double t : times) {
+        std::ostringstream line;
+        line.precision(17);
+        line << t << ",1,2\n";
+        text += line.str();
+    }
+    CsvReadOptions options = withFs(100.0);
+    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+    const CsvReadResult result = parseCsv(text, "mem", options);
+    double expectedJitterS = 0.0;
+    for (std::size_t k = 0; k + 1 < times.size(); ++k) {
+        const double stepS = times[k + 1] - times[k];
+        if (stepS > 0.0 && stepS < 0.015) {
+            expectedJitterS = std::max(expectedJitterS, std::abs(stepS - 0.01));
+        }
+    }
+    EXPECT_EQ(result.report.timeGaps, 2U);
+    EXPECT_EQ(result.report.nonMonotonicSteps, 1U);
+    EXPECT_EQ(result.report.maxTimeJitterS, expectedJitterS);
+    EXPECT_NEAR(expectedJitterS, 0.0049, 1e-12); // from the 0.0149 s step
+    EXPECT_EQ(result.report.dataLines, times.size());
+}
+
+TEST(CsvReader, RepeatedTimeStampIsAnErrorUnderFail) {
+    expectCsvError([] { parseCsv("t,a,b\n0,1,2\n0,1,2\n", "mem", {}); }, 3, 1,
+                   "mem:3:1: time stamps not increasing: 0 s after 0 s at line 2");
+}
+
+// ------------------------------------------------------------------------------ progress
+
+std::string manyLines(std::size_t lines) {
+    std::string text;
+    for (std::size_t k = 0; k < lines; ++k) {
+        text += "0.123456789,1.23456789,-2.3456789\n";
+    }
+    return text;
+}
+
+TEST(CsvReader, ReportsProgressUpToTheTotal) {
+    const std::string text = manyLines(400000); // about 14 MB: several progress steps
+    std::vector<std::size_t> done;
+    CsvReadOptions options = withFs(1.0);
+    options.progress = [&](std::size_t bytesDone, std::size_t bytesTotal) {
+        EXPECT_EQ(bytesTotal, text.size());
+        done.push_back(bytesDone);
+        return true;
+    };
+    const CsvReadResult result = parseCsv(text, "mem", options);
+    EXPECT_EQ(result.report.dataLines, 400000U);
+    ASSERT_GE(done.size(), 3U);
+    EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+    EXPECT_EQ(done.back(), text.size());
+}
+
+TEST(CsvReader, CancellingThrowsCsvCancelled) {
+    const std::string text = manyLines(400000);
+    int calls = 0;
+    CsvReadOptions options = withFs(1.0);
+    options.progress = [&](std::size_t, std::size_t) { return ++calls < 2; };
+    EXPECT_THROW(parseCsv(text, "mem", options), CsvCancelled);
+    EXPECT_EQ(calls, 2);
+}
+
+TEST(CsvReader, GarbageGivesCsvErrorsOrRecordingsNeverAnythingElse) {
+    // Anything else escaping (std::invalid_argument from Recording::validate, a crash under
+    // the sanitizers) would be a reader bug.
+    constexpr std::string_view kAlphabet = "0123456789.,;\t \n\r-+eE#naif\"x";
+    std::mt19937_64 random(7);
+    std::uniform_int_distribution<std::size_t> pick(0, kAlphabet.size() - 1);
+    std::uniform_int_distribution<std::size_t> length(0, 60);
+    std::size_t parsed = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        std::string text;
+        for (std::size_t n = length(random); n > 0; --n) {
+            text += kAlphabet[pick(random)];
+        }
+        CsvReadOptions options;
+        if (trial % 2 == 0) {
+            options.fsHz = 10.0;
+        }
+        if (trial % 3 == 0) {
+            options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+        }
+        try {
+            const CsvReadResult result = parseCsv(text, "fuzz", options);
+            EXPECT_GE(result.recording.gyroCount(), 2);
+            EXPECT_TRUE(result.recording.ratesDps.allFinite());
+            ++parsed;
+        } catch (const CsvError&) {
+        }
+    }
+    EXPECT_GT(parsed, 0U); // some inputs are valid, so the loop does reach the success path
+}
+
+// ---------------------------------------------------------------------------------- files
+
+TEST(CsvReader, ReadsFilesAndReportsMissingOnes) {
+    TempDir dir;
+    const std::string path = dir.file("in.csv");
+    writeText(path, "a b\n1 2\n");
+    const CsvReadResult result = readCsvFile(path, withFs(5.0));
+    EXPECT_EQ(result.recording.provenance, "csv:" + path);
+    EXPECT_EQ(result.recording.fsHz, 5.0);
+    const std::string missing = dir.file("missing.csv");
+    expectCsvError([&] { readCsvFile(missing, {}); }, 0, 0,
+                   missing + ": cannot open: No such file or directory");
+}
+
+TEST(AtomicFileWriter, CommitReplacesTheTarget) {
+    TempDir dir;
+    const std::string path = dir.file("target.txt");
+    writeText(path, "old content\n");
+    {
+        AtomicFileWriter writer(path);
+        writer.stream() << "new content\n";
+        EXPECT_EQ(readText(path), "old content\n"); // not visible before commit
+        writer.commit();
+        EXPECT_THROW(writer.commit(), std::logic_error);
+    }
+    EXPECT_EQ(readText(path), "new content\n");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"target.txt"});
+}
+
+TEST(AtomicFileWriter, NoCommitLeavesTheTargetAndNoTemporaryFile) {
+    TempDir dir;
+    const std::string path = dir.file("target.txt");
+    writeText(path, "old content\n");
+    {
+        AtomicFileWriter writer(path);
+        writer.stream() << "half";
+        EXPECT_EQ(dir.entries().size(), 2U); // target and the temporary file
+        EXPECT_TRUE(writer.temporaryPath().starts_with(path + ".tmp."));
+    }
+    EXPECT_EQ(readText(path), "old content\n");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"target.txt"});
+}
+
+TEST(AtomicFileWriter, ExceptionInTheWriteCallbackKeepsTheTarget) {
+    TempDir dir;
+    const std::string path = dir.file("target.txt");
+    writeText(path, "old content\n");
+    EXPECT_THROW(writeFileAtomically(path,
+                                     [](std::ostream& out) {
+                                         out << std::string(200000, 'x'); // past the buffer
+                                         throw std::runtime_error("interrupted");
+                                     }),
+                 std::runtime_error);
+    EXPECT_EQ(readText(path), "old content\n");
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"target.txt"});
+}
+
+TEST(AtomicFileWriter, CreatesANewFileWithLargeContent) {
+    TempDir dir;
+    const std::string path = dir.file("new.txt");
+    const std::string content = std::string(300000, 'a') + "end";
+    writeFileAtomically(path, [&](std::ostream& out) {
+        out << 'x';
+        out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    });
+    EXPECT_EQ(readText(path), "x" + content);
+}
+
+TEST(AtomicFileWriter, FailureNamesThePath) {
+    TempDir dir;
+    const std::string path = dir.file("no_such_dir/target.txt");
+    try {
+        AtomicFileWriter writer(path);
+        FAIL() << "no exception";
+    } catch (const std::runtime_error& error) {
+        const std::string what = error.what();
+        EXPECT_NE(what.find(path), std::string::npos) << what;
+        EXPECT_NE(what.find("No such file or directory"), std::string::npos) << what;
+    }
+}
+
+TEST(AtomicFileWriter, RenameOntoADirectoryFailsAndCleansUp) {
+    TempDir dir;
+    const std::string path = dir.file("occupied");
+    fs::create_directory(path);
+    fs::create_directory(path + "/child"); // a non-empty directory cannot be replaced
+    {
+        AtomicFileWriter writer(path);
+        writer.stream() << "data";
+        EXPECT_THROW(writer.commit(), std::system_error);
+    }
+    EXPECT_EQ(dir.entries(), std::vector<std::string>{"occupied"});
+}
+
+TEST(FdStreamBuf, RemembersTheFirstWriteError) {
+    const int fd = ::open("/dev/full", O_WRONLY | O_CLOEXEC);
+    if (fd < 0) {
+        GTEST_SKIP() << "/dev/full is not available";
+    }
+    {
+        FdStreamBuf buffer(fd);
+        std::ostream out(&buffer);
+        out << std::string(100000, 'x'); // more than the buffer: reaches write(2)
+        out.flush();
+        EXPECT_FALSE(out.good());
+        EXPECT_EQ(buffer.writeError(), ENOSPC);
+    }
+    ::close(fd);
+}
+
+// --------------------------------------------------------------------------------- tables
+
+Table sampleTable() {
+    Table table("Table 2: constant 25 deg/s",
+                {{"model", 6}, {"q_omega [deg/h]", 3}, {"1-sigma error [deg/s]", 5}});
+    table.addComment("source: sim seed=7");
+    table.addRow({"direct", 1e8, 1.45583});
+    table.addRow({"differencing", kNaN, 0.597412});
+    table.addRow({"a,\"b\"", 10.0, 25.0});
+    return table;
+}
+
+TEST(Table, AlignedOutput) {
+    std::ostringstream out;
+    sampleTable().writeAligned(out);
+    EXPECT_EQ(out.str(), "Table 2: constant 25 deg/s\n"
+                         "# source: sim seed=7\n"
+                         "model         q_omega [deg/h]  1-sigma error [deg/s]\n"
+                         "------------  ---------------  ---------------------\n"
+                         "direct                  1e+08                 1.4558\n"
+                         "differencing                -                0.59741\n"
+                         "a,\"b\"                      10                     25\n");
+}
+
+TEST(Table, CsvOutput) {
+    std::ostringstream out;
+    sampleTable().writeCsv(out);
+    EXPECT_EQ(out.str(), "# Table 2: constant 25 deg/s\n"
+                         "# source: sim seed=7\n"
+                         "model,q_omega [deg/h],1-sigma error [deg/s]\n"
+                         "direct,1e+08,1.4558\n"
+                         "differencing,,0.59741\n"
+                         "\"a,\"\"b\"\"\",10,25\n");
+}
+
+TEST(Table, MarkdownOutput) {
+    std::ostringstream out;
+    sampleTable().writeMarkdown(out);
+    EXPECT_EQ(out.str(), "### Table 2: constant 25 deg/s\n"
+                         "\n"
+                         "- source: sim seed=7\n"
+                         "\n"
+                         "| model        | q_omega [deg/h] | 1-sigma error [deg/s] |\n"
+                         "|:-------------|----------------:|----------------------:|\n"
+                         "| direct       |           1e+08 |                1.4558 |\n"
+                         "| differencing |               - |               0.59741 |\n"
+                         "| a,\"b\"        |              10 |                    25 |\n");
+}
+
+TEST(Table, MarkdownEscapesPipesAndUnicodeKeepsAlignment) {
+    Table table("", {{"rate [°/s]", 3}, {"note", 6}});
+    table.addRow({1.5, "a|b"});
+    std::ostringstream aligned;
+    table.writeAligned(aligned);
+    EXPECT_EQ(aligned.str(), "rate [°/s]  note\n"
+                             "----------  ----\n"
+                             "       1.5  a|b\n");
+    std::ostringstream markdown;
+    table.writeMarkdown(markdown);
+    EXPECT_EQ(markdown.str(), "| rate [°/s] | note |\n"
+                              "|-----------:|:-----|\n"
+                              "|        1.5 | a\\|b |\n");
+}
+
+TEST(Table, RejectsMalformedInput) {
+    EXPECT_THROW(Table("t", {}), std::invalid_argument);
+    EXPECT_THROW(Table("t", {{"x", 0}}), std::invalid_argument);
+    EXPECT_THROW(Table("t", {{"x", 18}}), std::invalid_argument);
+    Table table("t", {{"x", 3}, {"y", 3}});
+    EXPECT_THROW(table.addRow({1.0}), std::invalid_argument);
+    EXPECT_THROW(table.addRow({"two\nlines", 1.0}), std::invalid_argument);
+    EXPECT_THROW(table.addComment("a\nb"), std::invalid_argument);
+}
+
+} // namespace
+} // namespace vgyro::io
