@@ -1,0 +1,251 @@
+#include "analysis/statistics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace vgyro {
+namespace {
+
+void requireFinite(double value, const char* what) {
+    if (!std::isfinite(value)) {
+        throw std::invalid_argument(std::string(what) + " must be finite");
+    }
+}
+
+// Evaluates a ReferenceSignal on a recording's time stamps.
+struct ReferenceEvaluator {
+    const Recording& recording;
+
+    std::optional<Eigen::VectorXd> operator()(const ReferenceSignal::None&) const {
+        return std::nullopt;
+    }
+    std::optional<Eigen::VectorXd> operator()(const ReferenceSignal::Constant& constant) const {
+        requireFinite(constant.valueDps, "constant reference rate");
+        return Eigen::VectorXd::Constant(recording.sampleCount(), constant.valueDps);
+    }
+    std::optional<Eigen::VectorXd> operator()(const ReferenceSignal::Sine& sine) const {
+        requireFinite(sine.amplitudeDps, "reference sine amplitude");
+        requireFinite(sine.phaseRad, "reference sine phase");
+        requireFinite(sine.offsetDps, "reference sine offset");
+        if (!(sine.frequencyHz > 0.0) || !std::isfinite(sine.frequencyHz)) {
+            throw std::invalid_argument("reference sine frequency must be > 0 Hz and finite");
+        }
+        const double omegaRadPerS = 2.0 * std::numbers::pi * sine.frequencyHz;
+        return (sine.offsetDps +
+                sine.amplitudeDps * (omegaRadPerS * recording.timeS.array() + sine.phaseRad).sin())
+            .matrix();
+    }
+    std::optional<Eigen::VectorXd> operator()(const ReferenceSignal::RecordingColumn&) const {
+        if (!recording.referenceDps) {
+            throw std::invalid_argument("the recording has no reference column");
+        }
+        return recording.referenceDps;
+    }
+};
+
+// Mean, error and sine figures; reductions come later, once the baseline is known.
+EstimateRow measureEstimate(std::string label, std::optional<double> qOmega,
+                            const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
+                            const Eigen::Ref<const Eigen::VectorXd>& timeS,
+                            const std::optional<Eigen::VectorXd>& referenceDps,
+                            const ReferenceSignal& reference) {
+    if (estimateDps.size() != timeS.size()) {
+        throw std::invalid_argument("estimate '" + label + "' has " +
+                                    std::to_string(estimateDps.size()) + " samples for " +
+                                    std::to_string(timeS.size()) + " time stamps");
+    }
+    if (estimateDps.size() < 2) {
+        throw std::invalid_argument("estimate '" + label + "' needs at least 2 samples");
+    }
+    if (!estimateDps.allFinite()) {
+        throw std::invalid_argument("estimate '" + label + "' contains NaN or infinite values");
+    }
+    EstimateRow row;
+    row.label = std::move(label);
+    row.qOmega = qOmega;
+    row.meanDps = estimateDps.mean();
+    if (referenceDps) {
+        row.error = errorStatistics(estimateDps, *referenceDps);
+    }
+    if (const ReferenceSignal::Sine* sine = reference.asSine()) {
+        row.sine = fitSine(timeS, estimateDps, sine->frequencyHz);
+    }
+    return row;
+}
+
+void applyBaseline(EstimateRow& row, const NoiseBaseline& baseline) {
+    if (!row.error) {
+        return;
+    }
+    const double fusedStdDps = row.error->errorStdDps;
+    const auto against = [fusedStdDps](std::optional<double> baselineStdDps) {
+        return baselineStdDps ? std::optional(reductionFactor(*baselineStdDps, fusedStdDps))
+                              : std::nullopt;
+    };
+    row.reductionVsIndividual = against(baseline.individualStdDps);
+    row.reductionVsMean = against(baseline.meanOfGyrosStdDps);
+}
+
+template <typename Field>
+double averageOver(const std::vector<EstimateRow>& rows, const Field& field) {
+    double sum = 0.0;
+    for (const EstimateRow& row : rows) {
+        sum += field(row);
+    }
+    return sum / static_cast<double>(rows.size());
+}
+
+// The per-gyro figures averaged; phases on the circle so that +pi and -pi agree.
+EstimateRow averageRow(const std::vector<EstimateRow>& gyroRows) {
+    EstimateRow average;
+    average.label = kIndividualAverageLabel;
+    average.meanDps = averageOver(gyroRows, [](const EstimateRow& r) { return r.meanDps; });
+    const EstimateRow& first = gyroRows.front();
+    if (first.error) {
+        ErrorStatistics error = *first.error;
+        error.meanDps = average.meanDps;
+        error.meanErrorDps =
+            averageOver(gyroRows, [](const EstimateRow& r) { return r.error->meanErrorDps; });
+        error.errorStdDps =
+            averageOver(gyroRows, [](const EstimateRow& r) { return r.error->errorStdDps; });
+        error.rmsErrorDps =
+            averageOver(gyroRows, [](const EstimateRow& r) { return r.error->rmsErrorDps; });
+        average.error = error;
+    }
+    if (first.sine) {
+        SineFit sine = *first.sine;
+        sine.amplitudeDps =
+            averageOver(gyroRows, [](const EstimateRow& r) { return r.sine->amplitudeDps; });
+        sine.phaseRad = wrapPhaseRad(std::atan2(
+            averageOver(gyroRows, [](const EstimateRow& r) { return std::sin(r.sine->phaseRad); }),
+            averageOver(gyroRows,
+                        [](const EstimateRow& r) { return std::cos(r.sine->phaseRad); })));
+        sine.offsetDps =
+            averageOver(gyroRows, [](const EstimateRow& r) { return r.sine->offsetDps; });
+        sine.residualRmsDps =
+            averageOver(gyroRows, [](const EstimateRow& r) { return r.sine->residualRmsDps; });
+        average.sine = sine;
+    }
+    return average;
+}
+
+std::string channelLabel(const Recording& recording, int channel) {
+    return recording.channelNames.empty()
+               ? "gyro " + std::to_string(channel + 1)
+               : recording.channelNames[static_cast<std::size_t>(channel)];
+}
+
+} // namespace
+
+ErrorStatistics errorStatistics(const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
+                                const Eigen::Ref<const Eigen::VectorXd>& referenceDps) {
+    if (estimateDps.size() != referenceDps.size()) {
+        throw std::invalid_argument("error statistics: " + std::to_string(estimateDps.size()) +
+                                    " estimate samples for " + std::to_string(referenceDps.size()) +
+                                    " reference samples");
+    }
+    if (estimateDps.size() < 2) {
+        throw std::invalid_argument("error statistics need at least 2 samples");
+    }
+    if (!estimateDps.allFinite() || !referenceDps.allFinite()) {
+        throw std::invalid_argument("error statistics: samples contain NaN or infinite values");
+    }
+    const Eigen::ArrayXd errorDps = estimateDps.array() - referenceDps.array();
+    ErrorStatistics statistics;
+    statistics.meanDps = estimateDps.mean();
+    statistics.meanErrorDps = errorDps.mean();
+    statistics.errorStdDps = std::sqrt((errorDps - statistics.meanErrorDps).square().mean());
+    statistics.rmsErrorDps = std::sqrt(errorDps.square().mean());
+    statistics.sampleCount = static_cast<std::size_t>(errorDps.size());
+    return statistics;
+}
+
+SampleSpan sampleSpanForTime(const Eigen::Ref<const Eigen::VectorXd>& timeS, double startS,
+                             double endS) {
+    requireFinite(startS, "span start");
+    requireFinite(endS, "span end");
+    if (startS > endS) {
+        throw std::invalid_argument("span start " + std::to_string(startS) +
+                                    " s is after its end " + std::to_string(endS) + " s");
+    }
+    if (!timeS.allFinite() || !std::is_sorted(timeS.begin(), timeS.end())) {
+        throw std::invalid_argument("time stamps must be finite and non-decreasing");
+    }
+    const auto firstIt = std::lower_bound(timeS.begin(), timeS.end(), startS);
+    const auto endIt = std::upper_bound(firstIt, timeS.end(), endS);
+    if (firstIt == endIt) {
+        throw std::invalid_argument("no sample between " + std::to_string(startS) + " s and " +
+                                    std::to_string(endS) + " s");
+    }
+    return {firstIt - timeS.begin(), endIt - firstIt};
+}
+
+std::optional<Eigen::VectorXd> referenceValues(const ReferenceSignal& reference,
+                                               const Recording& recording) {
+    recording.validate();
+    return std::visit(ReferenceEvaluator{recording}, reference.kind);
+}
+
+double reductionFactor(double individualStdDps, double fusedStdDps) {
+    if (!(individualStdDps >= 0.0) || !(fusedStdDps >= 0.0) || !std::isfinite(individualStdDps) ||
+        !std::isfinite(fusedStdDps)) {
+        throw std::invalid_argument("reduction factor: 1-sigma values must be >= 0 and finite");
+    }
+    if (fusedStdDps == 0.0) {
+        return individualStdDps == 0.0 ? 1.0 : std::numeric_limits<double>::infinity();
+    }
+    return individualStdDps / fusedStdDps;
+}
+
+EstimateRow describeEstimate(std::string label, std::optional<double> qOmega,
+                             const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
+                             const Eigen::Ref<const Eigen::VectorXd>& timeS,
+                             const std::optional<Eigen::VectorXd>& referenceDps,
+                             const ReferenceSignal& reference, const NoiseBaseline& baseline) {
+    EstimateRow row =
+        measureEstimate(std::move(label), qOmega, estimateDps, timeS, referenceDps, reference);
+    applyBaseline(row, baseline);
+    return row;
+}
+
+std::vector<EstimateRow> individualGyroRows(const Recording& recording,
+                                            const std::optional<Eigen::VectorXd>& referenceDps,
+                                            const ReferenceSignal& reference) {
+    recording.validate();
+    std::vector<EstimateRow> rows;
+    for (int channel = 0; channel < recording.gyroCount(); ++channel) {
+        rows.push_back(measureEstimate(channelLabel(recording, channel), std::nullopt,
+                                       recording.ratesDps.row(channel).transpose(), recording.timeS,
+                                       referenceDps, reference));
+    }
+    rows.push_back(averageRow(rows));
+    rows.push_back(measureEstimate(std::string(kMeanOfGyrosLabel), std::nullopt,
+                                   recording.ratesDps.colwise().mean().transpose(), recording.timeS,
+                                   referenceDps, reference));
+    const NoiseBaseline baseline = noiseBaseline(rows);
+    for (EstimateRow& row : rows) {
+        applyBaseline(row, baseline);
+    }
+    return rows;
+}
+
+NoiseBaseline noiseBaseline(const std::vector<EstimateRow>& individualRows) {
+    // From the back: the summary rows come last, and a channel may share their name.
+    const auto errorStdOf = [&individualRows](std::string_view label) -> std::optional<double> {
+        const auto it =
+            std::find_if(individualRows.rbegin(), individualRows.rend(),
+                         [label](const EstimateRow& row) { return row.label == label; });
+        if (it == individualRows.rend()) {
+            throw std::invalid_argument("the rows have no '" + std::string(label) + "' row");
+        }
+        return it->error ? std::optional(it->error->errorStdDps) : std::nullopt;
+    };
+    return {errorStdOf(kIndividualAverageLabel), errorStdOf(kMeanOfGyrosLabel)};
+}
+
+} // namespace vgyro
