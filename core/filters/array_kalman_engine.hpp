@@ -1,0 +1,270 @@
+#pragma once
+// The Kalman engine behind both fusion models. S states, N gyro readings, both fixed at
+// compile time where possible (Eigen fixed-size types) or Eigen::Dynamic.
+//
+// Time-varying path: predict (F = I), then one Joseph-form scalar update per measurement
+// of the ScalarMeasurementModel (measurement j sees state j alone). The rate random walk's
+// increment variance q is not added to P: the direct model can ask for q ~ 1e14 (deg/s)^2 per
+// sample while the gyro noise is ~1e-4, and P + q would lose every digit that matters. The
+// covariance is carried as P + q e e^T and only the one measurement that sees the rate (the common
+// mode) absorbs q, in a form without cancellation.
+//
+// Steady-state path: once the gain has converged the filter is x_k = A x_{k-1} + B y_k
+// with constant A = I - K H. A is similar to the symmetric I - L^T W L (P = L L^T,
+// W = H^T R^-1 H), so it is diagonalised with an orthogonal eigensolver (Bayard and
+// Ploen's modal form) and each sample costs one N-vector product per mode.
+
+#include "filters/scalar_measurement_model.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+namespace vgyro::detail {
+
+template <int S, int N, int M> class ArrayKalmanEngine {
+public:
+    using StateVector = Eigen::Matrix<double, S, 1>;
+    using StateMatrix = Eigen::Matrix<double, S, S>;
+    using ReadingVector = Eigen::Matrix<double, N, 1>;
+    using ReadingMap = Eigen::Map<const ReadingVector>;
+    using MeasurementVector = Eigen::Matrix<double, M, 1>;
+    using GainMatrix = Eigen::Matrix<double, S, M>;
+    using TransformMatrix = Eigen::Matrix<double, M, N>;
+    using InputMatrix = Eigen::Matrix<double, S, N>;
+
+    ArrayKalmanEngine(const ScalarMeasurementModel& model, bool steadyStateFastPath)
+        : transform_(model.readingTransform)
+        , noiseVariance_(model.noiseVariance)
+        , processCovariance_(model.processCovariance)
+        , rateState_(model.rateState)
+        , rateIncrementVariance_(model.rateIncrementVariance)
+        , outputFromState_(model.outputFromState)
+        , outputFromReading_(model.outputFromReading)
+        , toPhysical_(model.toPhysicalState)
+        , initialState_(model.initialState)
+        , initialCovariance_(model.initialCovariance)
+        , allowSteady_(steadyStateFastPath) {
+        reset();
+    }
+
+    void reset() {
+        x_ = initialState_;
+        p_ = initialCovariance_;
+        steady_ = false;
+        samples_ = 0;
+        steadySince_ = -1;
+        lastGain_.setZero(stateCount(), measurementCount());
+        quietChecks_ = 0;
+    }
+
+    // For an initial state that depends on the data (rate = mean of the first reading).
+    void setInitialState(const StateVector& x0) { x_ = x0; }
+
+    // A new q takes effect from the next sample; the covariance carries on.
+    void setRateIncrementVariance(double q) {
+        if (q == rateIncrementVariance_) {
+            return;
+        }
+        rateIncrementVariance_ = q;
+        leaveSteadyState();
+    }
+
+    void process(const Eigen::Ref<const Eigen::MatrixXd>& readings,
+                 Eigen::Ref<Eigen::VectorXd> estimate) {
+        const Eigen::Index count = readings.cols();
+        for (Eigen::Index k = 0; k < count; ++k) {
+            const ReadingMap y(readings.col(k).data(), readings.rows());
+            estimate(k) = steady_ ? steadyStep(y) : timeVaryingStep(y);
+            ++samples_;
+        }
+    }
+
+    bool isSteady() const { return steady_; }
+    long long sampleCount() const { return samples_; }
+    long long steadySinceSample() const { return steadySince_; }
+    // The steady-state filter, once the gain has converged.
+    std::optional<ModalForm> modalForm() const {
+        if (!steady_) {
+            return std::nullopt;
+        }
+        return ModalForm{eigenvalues_, modalInput_, modalOutput_, outputFromReading_};
+    }
+    // Physical state (biases, rate) in deg/s.
+    StateVector state() const { return toPhysical_ * (steady_ ? StateVector(modes_ * zeta_) : x_); }
+    StateMatrix covariance() const { return fullCovariance(); }
+
+private:
+    Eigen::Index stateCount() const { return processCovariance_.rows(); }
+    Eigen::Index measurementCount() const { return noiseVariance_.size(); }
+
+    double timeVaryingStep(const ReadingMap& y) {
+        p_ += processCovariance_;
+        const MeasurementVector z = transform_ * y;
+        for (Eigen::Index j = 0; j < measurementCount(); ++j) {
+            if (j == rateState_) {
+                updateWithRateIncrement(j, z(j), noiseVariance_(j));
+            } else {
+                update(j, z(j), noiseVariance_(j));
+            }
+        }
+        if (allowSteady_ && (samples_ + 1) % kGainCheckInterval == 0) {
+            checkConvergence();
+        }
+        return outputFromState_.dot(x_) + outputFromReading_.dot(y);
+    }
+
+    // Column j of the symmetric P, of which only the lower triangle is kept up to date.
+    StateVector column(Eigen::Index j) const {
+        StateVector a(stateCount());
+        a.head(j) = p_.row(j).head(j).transpose();
+        a.tail(stateCount() - j) = p_.col(j).tail(stateCount() - j);
+        return a;
+    }
+
+    // Joseph form (I - k h^T) P (I - k h^T)^T + r k k^T for the scalar measurement
+    // z = xi_j + v (h = e_j), expanded: P - k a^T - a k^T + s k k^T with a = P e_j,
+    // s = a_j + r, k = a / s; applied as the symmetric rank-2 update
+    // P + k u^T + u k^T with u = s k / 2 - a.
+    void update(Eigen::Index j, double z, double r) {
+        const StateVector a = column(j);
+        const double s = a(j) + r;
+        const StateVector k = a / s;
+        x_ += k * (z - x_(j));
+        p_.template selfadjointView<Eigen::Lower>().rankUpdate(k, StateVector(0.5 * s * k - a));
+    }
+
+    // The same update for a prior covariance P + q e_j e_j^T, q the rate increment variance
+    // not yet added. With alpha = P e_j, s0 = alpha_j + r: a = alpha + q e_j, s = s0 + q,
+    // k = a / s, and the Joseph form becomes P - k alpha^T - alpha k^T + s0 k k^T + q m m^T
+    // with m = (I - k e_j^T) e_j = (s0 e_j - alpha) / s: every term is bounded, nothing of
+    // size q cancels.
+    void updateWithRateIncrement(Eigen::Index j, double z, double r) {
+        const double q = rateIncrementVariance_;
+        const StateVector alpha = column(j);
+        const double s0 = alpha(j) + r;
+        const double s = s0 + q;
+        StateVector k = alpha / s;
+        k(j) += q / s;
+        StateVector m = -alpha / s;
+        m(j) += s0 / s;
+        x_ += k * (z - x_(j));
+        auto lower = p_.template selfadjointView<Eigen::Lower>();
+        lower.rankUpdate(k, StateVector(0.5 * s0 * k - alpha));
+        lower.rankUpdate(m, q);
+    }
+
+    StateMatrix fullCovariance() const { return p_.template selfadjointView<Eigen::Lower>(); }
+
+    // K = P H^T R^-1 with H = [I_M 0].
+    GainMatrix gain() const {
+        return fullCovariance().leftCols(measurementCount()) *
+               noiseVariance_.cwiseInverse().asDiagonal();
+    }
+
+    // The gain K = P H^T R^-1 does not depend on P along unobservable directions (which
+    // grow without bound). Converged when K stops changing to within a tolerance that
+    // allows for the rounding noise of P's largest entries.
+    void checkConvergence() {
+        const GainMatrix k = gain();
+        const double scale = k.cwiseAbs().maxCoeff();
+        const double change = (k - lastGain_).cwiseAbs().maxCoeff();
+        lastGain_ = k;
+        const double roundingFloor = 64.0 * std::numeric_limits<double>::epsilon() *
+                                     fullCovariance().cwiseAbs().maxCoeff() *
+                                     noiseVariance_.cwiseInverse().maxCoeff();
+        const bool quiet = change <= kRelativeGainTolerance * scale + roundingFloor;
+        quietChecks_ = quiet ? quietChecks_ + 1 : 0;
+        if (quietChecks_ >= kQuietChecksToConverge) {
+            enterSteadyState();
+        }
+    }
+
+    void enterSteadyState() {
+        const Eigen::LLT<StateMatrix> pLlt(fullCovariance());
+        if (pLlt.info() != Eigen::Success) {
+            return; // keep the time-varying filter, which is always right
+        }
+        const StateMatrix identity = StateMatrix::Identity(stateCount(), stateCount());
+        // W = H^T R^-1 H = diag(1/r_j, 0).
+        StateVector wDiagonal = StateVector::Zero(stateCount());
+        wDiagonal.head(measurementCount()) = noiseVariance_.cwiseInverse();
+        const StateMatrix l = pLlt.matrixL();
+        const Eigen::SelfAdjointEigenSolver<StateMatrix> eig(
+            identity - l.transpose() * wDiagonal.asDiagonal() * l);
+        if (eig.info() != Eigen::Success) {
+            return;
+        }
+        // A = S diag(lambda) S^-1 with S = L U, S^-1 = U^T L^-1.
+        modes_ = l * eig.eigenvectors();
+        const StateMatrix modesInverse = eig.eigenvectors().transpose() *
+                                         l.template triangularView<Eigen::Lower>().solve(identity);
+        modalInput_ = modesInverse * gain() * transform_;
+        eigenvalues_ = eig.eigenvalues();
+        // Unobservable modes (H s_j = 0, eigenvalue 1) cannot be driven by the data; their
+        // input is rounding noise, which an eigenvalue of 1 would integrate for ever.
+        for (Eigen::Index j = 0; j < stateCount(); ++j) {
+            const double seen = modes_.col(j).head(measurementCount()).cwiseAbs().maxCoeff();
+            if (seen <= kUnobservableTolerance * modes_.col(j).cwiseAbs().maxCoeff()) {
+                modalInput_.row(j).setZero();
+                eigenvalues_(j) = 1.0;
+            }
+        }
+        modalOutput_ = modes_.transpose() * outputFromState_;
+        zeta_ = modesInverse * x_;
+        steady_ = true;
+        steadySince_ = samples_ + 1;
+    }
+
+    void leaveSteadyState() {
+        if (steady_) {
+            x_ = modes_ * zeta_;
+            steady_ = false;
+            steadySince_ = -1;
+            quietChecks_ = 0;
+        }
+    }
+
+    double steadyStep(const ReadingMap& y) {
+        zeta_ = eigenvalues_.cwiseProduct(zeta_) + modalInput_ * y;
+        return modalOutput_.dot(zeta_) + outputFromReading_.dot(y);
+    }
+
+    static constexpr long long kGainCheckInterval = 16;
+    static constexpr double kRelativeGainTolerance = 1e-11;
+    static constexpr int kQuietChecksToConverge = 4;
+    static constexpr double kUnobservableTolerance = 1e-9;
+
+    // The model, in fixed-size form.
+    TransformMatrix transform_;
+    MeasurementVector noiseVariance_;
+    StateMatrix processCovariance_;
+    int rateState_;
+    double rateIncrementVariance_;
+    StateVector outputFromState_;
+    ReadingVector outputFromReading_;
+    StateMatrix toPhysical_;
+    StateVector initialState_;
+    StateMatrix initialCovariance_;
+    bool allowSteady_;
+
+    // Time-varying filter.
+    StateVector x_;
+    StateMatrix p_;
+    bool steady_ = false;
+    long long samples_ = 0;
+    long long steadySince_ = -1;
+    GainMatrix lastGain_;
+    int quietChecks_ = 0;
+
+    // Steady-state modal form.
+    StateMatrix modes_;
+    InputMatrix modalInput_;
+    StateVector eigenvalues_;
+    StateVector modalOutput_;
+    StateVector zeta_;
+};
+
+} // namespace vgyro::detail
