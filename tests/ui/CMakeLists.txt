@@ -1,0 +1,19 @@
+# Qt tests (QtTest): one program per source, run headless on the offscreen platform.
+# Imported targets are directory-scoped: find Qt's test module here as well.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
+
+# vgyro_add_qt_test(<source> [libraries...]): tests/ui/<name>.cpp -> vgyro_<name>, one ctest
+# entry of the same name, run with QT_QPA_PLATFORM=offscreen.
+function(vgyro_add_qt_test source)
+  get_filename_component(name "${source}" NAME_WE)
+  add_executable(vgyro_${name} "${source}")
+  set_target_properties(vgyro_${name} PROPERTIES AUTOMOC ON)
+  target_link_libraries(vgyro_${name} PRIVATE ${ARGN} Qt6::Test vgyro_build_options)
+  add_test(NAME ui.${name} COMMAND vgyro_${name})
+  set_tests_properties(ui.${name} PROPERTIES
+    ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+    TIMEOUT 120
+    LABELS ui)
+endfunction()
+
+vgyro_add_qt_test(plot_export_test.cpp vgyro::ui)
