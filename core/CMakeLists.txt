@@ -13,7 +13,7 @@ vgyro_core_library(model model)
 vgyro_core_library(sim sim vgyro::model)
 vgyro_core_library(io io vgyro::model)
 vgyro_core_library(filters filters vgyro::model)
-vgyro_core_library(analysis analysis vgyro::model vgyro::filters)
+vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io)
 
 add_library(vgyro_core INTERFACE)
 add_library(vgyro::core ALIAS vgyro_core)

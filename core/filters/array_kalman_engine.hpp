@@ -182,38 +182,47 @@ private:
         }
     }
 
+    // Runs once per convergence, so it works on dynamic-size matrices: one instantiation
+    // of the eigensolver serves every array size (and keeps compile times sane).
     void enterSteadyState() {
-        const Eigen::LLT<StateMatrix> pLlt(fullCovariance());
+        const Eigen::MatrixXd p = fullCovariance();
+        const Eigen::LLT<Eigen::MatrixXd> pLlt(p);
         if (pLlt.info() != Eigen::Success) {
             return; // keep the time-varying filter, which is always right
         }
-        const StateMatrix identity = StateMatrix::Identity(stateCount(), stateCount());
+        const auto states = stateCount();
+        const auto measured = measurementCount();
         // W = H^T R^-1 H = diag(1/r_j, 0).
-        StateVector wDiagonal = StateVector::Zero(stateCount());
-        wDiagonal.head(measurementCount()) = noiseVariance_.cwiseInverse();
-        const StateMatrix l = pLlt.matrixL();
-        const Eigen::SelfAdjointEigenSolver<StateMatrix> eig(
-            identity - l.transpose() * wDiagonal.asDiagonal() * l);
+        Eigen::VectorXd wDiagonal = Eigen::VectorXd::Zero(states);
+        wDiagonal.head(measured) = noiseVariance_.cwiseInverse();
+        const Eigen::MatrixXd l = pLlt.matrixL();
+        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(
+            Eigen::MatrixXd::Identity(states, states) - l.transpose() * wDiagonal.asDiagonal() * l);
         if (eig.info() != Eigen::Success) {
             return;
         }
         // A = S diag(lambda) S^-1 with S = L U, S^-1 = U^T L^-1.
-        modes_ = l * eig.eigenvectors();
-        const StateMatrix modesInverse = eig.eigenvectors().transpose() *
-                                         l.template triangularView<Eigen::Lower>().solve(identity);
-        modalInput_ = modesInverse * gain() * transform_;
-        eigenvalues_ = eig.eigenvalues();
+        const Eigen::MatrixXd modes = l * eig.eigenvectors();
+        const Eigen::MatrixXd modesInverse =
+            eig.eigenvectors().transpose() *
+            l.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(states, states));
+        Eigen::MatrixXd input =
+            modesInverse * Eigen::MatrixXd(gain()) * Eigen::MatrixXd(transform_);
+        Eigen::VectorXd eigenvalues = eig.eigenvalues();
         // Unobservable modes (H s_j = 0, eigenvalue 1) cannot be driven by the data; their
         // input is rounding noise, which an eigenvalue of 1 would integrate for ever.
-        for (Eigen::Index j = 0; j < stateCount(); ++j) {
-            const double seen = modes_.col(j).head(measurementCount()).cwiseAbs().maxCoeff();
-            if (seen <= kUnobservableTolerance * modes_.col(j).cwiseAbs().maxCoeff()) {
-                modalInput_.row(j).setZero();
-                eigenvalues_(j) = 1.0;
+        for (Eigen::Index j = 0; j < states; ++j) {
+            const double seen = modes.col(j).head(measured).cwiseAbs().maxCoeff();
+            if (seen <= kUnobservableTolerance * modes.col(j).cwiseAbs().maxCoeff()) {
+                input.row(j).setZero();
+                eigenvalues(j) = 1.0;
             }
         }
-        modalOutput_ = modes_.transpose() * outputFromState_;
-        zeta_ = modesInverse * x_;
+        modes_ = modes;
+        modalInput_ = input;
+        eigenvalues_ = eigenvalues;
+        modalOutput_ = modes.transpose() * Eigen::VectorXd(outputFromState_);
+        zeta_ = modesInverse * Eigen::VectorXd(x_);
         steady_ = true;
         steadySince_ = samples_ + 1;
     }

@@ -1,1 +1,55 @@
-# CLI tests
+# vgyro-cli end to end: real runs on generated data, and the exit code and one-line reason
+# for bad input.
+set(cli $<TARGET_FILE:vgyro-cli>)
+set(work "${CMAKE_CURRENT_BINARY_DIR}")
+
+function(vgyro_cli_test name pattern)
+  add_test(NAME cli.${name} COMMAND ${cli} ${ARGN} WORKING_DIRECTORY "${work}")
+  set_tests_properties(cli.${name} PROPERTIES PASS_REGULAR_EXPRESSION "${pattern}")
+endfunction()
+
+function(vgyro_cli_error_test name pattern)
+  vgyro_cli_test(${name} "${pattern}" ${ARGN})
+  # The command must fail as well as say why: the same run must exit non-zero.
+  add_test(NAME cli.${name}.exit_code COMMAND ${cli} ${ARGN} WORKING_DIRECTORY "${work}")
+  set_tests_properties(cli.${name}.exit_code PROPERTIES WILL_FAIL TRUE)
+endfunction()
+
+file(WRITE "${work}/bad_field.csv" "time_s,g1,g2,g3\n0,1,2,3\n0.01,1,abc,3\n")
+file(WRITE "${work}/short_row.csv" "time_s,g1,g2,g3\n0,1,2,3\n0.01,1,2\n")
+file(WRITE "${work}/one_gyro.csv" "time_s,g1\n0,1\n0.01,2\n")
+file(WRITE "${work}/no_time.csv" "1,2,3\n4,5,6\n7,8,9\n")
+
+vgyro_cli_test(simulate_preset "wrote sim.csv: 6 gyros, 12000 samples at 200 Hz"
+               simulate table5-turntable-swing --seed 5 -o sim.csv)
+vgyro_cli_test(simulate_custom "wrote custom.csv: 3 gyros, 2000 samples at 100 Hz"
+               simulate --gyros 3 --fs 100 --duration 20 --input sine:10,0.5 --arw 2,3,4
+               --rrw 50 --corr 0.2 -o custom.csv)
+set_tests_properties(cli.simulate_custom PROPERTIES FIXTURES_SETUP custom_csv)
+set_tests_properties(cli.simulate_preset PROPERTIES FIXTURES_SETUP sim_csv)
+vgyro_cli_test(fuse_table "differencing.*mean of gyros" fuse sim.csv --q 1e3,1e5)
+vgyro_cli_test(fuse_custom_reads_header_noise "gyro3" fuse custom.csv --q 1e4 --csv)
+vgyro_cli_test(fuse_output "wrote fused rates to fused.csv" fuse sim.csv --q 1e4 -o fused.csv)
+vgyro_cli_test(sweep_markdown "\\| direct \\|" sweep sim.csv --q 1e2,1e4 --markdown)
+vgyro_cli_test(bode_table "differencing" bode --arw 6 --rrw 100 --q 1e3,1e5 -o bode.csv)
+set_tests_properties(cli.fuse_table cli.fuse_output cli.sweep_markdown PROPERTIES
+                     FIXTURES_REQUIRED sim_csv)
+set_tests_properties(cli.fuse_custom_reads_header_noise PROPERTIES FIXTURES_REQUIRED custom_csv)
+
+vgyro_cli_error_test(bad_field "bad_field.csv:3:3: expected a number, found 'abc'"
+                     fuse bad_field.csv --arw 1 --rrw 1)
+vgyro_cli_error_test(short_row "short_row.csv:3:.*expected 4 fields" fuse short_row.csv --arw 1 --rrw 1)
+vgyro_cli_error_test(one_gyro "at least 2 gyro" fuse one_gyro.csv --arw 1 --rrw 1)
+vgyro_cli_error_test(no_time_no_fs "sample rate" fuse no_time.csv --arw 1 --rrw 1)
+vgyro_cli_error_test(unknown_column "unknown column 'gyro9'" fuse sim.csv --gyro-cols gyro1,gyro9)
+vgyro_cli_error_test(wrong_channel_count "give one value or 6" fuse sim.csv --arw 1,2)
+vgyro_cli_error_test(fs_not_positive "fs must be > 0|sample rate" fuse no_time.csv --fs -5 --arw 1 --rrw 1)
+vgyro_cli_error_test(q_not_positive "q_omega must be > 0" fuse sim.csv --q 0)
+vgyro_cli_error_test(n_below_two "at least 2 gyros" bode --gyros 1 --arw 1 --rrw 1)
+vgyro_cli_error_test(no_noise_parameters "no noise parameters" fuse no_time.csv --fs 100)
+vgyro_cli_error_test(unknown_option "unknown option --bogus" fuse sim.csv --bogus)
+vgyro_cli_error_test(bad_correlation "positive definite" simulate --gyros 4 --corr -0.5 --arw 1 --rrw 1 -o x.csv)
+set_tests_properties(cli.unknown_column cli.wrong_channel_count cli.q_not_positive
+                     cli.unknown_option cli.unknown_column.exit_code
+                     cli.wrong_channel_count.exit_code cli.q_not_positive.exit_code
+                     cli.unknown_option.exit_code PROPERTIES FIXTURES_REQUIRED sim_csv)

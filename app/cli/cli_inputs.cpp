@@ -1,0 +1,303 @@
+#include "cli_inputs.hpp"
+
+#include "io/csv_reader.hpp"
+#include "model/units.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace vgyro::cli {
+
+namespace {
+
+constexpr const char* kArwKey = "arw_deg_per_sqrt_h";
+constexpr const char* kRrwKey = "rrw_deg_per_h_per_sqrt_h";
+constexpr const char* kCorrelationKey = "arw_correlation";
+
+HeaderParameters readHeaderParameters(const std::string& path) {
+    HeaderParameters header;
+    std::ifstream in(path);
+    std::string line;
+    while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+        const auto eq = line.find('=');
+        if (eq == std::string::npos) {
+            continue;
+        }
+        std::string key = line.substr(1, eq - 1);
+        key.erase(0, key.find_first_not_of(' '));
+        key.erase(key.find_last_not_of(' ') + 1);
+        header[key] = line.substr(eq + 1);
+    }
+    return header;
+}
+
+// Shortest text that reads back to the same double.
+std::string joinNumbers(const std::vector<double>& values) {
+    std::string text;
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        char buffer[32];
+        const auto result = std::to_chars(buffer, buffer + sizeof buffer, values[i]);
+        text += (i ? "," : "") + std::string(buffer, result.ptr);
+    }
+    return text;
+}
+
+std::vector<double> perGyro(const std::vector<double>& values, int gyroCount,
+                            const std::string& what) {
+    if (values.size() == 1) {
+        return std::vector<double>(static_cast<std::size_t>(gyroCount), values.front());
+    }
+    if (static_cast<int>(values.size()) != gyroCount) {
+        throw std::invalid_argument(what + ": give one value or " + std::to_string(gyroCount) +
+                                    " (one per gyro), got " + std::to_string(values.size()));
+    }
+    return values;
+}
+
+io::ColumnRef columnRef(const std::string& text) {
+    if (!text.empty() && std::all_of(text.begin(), text.end(), ::isdigit)) {
+        return io::ColumnRef::byIndex(static_cast<std::size_t>(parseInteger(text, "column")));
+    }
+    return io::ColumnRef::byName(text);
+}
+
+} // namespace
+
+std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array) {
+    std::vector<double> arw;
+    std::vector<double> rrw;
+    for (const GyroNoise& g : array.gyros()) {
+        arw.push_back(units::arwToDegPerSqrtHour(g.arwDpsPerSqrtHz));
+        rrw.push_back(units::rrwToDegPerHourPerSqrtHour(g.rrwDpsPerSqrtS));
+    }
+    std::vector<std::string> lines = {std::string(kArwKey) + "=" + joinNumbers(arw),
+                                      std::string(kRrwKey) + "=" + joinNumbers(rrw)};
+    if (array.hasCorrelation()) {
+        const Eigen::MatrixXd c = array.arwCorrelation();
+        std::vector<double> upper;
+        for (Eigen::Index i = 0; i < c.rows(); ++i) {
+            for (Eigen::Index j = i + 1; j < c.cols(); ++j) {
+                upper.push_back(c(i, j));
+            }
+        }
+        lines.push_back(std::string(kCorrelationKey) + "=" + joinNumbers(upper));
+    }
+    return lines;
+}
+
+std::vector<OptionSpec> inputOptionSpecs() {
+    return {{"fs", "HZ", "sample rate [Hz] when the file has no time column"},
+            {"time-col", "NAME|INDEX", "time column [s] (default: detected from the header)"},
+            {"no-time", "", "the file has no time column (then --fs is needed)"},
+            {"gyro-cols", "LIST", "gyro columns [deg/s] by name or 1-based index, comma-separated"},
+            {"ref-col", "NAME|INDEX", "reference (true rate) column [deg/s]"},
+            {"scale", "LIST", "per-gyro scale to deg/s (one value or one per gyro)"},
+            {"offset", "LIST", "per-gyro offset [deg/s] added after scaling"},
+            {"skip-bad-lines", "", "skip lines with bad fields instead of stopping (counted)"}};
+}
+
+std::vector<OptionSpec> arrayOptionSpecs() {
+    return {{"arw", "LIST", "angle random walk [deg/sqrt(h)], one value or one per gyro"},
+            {"rrw", "LIST", "rate random walk [deg/h/sqrt(h)], one value or one per gyro"},
+            {"corr", "RHO", "equal ARW correlation between all gyros (-1/(N-1) < rho < 1)"}};
+}
+
+std::vector<OptionSpec> filterOptionSpecs() {
+    return {{"init", "zero|first", "initial state: zero (paper) or rate = mean of first sample"},
+            {"p0-bias", "VAR", "initial bias variance [(deg/s)^2] (default 1)"},
+            {"p0-rate", "VAR", "initial rate variance [(deg/s)^2] (default 100)"},
+            {"no-fast-path", "", "always run the time-varying filter (no steady-state form)"}};
+}
+
+std::vector<OptionSpec> referenceOptionSpecs() {
+    return {{"reference", "SPEC",
+             "true rate: column | none | const:V | sine:A,F[,PHASE_DEG[,OFFSET]] "
+             "(deg/s, Hz; default: the file's reference column if any)"},
+            {"span", "T0:T1", "statistics over this time span [s] only"}};
+}
+
+std::vector<OptionSpec> join(std::initializer_list<std::vector<OptionSpec>> groups) {
+    std::vector<OptionSpec> all;
+    for (const auto& g : groups) {
+        all.insert(all.end(), g.begin(), g.end());
+    }
+    return all;
+}
+
+LoadedRecording loadRecording(const std::string& path, const Arguments& args) {
+    io::CsvReadOptions options;
+    if (const auto fs = args.value("fs")) {
+        options.fsHz = parseNumber(*fs, "--fs");
+    }
+    if (args.has("no-time")) {
+        options.timeColumn = io::NoColumn{};
+    } else if (const auto time = args.value("time-col")) {
+        options.timeColumn = columnRef(*time);
+    }
+    if (const auto gyros = args.value("gyro-cols")) {
+        std::stringstream list(*gyros);
+        std::string item;
+        while (std::getline(list, item, ',')) {
+            options.gyroColumns.push_back(columnRef(item));
+        }
+    }
+    if (const auto ref = args.value("ref-col")) {
+        options.referenceColumn = columnRef(*ref);
+    }
+    if (args.has("skip-bad-lines")) {
+        options.badLines = io::CsvReadOptions::BadLinePolicy::Skip;
+    }
+    io::CsvReadResult result = io::readCsvFile(path, options);
+    const int n = result.recording.gyroCount();
+    if (const auto scale = args.value("scale")) {
+        result.recording.ratesDps =
+            Eigen::Map<const Eigen::VectorXd>(
+                perGyro(parseNumberList(*scale, "--scale"), n, "--scale").data(), n)
+                .asDiagonal() *
+            result.recording.ratesDps;
+    }
+    if (const auto offset = args.value("offset")) {
+        const std::vector<double> o = perGyro(parseNumberList(*offset, "--offset"), n, "--offset");
+        result.recording.ratesDps.colwise() += Eigen::Map<const Eigen::VectorXd>(o.data(), n);
+    }
+
+    LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}};
+    const io::CsvReport& report = result.report;
+    if (report.skippedLines > 0) {
+        std::string lines;
+        for (const std::size_t l : report.firstSkippedLineNumbers) {
+            lines += (lines.empty() ? "" : ", ") + std::to_string(l);
+        }
+        loaded.warnings.push_back(std::to_string(report.skippedLines) +
+                                  " bad lines skipped (first: " + lines + ")");
+    }
+    if (report.timeGaps > 0) {
+        loaded.warnings.push_back(std::to_string(report.timeGaps) +
+                                  " gaps in the time stamps (steps > 1.5 sample periods)");
+    }
+    return loaded;
+}
+
+GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,
+                          const HeaderParameters& header) {
+    const auto source = [&](const char* option, const char* key) -> std::string {
+        if (const auto v = args.value(option)) {
+            return *v;
+        }
+        if (const auto it = header.find(key); it != header.end()) {
+            return it->second;
+        }
+        throw std::invalid_argument(std::string("no noise parameters: give --") + option +
+                                    " (the file's header has no " + key + ")");
+    };
+    const std::vector<double> arw =
+        perGyro(parseNumberList(source("arw", kArwKey), "--arw"), gyroCount, "--arw");
+    const std::vector<double> rrw =
+        perGyro(parseNumberList(source("rrw", kRrwKey), "--rrw"), gyroCount, "--rrw");
+    std::vector<GyroNoise> gyros;
+    for (int i = 0; i < gyroCount; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        if (!(arw[k] > 0.0) || rrw[k] < 0.0) {
+            throw std::invalid_argument("gyro " + std::to_string(i + 1) +
+                                        ": ARW must be > 0 and RRW >= 0");
+        }
+        gyros.push_back({units::arwToDpsPerSqrtHz(arw[k]), units::rrwToDpsPerSqrtS(rrw[k])});
+    }
+
+    std::optional<Eigen::MatrixXd> correlation;
+    if (const auto rho = args.value("corr")) {
+        const double r = parseNumber(*rho, "--corr");
+        correlation = Eigen::MatrixXd::Constant(gyroCount, gyroCount, r);
+        correlation->diagonal().setOnes();
+    } else if (const auto it = header.find(kCorrelationKey); it != header.end()) {
+        const std::vector<double> upper = parseNumberList(it->second, kCorrelationKey);
+        const auto expected = static_cast<std::size_t>(gyroCount * (gyroCount - 1) / 2);
+        if (upper.size() != expected) {
+            throw std::invalid_argument(std::string(kCorrelationKey) + " in the header has " +
+                                        std::to_string(upper.size()) + " values, expected " +
+                                        std::to_string(expected));
+        }
+        correlation = Eigen::MatrixXd::Identity(gyroCount, gyroCount);
+        std::size_t k = 0;
+        for (int i = 0; i < gyroCount; ++i) {
+            for (int j = i + 1; j < gyroCount; ++j) {
+                (*correlation)(i, j) = (*correlation)(j, i) = upper[k++];
+            }
+        }
+    }
+    return GyroArrayModel(std::move(gyros), fsHz, correlation);
+}
+
+FilterOptions filterOptions(const Arguments& args) {
+    FilterOptions options;
+    if (const auto init = args.value("init")) {
+        if (*init == "zero") {
+            options.initialState = InitialStateMode::Zero;
+        } else if (*init == "first") {
+            options.initialState = InitialStateMode::FirstSample;
+        } else {
+            throw std::invalid_argument("--init: expected zero or first, got '" + *init + "'");
+        }
+    }
+    if (const auto v = args.value("p0-bias")) {
+        options.initialBiasVarianceDps2 = parseNumber(*v, "--p0-bias");
+    }
+    if (const auto v = args.value("p0-rate")) {
+        options.initialRateVarianceDps2 = parseNumber(*v, "--p0-rate");
+    }
+    options.steadyStateFastPath = !args.has("no-fast-path");
+    validate(options);
+    return options;
+}
+
+ReferenceSignal referenceSignal(const Arguments& args, const Recording& recording) {
+    const auto spec = args.value("reference");
+    if (!spec) {
+        return recording.referenceDps ? ReferenceSignal::recordingColumn()
+                                      : ReferenceSignal::none();
+    }
+    if (*spec == "column") {
+        if (!recording.referenceDps) {
+            throw std::invalid_argument("--reference column: the file has no reference column");
+        }
+        return ReferenceSignal::recordingColumn();
+    }
+    if (*spec == "none") {
+        return ReferenceSignal::none();
+    }
+    if (spec->rfind("const:", 0) == 0) {
+        return ReferenceSignal::constant(parseNumber(spec->substr(6), "--reference const"));
+    }
+    if (spec->rfind("sine:", 0) == 0) {
+        const std::vector<double> p = parseNumberList(spec->substr(5), "--reference sine");
+        if (p.size() < 2 || p.size() > 4 || !(p[1] > 0.0)) {
+            throw std::invalid_argument(
+                "--reference sine:A,F[,PHASE_DEG[,OFFSET]] needs amplitude and frequency > 0");
+        }
+        return ReferenceSignal::sine(p[0], p[1],
+                                     p.size() > 2 ? p[2] * std::numbers::pi / 180.0 : 0.0,
+                                     p.size() > 3 ? p[3] : 0.0);
+    }
+    throw std::invalid_argument("--reference: expected column, none, const:V or sine:A,F, got '" +
+                                *spec + "'");
+}
+
+std::optional<SampleSpan> sampleSpan(const Arguments& args, const Recording& recording) {
+    const auto spec = args.value("span");
+    if (!spec) {
+        return std::nullopt;
+    }
+    const auto colon = spec->find(':');
+    if (colon == std::string::npos) {
+        throw std::invalid_argument("--span: expected T0:T1 in seconds, got '" + *spec + "'");
+    }
+    return sampleSpanForTime(recording.timeS, parseNumber(spec->substr(0, colon), "--span start"),
+                             parseNumber(spec->substr(colon + 1), "--span end"));
+}
+
+} // namespace vgyro::cli

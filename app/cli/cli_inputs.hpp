@@ -1,0 +1,48 @@
+#pragma once
+// Turning command-line options into the core's inputs: recordings, array models, filter
+// options, reference signals and spans.
+
+#include "analysis/statistics.hpp"
+#include "arguments.hpp"
+#include "filters/filter_options.hpp"
+#include "model/gyro_array.hpp"
+#include "model/recording.hpp"
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vgyro::cli {
+
+// "# key=value" lines at the top of a recording file (vgyro writes its noise parameters
+// there), keyed by name.
+using HeaderParameters = std::map<std::string, std::string>;
+
+// Header comment lines that store an array's noise parameters, read back by arrayModel.
+std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array);
+
+std::vector<OptionSpec> inputOptionSpecs();  // how to read a data file
+std::vector<OptionSpec> arrayOptionSpecs();  // --arw, --rrw, --corr
+std::vector<OptionSpec> filterOptionSpecs(); // initial state, P0, fast path
+std::vector<OptionSpec> referenceOptionSpecs();
+
+struct LoadedRecording {
+    Recording recording;
+    HeaderParameters header;
+    std::vector<std::string> warnings;
+};
+LoadedRecording loadRecording(const std::string& path, const Arguments& args);
+
+// Noise parameters from --arw/--rrw/--corr, else from the file's header; one value for
+// all gyros or one per gyro.
+GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,
+                          const HeaderParameters& header);
+
+FilterOptions filterOptions(const Arguments& args);
+ReferenceSignal referenceSignal(const Arguments& args, const Recording& recording);
+std::optional<SampleSpan> sampleSpan(const Arguments& args, const Recording& recording);
+
+std::vector<OptionSpec> join(std::initializer_list<std::vector<OptionSpec>> groups);
+
+} // namespace vgyro::cli

@@ -1,0 +1,50 @@
+// vgyro-cli: the command-line twin of the virtual gyroscope application.
+#include "commands.hpp"
+
+#include <exception>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* const kUsage =
+    "usage: vgyro-cli COMMAND [options]\n"
+    "\n"
+    "Fuses the rates of a MEMS gyro array with the paper's two Kalman models.\n"
+    "\n"
+    "commands:\n"
+    "  simulate   simulate an array (paper presets or custom) -> CSV\n"
+    "  fuse       both models over a recording -> statistics table, fused CSV\n"
+    "  sweep      the direct model over a list of q_omega -> table like the paper's\n"
+    "  bode       frequency response, DC gain and -3 dB bandwidth per q_omega\n"
+    "\n"
+    "'vgyro-cli COMMAND --help' describes each command.\n";
+
+} // namespace
+
+int main(int argc, char** argv) {
+    using Command = std::function<int(const std::vector<std::string>&, std::ostream&)>;
+    const std::map<std::string, Command> commands = {{"simulate", vgyro::cli::simulateCommand},
+                                                     {"fuse", vgyro::cli::fuseCommand},
+                                                     {"sweep", vgyro::cli::sweepCommand},
+                                                     {"bode", vgyro::cli::bodeCommand}};
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (args.empty() || args.front() == "--help" || args.front() == "-h") {
+        std::cout << kUsage;
+        return args.empty() ? 2 : 0;
+    }
+    const auto command = commands.find(args.front());
+    if (command == commands.end()) {
+        std::cerr << "vgyro-cli: unknown command '" << args.front() << "'\n" << kUsage;
+        return 2;
+    }
+    try {
+        return command->second({args.begin() + 1, args.end()}, std::cout);
+    } catch (const std::exception& error) {
+        std::cerr << "vgyro-cli " << args.front() << ": error: " << error.what() << '\n';
+        return 1;
+    }
+}

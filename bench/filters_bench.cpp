@@ -1,0 +1,77 @@
+// Throughput of the fusion filters: N = 6 gyros, one hour at 200 Hz (720,000 samples).
+#include "filters/differencing_filter.hpp"
+#include "filters/direct_filter.hpp"
+#include "sim/array_simulator.hpp"
+
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace vgyro;
+
+const Recording& hourOfSixGyros() {
+    static const Recording recording = [] {
+        const GyroArrayModel array = GyroArrayModel::identical(6, 200.0, 6.2, 100.0);
+        return simulateArray({array, RateProfile::swingFromAngle(40.0, 0.25), 3600.0, 1, {}});
+    }();
+    return recording;
+}
+
+const GyroArrayModel& array() {
+    static const GyroArrayModel model = GyroArrayModel::identical(6, 200.0, 6.2, 100.0);
+    return model;
+}
+
+void reportSamples(benchmark::State& state, Eigen::Index samples) {
+    state.SetItemsProcessed(state.iterations() * samples);
+    state.counters["samples/s"] = benchmark::Counter(
+        static_cast<double>(state.iterations() * samples), benchmark::Counter::kIsRate);
+}
+
+void BM_DirectTimeVarying(benchmark::State& state) {
+    const Recording& rec = hourOfSixGyros();
+    FilterOptions options;
+    options.steadyStateFastPath = false;
+    Eigen::VectorXd out(rec.sampleCount());
+    for (auto _ : state) {
+        DirectFilter filter(array(), 1e4, options);
+        filter.process(rec.ratesDps, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    reportSamples(state, rec.sampleCount());
+}
+BENCHMARK(BM_DirectTimeVarying)->Unit(benchmark::kMillisecond);
+
+void BM_DifferencingTimeVarying(benchmark::State& state) {
+    const Recording& rec = hourOfSixGyros();
+    FilterOptions options;
+    options.steadyStateFastPath = false;
+    Eigen::VectorXd out(rec.sampleCount());
+    for (auto _ : state) {
+        DifferencingFilter filter(array(), options);
+        filter.process(rec.ratesDps, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    reportSamples(state, rec.sampleCount());
+}
+BENCHMARK(BM_DifferencingTimeVarying)->Unit(benchmark::kMillisecond);
+
+// The steady-state (modal) path alone: the filter is converged once, outside the timing.
+void BM_DirectSteadyState(benchmark::State& state) {
+    const Recording& rec = hourOfSixGyros();
+    DirectFilter filter(array(), 1e4);
+    Eigen::VectorXd out(rec.sampleCount());
+    filter.process(rec.ratesDps, out);
+    if (!filter.isSteady()) {
+        state.SkipWithError("the direct filter did not converge within the hour");
+        return;
+    }
+    for (auto _ : state) {
+        filter.process(rec.ratesDps, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    reportSamples(state, rec.sampleCount());
+}
+BENCHMARK(BM_DirectSteadyState)->Unit(benchmark::kMillisecond);
+
+} // namespace
