@@ -108,7 +108,7 @@ std::vector<OptionSpec> arrayOptionSpecs() {
 }
 
 std::vector<OptionSpec> filterOptionSpecs() {
-    return {{"init", "zero|first", "initial state: zero (paper) or rate = mean of first sample"},
+    return {{"init", "zero|first", "initial state: first (rate = mean of the first sample, default) or zero (paper)"},
             {"p0-bias", "VAR", "initial bias variance [(deg/s)^2] (default 1)"},
             {"p0-rate", "VAR", "initial rate variance [(deg/s)^2] (default 100)"},
             {"no-fast-path", "", "always run the time-varying filter (no steady-state form)"}};

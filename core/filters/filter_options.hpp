@@ -9,7 +9,10 @@ enum class InitialStateMode {
 };
 
 struct FilterOptions {
-    InitialStateMode initialState = InitialStateMode::Zero;
+    // The default for users: from zero, the initial rate error is shared between the rate
+    // and the (unobservable) mean bias in the ratio of P0, and the mean bias keeps its
+    // share for as long as the bias drift allows (a lasting offset of the estimate).
+    InitialStateMode initialState = InitialStateMode::FirstSample;
     double initialBiasVarianceDps2 = 1.0;   // P0 of each bias [(deg/s)^2]
     double initialRateVarianceDps2 = 100.0; // P0 of the rate (direct model) [(deg/s)^2]
     // Switch to the steady-state (modal) form once the gain has converged. Off: always
