@@ -3,11 +3,11 @@
 // compile time where possible (Eigen fixed-size types) or Eigen::Dynamic.
 //
 // Time-varying path: predict (F = I), then one Joseph-form scalar update per measurement
-// of the ScalarMeasurementModel (measurement j sees state j alone). The rate random walk's
-// increment variance q is not added to P: the direct model can ask for q ~ 1e14 (deg/s)^2 per
-// sample while the gyro noise is ~1e-4, and P + q would lose every digit that matters. The
-// covariance is carried as P + q e e^T and only the one measurement that sees the rate (the common
-// mode) absorbs q, in a form without cancellation.
+// of the ScalarMeasurementModel (measurement j sees state j alone), on a P kept exactly symmetric.
+// The rate random walk's increment variance q is not added to P: the direct model can ask for q ~
+// 1e14 (deg/s)^2 per sample while the gyro noise is ~1e-4, and P + q would lose every digit that
+// matters. The covariance is carried as P + q e e^T and only the one measurement that sees the rate
+// (the common mode) absorbs q, in a form without cancellation.
 //
 // Steady-state path: once the gain has converged the filter is x_k = A x_{k-1} + B y_k
 // with constant A = I - K H. A is similar to the symmetric I - L^T W L (P = L L^T,
@@ -94,7 +94,7 @@ public:
     }
     // Physical state (biases, rate) in deg/s.
     StateVector state() const { return toPhysical_ * (steady_ ? StateVector(modes_ * zeta_) : x_); }
-    StateMatrix covariance() const { return fullCovariance(); }
+    const StateMatrix& covariance() const { return p_; }
 
 private:
     Eigen::Index stateCount() const { return processCovariance_.rows(); }
@@ -116,24 +116,18 @@ private:
         return outputFromState_.dot(x_) + outputFromReading_.dot(y);
     }
 
-    // Column j of the symmetric P, of which only the lower triangle is kept up to date.
-    StateVector column(Eigen::Index j) const {
-        StateVector a(stateCount());
-        a.head(j) = p_.row(j).head(j).transpose();
-        a.tail(stateCount() - j) = p_.col(j).tail(stateCount() - j);
-        return a;
-    }
-
     // Joseph form (I - k h^T) P (I - k h^T)^T + r k k^T for the scalar measurement
     // z = xi_j + v (h = e_j), expanded: P - k a^T - a k^T + s k k^T with a = P e_j,
     // s = a_j + r, k = a / s; applied as the symmetric rank-2 update
-    // P + k u^T + u k^T with u = s k / 2 - a.
+    // P + k u^T + u k^T with u = s k / 2 - a. k_i u_j + u_i k_j is the same sum either
+    // way round, so P stays exactly symmetric.
     void update(Eigen::Index j, double z, double r) {
-        const StateVector a = column(j);
+        const StateVector a = p_.col(j);
         const double s = a(j) + r;
         const StateVector k = a / s;
         x_ += k * (z - x_(j));
-        p_.template selfadjointView<Eigen::Lower>().rankUpdate(k, StateVector(0.5 * s * k - a));
+        const StateVector u = 0.5 * s * k - a;
+        p_.noalias() += k * u.transpose() + u * k.transpose();
     }
 
     // The same update for a prior covariance P + q e_j e_j^T, q the rate increment variance
@@ -143,25 +137,22 @@ private:
     // size q cancels.
     void updateWithRateIncrement(Eigen::Index j, double z, double r) {
         const double q = rateIncrementVariance_;
-        const StateVector alpha = column(j);
+        const StateVector alpha = p_.col(j);
         const double s0 = alpha(j) + r;
         const double s = s0 + q;
         StateVector k = alpha / s;
         k(j) += q / s;
         StateVector m = -alpha / s;
         m(j) += s0 / s;
+        m *= std::sqrt(q); // q m m^T as (sqrt(q) m)(sqrt(q) m)^T: exactly symmetric
         x_ += k * (z - x_(j));
-        auto lower = p_.template selfadjointView<Eigen::Lower>();
-        lower.rankUpdate(k, StateVector(0.5 * s0 * k - alpha));
-        lower.rankUpdate(m, q);
+        const StateVector u = 0.5 * s0 * k - alpha;
+        p_.noalias() += k * u.transpose() + u * k.transpose() + m * m.transpose();
     }
-
-    StateMatrix fullCovariance() const { return p_.template selfadjointView<Eigen::Lower>(); }
 
     // K = P H^T R^-1 with H = [I_M 0].
     GainMatrix gain() const {
-        return fullCovariance().leftCols(measurementCount()) *
-               noiseVariance_.cwiseInverse().asDiagonal();
+        return p_.leftCols(measurementCount()) * noiseVariance_.cwiseInverse().asDiagonal();
     }
 
     // The gain K = P H^T R^-1 does not depend on P along unobservable directions (which
@@ -173,7 +164,7 @@ private:
         const double change = (k - lastGain_).cwiseAbs().maxCoeff();
         lastGain_ = k;
         const double roundingFloor = 64.0 * std::numeric_limits<double>::epsilon() *
-                                     fullCovariance().cwiseAbs().maxCoeff() *
+                                     p_.cwiseAbs().maxCoeff() *
                                      noiseVariance_.cwiseInverse().maxCoeff();
         const bool quiet = change <= kRelativeGainTolerance * scale + roundingFloor;
         quietChecks_ = quiet ? quietChecks_ + 1 : 0;
@@ -185,7 +176,7 @@ private:
     // Runs once per convergence, so it works on dynamic-size matrices: one instantiation
     // of the eigensolver serves every array size (and keeps compile times sane).
     void enterSteadyState() {
-        const Eigen::MatrixXd p = fullCovariance();
+        const Eigen::MatrixXd p = p_;
         const Eigen::LLT<Eigen::MatrixXd> pLlt(p);
         if (pLlt.info() != Eigen::Success) {
             return; // keep the time-varying filter, which is always right

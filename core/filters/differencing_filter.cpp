@@ -37,36 +37,11 @@ ScalarMeasurementModel differencingModel(const GyroArrayModel& array,
 }
 
 DifferencingFilter::DifferencingFilter(const GyroArrayModel& array, const FilterOptions& options)
-    : gyroCount_(array.gyroCount())
-    , engine_(detail::makeKalmanEngine(differencingModel(array, options),
-                                       options.steadyStateFastPath)) {}
+    : KalmanFusionFilter("differencing", differencingModel(array, options),
+                         options.steadyStateFastPath) {}
 
-DifferencingFilter::~DifferencingFilter() = default;
-
-void DifferencingFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
-                                 Eigen::Ref<Eigen::VectorXd> estimateDps) {
-    if (ratesDps.rows() != gyroCount_ || estimateDps.size() != ratesDps.cols()) {
-        throw std::invalid_argument("differencing filter: block has " +
-                                    std::to_string(ratesDps.rows()) + " channels, the array has " +
-                                    std::to_string(gyroCount_));
-    }
-    engine_->process(ratesDps, estimateDps);
-}
-
-void DifferencingFilter::reset() {
-    engine_->reset();
-}
-bool DifferencingFilter::isSteady() const {
-    return engine_->isSteady();
-}
-long long DifferencingFilter::sampleCount() const {
-    return engine_->sampleCount();
-}
-long long DifferencingFilter::steadySinceSample() const {
-    return engine_->steadySinceSample();
-}
 Eigen::VectorXd DifferencingFilter::biasEstimate() const {
-    return engine_->state();
+    return engine().state();
 }
 
 bool differencingEqualsPlainMean(const GyroArrayModel& array) {

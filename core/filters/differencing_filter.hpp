@@ -4,39 +4,20 @@
 // omega_hat = mean(y - b_hat) (paper eq. 19). It has no q_omega.
 
 #include "filters/filter_options.hpp"
-#include "filters/fusion_filter.hpp"
+#include "filters/kalman_fusion_filter.hpp"
 #include "filters/scalar_measurement_model.hpp"
 #include "model/gyro_array.hpp"
 
-#include <memory>
-
 namespace vgyro {
-
-namespace detail {
-class KalmanEngine;
-}
 
 ScalarMeasurementModel differencingModel(const GyroArrayModel& array, const FilterOptions& options);
 
-class DifferencingFilter final : public FusionFilter {
+class DifferencingFilter final : public KalmanFusionFilter {
 public:
     explicit DifferencingFilter(const GyroArrayModel& array, const FilterOptions& options = {});
-    ~DifferencingFilter() override;
-
-    void process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
-                 Eigen::Ref<Eigen::VectorXd> estimateDps) override;
-    void reset() override;
-    int gyroCount() const override { return gyroCount_; }
-    bool isSteady() const override;
-    long long sampleCount() const override;
-    long long steadySinceSample() const override;
 
     // Bias estimates b_1 .. b_N in deg/s.
     Eigen::VectorXd biasEstimate() const;
-
-private:
-    int gyroCount_;
-    std::unique_ptr<detail::KalmanEngine> engine_;
 };
 
 // True when the differencing output is exactly the plain mean of the gyros: the mean bias

@@ -67,54 +67,29 @@ ScalarMeasurementModel directModel(const GyroArrayModel& array, double qOmega,
 }
 
 DirectFilter::DirectFilter(const GyroArrayModel& array, double qOmega, const FilterOptions& options)
-    : gyroCount_(array.gyroCount())
+    : KalmanFusionFilter("direct", directModel(array, qOmega, options), options.steadyStateFastPath)
     , fsHz_(array.fsHz())
     , qOmega_(qOmega)
-    , options_(options)
-    , engine_(detail::makeKalmanEngine(directModel(array, qOmega, options),
-                                       options.steadyStateFastPath)) {}
+    , initialState_(options.initialState) {}
 
-DirectFilter::~DirectFilter() = default;
-
-void DirectFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
-                           Eigen::Ref<Eigen::VectorXd> estimateDps) {
-    if (ratesDps.rows() != gyroCount_ || estimateDps.size() != ratesDps.cols()) {
-        throw std::invalid_argument("direct filter: block has " + std::to_string(ratesDps.rows()) +
-                                    " channels, the array has " + std::to_string(gyroCount_));
-    }
-    if (ratesDps.cols() == 0) {
-        return;
-    }
-    if (engine_->sampleCount() == 0 && options_.initialState == InitialStateMode::FirstSample) {
+void DirectFilter::beforeFirstSample(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps) {
+    if (initialState_ == InitialStateMode::FirstSample) {
         // Biases 0, omega = mean of the first sample: in xi coordinates only the common
         // mode (xi_N-1 = c^T b + omega) is non-zero.
-        Eigen::VectorXd xi0 = Eigen::VectorXd::Zero(gyroCount_ + 1);
-        xi0(gyroCount_ - 1) = ratesDps.col(0).mean();
-        engine_->setInitialState(xi0);
+        Eigen::VectorXd xi0 = Eigen::VectorXd::Zero(gyroCount() + 1);
+        xi0(gyroCount() - 1) = ratesDps.col(0).mean();
+        engine().setInitialState(xi0);
     }
-    engine_->process(ratesDps, estimateDps);
 }
 
-void DirectFilter::reset() {
-    engine_->reset();
-}
-bool DirectFilter::isSteady() const {
-    return engine_->isSteady();
-}
-long long DirectFilter::sampleCount() const {
-    return engine_->sampleCount();
-}
-long long DirectFilter::steadySinceSample() const {
-    return engine_->steadySinceSample();
-}
 Eigen::VectorXd DirectFilter::state() const {
-    return engine_->state();
+    return engine().state();
 }
 
 void DirectFilter::setQOmega(double qOmega) {
     validateQOmega(qOmega);
     qOmega_ = qOmega;
-    engine_->setRateIncrementVariance(rateIncrementVariance(qOmega, fsHz_));
+    engine().setRateIncrementVariance(rateIncrementVariance(qOmega, fsHz_));
 }
 
 } // namespace vgyro
