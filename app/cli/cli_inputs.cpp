@@ -1,11 +1,15 @@
 #include "cli_inputs.hpp"
 
+#include "analysis/sine_fit.hpp"
 #include "io/csv_reader.hpp"
+#include "io/mat_file.hpp"
 #include "model/units.hpp"
 
 #include <algorithm>
 #include <charconv>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -66,7 +70,122 @@ io::ColumnRef columnRef(const std::string& text) {
     return io::ColumnRef::byName(text);
 }
 
+void readColumnOptions(const Arguments& args, io::ColumnChoice& time,
+                       std::vector<io::ColumnRef>& gyros, io::ColumnChoice& reference) {
+    if (args.has("no-time")) {
+        time = io::NoColumn{};
+    } else if (const auto column = args.value("time-col")) {
+        time = columnRef(*column);
+    }
+    if (const auto list = args.value("gyro-cols")) {
+        std::stringstream items(*list);
+        std::string item;
+        while (std::getline(items, item, ',')) {
+            gyros.push_back(columnRef(item));
+        }
+    }
+    if (const auto column = args.value("ref-col")) {
+        reference = columnRef(*column);
+    }
+}
+
+std::optional<double> fsOption(const Arguments& args) {
+    if (const auto fs = args.value("fs")) {
+        return parseNumber(*fs, "--fs");
+    }
+    return std::nullopt;
+}
+
+void addGapWarning(std::size_t timeGaps, std::vector<std::string>& warnings) {
+    if (timeGaps > 0) {
+        warnings.push_back(std::to_string(timeGaps) +
+                           " gaps in the time stamps (steps > 1.5 sample periods)");
+    }
+}
+
+LoadedRecording loadCsv(const std::string& path, const Arguments& args) {
+    io::CsvReadOptions options;
+    options.fsHz = fsOption(args);
+    readColumnOptions(args, options.timeColumn, options.gyroColumns, options.referenceColumn);
+    if (args.has("skip-bad-lines")) {
+        options.badLines = io::CsvReadOptions::BadLinePolicy::Skip;
+    }
+    io::CsvReadResult result = io::readCsvFile(path, options);
+    LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}};
+    const io::CsvReport& report = result.report;
+    if (report.skippedLines > 0) {
+        std::string lines;
+        for (const std::size_t l : report.firstSkippedLineNumbers) {
+            lines += (lines.empty() ? "" : ", ") + std::to_string(l);
+        }
+        loaded.warnings.push_back(std::to_string(report.skippedLines) +
+                                  " bad lines skipped (first: " + lines + ")");
+    }
+    addGapWarning(report.timeGaps, loaded.warnings);
+    return loaded;
+}
+
+io::MatOrientation orientationOption(const Arguments& args) {
+    const auto samplesIn = args.value("samples-in");
+    if (!samplesIn) {
+        return io::MatOrientation::Auto;
+    }
+    if (*samplesIn == "rows" || *samplesIn == "columns") {
+        return *samplesIn == "rows" ? io::MatOrientation::SamplesInRows
+                                    : io::MatOrientation::SamplesInColumns;
+    }
+    throw std::invalid_argument("--samples-in: expected rows or columns, got '" + *samplesIn +
+                                "'");
+}
+
+std::optional<bool> simulinkOption(const Arguments& args) {
+    const auto simulink = args.value("simulink");
+    if (!simulink) {
+        return std::nullopt;
+    }
+    if (*simulink == "yes" || *simulink == "no") {
+        return *simulink == "yes";
+    }
+    throw std::invalid_argument("--simulink: expected yes or no, got '" + *simulink + "'");
+}
+
+LoadedRecording loadMat(const std::string& path, const Arguments& args) {
+    io::MatReadOptions options;
+    options.variable = args.value("mat-var");
+    options.orientation = orientationOption(args);
+    options.simulinkLayout = simulinkOption(args);
+    options.fsHz = fsOption(args);
+    readColumnOptions(args, options.timeColumn, options.gyroColumns, options.referenceColumn);
+    io::MatReadResult result = io::readMatFile(path, options);
+    LoadedRecording loaded{std::move(result.recording), {}, {}};
+    addGapWarning(result.report.timeGaps, loaded.warnings);
+    return loaded;
+}
+
+// --scale and --offset: value_dps = raw * scale + offset per gyro.
+void applyCalibration(const Arguments& args, Recording& recording) {
+    const int n = recording.gyroCount();
+    if (const auto scale = args.value("scale")) {
+        const std::vector<double> s = perGyro(parseNumberList(*scale, "--scale"), n, "--scale");
+        recording.ratesDps = Eigen::Map<const Eigen::VectorXd>(s.data(), n).asDiagonal() *
+                             recording.ratesDps;
+    }
+    if (const auto offset = args.value("offset")) {
+        const std::vector<double> o = perGyro(parseNumberList(*offset, "--offset"), n, "--offset");
+        recording.ratesDps.colwise() += Eigen::Map<const Eigen::VectorXd>(o.data(), n);
+    }
+}
+
 } // namespace
+
+bool hasMatExtension(const std::string& path) {
+    const std::string extension = std::filesystem::path(path).extension().string();
+    return extension.size() == 4 && std::equal(extension.begin(), extension.end(), ".mat",
+                                               [](char a, char b) {
+                                                   return std::tolower(
+                                                              static_cast<unsigned char>(a)) == b;
+                                               });
+}
 
 std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array) {
     std::vector<double> arw;
@@ -98,7 +217,10 @@ std::vector<OptionSpec> inputOptionSpecs() {
             {"ref-col", "NAME|INDEX", "reference (true rate) column [deg/s]"},
             {"scale", "LIST", "per-gyro scale to deg/s (one value or one per gyro)"},
             {"offset", "LIST", "per-gyro offset [deg/s] added after scaling"},
-            {"skip-bad-lines", "", "skip lines with bad fields instead of stopping (counted)"}};
+            {"skip-bad-lines", "", "skip lines with bad fields instead of stopping (counted)"},
+            {"mat-var", "NAME", ".mat: variable or struct field (default: the only matrix)"},
+            {"samples-in", "rows|columns", ".mat: how samples are stored (default: longer side)"},
+            {"simulink", "yes|no", ".mat: column 1 is time (default: detected)"}};
 }
 
 std::vector<OptionSpec> arrayOptionSpecs() {
@@ -108,7 +230,8 @@ std::vector<OptionSpec> arrayOptionSpecs() {
 }
 
 std::vector<OptionSpec> filterOptionSpecs() {
-    return {{"init", "zero|first", "initial state: first (rate = mean of the first sample, default) or zero (paper)"},
+    return {{"init", "zero|first",
+             "initial state: first (rate = mean of the first sample, default) or zero (paper)"},
             {"p0-bias", "VAR", "initial bias variance [(deg/s)^2] (default 1)"},
             {"p0-rate", "VAR", "initial rate variance [(deg/s)^2] (default 100)"},
             {"no-fast-path", "", "always run the time-varying filter (no steady-state form)"}};
@@ -116,8 +239,8 @@ std::vector<OptionSpec> filterOptionSpecs() {
 
 std::vector<OptionSpec> referenceOptionSpecs() {
     return {{"reference", "SPEC",
-             "true rate: column | none | const:V | sine:A,F[,PHASE_DEG[,OFFSET]] "
-             "(deg/s, Hz; default: the file's reference column if any)"},
+             "true rate: column | none | const:V | sine:A,F[,PHASE_DEG[,OFFSET]] | "
+             "fitted-sine[:FMIN,FMAX] (deg/s, Hz; default: the file's reference column if any)"},
             {"span", "T0:T1", "statistics over this time span [s] only"}};
 }
 
@@ -130,56 +253,8 @@ std::vector<OptionSpec> join(std::initializer_list<std::vector<OptionSpec>> grou
 }
 
 LoadedRecording loadRecording(const std::string& path, const Arguments& args) {
-    io::CsvReadOptions options;
-    if (const auto fs = args.value("fs")) {
-        options.fsHz = parseNumber(*fs, "--fs");
-    }
-    if (args.has("no-time")) {
-        options.timeColumn = io::NoColumn{};
-    } else if (const auto time = args.value("time-col")) {
-        options.timeColumn = columnRef(*time);
-    }
-    if (const auto gyros = args.value("gyro-cols")) {
-        std::stringstream list(*gyros);
-        std::string item;
-        while (std::getline(list, item, ',')) {
-            options.gyroColumns.push_back(columnRef(item));
-        }
-    }
-    if (const auto ref = args.value("ref-col")) {
-        options.referenceColumn = columnRef(*ref);
-    }
-    if (args.has("skip-bad-lines")) {
-        options.badLines = io::CsvReadOptions::BadLinePolicy::Skip;
-    }
-    io::CsvReadResult result = io::readCsvFile(path, options);
-    const int n = result.recording.gyroCount();
-    if (const auto scale = args.value("scale")) {
-        result.recording.ratesDps =
-            Eigen::Map<const Eigen::VectorXd>(
-                perGyro(parseNumberList(*scale, "--scale"), n, "--scale").data(), n)
-                .asDiagonal() *
-            result.recording.ratesDps;
-    }
-    if (const auto offset = args.value("offset")) {
-        const std::vector<double> o = perGyro(parseNumberList(*offset, "--offset"), n, "--offset");
-        result.recording.ratesDps.colwise() += Eigen::Map<const Eigen::VectorXd>(o.data(), n);
-    }
-
-    LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}};
-    const io::CsvReport& report = result.report;
-    if (report.skippedLines > 0) {
-        std::string lines;
-        for (const std::size_t l : report.firstSkippedLineNumbers) {
-            lines += (lines.empty() ? "" : ", ") + std::to_string(l);
-        }
-        loaded.warnings.push_back(std::to_string(report.skippedLines) +
-                                  " bad lines skipped (first: " + lines + ")");
-    }
-    if (report.timeGaps > 0) {
-        loaded.warnings.push_back(std::to_string(report.timeGaps) +
-                                  " gaps in the time stamps (steps > 1.5 sample periods)");
-    }
+    LoadedRecording loaded = hasMatExtension(path) ? loadMat(path, args) : loadCsv(path, args);
+    applyCalibration(args, loaded.recording);
     return loaded;
 }
 
@@ -273,6 +348,22 @@ ReferenceSignal referenceSignal(const Arguments& args, const Recording& recordin
     if (spec->rfind("const:", 0) == 0) {
         return ReferenceSignal::constant(parseNumber(spec->substr(6), "--reference const"));
     }
+    if (spec->rfind("fitted-sine", 0) == 0) {
+        // The true rate of a turntable swing: a sinusoid fitted to the reference column, or
+        // to the mean of the gyros when there is none, at the best frequency in the range.
+        const std::vector<double> range =
+            spec->size() > 12 ? parseNumberList(spec->substr(12), "--reference fitted-sine")
+                              : std::vector<double>{0.01, std::min(10.0, 0.25 * recording.fsHz)};
+        if (range.size() != 2) {
+            throw std::invalid_argument("--reference fitted-sine:FMIN,FMAX takes two frequencies");
+        }
+        const Eigen::VectorXd target = recording.referenceDps
+                                           ? *recording.referenceDps
+                                           : Eigen::VectorXd(recording.ratesDps.colwise().mean());
+        const SineFit fit = fitSineEstimatedFrequency(recording.timeS, target, range[0], range[1]);
+        return ReferenceSignal::sine(fit.amplitudeDps, fit.frequencyHz, fit.phaseRad,
+                                     fit.offsetDps);
+    }
     if (spec->rfind("sine:", 0) == 0) {
         const std::vector<double> p = parseNumberList(spec->substr(5), "--reference sine");
         if (p.size() < 2 || p.size() > 4 || !(p[1] > 0.0)) {
@@ -283,8 +374,9 @@ ReferenceSignal referenceSignal(const Arguments& args, const Recording& recordin
                                      p.size() > 2 ? p[2] * std::numbers::pi / 180.0 : 0.0,
                                      p.size() > 3 ? p[3] : 0.0);
     }
-    throw std::invalid_argument("--reference: expected column, none, const:V or sine:A,F, got '" +
-                                *spec + "'");
+    throw std::invalid_argument(
+        "--reference: expected column, none, const:V, sine:A,F or fitted-sine, got '" + *spec +
+        "'");
 }
 
 std::optional<SampleSpan> sampleSpan(const Arguments& args, const Recording& recording) {

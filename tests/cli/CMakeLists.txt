@@ -30,9 +30,12 @@ set_tests_properties(cli.simulate_preset PROPERTIES FIXTURES_SETUP sim_csv)
 vgyro_cli_test(fuse_table "differencing.*mean of gyros" fuse sim.csv --q 1e3,1e5)
 vgyro_cli_test(fuse_custom_reads_header_noise "gyro3" fuse custom.csv --q 1e4 --csv)
 vgyro_cli_test(fuse_output "wrote fused rates to fused.csv" fuse sim.csv --q 1e4 -o fused.csv)
+# The swing's amplitude is 40 deg * 2 pi * 0.25 Hz = 62.83 deg/s; the fitted column shows it.
+vgyro_cli_test(fuse_fitted_sine "sine amplitude \\[deg/s\\].*\ndirect +1e\\+06 +[-0-9.e]+ +62\\.8"
+               fuse sim.csv --q 1e6 --reference fitted-sine)
 vgyro_cli_test(sweep_markdown "\\| direct +\\| +100 \\|" sweep sim.csv --q 1e2,1e4 --markdown)
 vgyro_cli_test(bode_table "differencing" bode --arw 6 --rrw 100 --q 1e3,1e5 -o bode.csv)
-set_tests_properties(cli.fuse_table cli.fuse_output cli.sweep_markdown PROPERTIES
+set_tests_properties(cli.fuse_table cli.fuse_output cli.sweep_markdown cli.fuse_fitted_sine PROPERTIES
                      FIXTURES_REQUIRED sim_csv)
 set_tests_properties(cli.fuse_custom_reads_header_noise PROPERTIES FIXTURES_REQUIRED custom_csv)
 
@@ -53,3 +56,13 @@ set_tests_properties(cli.unknown_column cli.wrong_channel_count cli.q_not_positi
                      cli.unknown_option cli.unknown_column.exit_code
                      cli.wrong_channel_count.exit_code cli.q_not_positive.exit_code
                      cli.unknown_option.exit_code PROPERTIES FIXTURES_REQUIRED sim_csv)
+
+# MATLAB files: the simulated CSV converted to .mat, then fused from the .mat.
+vgyro_cli_test(convert_to_mat "wrote sim.mat: 6 gyros, 12000 samples at 200 Hz" convert sim.csv sim.mat)
+set_tests_properties(cli.convert_to_mat PROPERTIES FIXTURES_REQUIRED sim_csv FIXTURES_SETUP sim_mat)
+vgyro_cli_test(fuse_mat "differencing.*mean of gyros" fuse sim.mat --arw 6 --rrw 100 --q 1e3)
+vgyro_cli_test(convert_mat_to_csv "wrote back.csv: 6 gyros, 12000 samples at 200 Hz" convert sim.mat back.csv)
+vgyro_cli_error_test(mat_bad_variable "sim.mat: variable 'gyros' not found \\(variables: vgyro"
+                     fuse sim.mat --mat-var gyros --arw 1 --rrw 1)
+set_tests_properties(cli.fuse_mat cli.convert_mat_to_csv cli.mat_bad_variable
+                     cli.mat_bad_variable.exit_code PROPERTIES FIXTURES_REQUIRED sim_mat)
