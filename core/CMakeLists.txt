@@ -12,6 +12,10 @@ endfunction()
 vgyro_core_library(model model)
 vgyro_core_library(sim sim vgyro::model)
 vgyro_core_library(io io vgyro::model)
+# GLOBAL: the MAT file tests write their fixtures with matio directly.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
+target_link_libraries(vgyro_io PRIVATE PkgConfig::MATIO)
 vgyro_core_library(filters filters vgyro::model)
 vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io)
 

@@ -6,8 +6,8 @@
 #include "model/units.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -134,8 +134,7 @@ io::MatOrientation orientationOption(const Arguments& args) {
         return *samplesIn == "rows" ? io::MatOrientation::SamplesInRows
                                     : io::MatOrientation::SamplesInColumns;
     }
-    throw std::invalid_argument("--samples-in: expected rows or columns, got '" + *samplesIn +
-                                "'");
+    throw std::invalid_argument("--samples-in: expected rows or columns, got '" + *samplesIn + "'");
 }
 
 std::optional<bool> simulinkOption(const Arguments& args) {
@@ -167,8 +166,8 @@ void applyCalibration(const Arguments& args, Recording& recording) {
     const int n = recording.gyroCount();
     if (const auto scale = args.value("scale")) {
         const std::vector<double> s = perGyro(parseNumberList(*scale, "--scale"), n, "--scale");
-        recording.ratesDps = Eigen::Map<const Eigen::VectorXd>(s.data(), n).asDiagonal() *
-                             recording.ratesDps;
+        recording.ratesDps =
+            Eigen::Map<const Eigen::VectorXd>(s.data(), n).asDiagonal() * recording.ratesDps;
     }
     if (const auto offset = args.value("offset")) {
         const std::vector<double> o = perGyro(parseNumberList(*offset, "--offset"), n, "--offset");
@@ -180,11 +179,10 @@ void applyCalibration(const Arguments& args, Recording& recording) {
 
 bool hasMatExtension(const std::string& path) {
     const std::string extension = std::filesystem::path(path).extension().string();
-    return extension.size() == 4 && std::equal(extension.begin(), extension.end(), ".mat",
-                                               [](char a, char b) {
-                                                   return std::tolower(
-                                                              static_cast<unsigned char>(a)) == b;
-                                               });
+    return extension.size() == 4 &&
+           std::equal(extension.begin(), extension.end(), ".mat", [](char a, char b) {
+               return std::tolower(static_cast<unsigned char>(a)) == b;
+           });
 }
 
 std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array) {

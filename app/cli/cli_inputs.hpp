@@ -32,7 +32,10 @@ struct LoadedRecording {
     HeaderParameters header;
     std::vector<std::string> warnings;
 };
+// A .mat file (any case) is read with readMatFile, anything else as CSV; both honour the
+// column, --fs, --scale and --offset options.
 LoadedRecording loadRecording(const std::string& path, const Arguments& args);
+bool hasMatExtension(const std::string& path);
 
 // Noise parameters from --arw/--rrw/--corr, else from the file's header; one value for
 // all gyros or one per gyro.

@@ -12,5 +12,7 @@ int simulateCommand(const std::vector<std::string>& args, std::ostream& out);
 int fuseCommand(const std::vector<std::string>& args, std::ostream& out);
 int sweepCommand(const std::vector<std::string>& args, std::ostream& out);
 int bodeCommand(const std::vector<std::string>& args, std::ostream& out);
+int allanCommand(const std::vector<std::string>& args, std::ostream& out);
+int convertCommand(const std::vector<std::string>& args, std::ostream& out);
 
 } // namespace vgyro::cli

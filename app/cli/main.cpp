@@ -20,6 +20,8 @@ const char* const kUsage =
     "  fuse       both models over a recording -> statistics table, fused CSV\n"
     "  sweep      the direct model over a list of q_omega -> table like the paper's\n"
     "  bode       frequency response, DC gain and -3 dB bandwidth per q_omega\n"
+    "  allan      Allan deviation of a static recording -> ARW, RRW, bias instability\n"
+    "  convert    a recording from CSV to .mat or back (by the file extensions)\n"
     "\n"
     "'vgyro-cli COMMAND --help' describes each command.\n";
 
@@ -27,10 +29,10 @@ const char* const kUsage =
 
 int main(int argc, char** argv) {
     using Command = std::function<int(const std::vector<std::string>&, std::ostream&)>;
-    const std::map<std::string, Command> commands = {{"simulate", vgyro::cli::simulateCommand},
-                                                     {"fuse", vgyro::cli::fuseCommand},
-                                                     {"sweep", vgyro::cli::sweepCommand},
-                                                     {"bode", vgyro::cli::bodeCommand}};
+    const std::map<std::string, Command> commands = {
+        {"simulate", vgyro::cli::simulateCommand}, {"fuse", vgyro::cli::fuseCommand},
+        {"sweep", vgyro::cli::sweepCommand},       {"bode", vgyro::cli::bodeCommand},
+        {"allan", vgyro::cli::allanCommand},       {"convert", vgyro::cli::convertCommand}};
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args.front() == "--help" || args.front() == "-h") {
         std::cout << kUsage;

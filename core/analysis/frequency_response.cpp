@@ -6,7 +6,9 @@
 #include "model/units.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -26,22 +28,93 @@ double sigmaOmegaSquared(double qOmega) {
 
 } // namespace
 
+namespace {
+
+// Roots of the secular equation 1 + rho sum_i c_i / (d_i - lambda) = 0 (d ascending and
+// distinct, c > 0): the eigenvalues of D + rho z z^T, one in each (d_i, d_i+1) and the last
+// in (d_n, d_n + rho sum c], where the function rises from -inf to +inf.
+Eigen::VectorXd secularRoots(const std::vector<double>& d, const std::vector<double>& c,
+                             double rho) {
+    const auto secular = [&](double lambda) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < d.size(); ++i) {
+            sum += c[i] / (d[i] - lambda);
+        }
+        return 1.0 + rho * sum;
+    };
+    double cSum = 0.0;
+    for (const double ci : c) {
+        cSum += ci;
+    }
+    Eigen::VectorXd roots(static_cast<Eigen::Index>(d.size()));
+    for (std::size_t g = 0; g < d.size(); ++g) {
+        double lo = d[g];
+        double hi = g + 1 < d.size() ? d[g + 1] : d[g] + rho * cSum * (1.0 + 1e-9);
+        for (int iteration = 0; iteration < 2000; ++iteration) {
+            const double mid = 0.5 * (lo + hi);
+            if (mid <= lo || mid >= hi) {
+                break;
+            }
+            (secular(mid) < 0.0 ? lo : hi) = mid;
+        }
+        roots(static_cast<Eigen::Index>(g)) = 0.5 * (lo + hi);
+    }
+    return roots;
+}
+
+} // namespace
+
 ContinuousDirectResponse::ContinuousDirectResponse(const GyroArrayModel& array, double qOmega) {
     validateQOmega(qOmega);
+    // Y = R^-1/2 Q_c R^-1/2 = A + rho u u^T with A = R^-1/2 diag(sigma_b^2) R^-1/2,
+    // u = R^-1/2 1 and rho = sigma_omega^2, which can be 1e18 times larger than A: one
+    // eigensolver on Y would lose every small eigenvalue (the bias poles). So A is
+    // diagonalised alone and Y's eigenvalues come from the secular equation; with
+    // v_j = (D - lambda_j)^-1 z / |.| (z = V^T u) the residues are
+    // r_j = 1 / (rho mu_j sum_i z_i^2 / (d_i - lambda_j)^2).
     const Eigen::MatrixXd r = array.measurementPsd();
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> rEig(r);
-    const Eigen::MatrixXd rInvSqrt = rEig.operatorInverseSqrt();
-    const double sigma2 = sigmaOmegaSquared(qOmega);
-    const auto n = r.rows();
-    const Eigen::MatrixXd qc =
-        Eigen::MatrixXd(array.biasPsd().asDiagonal()) + sigma2 * Eigen::MatrixXd::Ones(n, n);
-    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(rInvSqrt * qc * rInvSqrt);
-    // A gyro without drift makes Q_c singular: a pole at 0 with no residue left in it.
-    const double floor = eig.eigenvalues().maxCoeff() * 1e-30;
-    polesRadPerS_ = eig.eigenvalues().cwiseMax(floor).cwiseSqrt();
-    const Eigen::VectorXd u =
-        eig.eigenvectors().transpose() * (rInvSqrt * Eigen::VectorXd::Ones(n));
-    residues_ = sigma2 * u.cwiseAbs2().cwiseQuotient(polesRadPerS_);
+    const Eigen::MatrixXd rInvSqrt =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(r).operatorInverseSqrt();
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(
+        rInvSqrt * Eigen::MatrixXd(array.biasPsd().asDiagonal()) * rInvSqrt);
+    const Eigen::VectorXd z =
+        eig.eigenvectors().transpose() * (rInvSqrt * Eigen::VectorXd::Ones(r.rows()));
+    const double rho = sigmaOmegaSquared(qOmega);
+
+    // Deflation: equal eigenvalues of A (identical gyros) pool their weight into one; a
+    // direction without weight is an eigenvector of Y that the common rate never excites.
+    const Eigen::VectorXd& a = eig.eigenvalues();
+    const double scale = std::max(a.cwiseAbs().maxCoeff(), std::numeric_limits<double>::min());
+    const double weightFloor = 1e-30 * z.squaredNorm();
+    std::vector<double> d;
+    std::vector<double> c;
+    for (Eigen::Index i = 0; i < a.size(); ++i) {
+        if (!d.empty() && a(i) - d.back() <= 1e-12 * scale) {
+            c.back() += z(i) * z(i);
+        } else {
+            d.push_back(std::max(a(i), 0.0));
+            c.push_back(z(i) * z(i));
+        }
+    }
+    std::vector<double> dWeighted;
+    std::vector<double> cWeighted;
+    for (std::size_t g = 0; g < d.size(); ++g) {
+        if (c[g] > weightFloor) {
+            dWeighted.push_back(d[g]);
+            cWeighted.push_back(c[g]);
+        }
+    }
+    const Eigen::VectorXd lambda = secularRoots(dWeighted, cWeighted, rho);
+    polesRadPerS_ = lambda.cwiseSqrt();
+    residues_.resize(lambda.size());
+    for (Eigen::Index j = 0; j < lambda.size(); ++j) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < dWeighted.size(); ++i) {
+            const double gap = dWeighted[i] - lambda(j);
+            sum += cWeighted[i] / (gap * gap);
+        }
+        residues_(j) = 1.0 / (rho * polesRadPerS_(j) * sum);
+    }
 }
 
 std::complex<double> ContinuousDirectResponse::at(double frequencyHz) const {
@@ -101,8 +174,9 @@ double directDcGainTheory(const GyroArrayModel& array, double qOmega) {
 }
 
 std::vector<double> logSpacedFrequencies(double minHz, double maxHz, int pointsPerDecade) {
-    if (!(minHz > 0.0) || !(maxHz > minHz) || pointsPerDecade < 1) {
-        throw std::invalid_argument("frequency grid needs 0 < min < max and >= 1 point per decade");
+    if (!(minHz > 0.0) || !(maxHz > minHz) || !std::isfinite(maxHz) || pointsPerDecade < 1) {
+        throw std::invalid_argument(
+            "frequency grid needs 0 < min < max < infinity and >= 1 point per decade");
     }
     const double decades = std::log10(maxHz / minHz);
     const auto count = static_cast<std::size_t>(std::ceil(decades * pointsPerDecade)) + 1;

@@ -25,12 +25,14 @@ public:
 // P_c R^-1 P_c = Q_c = diag(sigma_b^2) + sigma_omega^2 1 1^T and the rate gain is
 // sigma_omega^2 1^T P_c^-1, so H(s) = sum_j r_j / (s + mu_j): first-order modes with
 // mu_j^2 the eigenvalues of R^-1/2 Q_c R^-1/2 and residues
-// r_j = sigma_omega^2 (u_j^T R^-1/2 1)^2 / mu_j.
+// r_j = sigma_omega^2 (u_j^T R^-1/2 1)^2 / mu_j (computed so that q_omega up to 1e12
+// keeps the bias poles exact).
 class ContinuousDirectResponse final : public TransferFunction {
 public:
     ContinuousDirectResponse(const GyroArrayModel& array, double qOmega);
     std::complex<double> at(double frequencyHz) const override;
     double maxFrequencyHz() const override;
+    // Poles of the modes a common rate excites (modes without residue are left out).
     const Eigen::VectorXd& polesRadPerS() const { return polesRadPerS_; }
 
 private:

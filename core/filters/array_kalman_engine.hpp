@@ -57,6 +57,7 @@ public:
         samples_ = 0;
         steadySince_ = -1;
         lastGain_.setZero(stateCount(), measurementCount());
+        lastChange_ = 0.0;
         quietChecks_ = 0;
     }
 
@@ -124,7 +125,7 @@ private:
     void update(Eigen::Index j, double z, double r) {
         const StateVector a = p_.col(j);
         const double s = a(j) + r;
-        const StateVector k = a / s;
+        const StateVector k = a * (1.0 / s); // one division, not one per state
         x_ += k * (z - x_(j));
         const StateVector u = 0.5 * s * k - a;
         p_.noalias() += k * u.transpose() + u * k.transpose();
@@ -139,11 +140,12 @@ private:
         const double q = rateIncrementVariance_;
         const StateVector alpha = p_.col(j);
         const double s0 = alpha(j) + r;
-        const double s = s0 + q;
-        StateVector k = alpha / s;
-        k(j) += q / s;
-        StateVector m = -alpha / s;
-        m(j) += s0 / s;
+        const double sInverse = 1.0 / (s0 + q);
+        StateVector k = alpha * sInverse;
+        k(j) += q * sInverse;
+        // Not e_j - k: its j-th entry 1 - (alpha_j + q) / s would cancel to nothing.
+        StateVector m = -alpha * sInverse;
+        m(j) += s0 * sInverse;
         m *= std::sqrt(q); // q m m^T as (sqrt(q) m)(sqrt(q) m)^T: exactly symmetric
         x_ += k * (z - x_(j));
         const StateVector u = 0.5 * s0 * k - alpha;
@@ -156,8 +158,10 @@ private:
     }
 
     // The gain K = P H^T R^-1 does not depend on P along unobservable directions (which
-    // grow without bound). Converged when K stops changing to within a tolerance that
-    // allows for the rounding noise of P's largest entries.
+    // grow without bound). It converges geometrically, so what is left to go is about
+    // change / (1 - ratio) with ratio the shrink of the change between checks: switch
+    // when that is below the tolerance, or when the change is down to the rounding noise
+    // of P's largest entries. Slow bias modes make the ratio close to 1 and so wait longer.
     void checkConvergence() {
         const GainMatrix k = gain();
         const double scale = k.cwiseAbs().maxCoeff();
@@ -166,8 +170,12 @@ private:
         const double roundingFloor = 64.0 * std::numeric_limits<double>::epsilon() *
                                      p_.cwiseAbs().maxCoeff() *
                                      noiseVariance_.cwiseInverse().maxCoeff();
-        const bool quiet = change <= kRelativeGainTolerance * scale + roundingFloor;
-        quietChecks_ = quiet ? quietChecks_ + 1 : 0;
+        const double ratio = lastChange_ > 0.0 ? change / lastChange_ : 1.0;
+        lastChange_ = change;
+        const bool atRoundingNoise = change <= roundingFloor;
+        const bool closeEnough =
+            ratio < 1.0 && change / (1.0 - ratio) <= kRelativeGainTolerance * scale;
+        quietChecks_ = (atRoundingNoise || closeEnough) ? quietChecks_ + 1 : 0;
         if (quietChecks_ >= kQuietChecksToConverge) {
             enterSteadyState();
         }
@@ -218,13 +226,15 @@ private:
         steadySince_ = samples_ + 1;
     }
 
+    // The model changed: back to the time-varying filter, and convergence starts anew.
     void leaveSteadyState() {
         if (steady_) {
             x_ = modes_ * zeta_;
             steady_ = false;
             steadySince_ = -1;
-            quietChecks_ = 0;
         }
+        quietChecks_ = 0;
+        lastChange_ = 0.0;
     }
 
     double steadyStep(const ReadingMap& y) {
@@ -233,7 +243,7 @@ private:
     }
 
     static constexpr long long kGainCheckInterval = 16;
-    static constexpr double kRelativeGainTolerance = 1e-11;
+    static constexpr double kRelativeGainTolerance = 1e-12;
     static constexpr int kQuietChecksToConverge = 4;
     static constexpr double kUnobservableTolerance = 1e-9;
 
@@ -257,6 +267,7 @@ private:
     long long samples_ = 0;
     long long steadySince_ = -1;
     GainMatrix lastGain_;
+    double lastChange_ = 0.0;
     int quietChecks_ = 0;
 
     // Steady-state modal form.

@@ -1,6 +1,7 @@
 #include "io/csv_reader.hpp"
 
 #include "io/csv_scan.hpp"
+#include "io/recording_columns.hpp"
 #include "io/text_format.hpp"
 
 #include <algorithm>
@@ -23,12 +24,9 @@ using scan::trimBlanks;
 
 constexpr std::size_t kDetectionLines = 10;           // content lines sampled for layout
 constexpr std::size_t kProgressStepBytes = 4U << 20U; // callback granularity
-constexpr double kFsRelativeTolerance = 0.01;         // given fs vs. median time step
-constexpr double kGapFactor = 1.5;                    // a step > 1.5 T is a gap
 constexpr std::size_t kMaxQuotedFieldChars = 40;      // field text shown in messages
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr std::string_view kFsCommentKey = "fs_hz";
-constexpr std::string_view kRateSuffix = "_dps";
 
 std::string lowercase(std::string_view text) {
     std::string lower(text);
@@ -286,12 +284,8 @@ std::vector<std::string> channelNamesOf(const FileLayout& layout,
                                         const std::vector<std::size_t>& gyros) {
     std::vector<std::string> names;
     for (std::size_t i = 0; i < gyros.size(); ++i) {
-        std::string name = layout.hasHeader ? layout.names[gyros[i]] : std::string();
-        // The unit belongs to the file's header, not to the channel name.
-        if (name.size() > kRateSuffix.size() && name.ends_with(kRateSuffix)) {
-            name.resize(name.size() - kRateSuffix.size());
-        }
-        names.push_back(name.empty() ? "gyro" + std::to_string(i + 1) : name);
+        names.push_back(
+            channelNameFromColumn(layout.hasHeader ? layout.names[gyros[i]] : std::string(), i));
     }
     return names;
 }
@@ -436,63 +430,13 @@ ParsedData parseData(std::string_view text, const FileLayout& layout,
     return data;
 }
 
-double medianStepS(const Eigen::VectorXd& timeS) {
-    Eigen::VectorXd steps = timeS.tail(timeS.size() - 1) - timeS.head(timeS.size() - 1);
-    double* const middle = steps.data() + steps.size() / 2;
-    std::nth_element(steps.data(), middle, steps.data() + steps.size());
-    return *middle;
-}
-
-struct TimingFindings {
-    double fsHz = 0.0;
-    bool fsEstimated = false;
-    std::size_t gaps = 0;
-    std::size_t nonMonotonicSteps = 0;
-    double maxJitterS = 0.0;
-};
-
-TimingFindings analyseTiming(const Eigen::VectorXd& timeS, std::optional<double> givenFsHz,
-                             const std::string& source) {
-    TimingFindings findings;
-    if (timeS.size() < 2) {
-        if (!givenFsHz) {
-            throw CsvError(source, 0, 0,
-                           "at least 2 samples needed to estimate the sample rate (use fs)");
-        }
-        findings.fsHz = *givenFsHz;
-        return findings;
+TimingFindings csvTiming(const Eigen::VectorXd& timeS, std::optional<double> givenFsHz,
+                         const std::string& source) {
+    try {
+        return analyseTiming(timeS, givenFsHz);
+    } catch (const TimingError& error) {
+        throw CsvError(source, 0, 0, error.what());
     }
-    const double medianS = medianStepS(timeS);
-    if (!(medianS > 0.0)) {
-        throw CsvError(source, 0, 0,
-                       "cannot use the time stamps: their median step is " +
-                           shortestNumberText(medianS) + " s");
-    }
-    if (givenFsHz) {
-        if (std::abs(medianS * *givenFsHz - 1.0) > kFsRelativeTolerance) {
-            throw CsvError(source, 0, 0,
-                           "the time stamps' median step of " + shortestNumberText(medianS) +
-                               " s (" + shortestNumberText(1.0 / medianS) +
-                               " Hz) disagrees with the sample rate of " +
-                               shortestNumberText(*givenFsHz) + " Hz");
-        }
-        findings.fsHz = *givenFsHz;
-    } else {
-        findings.fsHz = 1.0 / medianS;
-        findings.fsEstimated = true;
-    }
-    const double periodS = 1.0 / findings.fsHz;
-    for (Eigen::Index k = 0; k + 1 < timeS.size(); ++k) {
-        const double stepS = timeS[k + 1] - timeS[k];
-        if (!(stepS > 0.0)) {
-            ++findings.nonMonotonicSteps;
-        } else if (stepS > kGapFactor * periodS) {
-            ++findings.gaps;
-        } else {
-            findings.maxJitterS = std::max(findings.maxJitterS, std::abs(stepS - periodS));
-        }
-    }
-    return findings;
 }
 
 std::vector<std::size_t> oneBased(const std::vector<std::size_t>& columns) {
@@ -638,8 +582,8 @@ CsvReadResult parseCsv(std::string_view text, const std::string& sourceName,
                                               : "no data lines (bad lines skipped: " +
                                                     std::to_string(data.skippedLines) + ")");
     }
-    const TimingFindings timing = selection.time ? analyseTiming(data.timeS, givenFsHz, sourceName)
-                                                 : TimingFindings{*givenFsHz};
+    const TimingFindings timing =
+        selection.time ? csvTiming(data.timeS, givenFsHz, sourceName) : TimingFindings{*givenFsHz};
 
     CsvReadResult result;
     Recording& recording = result.recording;

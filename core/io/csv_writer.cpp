@@ -1,7 +1,7 @@
 #include "io/csv_writer.hpp"
 
 #include "io/atomic_file.hpp"
-#include "io/csv_reader.hpp"
+#include "io/recording_columns.hpp"
 #include "io/text_format.hpp"
 
 #include <charconv>
@@ -43,15 +43,6 @@ Eigen::Index checkedRow(const Eigen::MatrixXd& matrix, Eigen::Index row) {
                                 std::to_string(matrix.rows()) + " rows");
     }
     return row;
-}
-
-// A gyro header the reader would take for the time or reference column would not read
-// back as a gyro.
-void checkGyroHeader(const std::string& header) {
-    if (looksLikeTimeColumn(header) || looksLikeReferenceColumn(header)) {
-        throw std::invalid_argument("channel header '" + header +
-                                    "' would be read back as a time or reference column");
-    }
 }
 
 } // namespace
@@ -111,18 +102,14 @@ void writeRecordingCsv(const std::string& path, const Recording& recording,
     comments.push_back("fs_hz=" + shortestNumberText(recording.fsHz));
     comments.insert(comments.end(), commentLines.begin(), commentLines.end());
 
-    const std::vector<std::string> names =
-        recording.channelNames.empty() ? Recording::defaultChannelNames(recording.gyroCount())
-                                       : recording.channelNames;
+    const std::vector<std::string> names = recordingColumnNames(recording);
     std::vector<CsvColumn> columns;
-    columns.emplace_back("time_s", recording.timeS);
+    columns.emplace_back(names.front(), recording.timeS);
     for (Eigen::Index i = 0; i < recording.ratesDps.rows(); ++i) {
-        std::string header = names[static_cast<std::size_t>(i)] + "_dps";
-        checkGyroHeader(header);
-        columns.emplace_back(std::move(header), recording.ratesDps, i);
+        columns.emplace_back(names[static_cast<std::size_t>(i + 1)], recording.ratesDps, i);
     }
     if (recording.referenceDps) {
-        columns.emplace_back("reference_dps", *recording.referenceDps);
+        columns.emplace_back(names.back(), *recording.referenceDps);
     }
     writeColumnsCsv(path, comments, columns);
 }

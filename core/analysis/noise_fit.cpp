@@ -1,0 +1,189 @@
+#include "analysis/noise_fit.hpp"
+
+#include "model/gyro_array.hpp"
+#include "model/units.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace vgyro {
+namespace {
+
+// Flicker (bias instability) ADEV plateau = sqrt(2 ln 2 / pi) B = 0.664 B (IEEE Std 952).
+constexpr double kBiasInstabilityFactor = 0.664;
+constexpr double kRrwReadTauS = 3.0;
+
+void requirePositiveFinite(double value, const char* what, std::size_t index) {
+    if (!(value > 0.0) || !std::isfinite(value)) {
+        std::ostringstream msg;
+        msg << "noise fit: " << what << " at point " << index + 1 << " is " << value
+            << "; a log-log fit needs values > 0 (a constant or quantised record has ADEV 0)";
+        throw std::invalid_argument(msg.str());
+    }
+}
+
+// Indices first .. last (inclusive) of the curve.
+struct PointRun {
+    std::size_t first = 0;
+    std::size_t last = 0;
+    std::size_t size() const { return last - first + 1; }
+};
+
+// The longest run of consecutive points with |slope - target| <= tolerance, of >= 2 points.
+std::optional<PointRun> longestSlopeRun(const std::vector<double>& slopes, double target,
+                                        double tolerance) {
+    std::optional<PointRun> best;
+    std::optional<std::size_t> runStart;
+    for (std::size_t i = 0; i <= slopes.size(); ++i) {
+        const bool inside = i < slopes.size() && std::abs(slopes[i] - target) <= tolerance;
+        if (inside && !runStart) {
+            runStart = i;
+        }
+        if (!inside && runStart) {
+            const PointRun run{*runStart, i - 1};
+            if (run.size() >= 2 && (!best || run.size() > best->size())) {
+                best = run;
+            }
+            runStart.reset();
+        }
+    }
+    return best;
+}
+
+PointRun pointsWithin(const AllanCurve& curve, const TauBounds& bounds, const char* term) {
+    if (!(bounds.minTauS > 0.0) || !(bounds.maxTauS >= bounds.minTauS) ||
+        !std::isfinite(bounds.maxTauS)) {
+        throw std::invalid_argument(std::string("noise fit: the ") + term +
+                                    " region needs 0 < min tau <= max tau, both finite");
+    }
+    const auto begin = std::lower_bound(curve.tauS.begin(), curve.tauS.end(), bounds.minTauS);
+    const auto end = std::upper_bound(begin, curve.tauS.end(), bounds.maxTauS);
+    if (begin == end) {
+        std::ostringstream msg;
+        msg << "noise fit: no curve point in the " << term << " region " << bounds.minTauS << " .. "
+            << bounds.maxTauS << " s";
+        throw std::invalid_argument(msg.str());
+    }
+    const auto first = static_cast<std::size_t>(begin - curve.tauS.begin());
+    return {first, first + static_cast<std::size_t>(end - begin) - 1};
+}
+
+// The run to fit: the caller's bounds, else the automatic slope search.
+std::optional<PointRun> regionFor(const AllanCurve& curve, const std::vector<double>& slopes,
+                                  const std::optional<TauBounds>& fixed, double targetSlope,
+                                  double tolerance, const char* term) {
+    if (fixed) {
+        return pointsWithin(curve, *fixed, term);
+    }
+    return longestSlopeRun(slopes, targetSlope, tolerance);
+}
+
+// Least squares of log sigma = log A + slope log(tau / tauRef) with the slope fixed:
+// log A is the mean of log sigma - slope log(tau / tauRef); returns A = sigma(tauRef).
+double fixedSlopeLineAt(const AllanCurve& curve, const PointRun& run, double slope,
+                        double tauRefS) {
+    double sumLog = 0.0;
+    for (std::size_t i = run.first; i <= run.last; ++i) {
+        sumLog += std::log(curve.adevDps[i]) - slope * std::log(curve.tauS[i] / tauRefS);
+    }
+    return std::exp(sumLog / static_cast<double>(run.size()));
+}
+
+TauRegion regionOf(const AllanCurve& curve, const PointRun& run) {
+    return {curve.tauS[run.first], curve.tauS[run.last], run.size()};
+}
+
+// The lowest point, when it is a true minimum inside the curve (not at either end).
+std::optional<BiasInstabilityFit> biasInstabilityOf(const AllanCurve& curve) {
+    const auto lowest = std::min_element(curve.adevDps.begin(), curve.adevDps.end());
+    if (lowest == curve.adevDps.begin() || lowest == curve.adevDps.end() - 1) {
+        return std::nullopt;
+    }
+    const double biasDps = *lowest / kBiasInstabilityFactor;
+    return BiasInstabilityFit{biasDps, units::dpsToDegPerHour(biasDps),
+                              curve.tauS[static_cast<std::size_t>(lowest - curve.adevDps.begin())]};
+}
+
+// Root sum of squares of a centred channel; 0 would make its correlations 0 / 0.
+double channelNorm(const Eigen::VectorXd& centred, const Recording& recording, Eigen::Index i) {
+    const double norm = centred.norm();
+    if (!(norm > 0.0)) {
+        throw std::invalid_argument(
+            "ARW correlation: channel " + std::to_string(i + 1) +
+            " has no sample-to-sample change (constant or too short)" +
+            (recording.channelNames.empty()
+                 ? std::string()
+                 : " ('" + recording.channelNames[static_cast<std::size_t>(i)] + "')"));
+    }
+    return norm;
+}
+
+} // namespace
+
+std::vector<double> logLogSlopes(const AllanCurve& curve) {
+    const std::size_t size = curve.tauS.size();
+    if (size < 2 || curve.adevDps.size() != size) {
+        throw std::invalid_argument("noise fit: the curve needs at least 2 points and one ADEV "
+                                    "per tau");
+    }
+    std::vector<double> logTau(size);
+    std::vector<double> logAdev(size);
+    for (std::size_t i = 0; i < size; ++i) {
+        requirePositiveFinite(curve.tauS[i], "tau", i);
+        requirePositiveFinite(curve.adevDps[i], "ADEV", i);
+        logTau[i] = std::log(curve.tauS[i]);
+        logAdev[i] = std::log(curve.adevDps[i]);
+    }
+    std::vector<double> slopes(size);
+    for (std::size_t i = 0; i < size; ++i) {
+        const std::size_t before = i == 0 ? 0 : i - 1;
+        const std::size_t after = i + 1 == size ? i : i + 1;
+        slopes[i] = (logAdev[after] - logAdev[before]) / (logTau[after] - logTau[before]);
+    }
+    return slopes;
+}
+
+NoiseFit fitNoise(const AllanCurve& curve, const NoiseFitOptions& options) {
+    if (!(options.slopeTolerance > 0.0 && options.slopeTolerance < 0.5)) {
+        throw std::invalid_argument("noise fit: the slope tolerance must lie in (0, 0.5)");
+    }
+    const std::vector<double> slopes = logLogSlopes(curve);
+    NoiseFit fit;
+    if (const auto run =
+            regionFor(curve, slopes, options.arwRegion, -0.5, options.slopeTolerance, "ARW")) {
+        const double arw = fixedSlopeLineAt(curve, *run, -0.5, 1.0);
+        fit.arw = ArwFit{arw, units::arwToDegPerSqrtHour(arw), regionOf(curve, *run)};
+    }
+    if (const auto run =
+            regionFor(curve, slopes, options.rrwRegion, 0.5, options.slopeTolerance, "RRW")) {
+        const double rrw = fixedSlopeLineAt(curve, *run, 0.5, kRrwReadTauS);
+        fit.rrw = RrwFit{rrw, units::rrwToDegPerHourPerSqrtHour(rrw), regionOf(curve, *run)};
+    }
+    fit.biasInstability = biasInstabilityOf(curve);
+    return fit;
+}
+
+Eigen::MatrixXd arwCorrelation(const Recording& recording) {
+    recording.validate();
+    const Eigen::Index k = recording.sampleCount();
+    // Rows = gyros, columns = first differences y_{k+1} - y_k, each row centred.
+    Eigen::MatrixXd differences =
+        recording.ratesDps.rightCols(k - 1) - recording.ratesDps.leftCols(k - 1);
+    differences.colwise() -= differences.rowwise().mean();
+    Eigen::VectorXd inverseNorms(recording.gyroCount());
+    for (Eigen::Index i = 0; i < inverseNorms.size(); ++i) {
+        inverseNorms(i) = 1.0 / channelNorm(differences.row(i).transpose(), recording, i);
+    }
+    Eigen::MatrixXd correlation = inverseNorms.asDiagonal() *
+                                  (differences * differences.transpose()) *
+                                  inverseNorms.asDiagonal();
+    correlation.diagonal().setOnes(); // exactly 1, not 1 +- rounding
+    correlation = 0.5 * (correlation + correlation.transpose()).eval();
+    validateCorrelationMatrix(correlation, recording.gyroCount());
+    return correlation;
+}
+
+} // namespace vgyro

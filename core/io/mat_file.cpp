@@ -1,0 +1,794 @@
+#include "io/mat_file.hpp"
+
+#include "io/atomic_file.hpp"
+#include "io/recording_columns.hpp"
+#include "io/text_format.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <matio.h>
+#include <memory>
+#include <mutex>
+#include <sstream>
+
+namespace vgyro::io {
+namespace {
+
+constexpr std::string_view kColumnsSuffix = "_columns"; // "<variable>_columns" names
+constexpr const char* kFsVariable = "fs_hz";
+constexpr std::string_view kMat73Header = "MATLAB 7.3 MAT-file";
+constexpr std::size_t kMaxMatNameChars = 63; // MATLAB's namelengthmax
+
+// matio reports problems through a log callback (by default to stderr); keep the last
+// message so that errors can say why matio failed.
+thread_local std::string lastMatioMessage;
+
+void rememberMatioMessage(int /*level*/, char* message) {
+    lastMatioMessage = message ? message : "";
+}
+
+void routeMatioLog() {
+    static std::once_flag once;
+    std::call_once(once, [] { Mat_LogInitFunc("vgyro", rememberMatioMessage); });
+    lastMatioMessage.clear();
+}
+
+std::string matioReason() {
+    return lastMatioMessage.empty() ? std::string() : " (matio: " + lastMatioMessage + ")";
+}
+
+struct MatCloser {
+    void operator()(mat_t* mat) const { Mat_Close(mat); }
+};
+struct MatVarFreer {
+    void operator()(matvar_t* var) const { Mat_VarFree(var); }
+};
+using MatFile = std::unique_ptr<mat_t, MatCloser>;
+using MatVar = std::unique_ptr<matvar_t, MatVarFreer>;
+
+bool hasMat73Header(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::string header(kMat73Header.size(), '\0');
+    in.read(header.data(), static_cast<std::streamsize>(header.size()));
+    return in && header == kMat73Header;
+}
+
+MatFile openMatFile(const std::string& path) {
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error)) {
+        throw MatError(path, "", "no such file");
+    }
+    routeMatioLog();
+    MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
+    if (!mat) {
+        throw MatError(path, "",
+                       hasMat73Header(path)
+                           ? "a MATLAB v7.3 (HDF5) file, but matio was built without HDF5"
+                           : "not a MAT file (v4, v5, v7 or v7.3) that matio can read" +
+                                 matioReason());
+    }
+    return mat;
+}
+
+// Every top-level variable's header (no data), in file order.
+std::vector<MatVar> readVariableInfos(mat_t* mat) {
+    std::vector<MatVar> infos;
+    while (matvar_t* info = Mat_VarReadNextInfo(mat)) {
+        infos.emplace_back(info);
+    }
+    return infos;
+}
+
+std::size_t elementCount(const matvar_t& var) {
+    std::size_t count = 1;
+    for (int d = 0; d < var.rank; ++d) {
+        count *= var.dims[d];
+    }
+    return count;
+}
+
+std::string className(const matvar_t& var) {
+    if (var.isLogical) {
+        return "logical";
+    }
+    switch (var.class_type) {
+    case MAT_C_EMPTY:
+        return "empty";
+    case MAT_C_CELL:
+        return "cell";
+    case MAT_C_STRUCT:
+        return "struct";
+    case MAT_C_OBJECT:
+        return "object";
+    case MAT_C_CHAR:
+        return "char";
+    case MAT_C_SPARSE:
+        return "sparse";
+    case MAT_C_DOUBLE:
+        return "double";
+    case MAT_C_SINGLE:
+        return "single";
+    case MAT_C_INT8:
+        return "int8";
+    case MAT_C_UINT8:
+        return "uint8";
+    case MAT_C_INT16:
+        return "int16";
+    case MAT_C_UINT16:
+        return "uint16";
+    case MAT_C_INT32:
+        return "int32";
+    case MAT_C_UINT32:
+        return "uint32";
+    case MAT_C_INT64:
+        return "int64";
+    case MAT_C_UINT64:
+        return "uint64";
+    case MAT_C_FUNCTION:
+        return "function";
+    case MAT_C_OPAQUE:
+        return "opaque";
+    }
+    return "unknown";
+}
+
+bool isNumericClass(matio_classes type) {
+    return type >= MAT_C_DOUBLE && type <= MAT_C_UINT64;
+}
+
+bool isRealNumeric(const matvar_t& var) {
+    return isNumericClass(var.class_type) && !var.isComplex && !var.isLogical;
+}
+
+std::string describeClass(const matvar_t& var) {
+    return var.isComplex ? "complex " + className(var) : className(var);
+}
+
+std::string dimensionsText(const matvar_t& var) {
+    std::string text;
+    for (int d = 0; d < var.rank; ++d) {
+        text += (d ? " x " : "") + std::to_string(var.dims[d]);
+    }
+    return text;
+}
+
+bool isScalarStruct(const matvar_t& var) {
+    return var.class_type == MAT_C_STRUCT && elementCount(var) == 1;
+}
+
+// The field at a dotted path below var ("signals.values"), or nullptr. Only scalar structs
+// have fields a path can name.
+matvar_t* fieldAt(matvar_t* var, std::string_view path) {
+    std::size_t begin = 0;
+    while (var && begin <= path.size()) {
+        const std::size_t dot = std::min(path.find('.', begin), path.size());
+        if (!isScalarStruct(*var)) {
+            return nullptr;
+        }
+        const std::string field(path.substr(begin, dot - begin));
+        var = Mat_VarGetStructFieldByName(var, field.c_str(), 0);
+        begin = dot + 1;
+    }
+    return var;
+}
+
+void appendInfo(const matvar_t& var, const std::string& name, std::vector<MatVariableInfo>& out) {
+    out.push_back({name, describeClass(var),
+                   std::vector<std::size_t>(var.dims, var.dims + var.rank), isRealNumeric(var)});
+    if (!isScalarStruct(var)) {
+        return;
+    }
+    matvar_t* structVar = const_cast<matvar_t*>(&var); // matio's getters take non-const
+    char* const* fields = Mat_VarGetStructFieldnames(structVar);
+    for (unsigned f = 0; f < Mat_VarGetNumberOfFields(structVar); ++f) {
+        if (const matvar_t* field = Mat_VarGetStructFieldByName(structVar, fields[f], 0)) {
+            appendInfo(*field, name + "." + fields[f], out);
+        }
+    }
+}
+
+std::vector<MatVariableInfo> describeVariables(const std::vector<MatVar>& infos) {
+    std::vector<MatVariableInfo> list;
+    for (const MatVar& info : infos) {
+        appendInfo(*info, info->name, list);
+    }
+    return list;
+}
+
+// A Simulink "Structure With Time" (time, signals.values) or a timeseries-like struct
+// (Time, Data): the field paths of the time stamps and of the values.
+struct StructLayout {
+    std::string time;
+    std::string values;
+};
+
+std::optional<StructLayout> structLayout(matvar_t* var) {
+    for (const StructLayout& layout :
+         {StructLayout{"time", "signals.values"}, StructLayout{"Time", "Data"}}) {
+        if (fieldAt(var, layout.time) && fieldAt(var, layout.values)) {
+            return layout;
+        }
+    }
+    return std::nullopt;
+}
+
+bool isCandidate(matvar_t* var) {
+    const bool matrix =
+        isRealNumeric(*var) && var->rank == 2 && var->dims[0] >= 2 && var->dims[1] >= 2;
+    return matrix || structLayout(var).has_value();
+}
+
+std::string variableList(const std::vector<MatVariableInfo>& list) {
+    std::string text;
+    for (const MatVariableInfo& info : list) {
+        text += (text.empty() ? "" : ", ") + info.name + " (" + info.className + ")";
+    }
+    return text.empty() ? "none" : text;
+}
+
+std::string chooseVariable(const std::string& path, const std::vector<MatVar>& infos) {
+    std::vector<std::string> candidates;
+    for (const MatVar& info : infos) {
+        if (isCandidate(info.get())) {
+            candidates.emplace_back(info->name);
+        }
+    }
+    if (candidates.size() == 1) {
+        return candidates.front();
+    }
+    std::string names;
+    for (const std::string& name : candidates) {
+        names += (names.empty() ? "" : ", ") + name;
+    }
+    throw MatError(path, "",
+                   candidates.empty()
+                       ? "no numeric matrix with at least 2 rows and 2 columns (variables: " +
+                             variableList(describeVariables(infos)) + ")"
+                       : "several variables could be the recording: " + names + " (choose one)");
+}
+
+const MatVar* findInfo(const std::vector<MatVar>& infos, std::string_view name) {
+    const auto match = std::find_if(infos.begin(), infos.end(),
+                                    [&](const MatVar& info) { return info->name == name; });
+    return match == infos.end() ? nullptr : &*match;
+}
+
+template <typename T> void copyAsDouble(const matvar_t& var, Eigen::MatrixXd& out) {
+    const auto* data = static_cast<const T*>(var.data);
+    std::transform(data, data + out.size(), out.data(),
+                   [](T value) { return static_cast<double>(value); });
+}
+
+// The numbers of a real numeric 2-D variable as a rows x cols double matrix (MATLAB and
+// Eigen are both column-major).
+Eigen::MatrixXd numericMatrix(const std::string& path, const std::string& name,
+                              const matvar_t& var) {
+    if (!isRealNumeric(var) || var.class_type == MAT_C_SPARSE) {
+        throw MatError(path, name, "is " + describeClass(var) + ", expected a real numeric matrix");
+    }
+    if (var.rank != 2) {
+        throw MatError(path, name, "is " + dimensionsText(var) + ", expected a 2-D matrix");
+    }
+    Eigen::MatrixXd out(static_cast<Eigen::Index>(var.dims[0]),
+                        static_cast<Eigen::Index>(var.dims[1]));
+    if (out.size() > 0 &&
+        (!var.data || var.nbytes < elementCount(var) * static_cast<std::size_t>(var.data_size))) {
+        throw MatError(path, name, "has no readable data" + matioReason());
+    }
+    switch (var.data_type) {
+    case MAT_T_DOUBLE:
+        copyAsDouble<double>(var, out);
+        break;
+    case MAT_T_SINGLE:
+        copyAsDouble<float>(var, out);
+        break;
+    case MAT_T_INT8:
+        copyAsDouble<std::int8_t>(var, out);
+        break;
+    case MAT_T_UINT8:
+        copyAsDouble<std::uint8_t>(var, out);
+        break;
+    case MAT_T_INT16:
+        copyAsDouble<std::int16_t>(var, out);
+        break;
+    case MAT_T_UINT16:
+        copyAsDouble<std::uint16_t>(var, out);
+        break;
+    case MAT_T_INT32:
+        copyAsDouble<std::int32_t>(var, out);
+        break;
+    case MAT_T_UINT32:
+        copyAsDouble<std::uint32_t>(var, out);
+        break;
+    case MAT_T_INT64:
+        copyAsDouble<std::int64_t>(var, out);
+        break;
+    case MAT_T_UINT64:
+        copyAsDouble<std::uint64_t>(var, out);
+        break;
+    default:
+        throw MatError(path, name, "has an unsupported storage type");
+    }
+    return out;
+}
+
+// The text of a char row (8-bit or UTF-16 storage; non-ASCII characters become '?').
+std::optional<std::string> charText(const matvar_t& var) {
+    if (var.class_type != MAT_C_CHAR || !var.data) {
+        return std::nullopt;
+    }
+    const std::size_t count = elementCount(var);
+    std::string text(count, '?');
+    for (std::size_t i = 0; i < count; ++i) {
+        const unsigned code = var.data_size == 2 ? static_cast<const std::uint16_t*>(var.data)[i]
+                                                 : static_cast<const std::uint8_t*>(var.data)[i];
+        if (code < 128) {
+            text[i] = static_cast<char>(code);
+        }
+    }
+    return text;
+}
+
+MatVar readVariable(mat_t* mat, const std::string& path, const std::string& name) {
+    MatVar var(Mat_VarRead(mat, name.c_str()));
+    if (!var) {
+        throw MatError(path, name, "cannot be read" + matioReason());
+    }
+    return var;
+}
+
+// The signals of the recording, one sample per row, whatever the file's layout.
+struct SignalTable {
+    Eigen::MatrixXd samples;        // K x C
+    std::vector<std::string> names; // C names, or empty
+    bool firstColumnIsTime = false; // a struct's time field
+    bool samplesInRows = true;
+};
+
+bool samplesInRows(const std::string& path, const std::string& name, const Eigen::MatrixXd& m,
+                   MatOrientation orientation) {
+    if (orientation != MatOrientation::Auto) {
+        return orientation == MatOrientation::SamplesInRows;
+    }
+    if (m.rows() == m.cols()) {
+        throw MatError(path, name,
+                       "is a square " + std::to_string(m.rows()) + " x " +
+                           std::to_string(m.cols()) +
+                           " matrix: say whether the samples are in rows or in columns");
+    }
+    return m.rows() > m.cols();
+}
+
+SignalTable matrixTable(const std::string& path, const std::string& name, Eigen::MatrixXd m,
+                        MatOrientation orientation) {
+    SignalTable table;
+    table.samplesInRows = samplesInRows(path, name, m, orientation);
+    table.samples = table.samplesInRows ? std::move(m) : Eigen::MatrixXd(m.transpose());
+    return table;
+}
+
+SignalTable structTable(const std::string& path, const std::string& name, matvar_t* var,
+                        const StructLayout& layout, MatOrientation orientation) {
+    const std::string timeName = name + "." + layout.time;
+    const std::string valuesName = name + "." + layout.values;
+    const Eigen::MatrixXd timeS = numericMatrix(path, timeName, *fieldAt(var, layout.time));
+    const Eigen::MatrixXd values = numericMatrix(path, valuesName, *fieldAt(var, layout.values));
+    if (timeS.size() == 0) { // Simulink's "Structure" format: no time stamps
+        return matrixTable(path, valuesName, values, orientation);
+    }
+    if (timeS.rows() != 1 && timeS.cols() != 1) {
+        throw MatError(path, timeName,
+                       "is " + std::to_string(timeS.rows()) + " x " + std::to_string(timeS.cols()) +
+                           ", expected a vector");
+    }
+    SignalTable table;
+    table.samplesInRows = values.rows() == timeS.size();
+    if (!table.samplesInRows && values.cols() != timeS.size()) {
+        throw MatError(path, valuesName,
+                       "has no dimension of the " + std::to_string(timeS.size()) +
+                           " time stamps in " + timeName);
+    }
+    const Eigen::MatrixXd signals =
+        table.samplesInRows ? values : Eigen::MatrixXd(values.transpose());
+    table.samples.resize(signals.rows(), signals.cols() + 1);
+    table.samples << timeS.reshaped(), signals;
+    table.firstColumnIsTime = true;
+    return table;
+}
+
+std::vector<std::string> splitNames(const std::string& text) {
+    std::vector<std::string> names;
+    std::stringstream list(text);
+    std::string name;
+    while (std::getline(list, name, ',')) {
+        names.push_back(name);
+    }
+    return names;
+}
+
+// Column names from "<variable>_columns", when the file has that char row.
+std::vector<std::string> columnNames(mat_t* mat, const std::string& path,
+                                     const std::vector<MatVar>& infos, const std::string& name,
+                                     Eigen::Index columnCount) {
+    const std::string namesVariable = name + std::string(kColumnsSuffix);
+    if (!findInfo(infos, namesVariable)) {
+        return {};
+    }
+    const std::optional<std::string> text = charText(*readVariable(mat, path, namesVariable));
+    if (!text) {
+        throw MatError(path, namesVariable, "is not a char row of comma-separated column names");
+    }
+    std::vector<std::string> names = splitNames(*text);
+    if (static_cast<Eigen::Index>(names.size()) != columnCount) {
+        throw MatError(path, namesVariable,
+                       "names " + std::to_string(names.size()) + " columns, but '" + name +
+                           "' has " + std::to_string(columnCount));
+    }
+    return names;
+}
+
+std::optional<double> fileFsHz(mat_t* mat, const std::string& path,
+                               const std::vector<MatVar>& infos) {
+    if (!findInfo(infos, kFsVariable)) {
+        return std::nullopt;
+    }
+    const Eigen::MatrixXd fs =
+        numericMatrix(path, kFsVariable, *readVariable(mat, path, kFsVariable));
+    if (fs.size() != 1) {
+        throw MatError(path, kFsVariable, "expected a scalar sample rate [Hz]");
+    }
+    return fs(0, 0);
+}
+
+bool strictlyIncreasing(const Eigen::VectorXd& values) {
+    for (Eigen::Index k = 1; k < values.size(); ++k) {
+        if (!(values[k] > values[k - 1])) {
+            return false;
+        }
+    }
+    return values.size() >= 2;
+}
+
+struct ColumnSelection {
+    std::optional<std::size_t> time; // 0-based
+    std::optional<std::size_t> reference;
+    std::vector<std::size_t> gyros;
+};
+
+// Assigns the table's columns to time, reference and gyros, as ColumnResolver does for CSV.
+class ColumnPicker {
+public:
+    ColumnPicker(const SignalTable& table, const std::string& path, const std::string& name)
+        : table_(table)
+        , path_(path)
+        , name_(name)
+        , roles_(static_cast<std::size_t>(table.samples.cols())) {}
+
+    ColumnSelection pick(const MatReadOptions& options) {
+        ColumnSelection selection;
+        selection.time = time(options);
+        selection.reference = std::holds_alternative<DetectColumn>(options.referenceColumn)
+                                  ? detected(looksLikeReferenceColumn, "reference")
+                                  : given(options.referenceColumn, "reference");
+        for (const ColumnRef& ref : options.gyroColumns) {
+            selection.gyros.push_back(claim(find(ref), "gyro"));
+        }
+        for (std::size_t c = 0; options.gyroColumns.empty() && c < roles_.size(); ++c) {
+            if (roles_[c].empty()) {
+                selection.gyros.push_back(c);
+            }
+        }
+        return selection;
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& message) const {
+        throw MatError(path_, name_, message);
+    }
+
+    std::optional<std::size_t> time(const MatReadOptions& options) {
+        if (!std::holds_alternative<DetectColumn>(options.timeColumn)) {
+            return given(options.timeColumn, "time");
+        }
+        if (table_.firstColumnIsTime || options.simulinkLayout.value_or(false)) {
+            return claim(0, "time");
+        }
+        if (options.simulinkLayout || !table_.names.empty()) {
+            return options.simulinkLayout ? std::nullopt : detected(looksLikeTimeColumn, "time");
+        }
+        return firstColumnLooksLikeTime() ? std::optional<std::size_t>(claim(0, "time"))
+                                          : std::nullopt;
+    }
+
+    // Simulink's layout is obvious when column 1 increases strictly and no other does.
+    bool firstColumnLooksLikeTime() const {
+        if (!strictlyIncreasing(table_.samples.col(0))) {
+            return false;
+        }
+        for (Eigen::Index c = 1; c < table_.samples.cols(); ++c) {
+            if (strictlyIncreasing(table_.samples.col(c))) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    std::string describe(std::size_t column) const {
+        const std::string text = "column " + std::to_string(column + 1);
+        return table_.names.empty() ? text : text + " ('" + table_.names[column] + "')";
+    }
+
+    std::size_t find(const ColumnRef& ref) const {
+        if (!ref.isByName()) {
+            if (ref.index() > roles_.size()) {
+                fail(ref.describe() + " out of range (there are " + std::to_string(roles_.size()) +
+                     " columns)");
+            }
+            return ref.index() - 1;
+        }
+        const auto& names = table_.names;
+        const auto match = std::find(names.begin(), names.end(), ref.name());
+        if (match == names.end()) {
+            fail(names.empty() ? ref.describe() + " given by name, but the file names no columns"
+                               : "unknown column '" + ref.name() + "'");
+        }
+        return static_cast<std::size_t>(match - names.begin());
+    }
+
+    std::size_t claim(std::size_t column, const std::string& role) {
+        if (!roles_[column].empty()) {
+            fail(describe(column) + " is selected as " + roles_[column] + " and as " + role);
+        }
+        roles_[column] = role;
+        return column;
+    }
+
+    std::optional<std::size_t> given(const ColumnChoice& choice, const std::string& role) {
+        if (const auto* ref = std::get_if<ColumnRef>(&choice)) {
+            return claim(find(*ref), role);
+        }
+        return std::nullopt;
+    }
+
+    std::optional<std::size_t> detected(bool (*matches)(std::string_view),
+                                        const std::string& role) {
+        std::vector<std::size_t> candidates;
+        for (std::size_t c = 0; c < table_.names.size(); ++c) {
+            if (roles_[c].empty() && matches(table_.names[c])) {
+                candidates.push_back(c);
+            }
+        }
+        if (candidates.size() > 1) {
+            fail("several " + role + " columns: " + describe(candidates[0]) + " and " +
+                 describe(candidates[1]) + " (choose one in the options)");
+        }
+        return candidates.empty() ? std::nullopt
+                                  : std::optional<std::size_t>(claim(candidates[0], role));
+    }
+
+    const SignalTable& table_;
+    const std::string& path_;
+    const std::string& name_;
+    std::vector<std::string> roles_; // role of each column, empty when unused
+};
+
+void checkIncreasing(const std::string& path, const std::string& name, const Eigen::VectorXd& t) {
+    for (Eigen::Index k = 1; k < t.size(); ++k) {
+        if (!(t[k] > t[k - 1])) {
+            throw MatError(path, name,
+                           "time stamps not increasing: " + shortestNumberText(t[k]) + " s after " +
+                               shortestNumberText(t[k - 1]) + " s (sample " +
+                               std::to_string(k + 1) + ")");
+        }
+    }
+}
+
+std::vector<std::size_t> oneBased(const std::vector<std::size_t>& columns) {
+    std::vector<std::size_t> result;
+    for (const std::size_t c : columns) {
+        result.push_back(c + 1);
+    }
+    return result;
+}
+
+std::optional<std::size_t> oneBased(std::optional<std::size_t> column) {
+    return column ? std::optional<std::size_t>(*column + 1) : std::nullopt;
+}
+
+Recording assembleRecording(const SignalTable& table, const ColumnSelection& selection,
+                            const TimingFindings& timing) {
+    Recording recording;
+    recording.fsHz = timing.fsHz;
+    const Eigen::Index sampleCount = table.samples.rows();
+    recording.timeS =
+        selection.time
+            ? Eigen::VectorXd(table.samples.col(static_cast<Eigen::Index>(*selection.time)))
+            : Recording::uniformTimeS(sampleCount, timing.fsHz);
+    recording.ratesDps.resize(static_cast<Eigen::Index>(selection.gyros.size()), sampleCount);
+    for (std::size_t i = 0; i < selection.gyros.size(); ++i) {
+        const std::size_t column = selection.gyros[i];
+        recording.ratesDps.row(static_cast<Eigen::Index>(i)) =
+            table.samples.col(static_cast<Eigen::Index>(column)).transpose();
+        recording.channelNames.push_back(
+            channelNameFromColumn(table.names.empty() ? "" : table.names[column], i));
+    }
+    if (selection.reference) {
+        recording.referenceDps = table.samples.col(static_cast<Eigen::Index>(*selection.reference));
+    }
+    return recording;
+}
+
+SignalTable signalTable(mat_t* mat, const std::string& path, const std::vector<MatVar>& infos,
+                        const std::string& name, MatOrientation orientation) {
+    const std::string root = name.substr(0, name.find('.'));
+    if (!findInfo(infos, root)) {
+        throw MatError(path, name,
+                       "not found (variables: " + variableList(describeVariables(infos)) + ")");
+    }
+    MatVar rootVar = readVariable(mat, path, root);
+    matvar_t* var =
+        root == name ? rootVar.get() : fieldAt(rootVar.get(), name.substr(root.size() + 1));
+    if (!var) {
+        throw MatError(path, name, "not found in struct '" + root + "'");
+    }
+    if (const std::optional<StructLayout> layout = structLayout(var)) {
+        return structTable(path, name, var, *layout, orientation);
+    }
+    SignalTable table = matrixTable(path, name, numericMatrix(path, name, *var), orientation);
+    table.names = columnNames(mat, path, infos, name, table.samples.cols());
+    return table;
+}
+
+std::optional<double> givenFsHz(mat_t* mat, const std::string& path,
+                                const std::vector<MatVar>& infos, const MatReadOptions& options) {
+    const std::optional<double> fsHz = options.fsHz ? options.fsHz : fileFsHz(mat, path, infos);
+    if (fsHz && !(std::isfinite(*fsHz) && *fsHz > 0.0)) {
+        throw MatError(path, "", "sample rate must be > 0 Hz, got " + shortestNumberText(*fsHz));
+    }
+    return fsHz;
+}
+
+TimingFindings timingOf(const std::string& path, const std::string& name,
+                        const std::optional<Eigen::VectorXd>& timeS, std::optional<double> fsHz) {
+    if (!timeS) {
+        if (!fsHz) {
+            throw MatError(path, name, "no time column and no sample rate given (use fs)");
+        }
+        return TimingFindings{*fsHz};
+    }
+    checkIncreasing(path, name, *timeS);
+    try {
+        return analyseTiming(*timeS, fsHz);
+    } catch (const TimingError& error) {
+        throw MatError(path, name, error.what());
+    }
+}
+
+MatReport reportOf(const std::string& name, const SignalTable& table,
+                   const ColumnSelection& selection, const TimingFindings& timing) {
+    MatReport report;
+    report.variable = name;
+    report.samplesInRows = table.samplesInRows;
+    report.columnNames = table.names;
+    report.timeColumn = oneBased(selection.time);
+    report.referenceColumn = oneBased(selection.reference);
+    report.gyroColumns = oneBased(selection.gyros);
+    report.fsHz = timing.fsHz;
+    report.fsEstimated = timing.fsEstimated;
+    report.timeGaps = timing.gaps;
+    report.maxTimeJitterS = timing.maxJitterS;
+    return report;
+}
+
+void checkVariableName(const std::string& name) {
+    const bool valid = !name.empty() && std::isalpha(static_cast<unsigned char>(name[0])) &&
+                       std::all_of(name.begin(), name.end(), [](char c) {
+                           return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+                       });
+    if (!valid || name.size() + kColumnsSuffix.size() > kMaxMatNameChars || name == kFsVariable) {
+        throw std::invalid_argument("MAT variable name '" + name +
+                                    "': expected a MATLAB name (a letter, then letters, digits "
+                                    "or '_'), at most " +
+                                    std::to_string(kMaxMatNameChars - kColumnsSuffix.size()) +
+                                    " characters, not '" + kFsVariable + "'");
+    }
+}
+
+Eigen::MatrixXd sampleRows(const Recording& recording, Eigen::Index columnCount) {
+    const Eigen::Index gyros = recording.ratesDps.rows();
+    Eigen::MatrixXd samples(recording.sampleCount(), columnCount);
+    samples.col(0) = recording.timeS;
+    samples.middleCols(1, gyros) = recording.ratesDps.transpose();
+    if (recording.referenceDps) {
+        samples.col(gyros + 1) = *recording.referenceDps;
+    }
+    return samples;
+}
+
+void writeVariable(mat_t* mat, const std::string& path, const std::string& name,
+                   matio_classes classType, matio_types dataType, std::size_t rows,
+                   std::size_t cols, const void* data, matio_compression compression) {
+    std::size_t dims[2] = {rows, cols};
+    // MAT_F_DONT_COPY_DATA: matio only reads the buffer, so dropping const is safe.
+    const MatVar var(Mat_VarCreate(name.c_str(), classType, dataType, 2, dims,
+                                   const_cast<void*>(data), MAT_F_DONT_COPY_DATA));
+    if (!var || Mat_VarWrite(mat, var.get(), compression) != 0) {
+        throw MatError(path, name, "cannot be written" + matioReason());
+    }
+}
+
+} // namespace
+
+MatError::MatError(std::string file, std::string variable, const std::string& message)
+    : std::runtime_error(file + ": " + (variable.empty() ? "" : "variable '" + variable + "' ") +
+                         message)
+    , file_(std::move(file))
+    , variable_(std::move(variable)) {}
+
+std::vector<MatVariableInfo> listMatVariables(const std::string& path) {
+    const MatFile mat = openMatFile(path);
+    return describeVariables(readVariableInfos(mat.get()));
+}
+
+MatReadResult readMatFile(const std::string& path, const MatReadOptions& options) {
+    const MatFile mat = openMatFile(path);
+    const std::vector<MatVar> infos = readVariableInfos(mat.get());
+    const std::string name = options.variable ? *options.variable : chooseVariable(path, infos);
+    const std::optional<double> fsHz = givenFsHz(mat.get(), path, infos, options);
+    const SignalTable table = signalTable(mat.get(), path, infos, name, options.orientation);
+    const ColumnSelection selection = ColumnPicker(table, path, name).pick(options);
+    const std::optional<Eigen::VectorXd> timeS =
+        selection.time ? std::optional<Eigen::VectorXd>(
+                             table.samples.col(static_cast<Eigen::Index>(*selection.time)))
+                       : std::nullopt;
+    const TimingFindings timing = timingOf(path, name, timeS, fsHz);
+
+    MatReadResult result{assembleRecording(table, selection, timing),
+                         reportOf(name, table, selection, timing)};
+    result.recording.provenance = "mat:" + path + ":" + name;
+    try {
+        result.recording.validate();
+    } catch (const std::invalid_argument& error) {
+        throw MatError(path, name, error.what());
+    }
+    return result;
+}
+
+void writeMatFile(const std::string& path, const Recording& recording,
+                  const MatWriteOptions& options) {
+    recording.validate();
+    checkVariableName(options.variable);
+    const std::vector<std::string> names = recordingColumnNames(recording);
+    const Eigen::MatrixXd samples = sampleRows(recording, static_cast<Eigen::Index>(names.size()));
+    std::string namesText;
+    for (const std::string& name : names) {
+        namesText += (namesText.empty() ? "" : ",") + name;
+    }
+    const matio_compression compression =
+        options.version == MatVersion::V7Compressed ? MAT_COMPRESSION_ZLIB : MAT_COMPRESSION_NONE;
+
+    // matio writes by path: it writes the temporary file, which commit() then renames.
+    AtomicFileWriter file(path);
+    routeMatioLog();
+    MatFile mat(Mat_CreateVer(file.temporaryPath().c_str(), nullptr, MAT_FT_MAT5));
+    if (!mat) {
+        throw MatError(file.temporaryPath(), "", "cannot create a MAT file" + matioReason());
+    }
+    writeVariable(mat.get(), path, options.variable, MAT_C_DOUBLE, MAT_T_DOUBLE,
+                  static_cast<std::size_t>(samples.rows()),
+                  static_cast<std::size_t>(samples.cols()), samples.data(), compression);
+    writeVariable(mat.get(), path, options.variable + std::string(kColumnsSuffix), MAT_C_CHAR,
+                  MAT_T_UINT8, 1, namesText.size(), namesText.data(), compression);
+    writeVariable(mat.get(), path, kFsVariable, MAT_C_DOUBLE, MAT_T_DOUBLE, 1, 1, &recording.fsHz,
+                  compression);
+    if (Mat_Close(mat.release()) != 0) {
+        throw MatError(file.temporaryPath(), "", "cannot finish the MAT file" + matioReason());
+    }
+    file.commit();
+}
+
+} // namespace vgyro::io

@@ -1,0 +1,358 @@
+#include "analysis/allan.hpp"
+#include "analysis/noise_fit.hpp"
+#include "model/units.hpp"
+#include "sim/array_simulator.hpp"
+#include "sim/normal_generator.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vgyro {
+namespace {
+
+// White rate noise of density sigma_n [(deg/s)/sqrt(Hz)]: per-sample std sigma_n sqrt(fs).
+Eigen::VectorXd whiteRates(Eigen::Index n, double fsHz, double arwDpsPerSqrtHz,
+                           std::uint64_t seed) {
+    NormalGenerator normal(seed);
+    Eigen::VectorXd rates(n);
+    for (double& r : rates) {
+        r = arwDpsPerSqrtHz * std::sqrt(fsHz) * normal.next();
+    }
+    return rates;
+}
+
+// A rate random walk of density K [(deg/s)/sqrt(s)]: increments of std K sqrt(T).
+Eigen::VectorXd randomWalkRates(Eigen::Index n, double fsHz, double rrwDpsPerSqrtS,
+                                std::uint64_t seed) {
+    NormalGenerator normal(seed);
+    Eigen::VectorXd rates(n);
+    double rate = 0.0;
+    for (double& r : rates) {
+        r = rate;
+        rate += rrwDpsPerSqrtS * std::sqrt(1.0 / fsHz) * normal.next();
+    }
+    return rates;
+}
+
+// IEEE 952 textbook overlapping AVAR from cluster means ybar_j = mean(y_j .. y_{j+m-1}):
+// 1 / (2 (n - 2m + 1)) sum_j (ybar_{j+m} - ybar_j)^2, as a double loop.
+double textbookOverlappingAvar(const Eigen::VectorXd& y, long long m) {
+    const auto n = static_cast<long long>(y.size());
+    double sum = 0.0;
+    for (long long j = 0; j + 2 * m <= n; ++j) {
+        double first = 0.0;
+        double second = 0.0;
+        for (long long i = 0; i < m; ++i) {
+            first += y(j + i);
+            second += y(j + m + i);
+        }
+        const double d = (second - first) / static_cast<double>(m);
+        sum += d * d;
+    }
+    return sum / (2.0 * static_cast<double>(n - 2 * m + 1));
+}
+
+// Non-overlapping: M = floor(n / m) disjoint cluster means, (M - 1) differences.
+double textbookNonOverlappingAvar(const Eigen::VectorXd& y, long long m) {
+    const long long clusters = static_cast<long long>(y.size()) / m;
+    std::vector<double> means;
+    for (long long c = 0; c < clusters; ++c) {
+        double sum = 0.0;
+        for (long long i = 0; i < m; ++i) {
+            sum += y(c * m + i);
+        }
+        means.push_back(sum / static_cast<double>(m));
+    }
+    double sum = 0.0;
+    for (std::size_t c = 0; c + 1 < means.size(); ++c) {
+        sum += (means[c + 1] - means[c]) * (means[c + 1] - means[c]);
+    }
+    return sum / (2.0 * static_cast<double>(clusters - 1));
+}
+
+AllanCurve theoreticalCurve(const std::vector<double>& tausS, double arw, double rrw) {
+    AllanCurve curve;
+    for (const double tau : tausS) {
+        curve.tauS.push_back(tau);
+        curve.adevDps.push_back(std::sqrt(arw * arw / tau + rrw * rrw * tau / 3.0));
+    }
+    return curve;
+}
+
+std::vector<double> logTaus(double first, double last, int count) {
+    std::vector<double> taus;
+    for (int i = 0; i < count; ++i) {
+        taus.push_back(first * std::pow(last / first, i / static_cast<double>(count - 1)));
+    }
+    return taus;
+}
+
+template <typename Fn> void expectInvalidArgumentMentioning(Fn&& fn, const std::string& text) {
+    try {
+        fn();
+        FAIL() << "expected std::invalid_argument mentioning '" << text << "'";
+    } catch (const std::invalid_argument& error) {
+        EXPECT_NE(std::string(error.what()).find(text), std::string::npos) << error.what();
+    }
+}
+
+TEST(AllanDeviation, PrefixSumEqualsTextbookDoubleLoop) {
+    const Eigen::VectorXd y = (whiteRates(301, 10.0, 0.1, 11).array() + 25.0).matrix();
+    AllanOptions every;
+    for (long long m = 1; m <= maxClusterSize(301); ++m) {
+        every.clusterSizes.push_back(m);
+    }
+    const AllanCurve curve = overlappingAllanDeviation(y, 10.0, every);
+    ASSERT_EQ(curve.clusterSize.size(), 150U);
+    for (std::size_t i = 0; i < curve.clusterSize.size(); ++i) {
+        const double expected = std::sqrt(textbookOverlappingAvar(y, curve.clusterSize[i]));
+        EXPECT_NEAR(curve.adevDps[i], expected, 1e-12 * expected) << "m = " << curve.clusterSize[i];
+        EXPECT_DOUBLE_EQ(curve.tauS[i], static_cast<double>(curve.clusterSize[i]) / 10.0);
+    }
+}
+
+TEST(AllanDeviation, NonOverlappingEqualsHandLoop) {
+    const Eigen::VectorXd y = whiteRates(257, 4.0, 0.3, 12) + randomWalkRates(257, 4.0, 0.05, 13);
+    AllanOptions options;
+    options.pointsPerDecade = 20;
+    const AllanCurve curve = nonOverlappingAllanDeviation(y, 4.0, options);
+    ASSERT_GT(curve.clusterSize.size(), 10U);
+    for (std::size_t i = 0; i < curve.clusterSize.size(); ++i) {
+        const long long m = curve.clusterSize[i];
+        const double expected = std::sqrt(textbookNonOverlappingAvar(y, m));
+        EXPECT_NEAR(curve.adevDps[i], expected, 1e-12 * expected) << "m = " << m;
+        EXPECT_DOUBLE_EQ(curve.edf[i], static_cast<double>(257 / m - 1));
+    }
+}
+
+TEST(AllanDeviation, LogSpacedClusterSizesAreRoundedPowersOfTen) {
+    const std::vector<long long> expected = {1,  2,  3,  4,  5,  6,   8,   10,  13,  16,  20,  25,
+                                             32, 40, 50, 63, 79, 100, 126, 158, 200, 251, 316, 398};
+    EXPECT_EQ(allanClusterSizes(1001, 1.0, {}), expected); // max m = 500
+}
+
+TEST(AllanDeviation, ExplicitTausBecomeRoundedClusterSizes) {
+    AllanOptions options;
+    options.tausS = {1.0, 0.1, 0.26, 1.0};
+    EXPECT_EQ(allanClusterSizes(101, 10.0, options), (std::vector<long long>{1, 3, 10}));
+    options.tausS = {5.1}; // m = 51 > (101 - 1) / 2
+    expectInvalidArgumentMentioning([&] { allanClusterSizes(101, 10.0, options); }, "tau = 5.1");
+    options.tausS = {0.01}; // m = 0
+    EXPECT_THROW(allanClusterSizes(101, 10.0, options), std::invalid_argument);
+    options.tausS.clear();
+    options.clusterSizes = {0};
+    expectInvalidArgumentMentioning([&] { allanClusterSizes(101, 10.0, options); },
+                                    "cluster size 0");
+}
+
+TEST(AllanDeviation, ShortOrConstantRecordsGiveClearErrors) {
+    expectInvalidArgumentMentioning(
+        [] { overlappingAllanDeviation(Eigen::Vector2d(1.0, 2.0), 10.0); },
+        "recording too short for an Allan deviation (need at least 3 samples");
+    expectInvalidArgumentMentioning(
+        [] { overlappingAllanDeviation(Eigen::VectorXd::Constant(1000, 3.5), 10.0); }, "constant");
+    Eigen::VectorXd withNaN = Eigen::VectorXd::LinSpaced(10, 0.0, 1.0);
+    withNaN(4) = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(overlappingAllanDeviation(withNaN, 10.0), std::invalid_argument);
+    EXPECT_THROW(overlappingAllanDeviation(Eigen::VectorXd::LinSpaced(10, 0.0, 1.0), 0.0),
+                 std::invalid_argument);
+}
+
+TEST(AllanDeviation, WhiteNoiseHasSlopeMinusHalfAndGivesItsArw) {
+    const double fsHz = 100.0;
+    const double arwDpsPerSqrtHz = units::arwToDpsPerSqrtHz(6.2);
+    const AllanCurve curve =
+        overlappingAllanDeviation(whiteRates(200000, fsHz, arwDpsPerSqrtHz, 1), fsHz);
+    // Theory: AVAR = sigma_n^2 / tau for sampled white rate noise.
+    for (std::size_t i = 0; i < curve.tauS.size() && curve.tauS[i] <= 10.0; ++i) {
+        EXPECT_NEAR(curve.adevDps[i] * std::sqrt(curve.tauS[i]) / arwDpsPerSqrtHz, 1.0, 0.03)
+            << "tau = " << curve.tauS[i];
+    }
+    // Free least-squares slope of log ADEV against log tau over 0.01 .. 10 s.
+    double sx = 0.0, sy = 0.0, sxx = 0.0, sxy = 0.0, count = 0.0;
+    for (std::size_t i = 0; i < curve.tauS.size() && curve.tauS[i] <= 10.0; ++i) {
+        const double x = std::log(curve.tauS[i]);
+        const double y = std::log(curve.adevDps[i]);
+        sx += x;
+        sy += y;
+        sxx += x * x;
+        sxy += x * y;
+        count += 1.0;
+    }
+    EXPECT_NEAR((count * sxy - sx * sy) / (count * sxx - sx * sx), -0.5, 0.01);
+    const NoiseFit fit = fitNoise(curve);
+    ASSERT_TRUE(fit.arw);
+    EXPECT_NEAR(fit.arw->arwDegPerSqrtHour, 6.2, 0.03 * 6.2);
+    EXPECT_NEAR(fit.arw->arwDpsPerSqrtHz, arwDpsPerSqrtHz, 0.03 * arwDpsPerSqrtHz);
+    EXPECT_LE(fit.arw->region.minTauS, 0.01 + 1e-12);
+    EXPECT_GE(fit.arw->region.maxTauS, 10.0);
+}
+
+TEST(AllanDeviation, RateRandomWalkHasSlopePlusHalfAndGivesItsRrw) {
+    const double fsHz = 10.0;
+    const double rrwDpsPerSqrtS = units::rrwToDpsPerSqrtS(100.0);
+    const AllanCurve curve =
+        overlappingAllanDeviation(randomWalkRates(200000, fsHz, rrwDpsPerSqrtS, 2), fsHz);
+    // Theory: AVAR = K^2 tau / 3 (continuous; the sampled walk adds 1 / (2 m^2)).
+    for (std::size_t i = 0; i < curve.tauS.size() && curve.tauS[i] <= 100.0; ++i) {
+        const double theory = rrwDpsPerSqrtS * std::sqrt(curve.tauS[i] / 3.0);
+        EXPECT_NEAR(curve.adevDps[i] / theory, 1.0, 0.25) << "tau = " << curve.tauS[i];
+    }
+    const NoiseFit fit = fitNoise(curve);
+    ASSERT_TRUE(fit.rrw);
+    EXPECT_NEAR(fit.rrw->rrwDegPerHourPerSqrtHour, 100.0, 10.0);
+    EXPECT_NEAR(fit.rrw->rrwDpsPerSqrtS, rrwDpsPerSqrtS, 0.1 * rrwDpsPerSqrtS);
+    EXPECT_FALSE(fit.arw); // no -1/2 region in a pure random walk
+}
+
+TEST(AllanDeviation, SimulatedArrayGivesBothArwAndRrw) {
+    // Crossover N sqrt(3) / K = 3.1 s: white region below ~0.3 s, random walk above ~30 s.
+    const double arw = 0.5;
+    const double rrw = 1000.0;
+    const GyroArrayModel array = GyroArrayModel::identical(2, 20.0, arw, rrw);
+    const Recording recording = simulateArray({array, RateProfile::constant(10.0), 20000.0, 3, {}});
+    const std::vector<ChannelAllanCurve> curves = recordingAllanCurves(recording);
+    ASSERT_EQ(curves.size(), 3U);
+    EXPECT_EQ(curves[2].label, "mean of gyros");
+    for (std::size_t c = 0; c < 2; ++c) {
+        const NoiseFit fit = fitNoise(curves[c].curve);
+        ASSERT_TRUE(fit.arw && fit.rrw) << curves[c].label;
+        EXPECT_NEAR(fit.arw->arwDegPerSqrtHour, arw, 0.05 * arw) << curves[c].label;
+        EXPECT_NEAR(fit.rrw->rrwDegPerHourPerSqrtHour, rrw, 0.2 * rrw) << curves[c].label;
+        // Theory: slope 0.5 (r - 1) / (r + 1), r = (tau / 3.1 s)^2, is within the default
+        // 0.15 of -1/2 up to tau = 1.3 s and of +1/2 from 7.4 s; one grid step (x1.26) slack.
+        EXPECT_LT(fit.arw->region.maxTauS, 1.3 * 1.26);
+        EXPECT_GT(fit.rrw->region.minTauS, 7.4 / 1.26);
+    }
+    // The plain mean of 2 independent gyros: both densities / sqrt(2).
+    const NoiseFit mean = fitNoise(curves[2].curve);
+    ASSERT_TRUE(mean.arw);
+    EXPECT_NEAR(mean.arw->arwDegPerSqrtHour, arw / std::sqrt(2.0), 0.05 * arw / std::sqrt(2.0));
+}
+
+TEST(NoiseFit, TheoreticalCurveGivesItsTermsAndBiasInstability) {
+    const double arw = 0.02;
+    const double rrw = 0.002;
+    const NoiseFit fit = fitNoise(theoreticalCurve(logTaus(1e-3, 1e6, 91), arw, rrw));
+    ASSERT_TRUE(fit.arw && fit.rrw && fit.biasInstability);
+    EXPECT_NEAR(fit.arw->arwDpsPerSqrtHz, arw, 0.02 * arw);
+    EXPECT_NEAR(fit.rrw->rrwDpsPerSqrtS, rrw, 0.02 * rrw);
+    // Minimum of sqrt(N^2 / tau + K^2 tau / 3) at tau = sqrt(3) N / K, value sqrt(2 N K / sqrt 3).
+    const double minimumDps = std::sqrt(2.0 * arw * rrw / std::sqrt(3.0));
+    // On a 10-per-decade grid tau is within x10^0.05 of the minimum: at most 0.33 % above it.
+    EXPECT_NEAR(fit.biasInstability->biasInstabilityDps, minimumDps / 0.664,
+                4e-3 * minimumDps / 0.664);
+    EXPECT_NEAR(fit.biasInstability->biasInstabilityDegPerHour,
+                3600.0 * fit.biasInstability->biasInstabilityDps, 1e-9);
+    EXPECT_NEAR(fit.biasInstability->tauAtMinimumS, std::sqrt(3.0) * arw / rrw,
+                0.15 * std::sqrt(3.0) * arw / rrw);
+}
+
+TEST(NoiseFit, CallerRegionsOverrideTheSearch) {
+    // A pure -1/2 line: any region reads back N exactly; the +1/2 line forced on it reads
+    // sigma(3 s) of a +1/2 line through the points, i.e. N / sqrt(tau) * sqrt(3 / tau) at tau.
+    const double arw = 0.1;
+    const AllanCurve curve = theoreticalCurve(logTaus(0.1, 100.0, 31), arw, 0.0);
+    NoiseFitOptions options;
+    options.arwRegion = TauBounds{0.99, 10.01};
+    options.rrwRegion = TauBounds{9.99, 10.01};
+    const NoiseFit fit = fitNoise(curve, options);
+    ASSERT_TRUE(fit.arw && fit.rrw);
+    EXPECT_NEAR(fit.arw->arwDpsPerSqrtHz, arw, 1e-12);
+    EXPECT_NEAR(fit.arw->region.minTauS, 1.0, 1e-9);
+    EXPECT_NEAR(fit.arw->region.maxTauS, 10.0, 1e-9);
+    EXPECT_EQ(fit.arw->region.pointCount, 11U);
+    EXPECT_NEAR(fit.rrw->rrwDpsPerSqrtS, arw / std::sqrt(10.0) * std::sqrt(3.0 / 10.0), 1e-12);
+    EXPECT_FALSE(fit.biasInstability); // monotonic: no interior minimum
+    options.rrwRegion = TauBounds{200.0, 300.0};
+    expectInvalidArgumentMentioning([&] { fitNoise(curve, options); }, "no curve point");
+}
+
+TEST(NoiseFit, ZeroAdevIsRejectedNotLogged) {
+    AllanCurve curve = theoreticalCurve({1.0, 2.0, 4.0}, 0.1, 0.0);
+    curve.adevDps[1] = 0.0;
+    expectInvalidArgumentMentioning([&] { fitNoise(curve); }, "ADEV at point 2 is 0");
+}
+
+TEST(AllanConfidence, ChiSquareQuantileMatchesClosedForms) {
+    // dof 2 is the exponential distribution with mean 2: x_p = -2 ln(1 - p).
+    for (const double p : {0.01, 0.1587, 0.5, 0.8413, 0.99}) {
+        EXPECT_NEAR(chiSquareQuantile(p, 2.0), -2.0 * std::log(1.0 - p), 1e-10);
+    }
+    // dof 1: x_p = z^2 with P(|Z| < z) = p; P(|Z| < 1) = 0.682689492137086.
+    EXPECT_NEAR(chiSquareQuantile(0.682689492137086, 1.0), 1.0, 1e-9);
+    // Large dof: Wilson-Hilferty is accurate to ~1e-4 relative here.
+    const double dof = 1000.0;
+    const double wilsonHilferty =
+        dof * std::pow(1.0 - 2.0 / (9.0 * dof) + std::sqrt(2.0 / (9.0 * dof)), 3.0);
+    EXPECT_NEAR(chiSquareQuantile(0.841344746068543, dof), wilsonHilferty, 1e-3 * dof);
+    EXPECT_THROW(chiSquareQuantile(0.0, 3.0), std::invalid_argument);
+    EXPECT_THROW(chiSquareQuantile(0.5, 0.0), std::invalid_argument);
+}
+
+TEST(AllanConfidence, EdfFollowsSp1065Table5) {
+    // N = n + 1 = 1001 phase points, m = 10.
+    const double whiteFm = (3.0 * 1000.0 / 20.0 - 2.0 * 999.0 / 1001.0) * 400.0 / 405.0;
+    EXPECT_NEAR(overlappingAllanEdf(1000, 10, AllanConfidenceNoise::WhiteFm), whiteFm, 1e-9);
+    const double rwFm = 999.0 / 10.0 * (1000.0 * 1000.0 - 30.0 * 1000.0 + 400.0) / (998.0 * 998.0);
+    EXPECT_NEAR(overlappingAllanEdf(1000, 10, AllanConfidenceNoise::RandomWalkFm), rwFm, 1e-9);
+    EXPECT_THROW(overlappingAllanEdf(1000, 500, AllanConfidenceNoise::WhiteFm),
+                 std::invalid_argument);
+}
+
+TEST(AllanConfidence, BoundsBracketTheEstimateAndShrinkWithLength) {
+    AllanOptions options;
+    options.clusterSizes = {1, 10, 100};
+    const AllanCurve shortCurve =
+        overlappingAllanDeviation(whiteRates(2000, 10.0, 0.1, 5), 10.0, options);
+    const AllanCurve longCurve =
+        overlappingAllanDeviation(whiteRates(20000, 10.0, 0.1, 5), 10.0, options);
+    for (std::size_t i = 0; i < 3; ++i) {
+        for (const AllanCurve* c : {&shortCurve, &longCurve}) {
+            EXPECT_LT(c->lowerDps[i], c->adevDps[i]);
+            EXPECT_GT(c->upperDps[i], c->adevDps[i]);
+        }
+        EXPECT_GT(longCurve.edf[i], 9.0 * shortCurve.edf[i]);
+        EXPECT_LT(longCurve.upperDps[i] / longCurve.lowerDps[i],
+                  shortCurve.upperDps[i] / shortCurve.lowerDps[i]);
+    }
+    // With many degrees of freedom the 1-sigma half-width is about 1 / sqrt(2 edf).
+    const double relativeHalfWidth =
+        0.5 * (longCurve.upperDps[0] - longCurve.lowerDps[0]) / longCurve.adevDps[0];
+    EXPECT_NEAR(relativeHalfWidth, 1.0 / std::sqrt(2.0 * longCurve.edf[0]),
+                0.05 / std::sqrt(2.0 * longCurve.edf[0]));
+}
+
+TEST(ArwCorrelation, CorrelatedArrayGivesItsCorrelationBack) {
+    const int gyros = 4;
+    Eigen::MatrixXd rho = Eigen::MatrixXd::Constant(gyros, gyros, 0.5);
+    rho.diagonal().setOnes();
+    std::vector<GyroNoise> noise(static_cast<std::size_t>(gyros),
+                                 {units::arwToDpsPerSqrtHz(6.2), units::rrwToDpsPerSqrtS(600.0)});
+    const GyroArrayModel array(noise, 50.0, rho);
+    const Recording recording = simulateArray({array, RateProfile::constant(0.0), 2000.0, 9, {}});
+    const Eigen::MatrixXd estimate = arwCorrelation(recording);
+    // Sample correlation std ~ (1 - rho^2) / sqrt(n) = 0.0024 at n = 100000.
+    EXPECT_LT((estimate - rho).cwiseAbs().maxCoeff(), 0.015);
+    EXPECT_EQ(estimate, estimate.transpose());
+}
+
+TEST(ArwCorrelation, IdenticalChannelsAreNotPositiveDefinite) {
+    Recording recording;
+    recording.fsHz = 10.0;
+    const Eigen::VectorXd y = whiteRates(100, 10.0, 0.1, 8);
+    recording.ratesDps.resize(2, 100);
+    recording.ratesDps.row(0) = y.transpose();
+    recording.ratesDps.row(1) = y.transpose();
+    recording.timeS = Recording::uniformTimeS(100, 10.0);
+    expectInvalidArgumentMentioning([&] { arwCorrelation(recording); }, "positive definite");
+    recording.ratesDps.row(1).setConstant(2.0);
+    expectInvalidArgumentMentioning([&] { arwCorrelation(recording); }, "channel 2");
+}
+
+} // namespace
+} // namespace vgyro
