@@ -127,8 +127,7 @@ private:
         const double s = a(j) + r;
         const StateVector k = a * (1.0 / s); // one division, not one per state
         x_ += k * (z - x_(j));
-        const StateVector u = 0.5 * s * k - a;
-        p_.noalias() += k * u.transpose() + u * k.transpose();
+        addSymmetricRank2(k, 0.5 * s * k - a);
     }
 
     // The same update for a prior covariance P + q e_j e_j^T, q the rate increment variance
@@ -148,8 +147,17 @@ private:
         m(j) += s0 * sInverse;
         m *= std::sqrt(q); // q m m^T as (sqrt(q) m)(sqrt(q) m)^T: exactly symmetric
         x_ += k * (z - x_(j));
-        const StateVector u = 0.5 * s0 * k - alpha;
-        p_.noalias() += k * u.transpose() + u * k.transpose() + m * m.transpose();
+        addSymmetricRank2(k, 0.5 * s0 * k - alpha);
+        for (Eigen::Index c = 0; c < stateCount(); ++c) {
+            p_.col(c) += m(c) * m;
+        }
+    }
+
+    // P += k u^T + u k^T, column by column (vectorised, no temporary matrices).
+    void addSymmetricRank2(const StateVector& k, const StateVector& u) {
+        for (Eigen::Index c = 0; c < stateCount(); ++c) {
+            p_.col(c) += u(c) * k + k(c) * u;
+        }
     }
 
     // K = P H^T R^-1 with H = [I_M 0].
