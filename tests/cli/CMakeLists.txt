@@ -66,3 +66,9 @@ vgyro_cli_error_test(mat_bad_variable "sim.mat: variable 'gyros' not found \\(va
                      fuse sim.mat --mat-var gyros --arw 1 --rrw 1)
 set_tests_properties(cli.fuse_mat cli.convert_mat_to_csv cli.mat_bad_variable
                      cli.mat_bad_variable.exit_code PROPERTIES FIXTURES_REQUIRED sim_mat)
+
+# The paper's Table 2: from a zero start without initial uncertainty, q_omega = 10 keeps
+# only the DC gain sigma_omega^2 / (sigma_omega^2 + sigma_b^2 / N) = 6/7 of 25 deg/s.
+vgyro_cli_test(paper_table2_attenuation "\ndirect +10 +21\\.[34]"
+               sweep "${PROJECT_SOURCE_DIR}/sample-data/table2-constant.csv" --q 1e8,10
+               --init zero --p0-bias 1e-9 --p0-rate 1e-9)
