@@ -170,48 +170,36 @@ class ColumnResolver {
 public:
     ColumnResolver(const FileLayout& layout, const std::string& source)
         : layout_(layout)
-        , source_(source)
-        , roles_(layout.fieldCount) {}
+        , roles_(layout.names, layout.fieldCount,
+                 [&source, line = layout.layoutLine](const std::string& message) {
+                     throw CsvError(source, line, 0, message);
+                 }) {}
 
     ColumnSelection resolve(const CsvReadOptions& options) {
+        const auto byRef = [this](const ColumnRef& ref) { return find(ref); };
         ColumnSelection selection;
-        selection.time = claimGiven(options.timeColumn, "time");
-        selection.reference = claimGiven(options.referenceColumn, "reference");
+        selection.time = roles_.claimGiven(options.timeColumn, "time", byRef);
+        selection.reference = roles_.claimGiven(options.referenceColumn, "reference", byRef);
         for (const ColumnRef& ref : options.gyroColumns) {
-            selection.gyros.push_back(claim(find(ref), "gyro"));
+            selection.gyros.push_back(roles_.claim(byRef(ref), "gyro"));
         }
         if (std::holds_alternative<DetectColumn>(options.timeColumn)) {
-            selection.time = claimDetected(looksLikeTimeColumn, "time");
+            selection.time = roles_.claimDetected(looksLikeTimeColumn, "time");
         }
         if (std::holds_alternative<DetectColumn>(options.referenceColumn)) {
-            selection.reference = claimDetected(looksLikeReferenceColumn, "reference");
+            selection.reference = roles_.claimDetected(looksLikeReferenceColumn, "reference");
         }
         if (options.gyroColumns.empty()) {
-            for (std::size_t c = 0; c < roles_.size(); ++c) {
-                if (roles_[c].empty()) {
-                    selection.gyros.push_back(c);
-                }
-            }
+            selection.gyros = roles_.unclaimed();
         }
         if (selection.gyros.size() < 2) {
-            fail("at least 2 gyro columns needed, found " + std::to_string(selection.gyros.size()));
+            roles_.fail("at least 2 gyro columns needed, found " +
+                        std::to_string(selection.gyros.size()));
         }
         return selection;
     }
 
 private:
-    [[noreturn]] void fail(const std::string& message) const {
-        throw CsvError(source_, layout_.layoutLine, 0, message);
-    }
-
-    std::string describe(std::size_t column) const {
-        std::string text = "column " + std::to_string(column + 1);
-        if (layout_.hasHeader) {
-            text += " ('" + layout_.names[column] + "')";
-        }
-        return text;
-    }
-
     std::string columnList() const {
         std::string list;
         for (const std::string& name : layout_.names) {
@@ -223,61 +211,27 @@ private:
     std::size_t find(const ColumnRef& ref) const {
         if (!ref.isByName()) {
             if (ref.index() > layout_.fieldCount) {
-                fail(ref.describe() + " out of range (the file has " +
-                     std::to_string(layout_.fieldCount) + " columns)");
+                roles_.fail(ref.describe() + " out of range (the file has " +
+                            std::to_string(layout_.fieldCount) + " columns)");
             }
             return ref.index() - 1;
         }
         if (!layout_.hasHeader) {
-            fail(ref.describe() + " given by name, but the file has no header line");
+            roles_.fail(ref.describe() + " given by name, but the file has no header line");
         }
         const auto& names = layout_.names;
         const auto match = std::find(names.begin(), names.end(), ref.name());
         if (match == names.end()) {
-            fail("unknown column '" + ref.name() + "' (columns are: " + columnList() + ")");
+            roles_.fail("unknown column '" + ref.name() + "' (columns are: " + columnList() + ")");
         }
         if (std::find(match + 1, names.end(), ref.name()) != names.end()) {
-            fail("column name '" + ref.name() + "' is ambiguous (it names several columns)");
+            roles_.fail("column name '" + ref.name() + "' is ambiguous (it names several columns)");
         }
         return static_cast<std::size_t>(match - names.begin());
     }
 
-    std::size_t claim(std::size_t column, const std::string& role) {
-        if (!roles_[column].empty()) {
-            fail(describe(column) + " is selected as " + roles_[column] + " and as " + role);
-        }
-        roles_[column] = role;
-        return column;
-    }
-
-    std::optional<std::size_t> claimGiven(const ColumnChoice& choice, const std::string& role) {
-        if (const auto* ref = std::get_if<ColumnRef>(&choice)) {
-            return claim(find(*ref), role);
-        }
-        return std::nullopt;
-    }
-
-    std::optional<std::size_t> claimDetected(bool (*matches)(std::string_view),
-                                             const std::string& role) {
-        std::vector<std::size_t> candidates;
-        for (std::size_t c = 0; c < layout_.names.size(); ++c) {
-            if (roles_[c].empty() && matches(layout_.names[c])) {
-                candidates.push_back(c);
-            }
-        }
-        if (candidates.size() > 1) {
-            fail("several " + role + " columns: " + describe(candidates[0]) + " and " +
-                 describe(candidates[1]) + " (choose one in the options)");
-        }
-        if (candidates.empty()) {
-            return std::nullopt;
-        }
-        return claim(candidates.front(), role);
-    }
-
     const FileLayout& layout_;
-    const std::string& source_;
-    std::vector<std::string> roles_; // role of each field, empty when unused
+    ColumnRoles roles_;
 };
 
 std::vector<std::string> channelNamesOf(const FileLayout& layout,
@@ -437,18 +391,6 @@ TimingFindings csvTiming(const Eigen::VectorXd& timeS, std::optional<double> giv
     } catch (const TimingError& error) {
         throw CsvError(source, 0, 0, error.what());
     }
-}
-
-std::vector<std::size_t> oneBased(const std::vector<std::size_t>& columns) {
-    std::vector<std::size_t> result;
-    for (const std::size_t c : columns) {
-        result.push_back(c + 1);
-    }
-    return result;
-}
-
-std::optional<std::size_t> oneBased(std::optional<std::size_t> column) {
-    return column ? std::optional<std::size_t>(*column + 1) : std::nullopt;
 }
 
 class FileDescriptor {

@@ -464,43 +464,41 @@ class ColumnPicker {
 public:
     ColumnPicker(const SignalTable& table, const std::string& path, const std::string& name)
         : table_(table)
-        , path_(path)
-        , name_(name)
-        , roles_(static_cast<std::size_t>(table.samples.cols())) {}
+        , roles_(table.names, static_cast<std::size_t>(table.samples.cols()),
+                 [&path, &name](const std::string& message) {
+                     throw MatError(path, name, message);
+                 }) {}
 
     ColumnSelection pick(const MatReadOptions& options) {
+        const auto byRef = [this](const ColumnRef& ref) { return find(ref); };
         ColumnSelection selection;
         selection.time = time(options);
         selection.reference = std::holds_alternative<DetectColumn>(options.referenceColumn)
-                                  ? detected(looksLikeReferenceColumn, "reference")
-                                  : given(options.referenceColumn, "reference");
+                                  ? roles_.claimDetected(looksLikeReferenceColumn, "reference")
+                                  : roles_.claimGiven(options.referenceColumn, "reference", byRef);
         for (const ColumnRef& ref : options.gyroColumns) {
-            selection.gyros.push_back(claim(find(ref), "gyro"));
+            selection.gyros.push_back(roles_.claim(byRef(ref), "gyro"));
         }
-        for (std::size_t c = 0; options.gyroColumns.empty() && c < roles_.size(); ++c) {
-            if (roles_[c].empty()) {
-                selection.gyros.push_back(c);
-            }
+        if (options.gyroColumns.empty()) {
+            selection.gyros = roles_.unclaimed();
         }
         return selection;
     }
 
 private:
-    [[noreturn]] void fail(const std::string& message) const {
-        throw MatError(path_, name_, message);
-    }
-
     std::optional<std::size_t> time(const MatReadOptions& options) {
         if (!std::holds_alternative<DetectColumn>(options.timeColumn)) {
-            return given(options.timeColumn, "time");
+            return roles_.claimGiven(options.timeColumn, "time",
+                                     [this](const ColumnRef& ref) { return find(ref); });
         }
         if (table_.firstColumnIsTime || options.simulinkLayout.value_or(false)) {
-            return claim(0, "time");
+            return roles_.claim(0, "time");
         }
         if (options.simulinkLayout || !table_.names.empty()) {
-            return options.simulinkLayout ? std::nullopt : detected(looksLikeTimeColumn, "time");
+            return options.simulinkLayout ? std::nullopt
+                                          : roles_.claimDetected(looksLikeTimeColumn, "time");
         }
-        return firstColumnLooksLikeTime() ? std::optional<std::size_t>(claim(0, "time"))
+        return firstColumnLooksLikeTime() ? std::optional<std::size_t>(roles_.claim(0, "time"))
                                           : std::nullopt;
     }
 
@@ -517,63 +515,26 @@ private:
         return true;
     }
 
-    std::string describe(std::size_t column) const {
-        const std::string text = "column " + std::to_string(column + 1);
-        return table_.names.empty() ? text : text + " ('" + table_.names[column] + "')";
-    }
-
     std::size_t find(const ColumnRef& ref) const {
         if (!ref.isByName()) {
-            if (ref.index() > roles_.size()) {
-                fail(ref.describe() + " out of range (there are " + std::to_string(roles_.size()) +
-                     " columns)");
+            if (ref.index() > roles_.columnCount()) {
+                roles_.fail(ref.describe() + " out of range (there are " +
+                            std::to_string(roles_.columnCount()) + " columns)");
             }
             return ref.index() - 1;
         }
         const auto& names = table_.names;
         const auto match = std::find(names.begin(), names.end(), ref.name());
         if (match == names.end()) {
-            fail(names.empty() ? ref.describe() + " given by name, but the file names no columns"
-                               : "unknown column '" + ref.name() + "'");
+            roles_.fail(names.empty()
+                            ? ref.describe() + " given by name, but the file names no columns"
+                            : "unknown column '" + ref.name() + "'");
         }
         return static_cast<std::size_t>(match - names.begin());
     }
 
-    std::size_t claim(std::size_t column, const std::string& role) {
-        if (!roles_[column].empty()) {
-            fail(describe(column) + " is selected as " + roles_[column] + " and as " + role);
-        }
-        roles_[column] = role;
-        return column;
-    }
-
-    std::optional<std::size_t> given(const ColumnChoice& choice, const std::string& role) {
-        if (const auto* ref = std::get_if<ColumnRef>(&choice)) {
-            return claim(find(*ref), role);
-        }
-        return std::nullopt;
-    }
-
-    std::optional<std::size_t> detected(bool (*matches)(std::string_view),
-                                        const std::string& role) {
-        std::vector<std::size_t> candidates;
-        for (std::size_t c = 0; c < table_.names.size(); ++c) {
-            if (roles_[c].empty() && matches(table_.names[c])) {
-                candidates.push_back(c);
-            }
-        }
-        if (candidates.size() > 1) {
-            fail("several " + role + " columns: " + describe(candidates[0]) + " and " +
-                 describe(candidates[1]) + " (choose one in the options)");
-        }
-        return candidates.empty() ? std::nullopt
-                                  : std::optional<std::size_t>(claim(candidates[0], role));
-    }
-
     const SignalTable& table_;
-    const std::string& path_;
-    const std::string& name_;
-    std::vector<std::string> roles_; // role of each column, empty when unused
+    ColumnRoles roles_;
 };
 
 void checkIncreasing(const std::string& path, const std::string& name, const Eigen::VectorXd& t) {
@@ -585,18 +546,6 @@ void checkIncreasing(const std::string& path, const std::string& name, const Eig
                                std::to_string(k + 1) + ")");
         }
     }
-}
-
-std::vector<std::size_t> oneBased(const std::vector<std::size_t>& columns) {
-    std::vector<std::size_t> result;
-    for (const std::size_t c : columns) {
-        result.push_back(c + 1);
-    }
-    return result;
-}
-
-std::optional<std::size_t> oneBased(std::optional<std::size_t> column) {
-    return column ? std::optional<std::size_t>(*column + 1) : std::nullopt;
 }
 
 Recording assembleRecording(const SignalTable& table, const ColumnSelection& selection,

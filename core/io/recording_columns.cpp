@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string_view>
+#include <utility>
+#include <variant>
 
 namespace vgyro::io {
 namespace {
@@ -50,6 +52,77 @@ std::string channelNameFromColumn(const std::string& columnName, std::size_t gyr
         name.resize(name.size() - kRateSuffix.size());
     }
     return name.empty() ? "gyro" + std::to_string(gyroIndex + 1) : name;
+}
+
+ColumnRoles::ColumnRoles(std::vector<std::string> names, std::size_t columnCount, Fail fail)
+    : names_(std::move(names))
+    , roles_(columnCount)
+    , fail_(std::move(fail)) {}
+
+std::string ColumnRoles::describe(std::size_t column) const {
+    const std::string text = "column " + std::to_string(column + 1);
+    return names_.empty() ? text : text + " ('" + names_[column] + "')";
+}
+
+void ColumnRoles::fail(const std::string& message) const {
+    fail_(message);
+    throw std::logic_error("ColumnRoles: fail returned for: " + message);
+}
+
+std::size_t ColumnRoles::claim(std::size_t column, const std::string& role) {
+    if (!roles_[column].empty()) {
+        fail(describe(column) + " is selected as " + roles_[column] + " and as " + role);
+    }
+    roles_[column] = role;
+    return column;
+}
+
+std::optional<std::size_t> ColumnRoles::claimGiven(const ColumnChoice& choice,
+                                                   const std::string& role, const Find& find) {
+    if (const auto* ref = std::get_if<ColumnRef>(&choice)) {
+        return claim(find(*ref), role);
+    }
+    return std::nullopt;
+}
+
+std::optional<std::size_t> ColumnRoles::claimDetected(bool (*matches)(std::string_view),
+                                                      const std::string& role) {
+    std::vector<std::size_t> candidates;
+    for (std::size_t c = 0; c < names_.size(); ++c) {
+        if (roles_[c].empty() && matches(names_[c])) {
+            candidates.push_back(c);
+        }
+    }
+    if (candidates.size() > 1) {
+        fail("several " + role + " columns: " + describe(candidates[0]) + " and " +
+             describe(candidates[1]) + " (choose one in the options)");
+    }
+    if (candidates.empty()) {
+        return std::nullopt;
+    }
+    return claim(candidates.front(), role);
+}
+
+std::vector<std::size_t> ColumnRoles::unclaimed() const {
+    std::vector<std::size_t> columns;
+    for (std::size_t c = 0; c < roles_.size(); ++c) {
+        if (roles_[c].empty()) {
+            columns.push_back(c);
+        }
+    }
+    return columns;
+}
+
+std::vector<std::size_t> oneBased(const std::vector<std::size_t>& columns) {
+    std::vector<std::size_t> result;
+    for (const std::size_t c : columns) {
+        result.push_back(c + 1);
+    }
+    return result;
+}
+
+std::optional<std::size_t> oneBased(std::optional<std::size_t> column) {
+    return column ? std::optional<std::size_t>(*column + 1) : std::nullopt;
 }
 
 TimingFindings analyseTiming(const Eigen::VectorXd& timeS, std::optional<double> givenFsHz) {

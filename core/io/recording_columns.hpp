@@ -1,15 +1,18 @@
 #pragma once
 // What CSV and MAT files share about a recording's columns: the column names vgyro
-// writes, the channel names read back from them, and the sample rate and timing checks
-// of a time column.
+// writes, the channel names read back from them, which column plays which role, and the
+// sample rate and timing checks of a time column.
 
+#include "io/csv_reader.hpp"
 #include "model/recording.hpp"
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace vgyro::io {
@@ -22,6 +25,46 @@ std::vector<std::string> recordingColumnNames(const Recording& recording);
 // The channel name of a gyro column: its name without the "_dps" unit, or "gyro<i+1>"
 // when the column has no name.
 std::string channelNameFromColumn(const std::string& columnName, std::size_t gyroIndex);
+
+// The role (time, reference, gyro) each column of a file plays, each column at most one.
+// Errors go to the reader's fail, which throws the reader's own error type.
+class ColumnRoles {
+public:
+    // Throws for message; ColumnRoles throws std::logic_error should it return.
+    using Fail = std::function<void(const std::string& message)>;
+    // The 0-based column ref names; fails for a ref that names none.
+    using Find = std::function<std::size_t(const ColumnRef& ref)>;
+
+    // names: one per column, or empty when the columns have no names.
+    ColumnRoles(std::vector<std::string> names, std::size_t columnCount, Fail fail);
+
+    std::size_t columnCount() const { return roles_.size(); }
+    const std::vector<std::string>& names() const { return names_; }
+
+    // "column 3", or "column 3 ('<name>')" when the columns have names.
+    std::string describe(std::size_t column) const;
+    [[noreturn]] void fail(const std::string& message) const;
+
+    // Gives column (0-based) the role and returns it; fails when it has a role already.
+    std::size_t claim(std::size_t column, const std::string& role);
+    // claim(find(ref)) for a ColumnRef, nothing for DetectColumn and NoColumn.
+    std::optional<std::size_t> claimGiven(const ColumnChoice& choice, const std::string& role,
+                                          const Find& find);
+    // Claims the one column without a role whose name matches, if any; fails for several.
+    std::optional<std::size_t> claimDetected(bool (*matches)(std::string_view),
+                                             const std::string& role);
+    // The columns without a role, in order.
+    std::vector<std::size_t> unclaimed() const;
+
+private:
+    std::vector<std::string> names_;
+    std::vector<std::string> roles_; // role of each column, empty when unused
+    Fail fail_;
+};
+
+// 0-based column indices as 1-based ones, for reports.
+std::vector<std::size_t> oneBased(const std::vector<std::size_t>& columns);
+std::optional<std::size_t> oneBased(std::optional<std::size_t> column);
 
 struct TimingFindings {
     double fsHz = 0.0;
