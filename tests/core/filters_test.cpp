@@ -3,6 +3,7 @@
 // the steady-state path, streaming, parameter changes and errors, and the paper's
 // qualitative results on its simulated scenarios.
 
+#include "array_spec.hpp"
 #include "filters/differencing_filter.hpp"
 #include "filters/direct_filter.hpp"
 #include "filters/filter_options.hpp"
@@ -30,65 +31,17 @@ namespace {
 
 // ---------------------------------------------------------------- independent helpers
 
-// MODEL.md unit conversions, written out here rather than taken from model/units.hpp.
-double sigmaOmegaDpsPerSqrtS(double qOmega) {
-    return qOmega / 3600.0;
-}
-double arwToDpsPerSqrtHz(double arwDegPerSqrtHour) {
-    return arwDegPerSqrtHour / 60.0;
-}
-double rrwToDpsPerSqrtS(double rrwDegPerHourPerSqrtHour) {
-    return rrwDegPerHourPerSqrtHour / 216000.0;
-}
+using test::arwToDpsPerSqrtHz;
+using test::rrwToDpsPerSqrtS;
+using test::sigmaOmegaDpsPerSqrtS;
 
-// A gyro array in data-sheet units, with an optional equal ARW correlation rho.
-struct ArrayCase {
+// A named array (gtest prints the name).
+struct ArrayCase : test::ArraySpec {
+    ArrayCase(std::string caseName, std::vector<double> arw, std::vector<double> rrw,
+              double correlationRho, double sampleRateHz)
+        : ArraySpec{std::move(arw), std::move(rrw), correlationRho, sampleRateHz}
+        , name(std::move(caseName)) {}
     std::string name;
-    std::vector<double> arwDegPerSqrtHour;
-    std::vector<double> rrwDegPerHourPerSqrtHour;
-    double rho = 0.0;
-    double fsHz = 100.0;
-
-    int gyroCount() const { return static_cast<int>(arwDegPerSqrtHour.size()); }
-    Eigen::Index size() const { return static_cast<Eigen::Index>(arwDegPerSqrtHour.size()); }
-    double periodS() const { return 1.0 / fsHz; }
-
-    Eigen::MatrixXd correlation() const {
-        const Eigen::Index n = size();
-        return (1.0 - rho) * Eigen::MatrixXd::Identity(n, n) + rho * Eigen::MatrixXd::Ones(n, n);
-    }
-
-    GyroArrayModel model() const {
-        std::vector<GyroNoise> gyros;
-        for (std::size_t i = 0; i < arwDegPerSqrtHour.size(); ++i) {
-            gyros.push_back({arwToDpsPerSqrtHz(arwDegPerSqrtHour[i]),
-                             rrwToDpsPerSqrtS(rrwDegPerHourPerSqrtHour[i])});
-        }
-        if (rho == 0.0) {
-            return GyroArrayModel(gyros, fsHz);
-        }
-        return GyroArrayModel(gyros, fsHz, correlation());
-    }
-
-    // R_d = diag(sigma_n) C diag(sigma_n) * fs, the per-sample white-noise covariance.
-    Eigen::MatrixXd noiseCovariancePerSample() const {
-        Eigen::VectorXd sigma(size());
-        for (Eigen::Index i = 0; i < size(); ++i) {
-            sigma(i) = arwToDpsPerSqrtHz(arwDegPerSqrtHour[static_cast<std::size_t>(i)]);
-        }
-        return sigma.asDiagonal() * correlation() * sigma.asDiagonal() * fsHz;
-    }
-
-    // sigma_bi^2 T per sample.
-    Eigen::VectorXd biasIncrementVariance() const {
-        Eigen::VectorXd q(size());
-        for (Eigen::Index i = 0; i < size(); ++i) {
-            const double sigma =
-                rrwToDpsPerSqrtS(rrwDegPerHourPerSqrtHour[static_cast<std::size_t>(i)]);
-            q(i) = sigma * sigma * periodS();
-        }
-        return q;
-    }
 };
 
 // gtest prints parameters by name rather than as bytes.

@@ -4,6 +4,7 @@
 // and the Bode helpers.
 
 #include "analysis/frequency_response.hpp"
+#include "array_spec.hpp"
 #include "filters/direct_filter.hpp"
 #include "filters/filter_options.hpp"
 #include "model/gyro_array.hpp"
@@ -30,58 +31,10 @@ const double kMinus3Db = std::pow(10.0, -3.0 / 20.0);
 // A first-order low-pass 1/(1 + j f/fc) is 3 dB down at f = fc sqrt(10^0.3 - 1).
 const double kFirstOrderMinus3DbOverCorner = std::sqrt(std::pow(10.0, 0.3) - 1.0);
 
-// MODEL.md unit conversions, written out here.
-double sigmaOmegaDpsPerSqrtS(double qOmega) {
-    return qOmega / 3600.0;
-}
-double arwToDpsPerSqrtHz(double arwDegPerSqrtHour) {
-    return arwDegPerSqrtHour / 60.0;
-}
-double rrwToDpsPerSqrtS(double rrwDegPerHourPerSqrtHour) {
-    return rrwDegPerHourPerSqrtHour / 216000.0;
-}
-
-struct ArraySpec {
-    std::vector<double> arwDegPerSqrtHour;
-    std::vector<double> rrwDegPerHourPerSqrtHour;
-    double rho = 0.0;
-    double fsHz = 100.0;
-
-    Eigen::Index size() const { return static_cast<Eigen::Index>(arwDegPerSqrtHour.size()); }
-    Eigen::MatrixXd correlation() const {
-        const Eigen::Index n = size();
-        return (1.0 - rho) * Eigen::MatrixXd::Identity(n, n) + rho * Eigen::MatrixXd::Ones(n, n);
-    }
-    GyroArrayModel model() const {
-        std::vector<GyroNoise> gyros;
-        for (std::size_t i = 0; i < arwDegPerSqrtHour.size(); ++i) {
-            gyros.push_back({arwToDpsPerSqrtHz(arwDegPerSqrtHour[i]),
-                             rrwToDpsPerSqrtS(rrwDegPerHourPerSqrtHour[i])});
-        }
-        if (rho == 0.0) {
-            return GyroArrayModel(gyros, fsHz);
-        }
-        return GyroArrayModel(gyros, fsHz, correlation());
-    }
-    Eigen::VectorXd arwDps() const {
-        Eigen::VectorXd s(size());
-        for (Eigen::Index i = 0; i < size(); ++i) {
-            s(i) = arwToDpsPerSqrtHz(arwDegPerSqrtHour[static_cast<std::size_t>(i)]);
-        }
-        return s;
-    }
-    Eigen::VectorXd rrwDps() const {
-        Eigen::VectorXd s(size());
-        for (Eigen::Index i = 0; i < size(); ++i) {
-            s(i) = rrwToDpsPerSqrtS(rrwDegPerHourPerSqrtHour[static_cast<std::size_t>(i)]);
-        }
-        return s;
-    }
-    // Per-sample white-noise covariance R_d = diag(sigma_n) C diag(sigma_n) fs.
-    Eigen::MatrixXd noiseCovariancePerSample() const {
-        return arwDps().asDiagonal() * correlation() * arwDps().asDiagonal() * fsHz;
-    }
-};
+using test::ArraySpec;
+using test::arwToDpsPerSqrtHz;
+using test::rrwToDpsPerSqrtS;
+using test::sigmaOmegaDpsPerSqrtS;
 
 ArraySpec identicalSpec(int n, double fsHz, double arw, double rrw) {
     return ArraySpec{std::vector<double>(static_cast<std::size_t>(n), arw),
