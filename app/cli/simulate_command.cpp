@@ -3,7 +3,11 @@
 #include "io/csv_writer.hpp"
 #include "sim/scenarios.hpp"
 
+#include <algorithm>
+#include <cctype>
+#include <fstream>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace vgyro::cli {
@@ -19,14 +23,60 @@ std::vector<OptionSpec> simulateOptions() {
           {"gyros", "N", "number of gyros (custom; default 6)"},
           {"input", "SPEC",
            "true rate [deg/s]: constant:R | sine:A,F | swing-angle:DEG,F | swing-rate:A,F | "
-           "step:R0,R1,T | ramp:R0,SLOPE,T0 | chirp:A,F0,F1,D"},
+           "step:R0,R1,T | ramp:R0,SLOPE,T0 | chirp:A,F0,F1,D | profile:FILE (time_s, rate_dps "
+           "per line, linear in between)"},
           {"help", "", "show this help"}},
          arrayOptionSpecs()});
+}
+
+// A user's rate profile: "time_s,rate_dps" (or blank-separated) per line; '#' comments
+// and one header line are allowed.
+RateProfile readProfile(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) {
+        throw std::invalid_argument(path + ": cannot open the rate profile");
+    }
+    std::vector<double> timesS;
+    std::vector<double> ratesDps;
+    std::string line;
+    for (std::size_t number = 1; std::getline(in, line); ++number) {
+        if (line.empty() || line[0] == '#') {
+            continue;
+        }
+        std::replace(line.begin(), line.end(), ',', ' ');
+        std::istringstream fields(line);
+        std::string time;
+        std::string rate;
+        std::string extra;
+        fields >> time >> rate >> extra;
+        const std::string where = path + ":" + std::to_string(number);
+        const auto first = static_cast<unsigned char>(time.empty() ? '0' : time[0]);
+        if (timesS.empty() && !std::isdigit(first) &&
+            std::string("+-.").find(time[0]) == std::string::npos) {
+            continue; // the header
+        }
+        if (rate.empty() || !extra.empty()) {
+            throw std::invalid_argument(where + ": expected two fields (time_s, rate_dps)");
+        }
+        timesS.push_back(parseNumber(time, where + ": time"));
+        ratesDps.push_back(parseNumber(rate, where + ": rate"));
+    }
+    try {
+        return RateProfile::table(std::move(timesS), std::move(ratesDps));
+    } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument(path + ": " + error.what());
+    }
 }
 
 RateProfile parseInput(const std::string& spec) {
     const auto colon = spec.find(':');
     const std::string kind = spec.substr(0, colon);
+    if (kind == "profile") {
+        if (colon == std::string::npos || colon + 1 == spec.size()) {
+            throw std::invalid_argument("--input profile:FILE needs a file name");
+        }
+        return readProfile(spec.substr(colon + 1));
+    }
     const std::vector<double> p = colon == std::string::npos
                                       ? std::vector<double>{}
                                       : parseNumberList(spec.substr(colon + 1), "--input " + kind);

@@ -72,3 +72,12 @@ set_tests_properties(cli.fuse_mat cli.convert_mat_to_csv cli.mat_bad_variable
 vgyro_cli_test(paper_table2_attenuation "\ndirect +10 +21\\.[34]"
                sweep "${PROJECT_SOURCE_DIR}/sample-data/table2-constant.csv" --q 1e8,10
                --init zero --p0-bias 1e-9 --p0-rate 1e-9)
+
+# A user's rate profile: 0 deg/s until 1 s, a ramp to 10 deg/s at 2 s, held after.
+file(WRITE "${work}/profile.csv" "# turntable programme\ntime_s,rate_dps\n0,0\n1,0\n2,10\n")
+file(WRITE "${work}/bad_profile.csv" "time_s,rate_dps\n0,0\n1,abc\n")
+vgyro_cli_test(simulate_profile "wrote profiled.csv: 2 gyros, 300 samples at 100 Hz"
+               simulate --gyros 2 --fs 100 --duration 3 --input profile:profile.csv --arw 1
+               --rrw 10 -o profiled.csv)
+vgyro_cli_error_test(bad_profile "bad_profile.csv:3: rate: expected a number, got 'abc'"
+                     simulate --input profile:bad_profile.csv --arw 1 --rrw 1 -o x.csv)
