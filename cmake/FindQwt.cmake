@@ -1,6 +1,6 @@
 # FindQwt
 # -------
-# Finds Qwt (https://qwt.sourceforge.io) built for Qt 6.
+# Finds Qwt (Qt Widgets for Technical Applications) built for Qt 6.
 #
 # Imported target:
 #   Qwt::Qwt          the Qwt shared library, with its include directory and its Qt 6
