@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <stdexcept>
 
 namespace vgyro {
 
@@ -25,6 +26,22 @@ Eigen::VectorXd runFilter(FusionFilter& filter, const Recording& recording) {
     filter.process(recording.ratesDps, estimate);
     return estimate;
 }
+
+namespace {
+
+// The discrete bandwidth, or nothing when the covariance recursion does not converge in
+// the sample budget: a missing figure must not cost the user the whole table.
+std::optional<double> directBandwidthHz(const GyroArrayModel& array, double qOmega,
+                                        const FilterOptions& options, bool& converged) {
+    try {
+        return bandwidthHz(discreteDirectResponse(array, qOmega, options));
+    } catch (const std::runtime_error&) {
+        converged = false;
+        return std::nullopt;
+    }
+}
+
+} // namespace
 
 Recording slice(const Recording& recording, const SampleSpan& span) {
     Recording part;
@@ -62,10 +79,11 @@ FusionReport fusionReport(const Recording& recording, const FusionReportSpec& sp
         report.bandwidthHz.push_back(bandwidth);
     };
 
+    bool bandwidthsConverged = true;
     for (const double q : spec.qOmegas) {
         DirectFilter direct(spec.array, q, spec.options);
         addRow("direct", q, runFilter(direct, recording),
-               bandwidthHz(discreteDirectResponse(spec.array, q, spec.options)));
+               directBandwidthHz(spec.array, q, spec.options, bandwidthsConverged));
     }
     DifferencingFilter differencing(spec.array, spec.options);
     addRow("differencing", std::nullopt, runFilter(differencing, recording), std::nullopt);
@@ -78,6 +96,10 @@ FusionReport fusionReport(const Recording& recording, const FusionReportSpec& sp
     if (report.differencingIsPlainMean) {
         report.notes.push_back("all gyros have the same RRW, so the differencing model's output "
                                "is exactly the plain mean of the gyros (MODEL.md)");
+    }
+    if (!bandwidthsConverged) {
+        report.notes.push_back("some bandwidths are missing: the filter's gain did not converge "
+                               "within the computation's sample budget");
     }
     if (!report.hasReference) {
         report.notes.push_back("no reference: error statistics are not available");
