@@ -27,21 +27,15 @@ Eigen::VectorXd runFilter(FusionFilter& filter, const Recording& recording) {
     return estimate;
 }
 
-namespace {
-
-// The discrete bandwidth, or nothing when the covariance recursion does not converge in
-// the sample budget: a missing figure must not cost the user the whole table.
-std::optional<double> directBandwidthHz(const GyroArrayModel& array, double qOmega,
-                                        const FilterOptions& options, bool& converged) {
+DirectBandwidth directBandwidth(const GyroArrayModel& array, double qOmega,
+                                const FilterOptions& options) {
+    // A missing figure must not cost the user the whole table.
     try {
-        return bandwidthHz(discreteDirectResponse(array, qOmega, options));
+        return {bandwidthHz(discreteDirectResponse(array, qOmega, options)), true};
     } catch (const std::runtime_error&) {
-        converged = false;
-        return std::nullopt;
+        return {std::nullopt, false};
     }
 }
-
-} // namespace
 
 Recording slice(const Recording& recording, const SampleSpan& span) {
     Recording part;
@@ -56,48 +50,74 @@ Recording slice(const Recording& recording, const SampleSpan& span) {
     return part;
 }
 
-FusionReport fusionReport(const Recording& recording, const FusionReportSpec& spec) {
+namespace {
+
+SampleSpan checkedSpan(const Recording& recording, const std::optional<SampleSpan>& span) {
     recording.validate();
-    if (recording.gyroCount() != spec.array.gyroCount()) {
-        throw std::invalid_argument("the recording has " + std::to_string(recording.gyroCount()) +
-                                    " gyro channels, the array model " +
-                                    std::to_string(spec.array.gyroCount()));
+    const SampleSpan whole{0, recording.sampleCount()};
+    if (!span) {
+        return whole;
     }
-    const SampleSpan span = spec.span.value_or(SampleSpan{0, recording.sampleCount()});
-    const Recording part = slice(recording, span);
-    const std::optional<Eigen::VectorXd> reference = referenceValues(spec.reference, part);
-
-    FusionReport report;
-    report.hasReference = reference.has_value();
-    std::vector<EstimateRow> individual = individualGyroRows(part, reference, spec.reference);
-    const NoiseBaseline baseline = noiseBaseline(individual);
-    const auto addRow = [&](std::string label, std::optional<double> q,
-                            const Eigen::VectorXd& estimate, std::optional<double> bandwidth) {
-        report.rows.push_back(describeEstimate(std::move(label), q,
-                                               estimate.segment(span.first, span.count), part.timeS,
-                                               reference, spec.reference, baseline));
-        report.bandwidthHz.push_back(bandwidth);
-    };
-
-    bool bandwidthsConverged = true;
-    for (const double q : spec.qOmegas) {
-        DirectFilter direct(spec.array, q, spec.options);
-        addRow("direct", q, runFilter(direct, recording),
-               directBandwidthHz(spec.array, q, spec.options, bandwidthsConverged));
+    if (span->first < 0 || span->count < 2 || span->first + span->count > whole.count) {
+        throw std::invalid_argument("the span (samples " + std::to_string(span->first) + " + " +
+                                    std::to_string(span->count) + ") is not inside the " +
+                                    std::to_string(whole.count) + " samples of the recording");
     }
-    DifferencingFilter differencing(spec.array, spec.options);
-    addRow("differencing", std::nullopt, runFilter(differencing, recording), std::nullopt);
-    for (EstimateRow& row : individual) {
-        report.rows.push_back(std::move(row));
+    return *span;
+}
+
+} // namespace
+
+FusionReportBuilder::FusionReportBuilder(const Recording& recording,
+                                         const ReferenceSignal& reference,
+                                         const std::optional<SampleSpan>& span)
+    : reference_(reference)
+    , recordingSampleCount_(recording.sampleCount())
+    , span_(checkedSpan(recording, span))
+    , part_(slice(recording, span_))
+    , referenceDps_(referenceValues(reference, part_))
+    , individual_(individualGyroRows(part_, referenceDps_, reference))
+    , baseline_(noiseBaseline(individual_)) {
+    report_.hasReference = referenceDps_.has_value();
+}
+
+void FusionReportBuilder::addRow(std::string label, std::optional<double> qOmega,
+                                 const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
+                                 std::optional<double> bandwidthHz) {
+    if (estimateDps.size() != recordingSampleCount_) {
+        throw std::invalid_argument(
+            "the " + label + " estimate has " + std::to_string(estimateDps.size()) +
+            " samples, the recording " + std::to_string(recordingSampleCount_));
+    }
+    report_.rows.push_back(describeEstimate(std::move(label), qOmega,
+                                            estimateDps.segment(span_.first, span_.count),
+                                            part_.timeS, referenceDps_, reference_, baseline_));
+    report_.bandwidthHz.push_back(bandwidthHz);
+}
+
+void FusionReportBuilder::addDirect(double qOmega,
+                                    const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
+                                    const DirectBandwidth& bandwidth) {
+    addRow("direct", qOmega, estimateDps, bandwidth.hz);
+    bandwidthsConverged_ = bandwidthsConverged_ && bandwidth.converged;
+}
+
+void FusionReportBuilder::addDifferencing(const Eigen::Ref<const Eigen::VectorXd>& estimateDps) {
+    addRow("differencing", std::nullopt, estimateDps, std::nullopt);
+}
+
+FusionReport FusionReportBuilder::finish(const GyroArrayModel& array) const {
+    FusionReport report = report_;
+    for (const EstimateRow& row : individual_) {
+        report.rows.push_back(row);
         report.bandwidthHz.push_back(std::nullopt);
     }
-
-    report.differencingIsPlainMean = differencingEqualsPlainMean(spec.array);
+    report.differencingIsPlainMean = differencingEqualsPlainMean(array);
     if (report.differencingIsPlainMean) {
         report.notes.push_back("all gyros have the same RRW, so the differencing model's output "
                                "is exactly the plain mean of the gyros (MODEL.md)");
     }
-    if (!bandwidthsConverged) {
+    if (!bandwidthsConverged_) {
         report.notes.push_back("some bandwidths are missing: the filter's gain did not converge "
                                "within the computation's sample budget");
     }
@@ -107,6 +127,24 @@ FusionReport fusionReport(const Recording& recording, const FusionReportSpec& sp
     report.notes.push_back("bandwidth: -3 dB of the converged discrete filter for a rate common "
                            "to all gyros; '-' = not below Nyquist (differencing: all-pass)");
     return report;
+}
+
+FusionReport fusionReport(const Recording& recording, const FusionReportSpec& spec) {
+    recording.validate();
+    if (recording.gyroCount() != spec.array.gyroCount()) {
+        throw std::invalid_argument("the recording has " + std::to_string(recording.gyroCount()) +
+                                    " gyro channels, the array model " +
+                                    std::to_string(spec.array.gyroCount()));
+    }
+    FusionReportBuilder builder(recording, spec.reference, spec.span);
+    for (const double q : spec.qOmegas) {
+        DirectFilter direct(spec.array, q, spec.options);
+        builder.addDirect(q, runFilter(direct, recording),
+                          directBandwidth(spec.array, q, spec.options));
+    }
+    DifferencingFilter differencing(spec.array, spec.options);
+    builder.addDifferencing(runFilter(differencing, recording));
+    return builder.finish(spec.array);
 }
 
 io::Table fusionTable(const FusionReport& report, const std::string& title,

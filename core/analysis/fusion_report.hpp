@@ -40,6 +40,49 @@ struct FusionReport {
 
 FusionReport fusionReport(const Recording& recording, const FusionReportSpec& spec);
 
+// The direct model's discrete -3 dB bandwidth; converged is false (and hz empty) when the
+// covariance recursion does not converge within the computation's sample budget.
+struct DirectBandwidth {
+    std::optional<double> hz;
+    bool converged = true;
+};
+DirectBandwidth directBandwidth(const GyroArrayModel& array, double qOmega,
+                                const FilterOptions& options);
+
+// A FusionReport assembled row by row from estimates the caller already has, so that a
+// caller keeping them (the GUI re-runs only the direct model when q_omega moves, and
+// nothing when only the span moves) pays for the statistics alone. Estimates cover the
+// whole recording; the statistics cover the span.
+class FusionReportBuilder {
+public:
+    // Throws std::invalid_argument when the recording is invalid, the span does not lie
+    // inside it, or the reference cannot be evaluated (see referenceValues).
+    FusionReportBuilder(const Recording& recording, const ReferenceSignal& reference,
+                        const std::optional<SampleSpan>& span);
+
+    // Throws std::invalid_argument when an estimate's length is not the recording's.
+    void addDirect(double qOmega, const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
+                   const DirectBandwidth& bandwidth);
+    void addDifferencing(const Eigen::Ref<const Eigen::VectorXd>& estimateDps);
+    // The rows added, then the individual gyros' rows and the notes for this array.
+    FusionReport finish(const GyroArrayModel& array) const;
+
+private:
+    void addRow(std::string label, std::optional<double> qOmega,
+                const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
+                std::optional<double> bandwidthHz);
+
+    ReferenceSignal reference_;
+    Eigen::Index recordingSampleCount_;
+    SampleSpan span_;
+    Recording part_;
+    std::optional<Eigen::VectorXd> referenceDps_; // over the span
+    std::vector<EstimateRow> individual_;
+    NoiseBaseline baseline_;
+    FusionReport report_;
+    bool bandwidthsConverged_ = true;
+};
+
 // The report as a table; provenance lines go in its comments.
 io::Table fusionTable(const FusionReport& report, const std::string& title,
                       const std::vector<std::string>& provenance);

@@ -1,3 +1,4 @@
+#include "analysis/fusion_report.hpp"
 #include "analysis/sine_fit.hpp"
 #include "analysis/statistics.hpp"
 
@@ -464,6 +465,51 @@ TEST(DescribeEstimate, ReductionsAgainstTheBaseline) {
     EXPECT_NEAR(row.reductionVsIndividual.value(), *baseline.individualStdDps / fusedStd, 1e-9);
     EXPECT_NEAR(row.reductionVsMean.value(), *baseline.meanOfGyrosStdDps / fusedStd, 1e-9);
     EXPECT_NEAR(row.reductionVsIndividual.value(), 0.25 / 0.05, 0.05 * 5.0);
+}
+
+TEST(FusionReportBuilder, RowsOverTheSpanFromGivenEstimates) {
+    const NoisyArray array(ReferenceSignal::constant(25.0));
+    const SampleSpan span{5000, 10000};
+    FusionReportBuilder builder(array.recording, ReferenceSignal::recordingColumn(), span);
+    // An estimate that is exact outside the span and off by 1 deg/s inside it.
+    Eigen::VectorXd estimate = *array.recording.referenceDps;
+    estimate.segment(span.first, span.count).array() += 1.0;
+    builder.addDirect(100.0, estimate, DirectBandwidth{2.5, true});
+    builder.addDifferencing(*array.recording.referenceDps);
+    const FusionReport report =
+        builder.finish(GyroArrayModel::identical(4, NoisyArray::kFsHz, 1.0, 1.0));
+
+    // 2 fused rows, 4 gyros, their average and their mean.
+    ASSERT_EQ(report.rows.size(), 8u);
+    ASSERT_EQ(report.bandwidthHz.size(), 8u);
+    EXPECT_TRUE(report.hasReference);
+    EXPECT_TRUE(report.differencingIsPlainMean);
+    EXPECT_EQ(report.rows[0].label, "direct");
+    EXPECT_EQ(report.rows[0].qOmega.value(), 100.0);
+    EXPECT_EQ(report.bandwidthHz[0].value(), 2.5);
+    EXPECT_NEAR(report.rows[0].error->meanErrorDps, 1.0, 1e-12);
+    EXPECT_NEAR(report.rows[0].error->errorStdDps, 0.0, 1e-12);
+    EXPECT_EQ(report.rows[0].error->sampleCount, static_cast<std::size_t>(span.count));
+    EXPECT_NEAR(report.rows[1].error->rmsErrorDps, 0.0, 1e-12);
+    // The gyro rows cover the span only: gyro 1's error there, computed here.
+    const Eigen::VectorXd gyro1Error =
+        array.recording.ratesDps.row(0).segment(span.first, span.count).transpose() -
+        array.recording.referenceDps->segment(span.first, span.count);
+    EXPECT_NEAR(report.rows[2].error->errorStdDps, populationStd(gyro1Error), 1e-12);
+    EXPECT_FALSE(report.bandwidthHz[2].has_value());
+}
+
+TEST(FusionReportBuilder, RejectsSpansOutsideAndShortEstimates) {
+    const NoisyArray array(ReferenceSignal::constant(25.0));
+    const auto build = [&](SampleSpan span) {
+        return FusionReportBuilder(array.recording, ReferenceSignal::recordingColumn(), span);
+    };
+    EXPECT_THROW(build({NoisyArray::kSamples - 1, 2}), std::invalid_argument);
+    EXPECT_THROW(build({-1, 10}), std::invalid_argument);
+    EXPECT_THROW(build({0, 1}), std::invalid_argument);
+    FusionReportBuilder builder = build({0, 100});
+    EXPECT_THROW(builder.addDifferencing(Eigen::VectorXd::Zero(100)), std::invalid_argument);
+    EXPECT_NO_THROW(builder.addDifferencing(Eigen::VectorXd::Zero(NoisyArray::kSamples)));
 }
 
 TEST(DescribeEstimate, WithoutReferenceHasOnlyTheMean) {
