@@ -1,6 +1,5 @@
 #include "cli_inputs.hpp"
 
-#include "analysis/sine_fit.hpp"
 #include "io/csv_reader.hpp"
 #include "io/mat_file.hpp"
 #include "model/units.hpp"
@@ -347,20 +346,14 @@ ReferenceSignal referenceSignal(const Arguments& args, const Recording& recordin
         return ReferenceSignal::constant(parseNumber(spec->substr(6), "--reference const"));
     }
     if (spec->rfind("fitted-sine", 0) == 0) {
-        // The true rate of a turntable swing: a sinusoid fitted to the reference column, or
-        // to the mean of the gyros when there is none, at the best frequency in the range.
+        const FrequencyRange fallback = defaultSineSearchRange(recording.fsHz);
         const std::vector<double> range =
             spec->size() > 12 ? parseNumberList(spec->substr(12), "--reference fitted-sine")
-                              : std::vector<double>{0.01, std::min(10.0, 0.25 * recording.fsHz)};
+                              : std::vector<double>{fallback.minHz, fallback.maxHz};
         if (range.size() != 2) {
             throw std::invalid_argument("--reference fitted-sine:FMIN,FMAX takes two frequencies");
         }
-        const Eigen::VectorXd target = recording.referenceDps
-                                           ? *recording.referenceDps
-                                           : Eigen::VectorXd(recording.ratesDps.colwise().mean());
-        const SineFit fit = fitSineEstimatedFrequency(recording.timeS, target, range[0], range[1]);
-        return ReferenceSignal::sine(fit.amplitudeDps, fit.frequencyHz, fit.phaseRad,
-                                     fit.offsetDps);
+        return fittedSineReference(recording, range[0], range[1]);
     }
     if (spec->rfind("sine:", 0) == 0) {
         const std::vector<double> p = parseNumberList(spec->substr(5), "--reference sine");

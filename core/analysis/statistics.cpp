@@ -248,4 +248,18 @@ NoiseBaseline noiseBaseline(const std::vector<EstimateRow>& individualRows) {
     return {errorStdOf(kIndividualAverageLabel), errorStdOf(kMeanOfGyrosLabel)};
 }
 
+ReferenceSignal fittedSineReference(const Recording& recording, double minFrequencyHz,
+                                    double maxFrequencyHz) {
+    const Eigen::VectorXd target = recording.referenceDps
+                                       ? *recording.referenceDps
+                                       : Eigen::VectorXd(recording.ratesDps.colwise().mean());
+    const SineFit fit =
+        fitSineEstimatedFrequency(recording.timeS, target, minFrequencyHz, maxFrequencyHz);
+    return ReferenceSignal::sine(fit.amplitudeDps, fit.frequencyHz, fit.phaseRad, fit.offsetDps);
+}
+
+FrequencyRange defaultSineSearchRange(double fsHz) {
+    return {0.01, std::min(10.0, 0.25 * fsHz)};
+}
+
 } // namespace vgyro

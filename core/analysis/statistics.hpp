@@ -76,6 +76,18 @@ struct ReferenceSignal {
 std::optional<Eigen::VectorXd> referenceValues(const ReferenceSignal& reference,
                                                const Recording& recording);
 
+// The true rate of a turntable swing: a sinusoid fitted to the recording's reference column,
+// or to the mean of the gyros when it has none, at the best frequency in
+// minFrequencyHz..maxFrequencyHz. Throws as fitSineEstimatedFrequency.
+ReferenceSignal fittedSineReference(const Recording& recording, double minFrequencyHz,
+                                    double maxFrequencyHz);
+// The search range used when none is given: 0.01 Hz to min(10 Hz, fs / 4).
+struct FrequencyRange {
+    double minHz = 0.0;
+    double maxHz = 0.0;
+};
+FrequencyRange defaultSineSearchRange(double fsHz);
+
 // individualStdDps / fusedStdDps: how many times the fused 1-sigma is smaller. A noiseless
 // fused estimate gives +infinity (1 when both are 0). Throws std::invalid_argument on a
 // negative or non-finite input.
