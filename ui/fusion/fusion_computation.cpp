@@ -1,0 +1,168 @@
+#include "ui/fusion/fusion_computation.hpp"
+
+#include "filters/differencing_filter.hpp"
+#include "filters/direct_filter.hpp"
+
+#include <QElapsedTimer>
+#include <cmath>
+
+namespace vgyro::ui {
+
+namespace {
+
+// Samples per block between two superseded checks: about a millisecond of filtering.
+constexpr Eigen::Index kBlockSamples = 1 << 14;
+constexpr int kBodePointsPerDecade = 40;
+constexpr double kBodeMinHz = 1e-4;
+
+QString directLabel(double qOmega) {
+    return QStringLiteral("direct q_omega=%1").arg(qOmega, 0, 'g', 4);
+}
+
+std::shared_ptr<const Eigen::VectorXd> errorOf(const Eigen::VectorXd& estimateDps,
+                                               const Eigen::VectorXd& referenceDps) {
+    return std::make_shared<const Eigen::VectorXd>(estimateDps - referenceDps);
+}
+
+ReferenceSignal resolve(const ReferenceChoice& choice, const Recording& recording) {
+    if (const auto* fitted = std::get_if<ReferenceChoice::FittedSine>(&choice.kind)) {
+        return fittedSineReference(recording, fitted->minFrequencyHz, fitted->maxFrequencyHz);
+    }
+    return std::get<ReferenceSignal>(choice.kind);
+}
+
+} // namespace
+
+Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
+                                  const FusionComputation::Superseded& superseded) {
+    Eigen::VectorXd estimate(recording.sampleCount());
+    for (Eigen::Index first = 0; first < recording.sampleCount(); first += kBlockSamples) {
+        if (superseded && superseded()) {
+            throw FusionSuperseded();
+        }
+        const Eigen::Index count = std::min(kBlockSamples, recording.sampleCount() - first);
+        filter.process(recording.ratesDps.middleCols(first, count), estimate.segment(first, count));
+    }
+    return estimate;
+}
+
+void FusionComputation::resetFor(const FusionRequest& request) {
+    if (valid_ && request.dataRevision == dataRevision_) {
+        return;
+    }
+    valid_ = false;
+    directDps_.reset();
+    directResponses_.clear();
+    differencingDps_.reset();
+    dataRevision_ = request.dataRevision;
+    bodeFrequenciesHz_ =
+        logSpacedFrequencies(kBodeMinHz, 0.5 * request.array->fsHz(), kBodePointsPerDecade);
+    try {
+        differencingBode_ =
+            bode(discreteDifferencingResponse(*request.array, request.options), bodeFrequenciesHz_);
+    } catch (const std::runtime_error&) {
+        differencingBode_ = {}; // the gain did not converge: no curve
+    }
+    valid_ = true;
+}
+
+std::shared_ptr<const Eigen::VectorXd>
+FusionComputation::directEstimate(const FusionRequest& request, const Superseded& superseded) {
+    if (!directDps_ || directQOmega_ != request.qOmega) {
+        DirectFilter direct(*request.array, request.qOmega, request.options);
+        directDps_ = std::make_shared<const Eigen::VectorXd>(
+            runFilterInBlocks(direct, *request.recording, superseded));
+        directQOmega_ = request.qOmega;
+    }
+    return directDps_;
+}
+
+const FusionComputation::DirectResponse&
+FusionComputation::directResponse(const FusionRequest& request, double qOmega) {
+    auto found = directResponses_.find(qOmega);
+    if (found == directResponses_.end()) {
+        DirectResponse response;
+        try {
+            const DiscreteResponse discrete =
+                discreteDirectResponse(*request.array, qOmega, request.options);
+            response.curve = bode(discrete, bodeFrequenciesHz_);
+            response.bandwidth = {bandwidthHz(discrete), true};
+        } catch (const std::runtime_error&) {
+            // The gain did not converge within the sample budget: no curve, no figure.
+            response.bandwidth = {std::nullopt, false};
+        }
+        found = directResponses_.emplace(qOmega, std::move(response)).first;
+    }
+    return found->second;
+}
+
+FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64_t generation,
+                                       const Superseded& superseded) {
+    QElapsedTimer clock;
+    clock.start();
+    if (!request.recording || !request.array) {
+        throw std::invalid_argument("no recording or no array model");
+    }
+    const Recording& recording = *request.recording;
+    recording.validate();
+    if (recording.gyroCount() != request.array->gyroCount()) {
+        throw std::invalid_argument("the recording has " + std::to_string(recording.gyroCount()) +
+                                    " gyros, the array model " +
+                                    std::to_string(request.array->gyroCount()));
+    }
+    validateQOmega(request.qOmega);
+    validate(request.options);
+    resetFor(request);
+
+    auto result = std::make_shared<FusionResult>();
+    result->request = request;
+    result->generation = generation;
+    if (!differencingDps_) {
+        DifferencingFilter differencing(*request.array, request.options);
+        differencingDps_ = std::make_shared<const Eigen::VectorXd>(
+            runFilterInBlocks(differencing, recording, superseded));
+    }
+    result->differencingDps = differencingDps_;
+    result->directDps = directEstimate(request, superseded);
+
+    result->resolvedReference = resolve(request.reference, recording);
+    if (auto reference = referenceValues(result->resolvedReference, recording)) {
+        result->referenceDps = std::make_shared<const Eigen::VectorXd>(std::move(*reference));
+        result->directErrorDps = errorOf(*result->directDps, *result->referenceDps);
+        result->differencingErrorDps = errorOf(*result->differencingDps, *result->referenceDps);
+        result->gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
+            recording.ratesDps.rowwise() - result->referenceDps->transpose());
+    }
+
+    const DirectResponse& current = directResponse(request, request.qOmega);
+    result->bandwidth = current.bandwidth;
+    result->dcGain = directDcGainTheory(*request.array, request.qOmega);
+
+    FusionReportBuilder builder(recording, result->resolvedReference, request.statisticsSpan);
+    builder.addDirect(request.qOmega, *result->directDps, result->bandwidth);
+    builder.addDifferencing(*result->differencingDps);
+    result->report = builder.finish(*request.array);
+
+    for (int decade = -kNeighbourDecades; decade <= kNeighbourDecades; ++decade) {
+        const double q = request.qOmega * std::pow(10.0, decade);
+        if (q < kMinQOmega || q > kMaxQOmega) {
+            continue;
+        }
+        if (superseded && superseded()) {
+            throw FusionSuperseded();
+        }
+        const DirectResponse& response = directResponse(request, q);
+        if (!response.curve.frequencyHz.empty()) {
+            result->bode.push_back(
+                {directLabel(q), q, decade == 0, response.curve, response.bandwidth.hz});
+        }
+    }
+    if (!differencingBode_.frequencyHz.empty()) {
+        result->bode.push_back(
+            {QStringLiteral("differencing"), std::nullopt, false, differencingBode_, std::nullopt});
+    }
+    result->elapsedMs = static_cast<double>(clock.nsecsElapsed()) * 1e-6;
+    return result;
+}
+
+} // namespace vgyro::ui

@@ -1,0 +1,61 @@
+#pragma once
+// Both fusion models over a recording, with what a new request leaves valid kept from the
+// last one: moving q_omega re-runs the direct model only (the differencing model has no
+// q_omega), moving the statistics span re-runs nothing but the statistics. Used from one
+// thread at a time (the fusion worker's).
+
+#include "ui/fusion/fusion_request.hpp"
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+namespace vgyro::ui {
+
+// Thrown out of run() when the superseded callback says a newer request is waiting.
+class FusionSuperseded : public std::runtime_error {
+public:
+    FusionSuperseded()
+        : std::runtime_error("superseded by a newer request") {}
+};
+
+class FusionComputation {
+public:
+    // Asked between blocks of samples; true abandons the run with FusionSuperseded.
+    using Superseded = std::function<bool()>;
+
+    // Throws std::invalid_argument (bad request, recording or reference), FusionSuperseded.
+    FusionResultPtr run(const FusionRequest& request, std::uint64_t generation,
+                        const Superseded& superseded);
+
+    // Decades of q_omega drawn faintly either side of the current one in the Bode plot.
+    static constexpr int kNeighbourDecades = 2;
+    static constexpr double kMinQOmega = 1.0; // the slider's range [paper unit]
+    static constexpr double kMaxQOmega = 1e10;
+
+private:
+    struct DirectResponse {
+        BodeCurve curve;
+        DirectBandwidth bandwidth;
+    };
+
+    void resetFor(const FusionRequest& request);
+    std::shared_ptr<const Eigen::VectorXd> directEstimate(const FusionRequest& request,
+                                                          const Superseded& superseded);
+    const DirectResponse& directResponse(const FusionRequest& request, double qOmega);
+
+    std::uint64_t dataRevision_ = 0;
+    bool valid_ = false;
+    std::vector<double> bodeFrequenciesHz_;
+    std::shared_ptr<const Eigen::VectorXd> differencingDps_;
+    BodeCurve differencingBode_;
+    double directQOmega_ = 0.0;
+    std::shared_ptr<const Eigen::VectorXd> directDps_;
+    std::map<double, DirectResponse> directResponses_; // by q_omega, this revision only
+};
+
+// The filter over the whole recording in blocks, asking superseded between them.
+Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
+                                  const FusionComputation::Superseded& superseded);
+
+} // namespace vgyro::ui

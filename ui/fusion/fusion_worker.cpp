@@ -1,0 +1,75 @@
+#include "ui/fusion/fusion_worker.hpp"
+
+#include <QMetaObject>
+
+namespace vgyro::ui {
+
+void FusionWorker::submit(FusionRequest request, std::uint64_t generation) {
+    {
+        QMutexLocker lock(&mutex_);
+        waiting_ = std::move(request);
+        waitingGeneration_ = generation;
+    }
+    latestGeneration_ = generation;
+    QMetaObject::invokeMethod(this, &FusionWorker::runLatest, Qt::QueuedConnection);
+}
+
+void FusionWorker::runLatest() {
+    std::optional<FusionRequest> request;
+    std::uint64_t generation = 0;
+    {
+        QMutexLocker lock(&mutex_);
+        request.swap(waiting_);
+        generation = waitingGeneration_;
+    }
+    // Several submits queue several calls; the first takes the newest request.
+    if (!request || generation != latestGeneration_) {
+        return;
+    }
+    try {
+        const auto superseded = [this, generation] { return latestGeneration_ != generation; };
+        emit finished(computation_.run(*request, generation, superseded));
+    } catch (const FusionSuperseded&) {
+        // A newer request is queued behind this one.
+    } catch (const std::exception& error) {
+        emit failed(generation, QString::fromStdString(error.what()));
+    }
+}
+
+FusionController::FusionController(QObject* parent)
+    : QObject(parent)
+    , worker_(new FusionWorker) {
+    qRegisterMetaType<vgyro::ui::FusionResultPtr>();
+    worker_->moveToThread(&thread_);
+    connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+    connect(worker_, &FusionWorker::finished, this, &FusionController::deliver);
+    connect(worker_, &FusionWorker::failed, this, [this](quint64 generation, const QString& text) {
+        if (generation == generation_) {
+            deliveredGeneration_ = generation;
+            emit runFailed(text);
+        }
+    });
+    thread_.setObjectName(QStringLiteral("fusion worker"));
+    thread_.start();
+}
+
+FusionController::~FusionController() {
+    worker_->supersedeAll(++generation_);
+    thread_.quit();
+    thread_.wait();
+}
+
+std::uint64_t FusionController::submit(FusionRequest request) {
+    worker_->submit(std::move(request), ++generation_);
+    return generation_;
+}
+
+void FusionController::deliver(const FusionResultPtr& result) {
+    if (result->generation != generation_) {
+        return; // finished just before a newer request superseded it
+    }
+    deliveredGeneration_ = result->generation;
+    emit resultReady(result);
+}
+
+} // namespace vgyro::ui

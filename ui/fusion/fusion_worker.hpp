@@ -1,0 +1,67 @@
+#pragma once
+// Runs both fusion models off the GUI thread (the pattern of Qt's Mandelbrot example): the
+// controller lives on the GUI thread and owns a QThread with the worker in it. A new request
+// supersedes a waiting or running one (the slider moves faster than a full re-filter); the
+// worker checks the generation counter between blocks of samples and drops stale work.
+// Results come back as immutable shared data through a queued signal.
+
+#include "ui/fusion/fusion_computation.hpp"
+
+#include <QMutex>
+#include <QObject>
+#include <QThread>
+#include <atomic>
+#include <optional>
+
+namespace vgyro::ui {
+
+// Lives in the worker thread; talk to it only through FusionController.
+class FusionWorker : public QObject {
+    Q_OBJECT
+public:
+    // Thread-safe: stores the request as the latest and schedules a run in the worker thread.
+    void submit(FusionRequest request, std::uint64_t generation);
+    // Thread-safe: the running request stops at its next block, waiting ones are dropped.
+    void supersedeAll(std::uint64_t generation) { latestGeneration_ = generation; }
+
+signals:
+    void finished(vgyro::ui::FusionResultPtr result);
+    void failed(quint64 generation, QString message);
+
+private slots:
+    void runLatest();
+
+private:
+    QMutex mutex_;
+    std::optional<FusionRequest> waiting_; // guarded by mutex_
+    std::uint64_t waitingGeneration_ = 0;  // guarded by mutex_
+    std::atomic<std::uint64_t> latestGeneration_{0};
+    FusionComputation computation_; // worker thread only
+};
+
+class FusionController : public QObject {
+    Q_OBJECT
+public:
+    explicit FusionController(QObject* parent = nullptr);
+    // Stops a running request at its next block and joins the thread.
+    ~FusionController() override;
+
+    // Returns the generation of the request; results of older ones are not delivered.
+    std::uint64_t submit(FusionRequest request);
+    bool isBusy() const { return deliveredGeneration_ < generation_; }
+
+signals:
+    // The result of the newest request (never of a superseded one).
+    void resultReady(vgyro::ui::FusionResultPtr result);
+    void runFailed(QString message);
+
+private:
+    void deliver(const FusionResultPtr& result);
+
+    QThread thread_;
+    FusionWorker* worker_; // owned by thread_ (deleted on its finished signal)
+    std::uint64_t generation_ = 0;
+    std::uint64_t deliveredGeneration_ = 0;
+};
+
+} // namespace vgyro::ui
