@@ -1,0 +1,47 @@
+#pragma once
+// The direct model's tuning: q_omega on a logarithmic slider from 1 to 1e10 (the paper's
+// unit) with a spin box for exact values, and what the current value means: the -3 dB
+// bandwidth and the DC gain of the direct filter. The differencing model has no q_omega.
+
+#include <QWidget>
+#include <optional>
+
+class QLabel;
+class QSlider;
+
+namespace vgyro::ui {
+
+class LogSpinBox;
+
+class FilterPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit FilterPanel(QWidget* parent = nullptr);
+
+    double qOmega() const;
+    // Moves slider and spin box without emitting qOmegaChanged.
+    void setQOmega(double qOmega);
+    // The figures of the current q_omega, once the worker has them.
+    void showResponse(std::optional<double> bandwidthHz, bool bandwidthConverged, double dcGain,
+                      double fsHz);
+    void clearResponse();
+
+    static constexpr double kMinQOmega = 1.0;
+    static constexpr double kMaxQOmega = 1e10;
+    static constexpr int kSliderStepsPerDecade = 100;
+
+signals:
+    // While the slider is dragged, on every position: the worker supersedes stale runs.
+    void qOmegaChanged(double qOmega);
+
+private:
+    void fromSlider(int position);
+    void fromSpinBox(double qOmega);
+
+    QSlider* slider_;
+    LogSpinBox* spinBox_;
+    QLabel* bandwidthLabel_;
+    QLabel* dcGainLabel_;
+};
+
+} // namespace vgyro::ui

@@ -1,0 +1,66 @@
+#pragma once
+// What the true rate is: the data's reference column, a constant, a sinusoid (given or
+// fitted to the data), or none (then there are no error plots and no error statistics).
+
+#include "ui/fusion/fusion_request.hpp"
+
+#include <QWidget>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLabel;
+class QStackedWidget;
+
+namespace vgyro::ui {
+
+class ReferencePanel : public QWidget {
+    Q_OBJECT
+public:
+    enum class Mode { Column, None, Constant, Sine, FittedSine };
+
+    explicit ReferencePanel(QWidget* parent = nullptr);
+
+    // A new source: whether it has a reference column, and its sample rate (for the fit's
+    // default frequency range). Picks the column when there is one.
+    void setSource(bool hasReferenceColumn, double fsHz);
+    Mode mode() const;
+    void setMode(Mode mode);
+    ReferenceChoice choice() const;
+    // The sinusoid the worker fitted, shown under the fit's range.
+    void showResolved(const ReferenceSignal& resolved);
+
+    // Fields of a mode for a session file: constant [deg/s]; sine amplitude [deg/s],
+    // frequency [Hz], phase [deg], offset [deg/s]; fit range [Hz].
+    struct Values {
+        double constantDps = 0.0;
+        double amplitudeDps = 100.0;
+        double frequencyHz = 0.5;
+        double phaseDeg = 0.0;
+        double offsetDps = 0.0;
+        double fitMinHz = 0.01;
+        double fitMaxHz = 10.0;
+    };
+    Values values() const;
+    void setValues(const Values& values);
+
+    static QString modeName(Mode mode);
+    // Throws std::invalid_argument for an unknown name.
+    static Mode modeFromName(const QString& name);
+
+signals:
+    void changed();
+
+private:
+    QComboBox* mode_;
+    QStackedWidget* fields_;
+    QDoubleSpinBox* constant_;
+    QDoubleSpinBox* amplitude_;
+    QDoubleSpinBox* frequency_;
+    QDoubleSpinBox* phase_;
+    QDoubleSpinBox* offset_;
+    QDoubleSpinBox* fitMin_;
+    QDoubleSpinBox* fitMax_;
+    QLabel* fitted_;
+};
+
+} // namespace vgyro::ui
