@@ -1,0 +1,244 @@
+#include "ui/plots/interactive_plot.hpp"
+
+#include "ui/plots/plot_style.hpp"
+
+#include <QColor>
+#include <QEvent>
+#include <QMouseEvent>
+#include <QPen>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+#include <qwt_legend.h>
+#include <qwt_legend_label.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_panner.h>
+#include <qwt_plot_textlabel.h>
+#include <qwt_plot_zoomer.h>
+#include <qwt_scale_map.h>
+#include <qwt_text.h>
+
+namespace vgyro::ui {
+
+namespace {
+
+// One wheel notch (120 units) narrows the x range to this fraction, around the cursor.
+constexpr double wheelZoomPerNotch = 0.8;
+constexpr double wheelUnitsPerNotch = 120.0;
+constexpr int readoutBackgroundAlpha = 225;
+
+} // namespace
+
+// A zoomer whose tracker shows the plot's readout text.
+class InteractivePlot::ReadoutZoomer final : public QwtPlotZoomer {
+public:
+    ReadoutZoomer(const InteractivePlot& plot, QWidget* canvas)
+        : QwtPlotZoomer(QwtAxis::XBottom, QwtAxis::YLeft, canvas, false)
+        , plot_(plot) {
+        setTrackerMode(AlwaysOn);
+    }
+
+protected:
+    QwtText trackerTextF(const QPointF& position) const override {
+        QwtText text(plot_.readoutText(position));
+        text.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
+        text.setBackgroundBrush(
+            PlotStyle::withAlpha(PlotStyle::canvasBackground(), readoutBackgroundAlpha));
+        text.setBorderPen(QPen(PlotStyle::guideColor()));
+        return text;
+    }
+
+private:
+    const InteractivePlot& plot_;
+};
+
+InteractivePlot::InteractivePlot(QWidget* parent)
+    : QwtPlot(parent) {
+    PlotStyle::apply(*this);
+
+    legend_ = new QwtLegend();
+    legend_->setDefaultItemMode(QwtLegendData::Checkable);
+    insertLegend(legend_, QwtPlot::RightLegend); // the plot owns the legend
+    connect(legend_, &QwtLegend::checked, this,
+            [this](const QVariant& itemInfo, bool on, int) { onLegendChecked(itemInfo, on); });
+
+    auto* zoomer = new ReadoutZoomer(*this, canvas());
+    connect(zoomer, &QwtPlotZoomer::zoomed, this, [this](const QRectF&) { onZoomed(); });
+    zoomers_.push_back(zoomer);
+
+    panner_ = new QwtPlotPanner(canvas());
+    panner_->setMouseButton(Qt::MiddleButton);
+    connect(panner_, &QwtPlotPanner::panned, this, [this](int, int) { zoomed_ = true; });
+
+    emptyLabel_ = new QwtPlotTextLabel();
+    emptyLabel_->setZ(1000.0); // above every curve and band
+    emptyLabel_->setVisible(false);
+    emptyLabel_->attach(this);
+    setEmptyText(QStringLiteral("no data"));
+
+    // Installed after the zoomer, so this filter sees the canvas events first.
+    canvas()->installEventFilter(this);
+}
+
+InteractivePlot::~InteractivePlot() = default;
+
+void InteractivePlot::setEmptyText(const QString& text) {
+    QwtText label(text);
+    QFont font = label.font();
+    font.setPointSizeF(font.pointSizeF() * 1.3);
+    label.setFont(font);
+    label.setColor(PlotStyle::guideColor());
+    label.setRenderFlags(Qt::AlignCenter);
+    emptyLabel_->setText(label);
+}
+
+QString InteractivePlot::emptyText() const {
+    return emptyLabel_->text().text();
+}
+
+bool InteractivePlot::isShowingEmptyText() const {
+    return emptyLabel_->isVisible();
+}
+
+std::vector<QwtPlotItem*> InteractivePlot::entryItems() const {
+    std::vector<QwtPlotItem*> items;
+    items.reserve(entries_.size());
+    for (const Entry& entry : entries_) {
+        items.push_back(entry.main);
+    }
+    return items;
+}
+
+void InteractivePlot::resetZoom() {
+    fitToData();
+    Q_EMIT zoomReset();
+}
+
+void InteractivePlot::fitToData() {
+    for (const QwtAxisId axis :
+         {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::XTop, QwtAxis::YRight}) {
+        setAxisAutoScale(axis, true);
+    }
+    replot();
+    for (QwtPlotZoomer* zoomer : zoomers_) {
+        zoomer->setZoomBase(false); // the stack restarts at the whole data
+    }
+    zoomed_ = false;
+}
+
+void InteractivePlot::addEntry(QwtPlotItem* main, const std::vector<QwtPlotItem*>& companions,
+                               bool shown) {
+    main->setItemAttribute(QwtPlotItem::Legend, true);
+    main->attach(this); // creates the legend label (QwtLegend updates synchronously)
+    for (QwtPlotItem* companion : companions) {
+        companion->setItemAttribute(QwtPlotItem::Legend, false);
+        companion->attach(this);
+    }
+    entries_.push_back({main, companions});
+    setEntryShown(main, shown);
+}
+
+void InteractivePlot::clearEntries() {
+    for (const Entry& entry : entries_) {
+        for (QwtPlotItem* companion : entry.companions) {
+            companion->detach();
+            delete companion;
+        }
+        entry.main->detach();
+        delete entry.main;
+    }
+    entries_.clear();
+}
+
+const InteractivePlot::Entry* InteractivePlot::findEntry(const QwtPlotItem* main) const {
+    const auto found = std::find_if(entries_.begin(), entries_.end(),
+                                    [main](const Entry& entry) { return entry.main == main; });
+    return found == entries_.end() ? nullptr : &*found;
+}
+
+void InteractivePlot::setEntryShown(QwtPlotItem* main, bool shown) {
+    const Entry* entry = findEntry(main);
+    if (entry == nullptr) {
+        return;
+    }
+    main->setVisible(shown);
+    for (QwtPlotItem* companion : entry->companions) {
+        companion->setVisible(shown);
+    }
+    refreshLegendCheck(main, shown);
+    entryShownChanged(main, shown);
+}
+
+void InteractivePlot::entryShownChanged(QwtPlotItem*, bool) {}
+
+void InteractivePlot::refreshLegendCheck(QwtPlotItem* main, bool shown) {
+    if (auto* label = qobject_cast<QwtLegendLabel*>(legend_->legendWidget(itemToInfo(main)))) {
+        label->setChecked(shown);
+    }
+}
+
+void InteractivePlot::onLegendChecked(const QVariant& itemInfo, bool on) {
+    if (QwtPlotItem* item = infoToItem(itemInfo)) {
+        setEntryShown(item, on);
+        replot();
+    }
+}
+
+void InteractivePlot::addAxisZoomer(QwtAxisId xAxis, QwtAxisId yAxis) {
+    auto* zoomer = new QwtPlotZoomer(xAxis, yAxis, canvas(), false);
+    zoomer->setTrackerMode(QwtPicker::AlwaysOff);
+    zoomer->setRubberBand(QwtPicker::NoRubberBand); // the first zoomer draws it
+    zoomers_.push_back(zoomer);
+    // Stay the first filter on the canvas, ahead of the new zoomer.
+    canvas()->removeEventFilter(this);
+    canvas()->installEventFilter(this);
+}
+
+void InteractivePlot::setHasData(bool hasData) {
+    emptyLabel_->setVisible(!hasData);
+}
+
+void InteractivePlot::onZoomed() {
+    if (zoomers_.front()->zoomRectIndex() == 0) {
+        resetZoom(); // back at the first step: the whole (possibly new) data
+    } else {
+        zoomed_ = true;
+    }
+}
+
+void InteractivePlot::zoomXAroundPixel(double pixelX, double factor) {
+    const QwtScaleMap map = canvasMap(QwtAxis::XBottom);
+    const double left = pixelX - (pixelX - map.p1()) * factor;
+    const double right = pixelX + (map.p2() - pixelX) * factor;
+    setAxisScale(QwtAxis::XBottom, map.invTransform(left), map.invTransform(right));
+    replot();
+    zoomed_ = true;
+}
+
+bool InteractivePlot::eventFilter(QObject* watched, QEvent* event) {
+    if (watched != canvas()) {
+        return QwtPlot::eventFilter(watched, event);
+    }
+    if (event->type() == QEvent::Wheel) {
+        const auto* wheel = static_cast<QWheelEvent*>(event);
+        const double notches = wheel->angleDelta().y() / wheelUnitsPerNotch;
+        if (notches != 0.0) {
+            zoomXAroundPixel(wheel->position().x(), std::pow(wheelZoomPerNotch, notches));
+        }
+        return true;
+    }
+    if (event->type() == QEvent::MouseButtonRelease) {
+        const auto* mouse = static_cast<QMouseEvent*>(event);
+        // The zoomer alone would do nothing at its first step, even after a pan or a wheel
+        // zoom; the whole data is what the user asks for then.
+        const bool toWholeData = mouse->modifiers().testFlag(Qt::ControlModifier) ||
+                                 zoomers_.front()->zoomRectIndex() == 0;
+        if (mouse->button() == Qt::RightButton && toWholeData) {
+            resetZoom();
+            return true;
+        }
+    }
+    return QwtPlot::eventFilter(watched, event);
+}
+
+} // namespace vgyro::ui

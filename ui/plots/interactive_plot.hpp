@@ -1,0 +1,97 @@
+#pragma once
+// The base of the vgyro plots: the shared look (PlotStyle), a checkable legend whose entries
+// can stand for several items (a magnitude curve and its phase curve, an Allan curve and its
+// error bars), and the mouse: rubber-band zoom (left drag), one step back (right click; at
+// the first step it shows the whole data), whole data (Ctrl + right click, resetZoom()), pan
+// (middle drag), zoom of the x axis around the cursor (wheel), and a cursor readout whose
+// text each plot writes (readoutText).
+
+#include <QPointF>
+#include <QString>
+#include <qwt_axis_id.h>
+#include <qwt_plot.h>
+#include <vector>
+
+class QwtLegend;
+class QwtPlotItem;
+class QwtPlotPanner;
+class QwtPlotTextLabel;
+class QwtPlotZoomer;
+
+namespace vgyro::ui {
+
+class InteractivePlot : public QwtPlot {
+    Q_OBJECT
+
+public:
+    explicit InteractivePlot(QWidget* parent = nullptr);
+    ~InteractivePlot() override;
+
+    // What the cursor readout shows at `position` (xBottom, yLeft coordinates).
+    virtual QString readoutText(const QPointF& position) const = 0;
+
+    // The text shown centred on the canvas while the plot has no data.
+    void setEmptyText(const QString& text);
+    QString emptyText() const;
+    bool isShowingEmptyText() const;
+
+    // True after the user (or setTimeRange) zoomed or panned away from the whole data; new
+    // data then keep the view instead of rescaling to the data.
+    bool isZoomed() const { return zoomed_; }
+
+    // Legend entries (their main items) in the order they were added.
+    std::vector<QwtPlotItem*> entryItems() const;
+
+public Q_SLOTS:
+    // Rescales every axis to the data of the visible items and forgets the zoom steps.
+    void resetZoom();
+
+Q_SIGNALS:
+    // Emitted by resetZoom() (called directly, by Ctrl + right click, or by stepping back to
+    // the first zoom step).
+    void zoomReset();
+
+protected:
+    // Attaches `main` (with a checkable legend entry) and its companions, all shown or
+    // hidden together; the plot owns them until clearEntries().
+    void addEntry(QwtPlotItem* main, const std::vector<QwtPlotItem*>& companions, bool shown);
+    // Detaches and deletes every entry item and companion.
+    void clearEntries();
+    // Shows or hides an entry and its companions and updates its legend check box.
+    void setEntryShown(QwtPlotItem* main, bool shown);
+    // Called after an entry was shown or hidden from the legend or setEntryShown.
+    virtual void entryShownChanged(QwtPlotItem* main, bool shown);
+
+    // A zoomer for another pair of axes, driven by the same rubber band (a second y axis).
+    void addAxisZoomer(QwtAxisId xAxis, QwtAxisId yAxis);
+    // Shows the empty-state text or not.
+    void setHasData(bool hasData);
+    // Rescales to the data without emitting zoomReset (new data, not a user action).
+    void fitToData();
+    // Marks the view as zoomed or panned by the user.
+    void setZoomed(bool zoomed) { zoomed_ = zoomed; }
+
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    class ReadoutZoomer;
+    struct Entry {
+        QwtPlotItem* main = nullptr;
+        std::vector<QwtPlotItem*> companions;
+    };
+
+    void onLegendChecked(const QVariant& itemInfo, bool on);
+    void onZoomed();
+    void zoomXAroundPixel(double pixelX, double factor);
+    void refreshLegendCheck(QwtPlotItem* main, bool shown);
+    const Entry* findEntry(const QwtPlotItem* main) const;
+
+    QwtLegend* legend_ = nullptr;
+    std::vector<QwtPlotZoomer*> zoomers_; // the first one shows the readout
+    QwtPlotPanner* panner_ = nullptr;
+    QwtPlotTextLabel* emptyLabel_ = nullptr;
+    std::vector<Entry> entries_;
+    bool zoomed_ = false;
+};
+
+} // namespace vgyro::ui

@@ -1,0 +1,150 @@
+#include "ui/plots/time_plot.hpp"
+
+#include "ui/plots/series_data.hpp"
+
+#include <QHash>
+#include <QPen>
+#include <algorithm>
+#include <cmath>
+#include <qwt_plot_curve.h>
+#include <qwt_scale_div.h>
+#include <qwt_scale_engine.h>
+#include <qwt_scale_widget.h>
+
+namespace vgyro::ui {
+
+TimePlot::TimePlot(const QString& yQuantity, const QString& yUnit, QWidget* parent)
+    : InteractivePlot(parent)
+    , yUnit_(yUnit) {
+    setAxisTitle(QwtAxis::XBottom, QStringLiteral("time [s]"));
+    setAxisTitle(QwtAxis::YLeft, QStringLiteral("%1 [%2]").arg(yQuantity, yUnit));
+    // The time axis spans exactly the data (no rounding out to whole ticks), so plots of the
+    // same recording agree on their whole range.
+    axisScaleEngine(QwtAxis::XBottom)->setAttribute(QwtScaleEngine::Floating, true);
+    connect(axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
+            &TimePlot::onTimeScaleChanged);
+    setHasData(false);
+}
+
+void TimePlot::setCurves(std::vector<TimeCurve> curves) {
+    QHash<QString, bool> shownBefore;
+    for (const QwtPlotCurve* curve : curves_) {
+        shownBefore.insert(curve->title().text(), curve->isVisible());
+    }
+    clearEntries();
+    curves_.clear();
+    bool hasData = false;
+    for (TimeCurve& spec : curves) {
+        hasData = hasData || !spec.series.empty();
+        auto* curve = new QwtPlotCurve(spec.title);
+        curve->setPen(spec.color, spec.widthPx);
+        curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
+        curve->setData(new SeriesData(std::move(spec.series))); // the curve owns its data
+        addEntry(curve, {}, shownBefore.value(spec.title, spec.visible));
+        curves_.push_back(curve);
+    }
+    setHasData(hasData);
+    if (isZoomed()) {
+        replot();
+    } else {
+        fitToData();
+    }
+}
+
+QwtPlotCurve* TimePlot::findCurve(const QString& title) const {
+    const auto found = std::find_if(curves_.begin(), curves_.end(), [&](const QwtPlotCurve* c) {
+        return c->title().text() == title;
+    });
+    return found == curves_.end() ? nullptr : *found;
+}
+
+const QwtPlotCurve* TimePlot::curve(const QString& title) const {
+    return findCurve(title);
+}
+
+void TimePlot::setCurveVisible(const QString& title, bool visible) {
+    if (QwtPlotCurve* curve = findCurve(title)) {
+        setEntryShown(curve, visible);
+        replot();
+    }
+}
+
+QStringList TimePlot::visibleCurveTitles() const {
+    QStringList titles;
+    for (const QwtPlotCurve* curve : curves_) {
+        if (curve->isVisible()) {
+            titles << curve->title().text();
+        }
+    }
+    return titles;
+}
+
+QStringList TimePlot::curveTitles() const {
+    QStringList titles;
+    for (const QwtPlotCurve* curve : curves_) {
+        titles << curve->title().text();
+    }
+    return titles;
+}
+
+TimeRange TimePlot::visibleTimeRange() const {
+    const QwtScaleDiv& div = axisScaleDiv(QwtAxis::XBottom);
+    return {std::min(div.lowerBound(), div.upperBound()),
+            std::max(div.lowerBound(), div.upperBound())};
+}
+
+std::optional<TimeRange> TimePlot::dataTimeRange() const {
+    std::optional<TimeRange> range;
+    for (const QwtPlotCurve* curve : curves_) {
+        const QRectF bounds = curve->data()->boundingRect();
+        if (bounds.width() < 0.0) {
+            continue;
+        }
+        range = range ? TimeRange{std::min(range->t0S, bounds.left()),
+                                  std::max(range->t1S, bounds.right())}
+                      : TimeRange{bounds.left(), bounds.right()};
+    }
+    return range;
+}
+
+void TimePlot::setTimeRange(double t0S, double t1S) {
+    if (!(t0S < t1S) || !std::isfinite(t0S) || !std::isfinite(t1S)) {
+        return;
+    }
+    settingTimeRange_ = true;
+    setAxisScale(QwtAxis::XBottom, t0S, t1S);
+    replot();
+    settingTimeRange_ = false;
+    const std::optional<TimeRange> whole = dataTimeRange();
+    setZoomed(!whole || whole->t0S != t0S || whole->t1S != t1S);
+}
+
+void TimePlot::onTimeScaleChanged() {
+    if (settingTimeRange_) {
+        return;
+    }
+    const TimeRange range = visibleTimeRange();
+    Q_EMIT timeRangeChanged(range.t0S, range.t1S);
+}
+
+QString TimePlot::readoutText(const QPointF& position) const {
+    return readoutAtTime(position.x());
+}
+
+QString TimePlot::readoutAtTime(double timeS) const {
+    QString text = QStringLiteral("t = %1 s").arg(timeS, 0, 'f', 3);
+    for (const QwtPlotCurve* curve : curves_) {
+        const SeriesView* view = seriesViewOf(*curve);
+        if (!curve->isVisible() || view == nullptr || !view->spans(timeS)) {
+            continue;
+        }
+        const qsizetype i = nearestSampleIndex(view->x, view->count, timeS);
+        text += QStringLiteral("\n%1: %2 %3")
+                    .arg(curve->title().text())
+                    .arg(view->yAt(i), 0, 'g', 6)
+                    .arg(yUnit_);
+    }
+    return text;
+}
+
+} // namespace vgyro::ui

@@ -1,0 +1,81 @@
+#pragma once
+// One time plot (x: "time [s]"): raw channels, fused rates or errors, drawn from SeriesViews
+// over the published results. Long curves are decimated per pixel column by Qwt
+// (FilterPointsAggressive keeps the first, lowest, highest and last point of each column),
+// so no sample's extreme is lost. The curves' visibility survives setCurves for curves
+// whose title stays the same, so a re-filter does not re-show what the user hid.
+
+#include "ui/plots/interactive_plot.hpp"
+#include "ui/plots/series_view.hpp"
+
+#include <QColor>
+#include <QString>
+#include <QStringList>
+#include <optional>
+#include <utility>
+#include <vector>
+
+class QwtPlotCurve;
+
+namespace vgyro::ui {
+
+struct TimeCurve {
+    QString title; // legend text, also the identity that keeps the visibility
+    SeriesView series;
+    QColor color;
+    double widthPx = 1.0;
+    bool visible = true; // used for titles the plot has not shown before
+};
+
+// A closed time interval t0S..t1S [s].
+struct TimeRange {
+    double t0S = 0.0;
+    double t1S = 0.0;
+};
+
+class TimePlot : public InteractivePlot {
+    Q_OBJECT
+
+public:
+    // yQuantity and yUnit make the y axis title "quantity [unit]" (e.g. "rate", "deg/s");
+    // the unit also follows each value in the cursor readout.
+    TimePlot(const QString& yQuantity, const QString& yUnit, QWidget* parent = nullptr);
+
+    // Replaces the curves. A title that was shown before keeps its visibility, a new one
+    // takes TimeCurve::visible. The view is kept when the user has zoomed, otherwise the
+    // axes fit the new data. No curve (or only empty ones) shows the empty-state text.
+    void setCurves(std::vector<TimeCurve> curves);
+    void setCurveVisible(const QString& title, bool visible);
+    QStringList visibleCurveTitles() const;
+    QStringList curveTitles() const;
+    const QwtPlotCurve* curve(const QString& title) const;
+
+    TimeRange visibleTimeRange() const;
+    // The time span of the data of all curves (visible or not), if there is any.
+    std::optional<TimeRange> dataTimeRange() const;
+
+    // "t = 12.345 s" and the nearest sample of every visible curve at that time.
+    QString readoutText(const QPointF& position) const override;
+    QString readoutAtTime(double timeS) const;
+
+    QString yUnit() const { return yUnit_; }
+
+public Q_SLOTS:
+    // Shows t0S..t1S (t0S < t1S) without emitting timeRangeChanged.
+    void setTimeRange(double t0S, double t1S);
+
+Q_SIGNALS:
+    // The visible time range changed (zoom, pan, wheel, reset or new data), not emitted for
+    // setTimeRange.
+    void timeRangeChanged(double t0S, double t1S);
+
+private:
+    void onTimeScaleChanged();
+    QwtPlotCurve* findCurve(const QString& title) const;
+
+    QString yUnit_;
+    std::vector<QwtPlotCurve*> curves_; // in setCurves order, owned as plot entries
+    bool settingTimeRange_ = false;
+};
+
+} // namespace vgyro::ui
