@@ -17,3 +17,4 @@ function(vgyro_add_qt_test source)
 endfunction()
 
 vgyro_add_qt_test(plot_export_test.cpp vgyro::ui)
+vgyro_add_qt_test(plots_test.cpp vgyro::ui)

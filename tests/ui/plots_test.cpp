@@ -1,0 +1,567 @@
+// The plot widgets of ui/plots: the series adapter, the time plots and their linked axes, the
+// cursor readouts, per-pixel decimation, the Bode and Allan plots; headless (offscreen).
+
+#include "analysis/frequency_response.hpp"
+#include "model/gyro_array.hpp"
+#include "ui/plot_export.hpp"
+#include "ui/plots/allan_plot.hpp"
+#include "ui/plots/bode_plot.hpp"
+#include "ui/plots/plot_style.hpp"
+#include "ui/plots/series_data.hpp"
+#include "ui/plots/time_axis_group.hpp"
+#include "ui/plots/time_plot.hpp"
+
+#include <QImage>
+#include <QPen>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QWheelEvent>
+#include <QtTest>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <qwt_interval_symbol.h>
+#include <qwt_legend.h>
+#include <qwt_legend_label.h>
+#include <qwt_plot_canvas.h>
+#include <qwt_plot_curve.h>
+#include <qwt_plot_intervalcurve.h>
+#include <qwt_plot_marker.h>
+#include <qwt_plot_zoneitem.h>
+#include <qwt_point_mapper.h>
+#include <qwt_scale_div.h>
+#include <qwt_scale_engine.h>
+#include <qwt_scale_map.h>
+#include <vector>
+
+Q_DECLARE_METATYPE(vgyro::ui::NoiseTerm)
+Q_DECLARE_METATYPE(vgyro::TauBounds)
+
+using vgyro::ui::SeriesView;
+using vgyro::ui::TimeCurve;
+using vgyro::ui::TimePlot;
+
+namespace {
+
+// y = slope * t at fsHz over durationS, as a view that owns its data.
+SeriesView ramp(double slope, double fsHz, double durationS) {
+    const auto n = static_cast<std::size_t>(std::lround(durationS * fsHz)) + 1;
+    std::vector<double> t(n);
+    std::vector<double> y(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        t[k] = static_cast<double>(k) / fsHz;
+        y[k] = slope * t[k];
+    }
+    return SeriesView::owning(std::move(t), std::move(y));
+}
+
+TimeCurve curveOf(const QString& title, SeriesView series, bool visible = true) {
+    return {title, std::move(series), vgyro::ui::PlotStyle::channelColor(0), 1.0, visible};
+}
+
+bool legendChecked(const vgyro::ui::InteractivePlot& plot, const QwtPlotItem* item) {
+    const auto* legend = qobject_cast<const QwtLegend*>(plot.legend());
+    const auto* label = qobject_cast<const QwtLegendLabel*>(
+        legend->legendWidget(plot.itemToInfo(const_cast<QwtPlotItem*>(item))));
+    return label != nullptr && label->isChecked();
+}
+
+QwtLegendLabel* legendLabel(vgyro::ui::InteractivePlot& plot, const QwtPlotItem* item) {
+    auto* legend = qobject_cast<QwtLegend*>(plot.legend());
+    return qobject_cast<QwtLegendLabel*>(
+        legend->legendWidget(plot.itemToInfo(const_cast<QwtPlotItem*>(item))));
+}
+
+// Lower and upper bound of an axis as shown.
+std::pair<double, double> bounds(const QwtPlot& plot, QwtAxisId axis) {
+    const QwtScaleDiv& div = plot.axisScaleDiv(axis);
+    return {div.lowerBound(), div.upperBound()};
+}
+
+// Pixels of the image that are not (nearly) white.
+int inkedPixels(const QImage& image) {
+    int count = 0;
+    for (int y = 0; y < image.height(); ++y) {
+        for (int x = 0; x < image.width(); ++x) {
+            const QColor c = image.pixelColor(x, y);
+            if (c.red() < 200 || c.green() < 200 || c.blue() < 200) {
+                ++count;
+            }
+        }
+    }
+    return count;
+}
+
+// A synthetic Allan curve: tau = 10^(i/10) s, i = 0..30, sigma = N/sqrt(tau) + K sqrt(tau/3)
+// [deg/s], bounds +-10 %.
+vgyro::AllanCurve syntheticAllan(double arwDps, double rrwDps) {
+    vgyro::AllanCurve curve;
+    for (int i = 0; i <= 30; ++i) {
+        const double tau = std::pow(10.0, i / 10.0);
+        const double sigma = arwDps / std::sqrt(tau) + rrwDps * std::sqrt(tau / 3.0);
+        curve.tauS.push_back(tau);
+        curve.adevDps.push_back(sigma);
+        curve.lowerDps.push_back(0.9 * sigma);
+        curve.upperDps.push_back(1.1 * sigma);
+        curve.clusterSize.push_back(i + 1);
+        curve.edf.push_back(100.0);
+    }
+    return curve;
+}
+
+vgyro::NoiseFit syntheticFit(const vgyro::AllanCurve& curve, double arwDps, double rrwDps) {
+    vgyro::NoiseFit fit;
+    fit.arw = vgyro::ArwFit{arwDps, arwDps * 60.0, {curve.tauS[0], curve.tauS[8], 9}};
+    fit.rrw = vgyro::RrwFit{rrwDps, rrwDps * 3600.0 * 60.0, {curve.tauS[24], curve.tauS[30], 7}};
+    return fit;
+}
+
+void showAndWait(QWidget& widget) {
+    widget.resize(800, 450);
+    widget.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&widget));
+}
+
+} // namespace
+
+class PlotsTest : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void seriesDataReadsWithStrideAndBoundsSkipNaN() {
+        // A column-major 3 x 4 matrix: element (r, c) at r + 3 c; row 1 has stride 3.
+        auto matrix = std::make_shared<std::vector<double>>(
+            std::vector<double>{0.0, 10.0, 0.0, 0.0, -20.0, 0.0, 0.0,
+                                std::numeric_limits<double>::quiet_NaN(), 0.0, 0.0, 30.0, 0.0});
+        auto time = std::make_shared<std::vector<double>>(std::vector<double>{0.0, 0.5, 1.0, 1.5});
+        SeriesView view;
+        view.keepAlive = matrix;
+        view.x = time->data();
+        view.y = matrix->data() + 1;
+        view.count = 4;
+        view.yStride = 3;
+        vgyro::ui::SeriesData data(view);
+        QCOMPARE(data.size(), size_t{4});
+        QCOMPARE(data.sample(0), QPointF(0.0, 10.0));
+        QCOMPARE(data.sample(1), QPointF(0.5, -20.0));
+        QVERIFY(std::isnan(data.sample(2).y()));
+        QCOMPARE(data.sample(3), QPointF(1.5, 30.0));
+        // The NaN sample (t = 1.0) is left out; the others span t 0..1.5, y -20..30.
+        QCOMPARE(data.boundingRect(), QRectF(QPointF(0.0, -20.0), QPointF(1.5, 30.0)));
+
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const SeriesView allNan = SeriesView::owning({0.0, 1.0}, {nan, nan});
+        QVERIFY(vgyro::ui::SeriesData(allNan).boundingRect().width() < 0.0);
+        QVERIFY(vgyro::ui::SeriesData(SeriesView{}).boundingRect().width() < 0.0);
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SeriesView::owning({1.0, 2.0}, {1.0}));
+    }
+
+    void nearestSampleIsFoundByBinarySearch() {
+        const std::vector<double> x = {0.0, 1.0, 2.0, 4.0};
+        using vgyro::ui::nearestSampleIndex;
+        QCOMPARE(nearestSampleIndex(x.data(), 4, -5.0), qsizetype{0});
+        QCOMPARE(nearestSampleIndex(x.data(), 4, 1.4), qsizetype{1});
+        QCOMPARE(nearestSampleIndex(x.data(), 4, 1.6), qsizetype{2});
+        QCOMPARE(nearestSampleIndex(x.data(), 4, 3.1), qsizetype{3});
+        QCOMPARE(nearestSampleIndex(x.data(), 4, 9.0), qsizetype{3});
+        QCOMPARE(nearestSampleIndex(x.data(), 0, 1.0), qsizetype{-1});
+    }
+
+    void visibilityIsKeptAcrossSetCurves() {
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        plot.setCurves({curveOf("a", ramp(1, 10, 1)), curveOf("b", ramp(2, 10, 1)),
+                        curveOf("c", ramp(3, 10, 1))});
+        plot.setCurveVisible(QStringLiteral("b"), false);
+        QCOMPARE(plot.visibleCurveTitles(), (QStringList{"a", "c"}));
+        QVERIFY(!legendChecked(plot, plot.curve("b")));
+
+        // A re-filter: b stays hidden, c stays shown, the new d takes its own flag.
+        plot.setCurves({curveOf("b", ramp(2, 10, 1)), curveOf("c", ramp(3, 10, 1), false),
+                        curveOf("d", ramp(4, 10, 1), false)});
+        QCOMPARE(plot.curveTitles(), (QStringList{"b", "c", "d"}));
+        QCOMPARE(plot.visibleCurveTitles(), (QStringList{"c"}));
+        QVERIFY(!legendChecked(plot, plot.curve("b")));
+        QVERIFY(legendChecked(plot, plot.curve("c")));
+        QVERIFY(!plot.curve("b")->isVisible());
+    }
+
+    void legendClickTogglesCurve() {
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        plot.setCurves({curveOf("a", ramp(1, 10, 1)), curveOf("b", ramp(2, 10, 1))});
+        QwtLegendLabel* label = legendLabel(plot, plot.curve("a"));
+        QVERIFY(label != nullptr);
+        QTest::mouseClick(label, Qt::LeftButton);
+        QCOMPARE(plot.visibleCurveTitles(), (QStringList{"b"}));
+        QTest::mouseClick(label, Qt::LeftButton);
+        QCOMPARE(plot.visibleCurveTitles(), (QStringList{"a", "b"}));
+    }
+
+    void emptyStateTextShowsWithoutData() {
+        TimePlot plot(QStringLiteral("error"), QStringLiteral("deg/s"));
+        plot.setEmptyText(QStringLiteral("no reference: errors need a reference"));
+        QVERIFY(plot.isShowingEmptyText());
+        QCOMPARE(plot.emptyText(), QStringLiteral("no reference: errors need a reference"));
+        plot.setCurves({curveOf("direct", ramp(1, 10, 1))});
+        QVERIFY(!plot.isShowingEmptyText());
+        plot.setCurves({curveOf("direct", SeriesView{})});
+        QVERIFY(plot.isShowingEmptyText());
+        plot.setCurves({});
+        QVERIFY(plot.isShowingEmptyText());
+    }
+
+    void timeAxisGroupKeepsAxesInStep() {
+        TimePlot a(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        TimePlot b(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        TimePlot c(QStringLiteral("error"), QStringLiteral("deg/s"));
+        for (TimePlot* plot : {&a, &b, &c}) {
+            showAndWait(*plot);
+            plot->setCurves({curveOf("ramp", ramp(1, 100, 10))});
+            QCOMPARE(bounds(*plot, QwtAxis::XBottom), std::make_pair(0.0, 10.0));
+        }
+        vgyro::ui::TimeAxisGroup group;
+        group.addPlot(&a);
+        group.addPlot(&b);
+        group.addPlot(&c);
+        QSignalSpy ranges(&group, &vgyro::ui::TimeAxisGroup::rangeChanged);
+
+        // The group's range moves every member.
+        group.setRange(2.0, 5.0);
+        for (const TimePlot* plot : {&a, &b, &c}) {
+            QCOMPARE(bounds(*plot, QwtAxis::XBottom), std::make_pair(2.0, 5.0));
+        }
+        QCOMPARE(ranges.count(), 1);
+
+        // A rubber-band zoom on b: a and c follow to b's new range.
+        QWidget* canvas = b.canvas();
+        const QPoint from(canvas->width() / 4, canvas->height() / 4);
+        const QPoint to(canvas->width() / 2, 3 * canvas->height() / 4);
+        QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, from);
+        QTest::mouseMove(canvas, (from + to) / 2);
+        QTest::mouseMove(canvas, to);
+        QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, to);
+        const auto zoomed = bounds(b, QwtAxis::XBottom);
+        QVERIFY2(zoomed.first > 2.0 && zoomed.second < 5.0 && zoomed.first < zoomed.second,
+                 qPrintable(QStringLiteral("%1..%2").arg(zoomed.first).arg(zoomed.second)));
+        QVERIFY(b.isZoomed());
+        QCOMPARE(bounds(a, QwtAxis::XBottom), zoomed);
+        QCOMPARE(bounds(c, QwtAxis::XBottom), zoomed);
+        QVERIFY(ranges.count() >= 2);
+        QCOMPARE(ranges.last().at(0).toDouble(), zoomed.first);
+        QCOMPARE(ranges.last().at(1).toDouble(), zoomed.second);
+
+        // The wheel on c zooms its x axis around the cursor; a and b follow.
+        const QPointF centre(c.canvas()->width() / 2.0, c.canvas()->height() / 2.0);
+        QWheelEvent wheel(centre, c.canvas()->mapToGlobal(centre), QPoint(), QPoint(0, 120),
+                          Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+        QApplication::sendEvent(c.canvas(), &wheel);
+        const auto wheeled = bounds(c, QwtAxis::XBottom);
+        QVERIFY(wheeled.second - wheeled.first < zoomed.second - zoomed.first);
+        QCOMPARE(bounds(a, QwtAxis::XBottom), wheeled);
+        QCOMPARE(bounds(b, QwtAxis::XBottom), wheeled);
+
+        // A reset on a resets them all to the whole data.
+        a.resetZoom();
+        for (const TimePlot* plot : {&a, &b, &c}) {
+            QCOMPARE(bounds(*plot, QwtAxis::XBottom), std::make_pair(0.0, 10.0));
+            QVERIFY(!plot->isZoomed());
+        }
+        QCOMPARE(ranges.last().at(0).toDouble(), 0.0);
+        QCOMPARE(ranges.last().at(1).toDouble(), 10.0);
+    }
+
+    void setTimeRangeDoesNotEcho() {
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        plot.setCurves({curveOf("ramp", ramp(1, 100, 10))});
+        QSignalSpy changes(&plot, &TimePlot::timeRangeChanged);
+        plot.setTimeRange(1.0, 3.0);
+        QCOMPARE(changes.count(), 0);
+        QCOMPARE(plot.visibleTimeRange().t0S, 1.0);
+        QCOMPARE(plot.visibleTimeRange().t1S, 3.0);
+        QVERIFY(plot.isZoomed());
+        // New data keep the zoomed view.
+        plot.setCurves({curveOf("ramp", ramp(2, 100, 20))});
+        QCOMPARE(bounds(plot, QwtAxis::XBottom), std::make_pair(1.0, 3.0));
+        // A reset shows the new data's span and is announced.
+        plot.resetZoom();
+        QCOMPARE(bounds(plot, QwtAxis::XBottom), std::make_pair(0.0, 20.0));
+        QCOMPARE(changes.count(), 1);
+    }
+
+    void cursorReadoutShowsNearestSamples() {
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        // y = 2 t at 100 Hz over 0..10 s; at t = 3.456 s the nearest sample is t = 3.46 s,
+        // y = 6.92; y = -t from 0 to 5 s only.
+        plot.setCurves({curveOf("direct", ramp(2.0, 100.0, 10.0)),
+                        curveOf("short", ramp(-1.0, 100.0, 5.0)),
+                        curveOf("hidden", ramp(5.0, 100.0, 10.0), false)});
+        QCOMPARE(plot.readoutAtTime(3.456),
+                 QStringLiteral("t = 3.456 s\ndirect: 6.92 deg/s\nshort: -3.46 deg/s"));
+        // Past the end of "short" only "direct" has a value.
+        QCOMPARE(plot.readoutText(QPointF(7.001, 0.0)),
+                 QStringLiteral("t = 7.001 s\ndirect: 14 deg/s"));
+    }
+
+    void decimationKeepsASingleSampleSpike() {
+        // 1e6 samples of 0 with one sample of 10 in the middle.
+        constexpr std::size_t n = 1000000;
+        std::vector<double> t(n);
+        std::vector<double> y(n, 0.0);
+        for (std::size_t k = 0; k < n; ++k) {
+            t[k] = static_cast<double>(k) * 1e-3;
+        }
+        y[n / 2 + 123] = 10.0;
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        const QColor pen(0, 0, 255);
+        plot.setCurves({{"spiky", SeriesView::owning(std::move(t), std::move(y)), pen, 1.0, true}});
+        const QwtPlotCurve* curve = plot.curve("spiky");
+        QVERIFY(curve->testPaintAttribute(QwtPlotCurve::FilterPointsAggressive));
+
+        // The points Qwt paints on a raster device: a few per pixel column, the spike kept.
+        const QwtScaleMap xMap = plot.canvasMap(QwtAxis::XBottom);
+        const QwtScaleMap yMap = plot.canvasMap(QwtAxis::YLeft);
+        QwtPointMapper mapper;
+        mapper.setFlag(QwtPointMapper::RoundPoints, true);
+        mapper.setFlag(QwtPointMapper::WeedOutIntermediatePoints, true);
+        mapper.setFlag(QwtPointMapper::WeedOutPoints, true);
+        const QPolygonF painted =
+            mapper.toPolygonF(xMap, yMap, curve->data(), 0, static_cast<int>(n) - 1);
+        const int columns = plot.canvas()->width();
+        QVERIFY2(painted.size() <= 4 * (columns + 2),
+                 qPrintable(
+                     QStringLiteral("%1 points for %2 columns").arg(painted.size()).arg(columns)));
+        const double spikeRow = std::round(yMap.transform(10.0));
+        double highest = std::numeric_limits<double>::infinity();
+        for (const QPointF& p : painted) {
+            highest = std::min(highest, p.y());
+        }
+        QCOMPARE(highest, spikeRow);
+
+        // The rendered canvas: the blue curve reaches the spike's row.
+        const QImage image = plot.canvas()->grab().toImage();
+        int topRow = image.height();
+        for (int row = 0; row < image.height() && topRow == image.height(); ++row) {
+            for (int col = 0; col < image.width(); ++col) {
+                const QColor c = image.pixelColor(col, row);
+                if (c.blue() > 200 && c.red() < 60 && c.green() < 60) {
+                    topRow = row;
+                    break;
+                }
+            }
+        }
+        QVERIFY2(
+            std::abs(topRow - spikeRow) <= 1.0,
+            qPrintable(
+                QStringLiteral("top of curve at row %1, spike at %2").arg(topRow).arg(spikeRow)));
+    }
+
+    void bodePlotHasLogAxesAndBothCurves() {
+        const vgyro::GyroArrayModel array = vgyro::GyroArrayModel::identical(6, 200.0, 6.0, 100.0);
+        const std::vector<double> f = vgyro::logSpacedFrequencies(1e-3, 100.0, 20);
+        std::vector<vgyro::ui::BodeCurveSpec> specs;
+        for (const double q : {1e3, 1e4}) {
+            const vgyro::BodeCurve c = vgyro::bode(vgyro::ContinuousDirectResponse(array, q), f);
+            specs.push_back(
+                {QStringLiteral("direct q=%1").arg(q), c.frequencyHz, c.magnitudeDb, c.phaseDeg,
+                 vgyro::ui::PlotStyle::roleColor(vgyro::ui::SeriesRole::Direct), q == 1e4});
+        }
+        const std::vector<double> magnitude = specs[1].magnitudeDb;
+        const std::vector<double> phase = specs[1].phaseDeg;
+        vgyro::ui::BodePlot plot;
+        plot.setResponses(specs);
+        plot.setBandwidthMarkers({{QStringLiteral("10 Hz"), 10.0, QColor(Qt::red)}});
+
+        QVERIFY(dynamic_cast<const QwtLogScaleEngine*>(plot.axisScaleEngine(QwtAxis::XBottom)));
+        QVERIFY(!dynamic_cast<const QwtLogScaleEngine*>(plot.axisScaleEngine(QwtAxis::YLeft)));
+        QVERIFY(plot.isAxisVisible(QwtAxis::YRight));
+        QCOMPARE(plot.axisTitle(QwtAxis::XBottom).text(), QStringLiteral("frequency [Hz]"));
+        QCOMPARE(plot.responseCount(), 2);
+        QCOMPARE(plot.magnitudeCurve(1)->dataSize(), f.size());
+        QCOMPARE(plot.magnitudeCurve(1)->sample(5), QPointF(f[5], magnitude[5]));
+        QCOMPARE(plot.phaseCurve(1)->sample(5), QPointF(f[5], phase[5]));
+        QCOMPARE(plot.phaseCurve(1)->yAxis(), QwtAxisId(QwtAxis::YRight));
+        QCOMPARE(plot.magnitudeCurve(1)->pen().widthF(), 2.0); // strong
+        QCOMPARE(plot.magnitudeCurve(0)->pen().widthF(), 1.0); // faint
+        // The whole decade range is on the axis (log axis: bounds are powers of ten or data).
+        const auto x = bounds(plot, QwtAxis::XBottom);
+        QVERIFY(x.first <= 1e-3 && x.second >= 100.0);
+        QCOMPARE(plot.bandwidthMarkers().size(), std::size_t{1});
+        QCOMPARE(plot.bandwidthMarkers()[0]->xValue(), 10.0);
+
+        // The readout at a frequency point shows that point's magnitude and phase.
+        const QString readout = plot.readoutAtFrequency(f[30]);
+        QVERIFY2(readout.contains(QStringLiteral("direct q=10000: %1 dB, %2 deg")
+                                      .arg(magnitude[30], 0, 'f', 2)
+                                      .arg(phase[30], 0, 'f', 1)),
+                 qPrintable(readout));
+
+        // Hiding a response from the legend hides its phase curve too.
+        QwtLegendLabel* label = legendLabel(plot, plot.magnitudeCurve(0));
+        QVERIFY(label != nullptr);
+        showAndWait(plot);
+        QTest::mouseClick(label, Qt::LeftButton);
+        QVERIFY(!plot.magnitudeCurve(0)->isVisible());
+        QVERIFY(!plot.phaseCurve(0)->isVisible());
+
+        specs[0].phaseDeg.pop_back();
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, plot.setResponses(specs));
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                                 plot.setBandwidthMarkers({{QStringLiteral("dc"), 0.0, QColor()}}));
+    }
+
+    void allanPlotDrawsBarsAndExactFitLines() {
+        const double arwDps = 0.01;
+        const double rrwDps = 0.002;
+        const vgyro::AllanCurve curve = syntheticAllan(arwDps, rrwDps);
+        vgyro::ui::AllanPlot plot;
+        plot.setChannels({{QStringLiteral("gyro1"), curve, syntheticFit(curve, arwDps, rrwDps),
+                           vgyro::ui::PlotStyle::channelColor(0)},
+                          {QStringLiteral("gyro2"), curve, vgyro::NoiseFit{},
+                           vgyro::ui::PlotStyle::channelColor(1)}});
+        QVERIFY(dynamic_cast<const QwtLogScaleEngine*>(plot.axisScaleEngine(QwtAxis::XBottom)));
+        QVERIFY(dynamic_cast<const QwtLogScaleEngine*>(plot.axisScaleEngine(QwtAxis::YLeft)));
+        QCOMPARE(plot.axisTitle(QwtAxis::YLeft).text(), QStringLiteral("Allan deviation [deg/h]"));
+
+        // One error bar per tau, in deg/h.
+        const QwtPlotIntervalCurve* bars = plot.errorBars(0);
+        QCOMPARE(bars->dataSize(), curve.tauS.size());
+        QCOMPARE(bars->symbol()->style(), QwtIntervalSymbol::Bar);
+        QCOMPARE(bars->sample(4).value, curve.tauS[4]);
+        QCOMPARE(bars->sample(4).interval.minValue(), curve.lowerDps[4] * 3600.0);
+        QCOMPARE(bars->sample(4).interval.maxValue(), curve.upperDps[4] * 3600.0);
+        QCOMPARE(plot.adevCurve(0)->sample(4).y(), curve.adevDps[4] * 3600.0);
+
+        // The ARW line has log-log slope -1/2 and passes through N [deg/h] at tau = 1 s; the
+        // RRW line slope +1/2 and K [deg/h] at tau = 3 s.
+        const auto checkLine = [](const QwtPlotCurve* line, double slope, double tauRef,
+                                  double valueRef) {
+            QVERIFY(line->dataSize() >= 2);
+            for (int i = 1; i < static_cast<int>(line->dataSize()); ++i) {
+                const QPointF a = line->sample(i - 1);
+                const QPointF b = line->sample(i);
+                const double measured = std::log(b.y() / a.y()) / std::log(b.x() / a.x());
+                QVERIFY2(std::abs(measured - slope) < 1e-12, qPrintable(QString::number(measured)));
+                const double atRef = a.y() * std::pow(tauRef / a.x(), slope);
+                QVERIFY(std::abs(atRef / valueRef - 1.0) < 1e-12);
+            }
+            QCOMPARE(line->pen().style(), Qt::DashLine);
+        };
+        checkLine(plot.fitLine(0, vgyro::ui::NoiseTerm::Arw), -0.5, 1.0, arwDps * 3600.0);
+        checkLine(plot.fitLine(0, vgyro::ui::NoiseTerm::Rrw), 0.5, 3.0, rrwDps * 3600.0);
+        QCOMPARE(plot.fitLine(1, vgyro::ui::NoiseTerm::Arw)->dataSize(), size_t{0});
+
+        // The active channel's bands cover its fitted points: half a log step (10^0.05)
+        // beyond the first and the last.
+        const QwtPlotZoneItem* arwBand = plot.fitBand(vgyro::ui::NoiseTerm::Arw);
+        QVERIFY(arwBand->isVisible());
+        QVERIFY(std::abs(arwBand->interval().minValue() - std::pow(10.0, -0.05)) < 1e-12);
+        QVERIFY(std::abs(arwBand->interval().maxValue() - std::pow(10.0, 0.85)) < 1e-12);
+        const QwtPlotZoneItem* rrwBand = plot.fitBand(vgyro::ui::NoiseTerm::Rrw);
+        QVERIFY(std::abs(rrwBand->interval().minValue() - std::pow(10.0, 2.35)) < 1e-9);
+        QVERIFY(std::abs(rrwBand->interval().maxValue() - std::pow(10.0, 3.05)) < 1e-9);
+
+        // gyro2 has no fit: making it active hides the bands.
+        plot.setActiveChannel(1);
+        QVERIFY(!arwBand->isVisible());
+        plot.setActiveChannel(0);
+        QVERIFY(arwBand->isVisible());
+
+        const QString readout = plot.readoutAtTau(1.05);
+        QVERIFY2(readout.startsWith(QStringLiteral("tau = 1.05 s\ngyro1: %1 deg/h at 1 s")
+                                        .arg(curve.adevDps[0] * 3600.0, 0, 'g', 4)),
+                 qPrintable(readout));
+
+        vgyro::AllanCurve bad = curve;
+        bad.adevDps[3] = 0.0;
+        try {
+            plot.setChannels({{QStringLiteral("broken"), bad, {}, QColor(Qt::black)}});
+            QFAIL("a zero ADEV was accepted");
+        } catch (const std::invalid_argument& e) {
+            QVERIFY2(
+                QString::fromUtf8(e.what()).contains(QStringLiteral("'broken': ADEV at point 4")),
+                e.what());
+        }
+    }
+
+    void allanFitRegionIsDraggable() {
+        qRegisterMetaType<vgyro::ui::NoiseTerm>();
+        qRegisterMetaType<vgyro::TauBounds>();
+        const vgyro::AllanCurve curve = syntheticAllan(0.01, 0.002);
+        vgyro::ui::AllanPlot plot;
+        showAndWait(plot);
+        plot.setChannels({{QStringLiteral("gyro1"), curve, syntheticFit(curve, 0.01, 0.002),
+                           vgyro::ui::PlotStyle::channelColor(0)},
+                          {QStringLiteral("gyro2"), curve, syntheticFit(curve, 0.01, 0.002),
+                           vgyro::ui::PlotStyle::channelColor(1)}});
+        QSignalSpy regions(&plot, &vgyro::ui::AllanPlot::fitRegionChanged);
+
+        const QwtPlotZoneItem* band = plot.fitBand(vgyro::ui::NoiseTerm::Arw);
+        const double oldMinTauS = band->interval().minValue();
+        const QwtScaleMap xMap = plot.canvasMap(QwtAxis::XBottom);
+        const int edgePx =
+            static_cast<int>(std::lround(xMap.transform(band->interval().maxValue())));
+        const int y = plot.canvas()->height() / 2;
+        QWidget* canvas = plot.canvas();
+        QTest::mousePress(canvas, Qt::LeftButton, Qt::NoModifier, QPoint(edgePx, y));
+        QTest::mouseMove(canvas, QPoint(edgePx + 20, y));
+        QTest::mouseMove(canvas, QPoint(edgePx + 40, y));
+        QTest::mouseRelease(canvas, Qt::LeftButton, Qt::NoModifier, QPoint(edgePx + 40, y));
+
+        QCOMPARE(regions.count(), 1);
+        QCOMPARE(regions[0][0].toInt(), 0);
+        QCOMPARE(regions[0][1].value<vgyro::ui::NoiseTerm>(), vgyro::ui::NoiseTerm::Arw);
+        const auto dragged = regions[0][2].value<vgyro::TauBounds>();
+        QCOMPARE(dragged.minTauS, oldMinTauS);
+        const double expectedMax = xMap.invTransform(edgePx + 40);
+        QVERIFY2(std::abs(dragged.maxTauS / expectedMax - 1.0) < 1e-9,
+                 qPrintable(QStringLiteral("%1 vs %2").arg(dragged.maxTauS).arg(expectedMax)));
+        QVERIFY(!plot.isZoomed()); // the press went to the band, not to the zoomer
+
+        // A click far from every curve changes nothing; a click on a visible curve makes its
+        // channel the active one (the two curves coincide, so gyro2 is hidden first).
+        const QwtScaleMap yMap = plot.canvasMap(QwtAxis::YLeft);
+        const QPoint onCurve(
+            static_cast<int>(std::lround(xMap.transform(curve.tauS[15]))),
+            static_cast<int>(std::lround(yMap.transform(curve.adevDps[15] * 3600.0))));
+        plot.setActiveChannel(1);
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, QPoint(2, 2));
+        QCOMPARE(plot.activeChannel(), 1);
+        QTest::mouseClick(legendLabel(plot, plot.adevCurve(1)), Qt::LeftButton); // hide gyro2
+        QVERIFY(!plot.adevCurve(1)->isVisible());
+        QTest::mouseClick(canvas, Qt::LeftButton, Qt::NoModifier, onCurve);
+        QCOMPARE(plot.activeChannel(), 0);
+    }
+
+    void everyPlotExportsToPng() {
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+        TimePlot time(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        time.setCurves({curveOf("ramp", ramp(1, 100, 10))});
+        vgyro::ui::BodePlot bode;
+        bode.setResponses({{QStringLiteral("line"),
+                            {0.1, 1.0, 10.0},
+                            {0.0, -3.0, -20.0},
+                            {0.0, -45.0, -84.0},
+                            QColor(Qt::blue),
+                            true}});
+        vgyro::ui::AllanPlot allan;
+        const vgyro::AllanCurve curve = syntheticAllan(0.01, 0.002);
+        allan.setChannels({{QStringLiteral("gyro1"), curve, syntheticFit(curve, 0.01, 0.002),
+                            vgyro::ui::PlotStyle::channelColor(0)}});
+        TimePlot empty(QStringLiteral("error"), QStringLiteral("deg/s"));
+        const std::vector<std::pair<QwtPlot*, QString>> plots = {
+            {&time, "time.png"}, {&bode, "bode.png"}, {&allan, "allan.png"}, {&empty, "empty.png"}};
+        for (const auto& [plot, name] : plots) {
+            const QString path = dir.filePath(name);
+            vgyro::ui::exportPlot(*plot, path, {120.0, 80.0, 100});
+            QImage image;
+            QVERIFY(image.load(path, "PNG"));
+            QCOMPARE(image.size(), QSize(472, 315));
+            QVERIFY2(inkedPixels(image) > 2000, qPrintable(name));
+        }
+    }
+};
+
+QTEST_MAIN(PlotsTest)
+#include "plots_test.moc"
