@@ -18,3 +18,4 @@ endfunction()
 
 vgyro_add_qt_test(plot_export_test.cpp vgyro::ui)
 vgyro_add_qt_test(fusion_worker_test.cpp vgyro::ui vgyro::sim)
+vgyro_add_qt_test(plots_test.cpp vgyro::ui)
