@@ -90,6 +90,10 @@ bool Table::isNumericColumn(std::size_t column) const {
     });
 }
 
+std::string Table::displayText(std::size_t row, std::size_t column) const {
+    return cellText(rows_.at(row).at(column), column, Missing::Dash);
+}
+
 std::vector<std::vector<std::string>> Table::displayTexts() const {
     std::vector<std::vector<std::string>> texts;
     texts.reserve(rows_.size());

@@ -31,6 +31,10 @@ public:
     const std::vector<Column>& columns() const { return columns_; }
     const std::vector<std::vector<Cell>>& rows() const { return rows_; }
     const std::vector<std::string>& comments() const { return comments_; }
+    // A cell as the aligned rendering shows it (the column's digits, NaN as "-").
+    // Throws std::out_of_range outside the table.
+    std::string displayText(std::size_t row, std::size_t column) const;
+    bool isNumericColumn(std::size_t column) const;
 
     // Title, "# " comment lines, then the header underlined with dashes; numbers are
     // right-aligned, text left-aligned, NaN shows as "-".
@@ -43,7 +47,6 @@ public:
 private:
     enum class Missing { Dash, Empty };
     std::string cellText(const Cell& cell, std::size_t column, Missing missing) const;
-    bool isNumericColumn(std::size_t column) const;
     // Display text of every cell, row by row, with NaN as "-".
     std::vector<std::vector<std::string>> displayTexts() const;
     // Display width of each column: the widest of header and cells.

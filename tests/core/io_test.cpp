@@ -798,6 +798,17 @@ TEST(Table, AlignedOutput) {
                          "a,\"b\"                      10                     25\n");
 }
 
+TEST(Table, CellDisplayTextAndColumnKinds) {
+    const Table table = sampleTable();
+    EXPECT_EQ(table.displayText(0, 2), "1.4558");
+    EXPECT_EQ(table.displayText(1, 1), "-");
+    EXPECT_EQ(table.displayText(2, 0), "a,\"b\"");
+    EXPECT_FALSE(table.isNumericColumn(0));
+    EXPECT_TRUE(table.isNumericColumn(2));
+    EXPECT_THROW(table.displayText(3, 0), std::out_of_range);
+    EXPECT_THROW(table.displayText(0, 3), std::out_of_range);
+}
+
 TEST(Table, CsvOutput) {
     std::ostringstream out;
     sampleTable().writeCsv(out);
