@@ -2,17 +2,13 @@
 
 #include "io/csv_scan.hpp"
 #include "io/recording_columns.hpp"
+#include "io/text_file.hpp"
 #include "io/text_format.hpp"
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <system_error>
-#include <unistd.h>
 
 namespace vgyro::io {
 namespace {
@@ -244,21 +240,35 @@ std::vector<std::string> channelNamesOf(const FileLayout& layout,
     return names;
 }
 
-void checkCalibration(const std::vector<double>& values, const char* what, std::size_t gyroCount,
-                      const std::string& source) {
-    if (!values.empty() && values.size() != gyroCount) {
+// What is decided from the first lines, before any data is parsed.
+struct ReadPlan {
+    FileLayout layout;
+    ColumnSelection selection;
+    std::optional<double> givenFsHz; // from the options, else from a "# fs_hz=" comment
+};
+
+// head: the text, or the start of it in whole lines up to kDetectionLines content lines.
+ReadPlan planRead(std::string_view head, const std::string& source, const CsvReadOptions& options) {
+    if (options.fsHz && !(std::isfinite(*options.fsHz) && *options.fsHz > 0.0)) {
         throw CsvError(source, 0, 0,
-                       std::to_string(values.size()) + " " + what + " values given for " +
-                           std::to_string(gyroCount) + " gyro channels");
+                       "sample rate must be > 0 Hz, got " + shortestNumberText(*options.fsHz));
     }
-    if (!std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); })) {
-        throw CsvError(source, 0, 0, std::string(what) + " values must be finite");
+    const std::size_t bodyOffset = head.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
+    const Prelude prelude = scanPrelude(head, bodyOffset, source, options);
+    ReadPlan plan{detectLayout(prelude, source, options), {}, {}};
+    plan.selection = ColumnResolver(plan.layout, source).resolve(options);
+    if (const auto problem =
+            calibrationProblem(options.scale, options.offset, plan.selection.gyros.size())) {
+        throw CsvError(source, 0, 0, *problem);
     }
+    plan.givenFsHz = options.fsHz ? options.fsHz : prelude.commentFsHz;
+    if (!plan.selection.time && !plan.givenFsHz) {
+        throw CsvError(source, 0, 0, "no time column and no sample rate given (use fs)");
+    }
+    return plan;
 }
 
-// The parsed samples in Recording's layout. Storage is sized for every line up front, so
-// samples are written in place; it is trimmed (one copy) only when some lines were not
-// samples.
+// The parsed samples in Recording's layout.
 struct ParsedData {
     Eigen::MatrixXd gyroDps;      // N x K
     Eigen::VectorXd timeS;        // K, empty without a time column
@@ -267,17 +277,6 @@ struct ParsedData {
     std::size_t skippedLines = 0;
     std::vector<std::size_t> firstSkippedLineNumbers;
 };
-
-// Lines in text (a last line without a line break counts too): an upper bound on the
-// samples, and exact for a file of data lines only, which then needs no trimming copy.
-Eigen::Index countLines(std::string_view text) {
-    Eigen::Index lines = text.empty() || text.back() == '\n' ? 0 : 1;
-    for (std::size_t pos = text.find('\n'); pos != std::string_view::npos;
-         pos = text.find('\n', pos + 1)) {
-        ++lines;
-    }
-    return lines;
-}
 
 class ProgressReporter {
 public:
@@ -291,6 +290,13 @@ public:
         if (callback_ && bytesDone >= nextReportBytes_) {
             report(bytesDone);
             nextReportBytes_ = bytesDone + kProgressStepBytes;
+        }
+    }
+    // During the first pass over a file, which only counts its lines: nothing is parsed
+    // yet, but the caller may cancel.
+    void counting() {
+        if (callback_) {
+            report(0);
         }
     }
     void finished() {
@@ -312,77 +318,118 @@ private:
     std::size_t nextReportBytes_ = 0;
 };
 
-ParsedData parseData(std::string_view text, const FileLayout& layout,
-                     const ColumnSelection& selection, const std::string& source,
-                     const CsvReadOptions& options) {
-    const std::size_t gyroCount = selection.gyros.size();
+// Field f's place in a parsed row: gyros first, then time, then reference.
+std::vector<std::size_t> rowSlots(const FileLayout& layout, const ColumnSelection& selection) {
     std::vector<std::size_t> slots(layout.fieldCount, scan::kIgnoredField);
+    const std::size_t gyroCount = selection.gyros.size();
     for (std::size_t i = 0; i < gyroCount; ++i) {
         slots[selection.gyros[i]] = i;
     }
-    const std::size_t timeSlot = gyroCount;
-    const std::size_t referenceSlot = gyroCount + (selection.time ? 1 : 0);
     if (selection.time) {
-        slots[*selection.time] = timeSlot;
+        slots[*selection.time] = gyroCount;
     }
     if (selection.reference) {
-        slots[*selection.reference] = referenceSlot;
+        slots[*selection.reference] = gyroCount + (selection.time ? 1 : 0);
     }
-    const scan::DataLineParser parser(layout.delimiter, std::move(slots));
+    return slots;
+}
 
-    const Eigen::Index capacity = countLines(text.substr(layout.dataOffset));
-    ParsedData data;
-    data.gyroDps.resize(static_cast<Eigen::Index>(gyroCount), capacity);
-    data.timeS.resize(selection.time ? capacity : 0);
-    data.referenceDps.resize(selection.reference ? capacity : 0);
+// Parses the data lines, one block of whole lines after another. Storage is sized for
+// the content lines counted beforehand, so samples are written in place and the result
+// needs no copy; only skipped bad lines leave storage to trim.
+class SampleParser {
+public:
+    SampleParser(const ReadPlan& plan, Eigen::Index capacity, ProgressReporter& progress,
+                 const std::string& source, const CsvReadOptions& options)
+        : plan_(plan)
+        , source_(source)
+        , options_(options)
+        , progress_(progress)
+        , parser_(plan.layout.delimiter, rowSlots(plan.layout, plan.selection))
+        , gyroCount_(plan.selection.gyros.size())
+        , referenceSlot_(gyroCount_ + (plan.selection.time ? 1 : 0))
+        , row_(referenceSlot_ + 1)
+        , capacity_(capacity)
+        , nextLineNumber_(plan.layout.dataLineNumber) {
+        data_.gyroDps.resize(static_cast<Eigen::Index>(gyroCount_), capacity);
+        data_.timeS.resize(plan.selection.time ? capacity : 0);
+        data_.referenceDps.resize(plan.selection.reference ? capacity : 0);
+    }
 
-    const bool skipBadLines = options.badLines == CsvReadOptions::BadLinePolicy::Skip;
-    std::vector<double> row(referenceSlot + 1);
-    std::size_t previousTimeLine = 0;
-    ProgressReporter progress(options, text.size(), source);
-    scan::LineCursor cursor(text, layout.dataOffset, layout.dataLineNumber);
-    TextLine line;
-    while (cursor.next(line)) {
-        progress.at(line.beginOffset);
-        if (scan::classify(line.text, options.commentPrefix) != LineKind::Content) {
-            continue;
+    // lines: whole lines, the first at byte blockOffset of the text.
+    void parseBlock(std::string_view lines, std::size_t blockOffset) {
+        scan::LineCursor cursor(lines, 0, nextLineNumber_);
+        TextLine line;
+        while (cursor.next(line)) {
+            progress_.at(blockOffset + line.beginOffset);
+            if (scan::classify(line.text, options_.commentPrefix) == LineKind::Content) {
+                parseLine(line);
+            }
         }
-        const LineProblem problem = parser.parse(line.text, row.data());
+        nextLineNumber_ = cursor.lineNumber();
+    }
+
+    ParsedData finish() {
+        progress_.finished();
+        if (data_.sampleCount < capacity_) { // skipped lines
+            // Shrinking keeps the rows, so Eigen reallocates in place rather than copying.
+            data_.gyroDps.conservativeResize(Eigen::NoChange, data_.sampleCount);
+            data_.timeS.conservativeResize(plan_.selection.time ? data_.sampleCount : 0);
+            data_.referenceDps.conservativeResize(plan_.selection.reference ? data_.sampleCount
+                                                                            : 0);
+        }
+        return std::move(data_);
+    }
+
+private:
+    void parseLine(const TextLine& line) {
+        const LineProblem problem = parser_.parse(line.text, row_.data());
+        const bool skipBadLines = options_.badLines == CsvReadOptions::BadLinePolicy::Skip;
         if (problem.kind != LineProblem::Kind::None) {
             if (!skipBadLines) {
-                throw lineError(source, line.number, layout.fieldCount, problem);
+                throw lineError(source_, line.number, plan_.layout.fieldCount, problem);
             }
-            ++data.skippedLines;
-            if (data.firstSkippedLineNumbers.size() < kMaxReportedSkippedLines) {
-                data.firstSkippedLineNumbers.push_back(line.number);
+            ++data_.skippedLines;
+            if (data_.firstSkippedLineNumbers.size() < kMaxReportedSkippedLines) {
+                data_.firstSkippedLineNumbers.push_back(line.number);
             }
-            continue;
+            return;
         }
-        const Eigen::Index k = data.sampleCount++;
-        if (selection.time) {
-            const double timeS = row[timeSlot];
-            if (!skipBadLines && k > 0 && !(timeS > data.timeS[k - 1])) {
-                throw CsvError(source, line.number, *selection.time + 1,
+        if (data_.sampleCount == capacity_) { // only a file that grew between the passes
+            throw CsvError(source_, line.number, 0,
+                           "more data lines than counted: the file changed while it was read");
+        }
+        const Eigen::Index k = data_.sampleCount++;
+        if (const auto& timeColumn = plan_.selection.time) {
+            const double timeS = row_[gyroCount_];
+            if (!skipBadLines && k > 0 && !(timeS > data_.timeS[k - 1])) {
+                throw CsvError(source_, line.number, *timeColumn + 1,
                                "time stamps not increasing: " + shortestNumberText(timeS) +
-                                   " s after " + shortestNumberText(data.timeS[k - 1]) +
-                                   " s at line " + std::to_string(previousTimeLine));
+                                   " s after " + shortestNumberText(data_.timeS[k - 1]) +
+                                   " s at line " + std::to_string(previousTimeLine_));
             }
-            data.timeS[k] = timeS;
-            previousTimeLine = line.number;
+            data_.timeS[k] = timeS;
+            previousTimeLine_ = line.number;
         }
-        std::copy_n(row.begin(), gyroCount, data.gyroDps.col(k).data());
-        if (selection.reference) {
-            data.referenceDps[k] = row[referenceSlot];
+        std::copy_n(row_.begin(), gyroCount_, data_.gyroDps.col(k).data());
+        if (plan_.selection.reference) {
+            data_.referenceDps[k] = row_[referenceSlot_];
         }
     }
-    progress.finished();
-    if (data.sampleCount < capacity) { // comments, blank or skipped lines
-        data.gyroDps.conservativeResize(Eigen::NoChange, data.sampleCount);
-        data.timeS.conservativeResize(selection.time ? data.sampleCount : 0);
-        data.referenceDps.conservativeResize(selection.reference ? data.sampleCount : 0);
-    }
-    return data;
-}
+
+    const ReadPlan& plan_;
+    const std::string& source_;
+    const CsvReadOptions& options_;
+    ProgressReporter& progress_;
+    const scan::DataLineParser parser_;
+    const std::size_t gyroCount_;
+    const std::size_t referenceSlot_;
+    std::vector<double> row_;
+    const Eigen::Index capacity_;
+    ParsedData data_;
+    std::size_t nextLineNumber_;
+    std::size_t previousTimeLine_ = 0;
+};
 
 TimingFindings csvTiming(const Eigen::VectorXd& timeS, std::optional<double> givenFsHz,
                          const std::string& source) {
@@ -393,55 +440,69 @@ TimingFindings csvTiming(const Eigen::VectorXd& timeS, std::optional<double> giv
     }
 }
 
-class FileDescriptor {
-public:
-    explicit FileDescriptor(int fd)
-        : fd_(fd) {}
-    ~FileDescriptor() { ::close(fd_); }
-    FileDescriptor(const FileDescriptor&) = delete;
-    FileDescriptor& operator=(const FileDescriptor&) = delete;
-    int get() const { return fd_; }
+CsvReadResult assembleResult(const ReadPlan& plan, ParsedData data, const std::string& source,
+                             const CsvReadOptions& options) {
+    const ColumnSelection& selection = plan.selection;
+    const Eigen::Index sampleCount = data.sampleCount;
+    if (sampleCount == 0) {
+        throw CsvError(source, 0, 0,
+                       data.skippedLines == 0 ? "no data lines"
+                                              : "no data lines (bad lines skipped: " +
+                                                    std::to_string(data.skippedLines) + ")");
+    }
+    const TimingFindings timing = selection.time ? csvTiming(data.timeS, plan.givenFsHz, source)
+                                                 : TimingFindings{*plan.givenFsHz};
 
-private:
-    int fd_;
-};
+    CsvReadResult result;
+    Recording& recording = result.recording;
+    recording.fsHz = timing.fsHz;
+    recording.ratesDps = std::move(data.gyroDps);
+    applyCalibration(recording.ratesDps, options.scale, options.offset);
+    recording.timeS =
+        selection.time ? std::move(data.timeS) : Recording::uniformTimeS(sampleCount, timing.fsHz);
+    if (selection.reference) {
+        recording.referenceDps = std::move(data.referenceDps);
+    }
+    recording.channelNames = channelNamesOf(plan.layout, selection.gyros);
+    recording.provenance = "csv:" + source;
+    try {
+        recording.validate();
+    } catch (const std::invalid_argument& error) { // a scale that overflows to infinity
+        throw CsvError(source, 0, 0, error.what());
+    }
 
-std::string systemErrorText(int errorNumber) {
-    return std::generic_category().message(errorNumber);
+    CsvReport& report = result.report;
+    report.dataLines = static_cast<std::size_t>(sampleCount);
+    report.skippedLines = data.skippedLines;
+    report.firstSkippedLineNumbers = std::move(data.firstSkippedLineNumbers);
+    report.timeGaps = timing.gaps;
+    report.nonMonotonicSteps = timing.nonMonotonicSteps;
+    report.maxTimeJitterS = timing.maxJitterS;
+    report.fsHz = timing.fsHz;
+    report.fsEstimated = timing.fsEstimated;
+    report.delimiter = plan.layout.delimiter;
+    report.hasHeader = plan.layout.hasHeader;
+    report.columnNames = plan.layout.names;
+    report.timeColumn = oneBased(selection.time);
+    report.referenceColumn = oneBased(selection.reference);
+    report.gyroColumns = oneBased(selection.gyros);
+    return result;
 }
 
-std::string readWholeFile(const std::string& path) {
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        throw CsvError(path, 0, 0, "cannot open: " + systemErrorText(errno));
+// The start of the file in whole lines, enough for the layout detection: kDetectionLines
+// content lines, or the whole file.
+std::string readHead(const TextFile& file, const CsvReadOptions& options) {
+    for (std::size_t bytes = options.fileBlockBytes;; bytes *= 2) {
+        std::string head(bytes, '\0');
+        head.resize(file.readAt(0, head.data(), bytes));
+        if (head.size() < bytes) {
+            return head;
+        }
+        head.resize(head.rfind('\n') + 1); // npos + 1 = 0: no whole line yet
+        if (scan::countContentLines(head, options.commentPrefix) >= kDetectionLines) {
+            return head;
+        }
     }
-    const FileDescriptor file(fd);
-    struct stat info {};
-    if (::fstat(file.get(), &info) != 0) {
-        throw CsvError(path, 0, 0, "cannot stat: " + systemErrorText(errno));
-    }
-    // One byte more than the size, so a regular file needs one read plus the one that
-    // sees the end; anything that grows or has no size (a pipe) grows the buffer.
-    std::string content(static_cast<std::size_t>(info.st_size) + 1, '\0');
-    std::size_t done = 0;
-    for (;;) {
-        if (done == content.size()) {
-            content.resize(2 * content.size());
-        }
-        const ssize_t count = ::read(file.get(), content.data() + done, content.size() - done);
-        if (count < 0 && errno == EINTR) {
-            continue;
-        }
-        if (count < 0) {
-            throw CsvError(path, 0, 0, "cannot read: " + systemErrorText(errno));
-        }
-        if (count == 0) {
-            break;
-        }
-        done += static_cast<std::size_t>(count);
-    }
-    content.resize(done);
-    return content;
 }
 
 std::string locationPrefix(const std::string& file, std::size_t line, std::size_t column) {
@@ -500,76 +561,41 @@ CsvCancelled::CsvCancelled(const std::string& sourceName)
 
 CsvReadResult parseCsv(std::string_view text, const std::string& sourceName,
                        const CsvReadOptions& options) {
-    if (options.fsHz && !(std::isfinite(*options.fsHz) && *options.fsHz > 0.0)) {
-        throw CsvError(sourceName, 0, 0,
-                       "sample rate must be > 0 Hz, got " + shortestNumberText(*options.fsHz));
-    }
-    const std::size_t bodyOffset = text.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
-    const Prelude prelude = scanPrelude(text, bodyOffset, sourceName, options);
-    const FileLayout layout = detectLayout(prelude, sourceName, options);
-    const ColumnSelection selection = ColumnResolver(layout, sourceName).resolve(options);
-    const std::size_t gyroCount = selection.gyros.size();
-    checkCalibration(options.scale, "scale", gyroCount, sourceName);
-    checkCalibration(options.offset, "offset", gyroCount, sourceName);
-    const std::optional<double> givenFsHz = options.fsHz ? options.fsHz : prelude.commentFsHz;
-    if (!selection.time && !givenFsHz) {
-        throw CsvError(sourceName, 0, 0, "no time column and no sample rate given (use fs)");
-    }
-
-    ParsedData data = parseData(text, layout, selection, sourceName, options);
-    const Eigen::Index sampleCount = data.sampleCount;
-    if (sampleCount == 0) {
-        throw CsvError(sourceName, 0, 0,
-                       data.skippedLines == 0 ? "no data lines"
-                                              : "no data lines (bad lines skipped: " +
-                                                    std::to_string(data.skippedLines) + ")");
-    }
-    const TimingFindings timing =
-        selection.time ? csvTiming(data.timeS, givenFsHz, sourceName) : TimingFindings{*givenFsHz};
-
-    CsvReadResult result;
-    Recording& recording = result.recording;
-    recording.fsHz = timing.fsHz;
-    recording.ratesDps = std::move(data.gyroDps);
-    const auto channels = static_cast<Eigen::Index>(gyroCount);
-    if (!options.scale.empty()) {
-        recording.ratesDps.array().colwise() *=
-            Eigen::Map<const Eigen::ArrayXd>(options.scale.data(), channels);
-    }
-    if (!options.offset.empty()) {
-        recording.ratesDps.array().colwise() +=
-            Eigen::Map<const Eigen::ArrayXd>(options.offset.data(), channels);
-    }
-    recording.timeS =
-        selection.time ? std::move(data.timeS) : Recording::uniformTimeS(sampleCount, timing.fsHz);
-    if (selection.reference) {
-        recording.referenceDps = std::move(data.referenceDps);
-    }
-    recording.channelNames = channelNamesOf(layout, selection.gyros);
-    recording.provenance = "csv:" + sourceName;
-    recording.validate();
-
-    CsvReport& report = result.report;
-    report.dataLines = static_cast<std::size_t>(sampleCount);
-    report.skippedLines = data.skippedLines;
-    report.firstSkippedLineNumbers = std::move(data.firstSkippedLineNumbers);
-    report.timeGaps = timing.gaps;
-    report.nonMonotonicSteps = timing.nonMonotonicSteps;
-    report.maxTimeJitterS = timing.maxJitterS;
-    report.fsHz = timing.fsHz;
-    report.fsEstimated = timing.fsEstimated;
-    report.delimiter = layout.delimiter;
-    report.hasHeader = layout.hasHeader;
-    report.columnNames = layout.names;
-    report.timeColumn = oneBased(selection.time);
-    report.referenceColumn = oneBased(selection.reference);
-    report.gyroColumns = oneBased(selection.gyros);
-    return result;
+    const ReadPlan plan = planRead(text, sourceName, options);
+    const std::string_view data = text.substr(plan.layout.dataOffset);
+    ProgressReporter progress(options, text.size(), sourceName);
+    SampleParser parser(
+        plan, static_cast<Eigen::Index>(scan::countContentLines(data, options.commentPrefix)),
+        progress, sourceName, options);
+    parser.parseBlock(data, plan.layout.dataOffset);
+    return assembleResult(plan, parser.finish(), sourceName, options);
 }
 
 CsvReadResult readCsvFile(const std::string& path, const CsvReadOptions& options) {
-    const std::string content = readWholeFile(path);
-    return parseCsv(content, path, options);
+    const TextFile file(path);
+    if (!file.isRegular()) { // a pipe cannot be read twice
+        return parseCsv(file.readAll(), path, options);
+    }
+    if (options.fileBlockBytes == 0) {
+        throw CsvError(path, 0, 0, "the read block size must be > 0 bytes");
+    }
+    const ReadPlan plan = planRead(readHead(file, options), path, options);
+    ProgressReporter progress(options, file.sizeBytes(), path);
+    // Two passes, so the samples go straight into storage of their final size: a growing
+    // buffer would need its old and its new copy at once.
+    std::size_t contentLines = 0;
+    std::string_view lines;
+    for (LineBlocks blocks(file, plan.layout.dataOffset, options.fileBlockBytes);
+         blocks.next(lines);) {
+        progress.counting();
+        contentLines += scan::countContentLines(lines, options.commentPrefix);
+    }
+    SampleParser parser(plan, static_cast<Eigen::Index>(contentLines), progress, path, options);
+    for (LineBlocks blocks(file, plan.layout.dataOffset, options.fileBlockBytes);
+         blocks.next(lines);) {
+        parser.parseBlock(lines, blocks.offset());
+    }
+    return assembleResult(plan, parser.finish(), path, options);
 }
 
 } // namespace vgyro::io

@@ -43,6 +43,8 @@ using ColumnChoice = std::variant<DetectColumn, NoColumn, ColumnRef>;
 
 enum class Delimiter { Comma, Semicolon, Tab, Whitespace /* runs of spaces and tabs */ };
 
+inline constexpr std::size_t kDefaultCsvBlockBytes = 8U << 20U;
+
 struct CsvReadOptions {
     // nullopt: the first of tab, ';', ',' found (outside quotes) on most of the first
     // content lines, else whitespace.
@@ -62,14 +64,19 @@ struct CsvReadOptions {
     // else 1 / median time step. When fs is given (here or in the comment) and there is a
     // time column, the median step must agree with it within 1 %.
     std::optional<double> fsHz;
-    // Per gyro channel: value_dps = raw * scale + offset. Empty: the raw value unchanged.
+    // Per gyro channel: value_dps = raw * scale + offset; one value for every channel or
+    // one per channel. Empty: the raw value unchanged.
     std::vector<double> scale;
     std::vector<double> offset;
     enum class BadLinePolicy { Fail, Skip };
     // A bad line has a field that is not a finite number or the wrong number of fields.
     BadLinePolicy badLines = BadLinePolicy::Fail;
-    // Called during parsing with bytes done and total; return false to cancel.
+    // Called during parsing with bytes done and total; return false to cancel. readCsvFile
+    // first counts the file's lines, reporting 0 bytes done meanwhile.
     std::function<bool(std::size_t bytesDone, std::size_t bytesTotal)> progress;
+    // readCsvFile reads this many bytes at a time (a line cut by a block boundary is
+    // carried into the next block), so the file's text is never all in memory.
+    std::size_t fileBlockBytes = kDefaultCsvBlockBytes;
 };
 
 struct CsvReport {
@@ -126,7 +133,10 @@ bool looksLikeTimeColumn(std::string_view name);
 // The header names detection takes for the reference column: starting with "ref" or "true".
 bool looksLikeReferenceColumn(std::string_view name);
 
-// Reads the whole file in one go, then parses it. provenance is "csv:" + path.
+// Reads a regular file in blocks of options.fileBlockBytes, twice: once counting its data
+// lines, then parsing them into storage of the final size, so the peak memory is the
+// samples plus one block. Other files (pipes) are read whole, then parsed. provenance is
+// "csv:" + path.
 CsvReadResult readCsvFile(const std::string& path, const CsvReadOptions& options);
 // sourceName names the text in errors and in the provenance ("csv:" + sourceName).
 CsvReadResult parseCsv(std::string_view text, const std::string& sourceName,

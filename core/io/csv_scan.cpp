@@ -59,6 +59,18 @@ std::string unquoted(std::string_view field) {
 
 } // namespace
 
+std::size_t countContentLines(std::string_view text, std::string_view commentPrefix) {
+    std::size_t count = 0;
+    LineCursor cursor(text, 0, 1);
+    TextLine line;
+    while (cursor.next(line)) {
+        if (classify(line.text, commentPrefix) == LineKind::Content) {
+            ++count;
+        }
+    }
+    return count;
+}
+
 bool isNumberText(std::string_view text) {
     const char* last = text.data() + text.size();
     double value = 0.0;

@@ -58,6 +58,9 @@ public:
         return true;
     }
 
+    // The number the next line gets.
+    std::size_t lineNumber() const { return lineNumber_; }
+
 private:
     std::string_view text_;
     std::size_t offset_;
@@ -77,6 +80,9 @@ inline LineKind classify(std::string_view line, std::string_view commentPrefix) 
     }
     return LineKind::Content;
 }
+
+// Content lines in text (not blank, not comments): the samples a file can hold at most.
+std::size_t countContentLines(std::string_view text, std::string_view commentPrefix);
 
 // True when the whole text is a number (out-of-range and non-finite values included: they
 // are bad data, not column names).

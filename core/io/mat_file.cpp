@@ -690,6 +690,10 @@ MatReadResult readMatFile(const std::string& path, const MatReadOptions& options
     const std::optional<double> fsHz = givenFsHz(mat.get(), path, infos, options);
     const SignalTable table = signalTable(mat.get(), path, infos, name, options.orientation);
     const ColumnSelection selection = ColumnPicker(table, path, name).pick(options);
+    if (const auto problem =
+            calibrationProblem(options.scale, options.offset, selection.gyros.size())) {
+        throw MatError(path, name, *problem);
+    }
     const std::optional<Eigen::VectorXd> timeS =
         selection.time ? std::optional<Eigen::VectorXd>(
                              table.samples.col(static_cast<Eigen::Index>(*selection.time)))
@@ -698,6 +702,7 @@ MatReadResult readMatFile(const std::string& path, const MatReadOptions& options
 
     MatReadResult result{assembleRecording(table, selection, timing),
                          reportOf(name, table, selection, timing)};
+    applyCalibration(result.recording.ratesDps, options.scale, options.offset);
     result.recording.provenance = "mat:" + path + ":" + name;
     try {
         result.recording.validate();

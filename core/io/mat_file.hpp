@@ -66,6 +66,9 @@ struct MatReadOptions {
     std::vector<ColumnRef> gyroColumns; // empty: every column not used as time or reference
     // nullopt: a scalar "fs_hz" variable in the file, else 1 / median time step.
     std::optional<double> fsHz;
+    // As in CsvReadOptions: value_dps = raw * scale + offset, one value or one per channel.
+    std::vector<double> scale;
+    std::vector<double> offset;
 };
 
 struct MatReport {

@@ -23,7 +23,48 @@ double medianStepS(const Eigen::VectorXd& timeS) {
     return *middle;
 }
 
+std::optional<std::string> valuesProblem(const std::vector<double>& values, const char* what,
+                                         std::size_t gyroCount) {
+    if (values.size() > 1 && values.size() != gyroCount) {
+        return std::to_string(values.size()) + " " + what + " values given for " +
+               std::to_string(gyroCount) + " gyro channels";
+    }
+    if (!std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); })) {
+        return std::string(what) + " values must be finite";
+    }
+    return std::nullopt;
+}
+
+// values as one per channel (an empty list stays empty).
+Eigen::ArrayXd perChannel(const std::vector<double>& values, Eigen::Index channels) {
+    if (values.size() == 1) {
+        return Eigen::ArrayXd::Constant(channels, values.front());
+    }
+    return Eigen::Map<const Eigen::ArrayXd>(values.data(),
+                                            static_cast<Eigen::Index>(values.size()));
+}
+
 } // namespace
+
+std::optional<std::string> calibrationProblem(const std::vector<double>& scale,
+                                              const std::vector<double>& offset,
+                                              std::size_t gyroCount) {
+    if (auto problem = valuesProblem(scale, "scale", gyroCount)) {
+        return problem;
+    }
+    return valuesProblem(offset, "offset", gyroCount);
+}
+
+void applyCalibration(Eigen::MatrixXd& ratesDps, const std::vector<double>& scale,
+                      const std::vector<double>& offset) {
+    // Column by column, in place: a copy of the rates would double the memory of a large file.
+    if (!scale.empty()) {
+        ratesDps.array().colwise() *= perChannel(scale, ratesDps.rows());
+    }
+    if (!offset.empty()) {
+        ratesDps.array().colwise() += perChannel(offset, ratesDps.rows());
+    }
+}
 
 std::vector<std::string> recordingColumnNames(const Recording& recording) {
     const std::vector<std::string> channels =

@@ -66,6 +66,17 @@ private:
 std::vector<std::size_t> oneBased(const std::vector<std::size_t>& columns);
 std::optional<std::size_t> oneBased(std::optional<std::size_t> column);
 
+// Per gyro channel, value_dps = raw * scale + offset. scale and offset each hold nothing
+// (the raw value unchanged), one value for every channel, or one value per channel.
+// The reason they do not fit gyroCount channels or are not finite, if any; readers
+// prefix the file name.
+std::optional<std::string> calibrationProblem(const std::vector<double>& scale,
+                                              const std::vector<double>& offset,
+                                              std::size_t gyroCount);
+// Applies scale and offset (which have no calibrationProblem) to the N x K rates in place.
+void applyCalibration(Eigen::MatrixXd& ratesDps, const std::vector<double>& scale,
+                      const std::vector<double>& offset);
+
 struct TimingFindings {
     double fsHz = 0.0;
     bool fsEstimated = false;          // fs came from the median time step

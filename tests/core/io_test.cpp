@@ -16,6 +16,8 @@
 #include <limits>
 #include <random>
 #include <sstream>
+#include <sys/stat.h>
+#include <thread>
 #include <unistd.h>
 
 namespace vgyro::io {
@@ -485,6 +487,15 @@ TEST(CsvReader, AppliesScaleAndOffsetPerChannel) {
     EXPECT_EQ(result.recording.ratesDps, expected);
 }
 
+TEST(CsvReader, OneScaleValueServesEveryChannel) {
+    CsvReadOptions options = withFs(1.0);
+    options.scale = {0.25};
+    options.offset = {-1.0};
+    const CsvReadResult result = parseCsv("8,-4,2\n", "mem", options);
+    EXPECT_EQ(result.recording.ratesDps,
+              (Eigen::Vector3d() << 8 * 0.25 - 1.0, -4 * 0.25 - 1.0, 2 * 0.25 - 1.0).finished());
+}
+
 TEST(CsvReader, ScaleOfTheWrongSize) {
     CsvReadOptions options = withFs(1.0);
     options.scale = {1.0, 2.0, 3.0};
@@ -676,6 +687,127 @@ TEST(CsvReader, ReadsFilesAndReportsMissingOnes) {
     const std::string missing = dir.file("missing.csv");
     expectCsvError([&] { readCsvFile(missing, {}); }, 0, 0,
                    missing + ": cannot open: No such file or directory");
+}
+
+// A file with everything that must survive being cut into blocks: a byte order mark,
+// comments and blank lines among the data, CRLF line ends, a line longer than the small
+// blocks below, a bad line and no line break at the end.
+std::string awkwardFileText() {
+    std::string text = "\xEF\xBB\xBF# fs_hz=100\r\ntime_s;gyro_a;gyro_b;ref_dps\r\n";
+    for (int k = 0; k < 300; ++k) {
+        const double timeS = k / 100.0;
+        text += std::to_string(timeS) + ";" + std::to_string(k % 17 - 8.5) + ";" +
+                std::to_string(0.125 * k) + ";" + std::to_string(k) + "\r\n";
+        if (k % 41 == 0) {
+            text += "# note " + std::string(static_cast<std::size_t>(k), 'x') + "\r\n\r\n";
+        }
+        if (k == 150) {
+            text += "1.505;   " + std::string(90, ' ') + "2.0;3;4\r\n"; // longer than a block
+        }
+        if (k == 200) {
+            text += "2.005;bad;1;1\r\n";
+        }
+    }
+    return text + "3.1;1;2;3";
+}
+
+TEST(CsvReader, FilesReadInBlocksMatchTheInMemoryParse) {
+    TempDir dir;
+    const std::string path = dir.file("blocks.csv");
+    const std::string text = awkwardFileText();
+    writeText(path, text);
+    CsvReadOptions options;
+    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+    const CsvReadResult expected = parseCsv(text, path, options);
+    ASSERT_EQ(expected.report.skippedLines, 1U);
+    ASSERT_EQ(expected.recording.sampleCount(), 302);
+    for (const std::size_t blockBytes :
+         {1UL, 7UL, 64UL, 1000UL, text.size(), kDefaultCsvBlockBytes}) {
+        options.fileBlockBytes = blockBytes;
+        const CsvReadResult read = readCsvFile(path, options);
+        EXPECT_EQ(read.recording.ratesDps, expected.recording.ratesDps) << blockBytes;
+        EXPECT_EQ(read.recording.timeS, expected.recording.timeS) << blockBytes;
+        EXPECT_EQ(*read.recording.referenceDps, *expected.recording.referenceDps) << blockBytes;
+        EXPECT_EQ(read.recording.channelNames, expected.recording.channelNames) << blockBytes;
+        EXPECT_EQ(read.report.firstSkippedLineNumbers, expected.report.firstSkippedLineNumbers)
+            << blockBytes;
+        EXPECT_EQ(read.report.fsHz, 100.0) << blockBytes;
+        EXPECT_EQ(read.report.delimiter, Delimiter::Semicolon) << blockBytes;
+    }
+}
+
+TEST(CsvReader, FilesReadInBlocksReportTheSameErrors) {
+    TempDir dir;
+    const std::string path = dir.file("bad.csv");
+    const std::string text = awkwardFileText();
+    writeText(path, text);
+    // The bad line: 2 header lines, 201 samples, 5 notes of 2 lines, the long line, then it.
+    const std::size_t badLine = 2 + 201 + 5 * 2 + 1 + 1;
+    const std::string message =
+        path + ":" + std::to_string(badLine) + ":2: expected a number, found 'bad'";
+    expectCsvError([&] { parseCsv(text, path, {}); }, badLine, 2, message);
+    for (const std::size_t blockBytes : {1UL, 13UL, 64UL, 4096UL}) {
+        CsvReadOptions options;
+        options.fileBlockBytes = blockBytes;
+        expectCsvError([&] { readCsvFile(path, options); }, badLine, 2, message);
+    }
+}
+
+TEST(CsvReader, LayoutDetectionSeesTenLinesWhateverTheBlockSize) {
+    // Only the tenth content line shows the tab is not in every line by chance: with tabs
+    // in 5 of 10 lines there is no majority, so the file is whitespace-separated.
+    TempDir dir;
+    const std::string path = dir.file("layout.csv");
+    std::string text;
+    for (int k = 0; k < 10; ++k) {
+        text += k % 2 == 0 ? "1\t2\n" : "1 2\n";
+    }
+    writeText(path, text);
+    CsvReadOptions options = withFs(1.0);
+    options.fileBlockBytes = 4;
+    EXPECT_EQ(readCsvFile(path, options).report.delimiter, Delimiter::Whitespace);
+    options.fileBlockBytes = 0;
+    expectCsvError([&] { readCsvFile(path, options); }, 0, 0,
+                   path + ": the read block size must be > 0 bytes");
+}
+
+TEST(CsvReader, FileProgressEndsAtTheFileSizeAndCanCancel) {
+    TempDir dir;
+    const std::string path = dir.file("big.csv");
+    const std::string text = manyLines(400000);
+    writeText(path, text);
+    std::vector<std::size_t> done;
+    CsvReadOptions options = withFs(1.0);
+    options.fileBlockBytes = 1U << 20U;
+    options.progress = [&](std::size_t bytesDone, std::size_t bytesTotal) {
+        EXPECT_EQ(bytesTotal, text.size());
+        done.push_back(bytesDone);
+        return true;
+    };
+    EXPECT_EQ(readCsvFile(path, options).report.dataLines, 400000U);
+    ASSERT_GE(done.size(), 3U);
+    EXPECT_TRUE(std::is_sorted(done.begin(), done.end()));
+    EXPECT_EQ(done.back(), text.size());
+    EXPECT_GT(std::count_if(done.begin(), done.end(),
+                            [&](std::size_t d) { return d > 0 && d < text.size(); }),
+              0);
+
+    int calls = 0;
+    options.progress = [&](std::size_t, std::size_t) { return ++calls < 3; };
+    EXPECT_THROW(readCsvFile(path, options), CsvCancelled);
+    EXPECT_EQ(calls, 3);
+}
+
+TEST(CsvReader, ReadsAPipe) {
+    TempDir dir;
+    const std::string path = dir.file("pipe");
+    ASSERT_EQ(::mkfifo(path.c_str(), 0600), 0);
+    const std::string text = manyLines(20000);
+    std::thread writer([&] { writeText(path, text); });
+    const CsvReadResult result = readCsvFile(path, withFs(2.0));
+    writer.join();
+    EXPECT_EQ(result.recording.sampleCount(), 20000);
+    EXPECT_EQ(result.recording.ratesDps(1, 19999), 1.23456789);
 }
 
 TEST(AtomicFileWriter, CommitReplacesTheTarget) {

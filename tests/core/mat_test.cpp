@@ -389,6 +389,32 @@ TEST(MatReader, MissingAndForeignFiles) {
     EXPECT_NE(readError(text, {}).find(text + ": not a MAT file"), std::string::npos);
 }
 
+TEST(MatReader, ScaleAndOffsetTurnCountsIntoRates) {
+    TempDir dir;
+    const std::string path = dir.file("counts.mat");
+    const std::vector<std::int16_t> counts = {100, -200, 300, 400, 500, -600}; // 3 x 2
+    {
+        MatFixture mat(path, MAT_FT_MAT5);
+        mat.add("raw", MAT_C_INT16, MAT_T_INT16, 3, 2, counts);
+    }
+    MatReadOptions options;
+    options.fsHz = 10.0;
+    options.orientation = MatOrientation::SamplesInColumns;
+    options.simulinkLayout = false;
+    options.scale = {0.01};            // one value for every channel
+    options.offset = {1.0, -2.0, 0.5}; // one per channel
+    const Recording r = readMatFile(path, options).recording;
+    const Eigen::Matrix<double, 3, 2> expected =
+        (Eigen::Matrix<double, 3, 2>() << 100 * 0.01 + 1.0, 400 * 0.01 + 1.0, //
+         -200 * 0.01 - 2.0, 500 * 0.01 - 2.0,                                 //
+         300 * 0.01 + 0.5, -600 * 0.01 + 0.5)
+            .finished();
+    EXPECT_EQ(r.ratesDps, expected);
+    options.offset = {1.0, 2.0};
+    EXPECT_EQ(readError(path, options),
+              path + ": variable 'raw' 2 offset values given for 3 gyro channels");
+}
+
 TEST(MatReader, SquareMatrixNeedsAnOrientation) {
     TempDir dir;
     const std::string path = dir.file("square.mat");
