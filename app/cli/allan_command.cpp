@@ -252,9 +252,7 @@ int allanCommand(const std::vector<std::string>& argv, std::ostream& out) {
         source = sourceText(path, 1, single->rateDps.size(), fsHz);
     } else {
         LoadedRecording loaded = loadRecording(path, args);
-        for (const std::string& w : loaded.warnings) {
-            std::cerr << "vgyro-cli: warning: " << path << ": " << w << '\n';
-        }
+        printLoadMessages(path, loaded);
         array = std::move(loaded.recording);
         curves = recordingAllanCurves(*array, options);
         source = sourceText(path, array->gyroCount(), array->sampleCount(), array->fsHz);

@@ -7,6 +7,10 @@
 
 namespace vgyro::cli {
 
+namespace {
+constexpr std::size_t kHelpColumn = 30; // where option help texts start
+} // namespace
+
 Arguments::Arguments(const std::vector<std::string>& args, const std::vector<OptionSpec>& specs) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string& arg = args[i];
@@ -60,8 +64,11 @@ std::string formatHelp(const std::string& usage, const std::string& description,
         if (s.name == "output") {
             left = "  -o, --output " + s.valueName;
         }
-        out << left;
-        out << std::string(left.size() < 30 ? 30 - left.size() : 1, ' ') << s.help << '\n';
+        // A long option name puts its help on the next line, keeping the help column.
+        out << left
+            << (left.size() < kHelpColumn ? std::string(kHelpColumn - left.size(), ' ')
+                                          : "\n" + std::string(kHelpColumn, ' '))
+            << s.help << '\n';
     }
     return out.str();
 }

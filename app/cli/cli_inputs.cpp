@@ -3,6 +3,7 @@
 #include "analysis/sine_fit.hpp"
 #include "io/csv_reader.hpp"
 #include "io/mat_file.hpp"
+#include "io/text_format.hpp"
 #include "model/units.hpp"
 
 #include <algorithm>
@@ -11,9 +12,11 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace vgyro::cli {
 
@@ -63,29 +66,40 @@ std::vector<double> perGyro(const std::vector<double>& values, int gyroCount,
     return values;
 }
 
-io::ColumnRef columnRef(const std::string& text) {
-    if (!text.empty() && std::all_of(text.begin(), text.end(), ::isdigit)) {
-        return io::ColumnRef::byIndex(static_cast<std::size_t>(parseInteger(text, "column")));
+// "--time-column 0" and the like: the core's reason, with the option named.
+io::ColumnRef columnRef(const std::string& text, const std::string& option) {
+    try {
+        if (!text.empty() && std::all_of(text.begin(), text.end(), ::isdigit)) {
+            return io::ColumnRef::byIndex(static_cast<std::size_t>(parseInteger(text, option)));
+        }
+        return io::ColumnRef::byName(text);
+    } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument(option + ": " + error.what());
     }
-    return io::ColumnRef::byName(text);
+}
+
+// NAME|INDEX|none; unset: detected.
+io::ColumnChoice columnChoice(const Arguments& args, const std::string& name) {
+    const auto text = args.value(name);
+    if (!text) {
+        return io::DetectColumn{};
+    }
+    if (*text == "none") {
+        return io::NoColumn{};
+    }
+    return columnRef(*text, "--" + name);
 }
 
 void readColumnOptions(const Arguments& args, io::ColumnChoice& time,
                        std::vector<io::ColumnRef>& gyros, io::ColumnChoice& reference) {
-    if (args.has("no-time")) {
-        time = io::NoColumn{};
-    } else if (const auto column = args.value("time-col")) {
-        time = columnRef(*column);
-    }
-    if (const auto list = args.value("gyro-cols")) {
+    time = columnChoice(args, "time-column");
+    reference = columnChoice(args, "reference-column");
+    if (const auto list = args.value("gyro-columns")) {
         std::stringstream items(*list);
         std::string item;
         while (std::getline(items, item, ',')) {
-            gyros.push_back(columnRef(item));
+            gyros.push_back(columnRef(item, "--gyro-columns"));
         }
-    }
-    if (const auto column = args.value("ref-col")) {
-        reference = columnRef(*column);
     }
 }
 
@@ -96,6 +110,50 @@ std::optional<double> fsOption(const Arguments& args) {
     return std::nullopt;
 }
 
+std::vector<double> numberListOption(const Arguments& args, const std::string& name) {
+    const auto list = args.value(name);
+    return list ? parseNumberList(*list, "--" + name) : std::vector<double>{};
+}
+
+// Options of one file format given for a file of the other are a mistake, not a no-op.
+void rejectOptions(const Arguments& args, std::initializer_list<const char*> names,
+                   const std::string& format) {
+    for (const char* name : names) {
+        if (args.has(name)) {
+            throw std::invalid_argument(std::string("--") + name + " applies to " + format +
+                                        " files only");
+        }
+    }
+}
+
+std::optional<io::Delimiter> delimiterOption(const Arguments& args) {
+    const auto text = args.value("delimiter");
+    if (!text) {
+        return std::nullopt;
+    }
+    const std::map<std::string, io::Delimiter> names = {{"comma", io::Delimiter::Comma},
+                                                        {"semicolon", io::Delimiter::Semicolon},
+                                                        {"tab", io::Delimiter::Tab},
+                                                        {"whitespace", io::Delimiter::Whitespace}};
+    const auto it = names.find(*text);
+    if (it == names.end()) {
+        throw std::invalid_argument(
+            "--delimiter: expected comma, semicolon, tab or whitespace, got '" + *text + "'");
+    }
+    return it->second;
+}
+
+std::optional<bool> yesNoOption(const Arguments& args, const std::string& name) {
+    const auto text = args.value(name);
+    if (!text) {
+        return std::nullopt;
+    }
+    if (*text == "yes" || *text == "no") {
+        return *text == "yes";
+    }
+    throw std::invalid_argument("--" + name + ": expected yes or no, got '" + *text + "'");
+}
+
 void addGapWarning(std::size_t timeGaps, std::vector<std::string>& warnings) {
     if (timeGaps > 0) {
         warnings.push_back(std::to_string(timeGaps) +
@@ -103,25 +161,82 @@ void addGapWarning(std::size_t timeGaps, std::vector<std::string>& warnings) {
     }
 }
 
-LoadedRecording loadCsv(const std::string& path, const Arguments& args) {
+// Files above this size show their progress on a terminal.
+constexpr std::uintmax_t kProgressMinBytes = 50U << 20U;
+
+// "reading FILE: 42%" on stderr, rewritten in place as the percentage grows.
+class TerminalProgress {
+public:
+    explicit TerminalProgress(std::string path)
+        : path_(std::move(path)) {}
+
+    bool operator()(std::size_t bytesDone, std::size_t bytesTotal) {
+        const auto percent =
+            static_cast<int>(100.0 * static_cast<double>(bytesDone) /
+                             static_cast<double>(std::max<std::size_t>(bytesTotal, 1)));
+        if (percent != shownPercent_) {
+            shownPercent_ = percent;
+            std::cerr << "\rreading " << path_ << ": " << percent << '%'
+                      << (percent >= 100 ? "\n" : "") << std::flush;
+        }
+        return true;
+    }
+
+private:
+    std::string path_;
+    int shownPercent_ = -1;
+};
+
+bool showsProgress(const std::string& path) {
+    std::error_code error;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+    return !error && bytes > kProgressMinBytes && ::isatty(STDERR_FILENO) == 1;
+}
+
+io::CsvReadOptions csvOptions(const std::string& path, const Arguments& args) {
     io::CsvReadOptions options;
-    options.fsHz = fsOption(args);
+    options.delimiter = delimiterOption(args);
+    options.hasHeader = yesNoOption(args, "header");
+    options.commentPrefix = args.value("comment").value_or(options.commentPrefix);
     readColumnOptions(args, options.timeColumn, options.gyroColumns, options.referenceColumn);
+    options.fsHz = fsOption(args);
+    options.scale = numberListOption(args, "scale");
+    options.offset = numberListOption(args, "offset");
     if (args.has("skip-bad-lines")) {
         options.badLines = io::CsvReadOptions::BadLinePolicy::Skip;
     }
-    io::CsvReadResult result = io::readCsvFile(path, options);
-    LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}};
-    const io::CsvReport& report = result.report;
-    if (report.skippedLines > 0) {
-        std::string lines;
-        for (const std::size_t l : report.firstSkippedLineNumbers) {
-            lines += (lines.empty() ? "" : ", ") + std::to_string(l);
-        }
-        loaded.warnings.push_back(std::to_string(report.skippedLines) +
-                                  " bad lines skipped (first: " + lines + ")");
+    if (showsProgress(path)) {
+        options.progress = TerminalProgress(path);
     }
-    addGapWarning(report.timeGaps, loaded.warnings);
+    return options;
+}
+
+// What --skip-bad-lines dropped and how regular the kept time stamps are.
+void addSkipNotes(const io::CsvReport& report, std::vector<std::string>& notes) {
+    std::string lines;
+    for (const std::size_t l : report.firstSkippedLineNumbers) {
+        lines += (lines.empty() ? "" : ", ") + std::to_string(l);
+    }
+    notes.push_back(std::to_string(report.skippedLines) + " bad lines skipped" +
+                    (lines.empty() ? "" : " (first: " + lines + ")"));
+    if (report.timeColumn) {
+        notes.push_back("time stamps: " + std::to_string(report.timeGaps) +
+                        " gaps (steps > 1.5 sample periods), " +
+                        std::to_string(report.nonMonotonicSteps) +
+                        " steps not increasing, max jitter " +
+                        io::shortestNumberText(report.maxTimeJitterS) + " s");
+    }
+}
+
+LoadedRecording loadCsv(const std::string& path, const Arguments& args) {
+    rejectOptions(args, {"mat-var", "samples-in", "simulink"}, ".mat");
+    io::CsvReadResult result = io::readCsvFile(path, csvOptions(path, args));
+    LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}, {}};
+    if (args.has("skip-bad-lines")) {
+        addSkipNotes(result.report, loaded.notes);
+    } else {
+        addGapWarning(result.report.timeGaps, loaded.warnings);
+    }
     return loaded;
 }
 
@@ -137,42 +252,20 @@ io::MatOrientation orientationOption(const Arguments& args) {
     throw std::invalid_argument("--samples-in: expected rows or columns, got '" + *samplesIn + "'");
 }
 
-std::optional<bool> simulinkOption(const Arguments& args) {
-    const auto simulink = args.value("simulink");
-    if (!simulink) {
-        return std::nullopt;
-    }
-    if (*simulink == "yes" || *simulink == "no") {
-        return *simulink == "yes";
-    }
-    throw std::invalid_argument("--simulink: expected yes or no, got '" + *simulink + "'");
-}
-
 LoadedRecording loadMat(const std::string& path, const Arguments& args) {
+    rejectOptions(args, {"delimiter", "header", "comment", "skip-bad-lines"}, "CSV");
     io::MatReadOptions options;
     options.variable = args.value("mat-var");
     options.orientation = orientationOption(args);
-    options.simulinkLayout = simulinkOption(args);
+    options.simulinkLayout = yesNoOption(args, "simulink");
     options.fsHz = fsOption(args);
     readColumnOptions(args, options.timeColumn, options.gyroColumns, options.referenceColumn);
+    options.scale = numberListOption(args, "scale");
+    options.offset = numberListOption(args, "offset");
     io::MatReadResult result = io::readMatFile(path, options);
-    LoadedRecording loaded{std::move(result.recording), {}, {}};
+    LoadedRecording loaded{std::move(result.recording), {}, {}, {}};
     addGapWarning(result.report.timeGaps, loaded.warnings);
     return loaded;
-}
-
-// --scale and --offset: value_dps = raw * scale + offset per gyro.
-void applyCalibration(const Arguments& args, Recording& recording) {
-    const int n = recording.gyroCount();
-    if (const auto scale = args.value("scale")) {
-        const std::vector<double> s = perGyro(parseNumberList(*scale, "--scale"), n, "--scale");
-        recording.ratesDps =
-            Eigen::Map<const Eigen::VectorXd>(s.data(), n).asDiagonal() * recording.ratesDps;
-    }
-    if (const auto offset = args.value("offset")) {
-        const std::vector<double> o = perGyro(parseNumberList(*offset, "--offset"), n, "--offset");
-        recording.ratesDps.colwise() += Eigen::Map<const Eigen::VectorXd>(o.data(), n);
-    }
 }
 
 } // namespace
@@ -208,14 +301,21 @@ std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array) {
 }
 
 std::vector<OptionSpec> inputOptionSpecs() {
-    return {{"fs", "HZ", "sample rate [Hz] when the file has no time column"},
-            {"time-col", "NAME|INDEX", "time column [s] (default: detected from the header)"},
-            {"no-time", "", "the file has no time column (then --fs is needed)"},
-            {"gyro-cols", "LIST", "gyro columns [deg/s] by name or 1-based index, comma-separated"},
-            {"ref-col", "NAME|INDEX", "reference (true rate) column [deg/s]"},
-            {"scale", "LIST", "per-gyro scale to deg/s (one value or one per gyro)"},
-            {"offset", "LIST", "per-gyro offset [deg/s] added after scaling"},
-            {"skip-bad-lines", "", "skip lines with bad fields instead of stopping (counted)"},
+    return {{"delimiter", "comma|semicolon|tab|whitespace",
+             "CSV: field separator (default: detected from the first lines)"},
+            {"header", "yes|no", "CSV: the first line names the columns (default: detected)"},
+            {"comment", "PREFIX", "CSV: lines starting with PREFIX are comments (default #)"},
+            {"time-column", "NAME|INDEX|none",
+             "time column [s] (default: detected from the header; none: use --fs)"},
+            {"reference-column", "NAME|INDEX|none",
+             "reference (true rate) column [deg/s] (default: detected from the header)"},
+            {"gyro-columns", "LIST",
+             "gyro columns by name or 1-based index, comma-separated (default: the others)"},
+            {"fs", "HZ", "sample rate [Hz]; needed without a time column, else checked"},
+            {"scale", "LIST", "rate_dps = raw * scale + offset; one value or one per gyro"},
+            {"offset", "LIST", "offset [deg/s] added after scaling; one value or one per gyro"},
+            {"skip-bad-lines", "",
+             "CSV: skip bad lines instead of stopping; prints their count and the timing"},
             {"mat-var", "NAME", ".mat: variable or struct field (default: the only matrix)"},
             {"samples-in", "rows|columns", ".mat: how samples are stored (default: longer side)"},
             {"simulink", "yes|no", ".mat: column 1 is time (default: detected)"}};
@@ -251,9 +351,16 @@ std::vector<OptionSpec> join(std::initializer_list<std::vector<OptionSpec>> grou
 }
 
 LoadedRecording loadRecording(const std::string& path, const Arguments& args) {
-    LoadedRecording loaded = hasMatExtension(path) ? loadMat(path, args) : loadCsv(path, args);
-    applyCalibration(args, loaded.recording);
-    return loaded;
+    return hasMatExtension(path) ? loadMat(path, args) : loadCsv(path, args);
+}
+
+void printLoadMessages(const std::string& path, const LoadedRecording& loaded) {
+    for (const std::string& note : loaded.notes) {
+        std::cerr << "vgyro-cli: " << path << ": " << note << '\n';
+    }
+    for (const std::string& warning : loaded.warnings) {
+        std::cerr << "vgyro-cli: warning: " << path << ": " << warning << '\n';
+    }
 }
 
 GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,

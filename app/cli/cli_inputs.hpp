@@ -31,10 +31,15 @@ struct LoadedRecording {
     Recording recording;
     HeaderParameters header;
     std::vector<std::string> warnings;
+    std::vector<std::string> notes; // what --skip-bad-lines found
 };
 // A .mat file (any case) is read with readMatFile, anything else as CSV; both honour the
-// column, --fs, --scale and --offset options.
+// column, --fs, --scale and --offset options, the CSV options are refused for .mat files
+// and the .mat ones for CSV. A CSV file above 50 MB shows its progress when stderr is a
+// terminal.
 LoadedRecording loadRecording(const std::string& path, const Arguments& args);
+// The notes and warnings of loadRecording, on stderr.
+void printLoadMessages(const std::string& path, const LoadedRecording& loaded);
 bool hasMatExtension(const std::string& path);
 
 // Noise parameters from --arw/--rrw/--corr, else from the file's header; one value for

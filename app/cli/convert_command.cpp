@@ -49,9 +49,7 @@ int convertCommand(const std::vector<std::string>& argv, std::ostream& out) {
     const std::string& input = args.positional()[0];
     const std::string& output = args.positional()[1];
     const LoadedRecording loaded = loadRecording(input, args);
-    for (const std::string& w : loaded.warnings) {
-        std::cerr << "vgyro-cli: warning: " << input << ": " << w << '\n';
-    }
+    printLoadMessages(input, loaded);
     const Recording& recording = loaded.recording;
     if (hasMatExtension(output)) {
         io::writeMatFile(output, recording, matWriteOptions(args));

@@ -83,9 +83,7 @@ int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool 
     const std::string path = args.positional().front();
     const LoadedRecording loaded = loadRecording(path, args);
     const Recording& recording = loaded.recording;
-    for (const std::string& w : loaded.warnings) {
-        std::cerr << "vgyro-cli: warning: " << path << ": " << w << '\n';
-    }
+    printLoadMessages(path, loaded);
     const GyroArrayModel array =
         arrayModel(args, recording.gyroCount(), recording.fsHz, loaded.header);
     const FilterOptions options = filterOptions(args);

@@ -44,7 +44,7 @@ vgyro_cli_error_test(bad_field "bad_field.csv:3:3: expected a number, found 'abc
 vgyro_cli_error_test(short_row "short_row.csv:3:.*expected 4 fields" fuse short_row.csv --arw 1 --rrw 1)
 vgyro_cli_error_test(one_gyro "at least 2 gyro" fuse one_gyro.csv --arw 1 --rrw 1)
 vgyro_cli_error_test(no_time_no_fs "sample rate" fuse no_time.csv --arw 1 --rrw 1)
-vgyro_cli_error_test(unknown_column "unknown column 'gyro9'" fuse sim.csv --gyro-cols gyro1_dps,gyro9)
+vgyro_cli_error_test(unknown_column "unknown column 'gyro9'" fuse sim.csv --gyro-columns gyro1_dps,gyro9)
 vgyro_cli_error_test(wrong_channel_count "give one value or 6" fuse sim.csv --arw 1,2)
 vgyro_cli_error_test(fs_not_positive "fs must be > 0|sample rate" fuse no_time.csv --fs -5 --arw 1 --rrw 1)
 vgyro_cli_error_test(q_not_positive "q_omega must be > 0" fuse sim.csv --q 0)
@@ -81,3 +81,44 @@ vgyro_cli_test(simulate_profile "wrote profiled.csv: 2 gyros, 300 samples at 100
                --rrw 10 -o profiled.csv)
 vgyro_cli_error_test(bad_profile "bad_profile.csv:3: rate: expected a number, got 'abc'"
                      simulate --input profile:bad_profile.csv --arw 1 --rrw 1 -o x.csv)
+
+# Every CSV reading option from the command line. raw.txt: semicolons, no header, '%'
+# comments, ADC counts and a bad line. Line 3 (t = 0.01 s) has gyros 4 and 2 = 310 and 110
+# counts: 310 * 0.5 + 1 = 156 and 110 * 0.5 - 1 = 54 deg/s, reference 7 (column 5); line 2:
+# 300 * 0.5 + 1 = 151 and 100 * 0.5 - 1 = 49.
+file(WRITE "${work}/raw.txt"
+     "% logger v2\n0;100;200;300;7\n0.01;110;190;310;7\n0.02;x;200;300;7\n0.04;100;210;290;7\n0.05;100;200;300;7\n")
+set(raw_options --delimiter semicolon --header no --comment % --time-column 1
+    --reference-column 5 --gyro-columns 4,2 --scale 0.5 --offset 1,-1 --skip-bad-lines)
+vgyro_cli_test(csv_options_reach_the_reader "wrote raw_out.csv: 2 gyros, 4 samples at 100 Hz"
+               convert raw.txt raw_out.csv ${raw_options})
+vgyro_cli_test(skip_bad_lines_reports "raw.txt: 1 bad lines skipped \\(first: 4\\)\nvgyro-cli: raw.txt: time stamps: 1 gaps \\(steps > 1.5 sample periods\\), 0 steps not increasing, max jitter [0-9.e-]+ s"
+               convert raw.txt raw_skipped.csv ${raw_options})
+set_tests_properties(cli.csv_options_reach_the_reader PROPERTIES FIXTURES_SETUP raw_out)
+add_test(NAME cli.csv_options_values COMMAND ${CMAKE_COMMAND} -E cat raw_out.csv WORKING_DIRECTORY "${work}")
+set_tests_properties(cli.csv_options_values PROPERTIES FIXTURES_REQUIRED raw_out
+                     PASS_REGULAR_EXPRESSION "time_s,gyro1_dps,gyro2_dps,reference_dps\n0,151,49,7\n0.01,156,54,7\n0.04,146,49,7\n")
+vgyro_cli_error_test(bad_delimiter "--delimiter: expected comma, semicolon, tab or whitespace, got 'pipe'"
+                     convert raw.txt x.csv --delimiter pipe)
+vgyro_cli_error_test(bad_header_value "--header: expected yes or no, got 'maybe'"
+                     convert raw.txt x.csv --header maybe)
+vgyro_cli_error_test(column_zero "--time-column: column numbers count from 1"
+                     convert raw.txt x.csv --time-column 0)
+vgyro_cli_error_test(scale_wrong_count "raw.txt: 3 scale values given for 4 gyro channels"
+                     convert raw.txt x.csv --comment % --time-column 1 --skip-bad-lines --scale 1,2,3)
+vgyro_cli_error_test(header_forced_off "sim.csv:6:1: expected a number, found 'time_s'"
+                     convert sim.csv x.csv --header no)
+# Without the reference and the time column, both are gyros: 8 channels at the given fs.
+vgyro_cli_test(no_time_no_reference "# source: sim.csv \\(8 gyros, 12000 samples at 200 Hz\\)"
+               fuse sim.csv --time-column none --reference-column none --fs 200 --arw 6 --rrw 100 --q 1e4)
+vgyro_cli_test(sweep_gyro_columns "# source: sim.csv \\(2 gyros.*\ngyro3 .*\ngyro1 "
+               sweep sim.csv --gyro-columns 4,2 --arw 6 --rrw 100 --q 1e4)
+vgyro_cli_error_test(csv_option_for_mat "--delimiter applies to CSV files only"
+                     fuse sim.mat --delimiter tab --arw 6 --rrw 100)
+vgyro_cli_error_test(mat_option_for_csv "--mat-var applies to .mat files only"
+                     fuse sim.csv --mat-var vgyro)
+set_tests_properties(cli.header_forced_off cli.header_forced_off.exit_code cli.no_time_no_reference
+                     cli.sweep_gyro_columns cli.mat_option_for_csv cli.mat_option_for_csv.exit_code
+                     PROPERTIES FIXTURES_REQUIRED sim_csv)
+set_tests_properties(cli.csv_option_for_mat cli.csv_option_for_mat.exit_code PROPERTIES
+                     FIXTURES_REQUIRED sim_mat)
