@@ -1,4 +1,5 @@
-// CSV throughput: parsing and writing a 720,000-row file (one hour at 200 Hz, time + 6 gyros).
+// CSV throughput: parsing (from memory and from a file) and writing a 720,000-row file (one
+// hour at 200 Hz, time + 6 gyros).
 
 #include "io/csv_reader.hpp"
 #include "io/csv_writer.hpp"
@@ -6,6 +7,7 @@
 #include <benchmark/benchmark.h>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <streambuf>
 #include <string>
@@ -47,6 +49,22 @@ void BM_ParseCsv(benchmark::State& state) {
     state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(text.size()));
 }
 BENCHMARK(BM_ParseCsv)->Unit(benchmark::kMillisecond);
+
+// The same text from a file on disk (in the page cache after writing it): readCsvFile's
+// two passes over 8 MB blocks.
+void BM_ReadCsvFile(benchmark::State& state) {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "vgyro_csv_read_bench.csv").string();
+    std::ofstream(path, std::ios::binary) << csvText();
+    for (auto _ : state) {
+        auto result = vgyro::io::readCsvFile(path, {});
+        benchmark::DoNotOptimize(result.recording.ratesDps.data());
+    }
+    state.SetBytesProcessed(state.iterations() *
+                            static_cast<std::int64_t>(std::filesystem::file_size(path)));
+    std::filesystem::remove(path);
+}
+BENCHMARK(BM_ReadCsvFile)->Unit(benchmark::kMillisecond);
 
 const vgyro::Recording& recording() {
     static const vgyro::Recording parsed = vgyro::io::parseCsv(csvText(), "bench", {}).recording;
