@@ -3,6 +3,7 @@
 #include "io/atomic_file.hpp"
 #include "io/csv_reader.hpp"
 #include "io/csv_writer.hpp"
+#include "io/noise_header.hpp"
 #include "io/table.hpp"
 
 #include <bit>
@@ -904,6 +905,62 @@ TEST(FdStreamBuf, RemembersTheFirstWriteError) {
         EXPECT_EQ(buffer.writeError(), ENOSPC);
     }
     ::close(fd);
+}
+
+// --------------------------------------------------------------------------- noise header
+
+TEST(NoiseHeader, WrittenLinesReadBackToTheSameArray) {
+    Eigen::MatrixXd correlation(3, 3);
+    correlation << 1.0, 0.2, -0.1, 0.2, 1.0, 0.3, -0.1, 0.3, 1.0;
+    const GyroArrayModel array({{0.1, 0.01}, {0.2, 0.02}, {0.15, 0.0}}, 100.0, correlation);
+    TempDir dir;
+    const std::string path = dir.file("rec.csv");
+    {
+        std::ofstream out(path);
+        out << "# title line without a value\n";
+        for (const std::string& line : io::noiseHeaderLines(array)) {
+            out << "# " << line << "\r\n";
+        }
+        out << "time_s,g1,g2,g3\n# arw_deg_per_sqrt_h=99\n";
+    }
+    const io::HeaderParameters header = io::readHeaderParameters(path);
+    EXPECT_EQ(header.count("title line without a value"), 0u);
+    const auto noise = io::noiseFromHeader(header, 3);
+    ASSERT_TRUE(noise);
+    // 0.1 (deg/s)/sqrt(Hz) is 6 deg/sqrt(h); 0.01 (deg/s)/sqrt(s) is 36*60 = 2160 deg/h/sqrt(h).
+    EXPECT_DOUBLE_EQ(noise->arwDegPerSqrtHour[0], 6.0);
+    EXPECT_DOUBLE_EQ(noise->arwDegPerSqrtHour[1], 12.0);
+    EXPECT_DOUBLE_EQ(noise->rrwDegPerHourPerSqrtHour[1], 4320.0);
+    EXPECT_EQ(noise->rrwDegPerHourPerSqrtHour[2], 0.0);
+    ASSERT_TRUE(noise->arwCorrelation);
+    EXPECT_EQ(*noise->arwCorrelation, correlation);
+}
+
+TEST(NoiseHeader, OneValueForAllAndClearErrors) {
+    io::HeaderParameters header = {{io::kArwHeaderKey, "6.2"}, {io::kRrwHeaderKey, "100"}};
+    const auto noise = io::noiseFromHeader(header, 4);
+    ASSERT_TRUE(noise);
+    EXPECT_EQ(noise->arwDegPerSqrtHour, std::vector<double>(4, 6.2));
+    EXPECT_FALSE(noise->arwCorrelation);
+    EXPECT_FALSE(io::noiseFromHeader({}, 4));
+
+    const auto message = [](const io::HeaderParameters& h, int n) {
+        try {
+            io::noiseFromHeader(h, n);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message({{io::kArwHeaderKey, "6.2"}}, 4).find("no rrw_deg_per_h_per_sqrt_h"),
+              std::string::npos);
+    EXPECT_NE(message({{io::kArwHeaderKey, "6.2,x"}, {io::kRrwHeaderKey, "1"}}, 2).find("'x'"),
+              std::string::npos);
+    EXPECT_NE(message({{io::kArwHeaderKey, "1,2,3"}, {io::kRrwHeaderKey, "1"}}, 2)
+                  .find("expected 1 or 2"),
+              std::string::npos);
+    header[io::kCorrelationHeaderKey] = "0.1,0.2";
+    EXPECT_NE(message(header, 3).find("expected 3"), std::string::npos);
 }
 
 // --------------------------------------------------------------------------------- tables
