@@ -7,7 +7,7 @@ message(STATUS "Qwt ${Qwt_VERSION}: ${Qwt_LIBRARY}")
 set(CMAKE_AUTOMOC ON)
 
 # Every source below ui/ belongs to the library; headers are listed so AUTOMOC sees Q_OBJECT
-# classes declared in them. Included from the repository root: #include "ui/plot_export.hpp".
+# classes declared in them. Included from the repository root: #include "ui/export/plot_export.hpp".
 file(GLOB_RECURSE vgyro_ui_sources CONFIGURE_DEPENDS
      "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/*.hpp")
 add_library(vgyro_ui STATIC ${vgyro_ui_sources})

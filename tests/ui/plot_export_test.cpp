@@ -1,6 +1,6 @@
 // Export of a QwtPlot to PNG, SVG and PDF through QwtPlotRenderer, headless.
 
-#include "ui/plot_export.hpp"
+#include "ui/export/plot_export.hpp"
 
 #include <QByteArray>
 #include <QDir>

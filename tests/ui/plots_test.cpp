@@ -3,7 +3,7 @@
 
 #include "analysis/frequency_response.hpp"
 #include "model/gyro_array.hpp"
-#include "ui/plot_export.hpp"
+#include "ui/export/plot_export.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
 #include "ui/plots/plot_style.hpp"

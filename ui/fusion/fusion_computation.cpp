@@ -24,14 +24,14 @@ std::shared_ptr<const Eigen::VectorXd> errorOf(const Eigen::VectorXd& estimateDp
     return std::make_shared<const Eigen::VectorXd>(estimateDps - referenceDps);
 }
 
-ReferenceSignal resolve(const ReferenceChoice& choice, const Recording& recording) {
+} // namespace
+
+ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording& recording) {
     if (const auto* fitted = std::get_if<ReferenceChoice::FittedSine>(&choice.kind)) {
         return fittedSineReference(recording, fitted->minFrequencyHz, fitted->maxFrequencyHz);
     }
     return std::get<ReferenceSignal>(choice.kind);
 }
-
-} // namespace
 
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded) {
@@ -125,7 +125,7 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     result->differencingDps = differencingDps_;
     result->directDps = directEstimate(request, superseded);
 
-    result->resolvedReference = resolve(request.reference, recording);
+    result->resolvedReference = resolveReference(request.reference, recording);
     if (auto reference = referenceValues(result->resolvedReference, recording)) {
         result->referenceDps = std::make_shared<const Eigen::VectorXd>(std::move(*reference));
         result->directErrorDps = errorOf(*result->directDps, *result->referenceDps);

@@ -54,6 +54,10 @@ private:
     std::map<double, DirectResponse> directResponses_; // by q_omega, this revision only
 };
 
+// The reference as a signal: a FittedSine choice fitted to the recording now. Throws
+// std::invalid_argument as fittedSineReference.
+ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording& recording);
+
 // The filter over the whole recording in blocks, asking superseded between them.
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded);

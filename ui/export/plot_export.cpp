@@ -1,4 +1,4 @@
-#include "ui/plot_export.hpp"
+#include "ui/export/plot_export.hpp"
 
 #include <QColor>
 #include <QFileInfo>

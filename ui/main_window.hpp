@@ -1,0 +1,128 @@
+#pragma once
+// The virtual gyroscope's main window: the source, array model, filter and reference panels
+// in docks, the time plots, the Bode plot and the statistics table. It wires panels to the
+// fusion worker and results to the views; the work itself happens in those classes.
+
+#include "ui/fusion/fusion_request.hpp"
+#include "ui/plots/time_plot.hpp"
+#include "ui/source/loaded_source.hpp"
+
+#include <QMainWindow>
+#include <QPointer>
+#include <QStringList>
+#include <functional>
+#include <memory>
+#include <optional>
+
+class QAction;
+class QLabel;
+class QMenu;
+class QTabWidget;
+class QTableView;
+class QwtPlot;
+
+namespace vgyro::ui {
+
+class ArrayModelPanel;
+class BodePlot;
+class FilterPanel;
+class FusionController;
+class ReferencePanel;
+class SourcePanel;
+class TableModel;
+class TimeSeriesView;
+struct Session;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    // Loading runs in the background; the picture updates when it is done. A failed load
+    // shows the error in a dialog and keeps the previous data.
+    void openFile(const QString& path);
+    void simulate(const QString& scenarioName, std::uint64_t seed);
+    // Restores a session file's source, parameters and view; errors as for openFile.
+    void openSession(const QString& path);
+    // Throws std::runtime_error naming the file when it cannot be written.
+    void saveSession(const QString& path) const;
+
+    // What the window shows now, for tests, the screenshot mode and exports.
+    const std::optional<LoadedSource>& source() const { return source_; }
+    FusionResultPtr lastResult() const { return lastResult_; }
+    bool isBusy() const; // loading or filtering
+    FilterPanel* filterPanel() const { return filterPanel_; }
+    ArrayModelPanel* arrayPanel() const { return arrayPanel_; }
+    ReferencePanel* referencePanel() const { return referencePanel_; }
+    TimeSeriesView* timeView() const { return timeView_; }
+    BodePlot* bodePlot() const { return bodePlot_; }
+    TableModel* statisticsModel() const { return statisticsModel_; }
+    // Every plot with a file-name stem ("raw", "fused", "errors", "bode").
+    std::vector<std::pair<QString, QwtPlot*>> namedPlots() const;
+    Session session() const;
+
+    // Writes every plot (PNG and SVG), the statistics (CSV and Markdown), the fused series
+    // (CSV) and an index.md that shows them into `folder`. Throws std::runtime_error.
+    void writeReport(const QString& folder) const;
+
+signals:
+    // A new source is shown (its raw channels), or a load failed.
+    void sourceLoaded();
+    void loadFailed(const QString& message);
+    // A fusion result is on screen.
+    void resultShown();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+
+private:
+    void createDocks();
+    void createMenus();
+    void createStatusBar();
+    void startLoad(const std::function<LoadOutcome(LoadProgress*)>& load, const QString& what);
+    void applySource(LoadedSource source, const Session* session);
+    void requestFusion();
+    void onDataParametersChanged();
+    void onTimeRangeChanged(double t0S, double t1S);
+    void showResult(const FusionResultPtr& result);
+    void showError(const QString& title, const QString& text);
+    void addRecentFile(const QString& path);
+    void updateRecentMenu();
+
+    // Menu actions.
+    void chooseFile();
+    void chooseSessionToOpen();
+    void chooseSessionToSave();
+    void exportCurrentPlot();
+    void exportAllPlots();
+    void exportStatistics();
+    void exportFusedSeries();
+    void chooseReportFolder();
+    void showSweepDialog();
+
+    FusionController* fusion_;
+    SourcePanel* sourcePanel_;
+    ArrayModelPanel* arrayPanel_;
+    FilterPanel* filterPanel_;
+    ReferencePanel* referencePanel_;
+    QTabWidget* tabs_;
+    TimeSeriesView* timeView_;
+    BodePlot* bodePlot_;
+    QTableView* statisticsView_;
+    TableModel* statisticsModel_;
+    QLabel* statisticsSpanLabel_;
+    QLabel* statusSource_;
+    QLabel* statusFrames_;
+    QLabel* statusRun_;
+    QMenu* recentMenu_;
+
+    std::optional<LoadedSource> source_;
+    std::shared_ptr<LoadProgress> loadProgress_; // of the running load, if any
+    std::uint64_t dataRevision_ = 0;
+    std::optional<SampleSpan> statisticsSpan_;
+    FusionResultPtr lastResult_;
+    std::optional<TimeRange> pendingView_; // from a session, applied after the first result
+};
+
+} // namespace vgyro::ui

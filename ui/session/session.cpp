@@ -1,0 +1,278 @@
+#include "ui/session/session.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <cmath>
+
+namespace vgyro::ui {
+
+namespace {
+
+QJsonArray numbers(const std::vector<double>& values) {
+    QJsonArray array;
+    for (const double v : values) {
+        array.append(v);
+    }
+    return array;
+}
+
+// Reads fields of one JSON object, naming the file and the field in every error.
+class Reader {
+public:
+    Reader(QJsonObject object, QString fileName, QString path)
+        : object_(std::move(object))
+        , fileName_(std::move(fileName))
+        , path_(std::move(path)) {}
+
+    [[noreturn]] void fail(const QString& key, const QString& expected) const {
+        throw SessionError(QStringLiteral("%1: field '%2%3': expected %4")
+                               .arg(fileName_, path_, key, expected)
+                               .toStdString());
+    }
+    bool has(const QString& key) const { return object_.contains(key); }
+    Reader object(const QString& key) const {
+        if (!object_.value(key).isObject()) {
+            fail(key, QStringLiteral("an object"));
+        }
+        return {object_.value(key).toObject(), fileName_, path_ + key + QLatin1Char('.')};
+    }
+    double number(const QString& key) const {
+        const QJsonValue v = object_.value(key);
+        if (!v.isDouble() || !std::isfinite(v.toDouble())) {
+            fail(key, QStringLiteral("a finite number"));
+        }
+        return v.toDouble();
+    }
+    QString text(const QString& key) const {
+        if (!object_.value(key).isString()) {
+            fail(key, QStringLiteral("a string"));
+        }
+        return object_.value(key).toString();
+    }
+    std::vector<double> numberList(const QString& key) const {
+        if (!object_.value(key).isArray()) {
+            fail(key, QStringLiteral("an array of numbers"));
+        }
+        std::vector<double> values;
+        for (const QJsonValue& v : object_.value(key).toArray()) {
+            if (!v.isDouble()) {
+                fail(key, QStringLiteral("an array of numbers"));
+            }
+            values.push_back(v.toDouble());
+        }
+        return values;
+    }
+
+private:
+    QJsonObject object_;
+    QString fileName_;
+    QString path_;
+};
+
+QJsonObject originToJson(const SourceOrigin& origin, const QString& sessionDirectory) {
+    QJsonObject json;
+    if (origin.kind == SourceOrigin::Kind::File) {
+        json[QStringLiteral("kind")] = QStringLiteral("file");
+        json[QStringLiteral("path")] = QFileInfo(origin.filePath).absoluteFilePath();
+        json[QStringLiteral("relative_path")] =
+            QDir(sessionDirectory).relativeFilePath(origin.filePath);
+    } else {
+        json[QStringLiteral("kind")] = QStringLiteral("simulation");
+        json[QStringLiteral("scenario")] = origin.scenarioName;
+        json[QStringLiteral("seed")] = static_cast<double>(origin.seed);
+    }
+    return json;
+}
+
+SourceOrigin originFromJson(const Reader& json, const QString& sessionDirectory) {
+    SourceOrigin origin;
+    const QString kind = json.text(QStringLiteral("kind"));
+    if (kind == QLatin1String("file")) {
+        origin.kind = SourceOrigin::Kind::File;
+        origin.filePath = json.text(QStringLiteral("path"));
+        if (!QFileInfo::exists(origin.filePath) && json.has(QStringLiteral("relative_path"))) {
+            const QString relative =
+                QDir(sessionDirectory).filePath(json.text(QStringLiteral("relative_path")));
+            if (QFileInfo::exists(relative)) {
+                origin.filePath = QDir::cleanPath(relative);
+            }
+        }
+    } else if (kind == QLatin1String("simulation")) {
+        origin.kind = SourceOrigin::Kind::Simulation;
+        origin.scenarioName = json.text(QStringLiteral("scenario"));
+        const double seed = json.number(QStringLiteral("seed"));
+        if (seed < 0 || seed != std::floor(seed) || seed > 9.007199254740992e15) {
+            json.fail(QStringLiteral("seed"), QStringLiteral("a whole number >= 0"));
+        }
+        origin.seed = static_cast<std::uint64_t>(seed);
+    } else {
+        json.fail(QStringLiteral("kind"), QStringLiteral("\"file\" or \"simulation\""));
+    }
+    return origin;
+}
+
+QJsonObject arrayToJson(const ArrayParameters& array) {
+    QJsonObject json;
+    json[QStringLiteral("arw_deg_per_sqrt_h")] = numbers(array.arwDegPerSqrtHour);
+    json[QStringLiteral("rrw_deg_per_h_per_sqrt_h")] = numbers(array.rrwDegPerHourPerSqrtHour);
+    if (array.equalCorrelation) {
+        json[QStringLiteral("equal_correlation")] = *array.equalCorrelation;
+    }
+    if (array.correlationMatrix) {
+        const Eigen::MatrixXd& c = *array.correlationMatrix;
+        json[QStringLiteral("correlation_matrix")] =
+            numbers(std::vector<double>(c.data(), c.data() + c.size()));
+    }
+    json[QStringLiteral("initial_state")] = array.options.initialState == InitialStateMode::Zero
+                                                ? QStringLiteral("zero")
+                                                : QStringLiteral("first");
+    json[QStringLiteral("p0_bias_dps2")] = array.options.initialBiasVarianceDps2;
+    json[QStringLiteral("p0_rate_dps2")] = array.options.initialRateVarianceDps2;
+    return json;
+}
+
+ArrayParameters arrayFromJson(const Reader& json) {
+    ArrayParameters array;
+    array.arwDegPerSqrtHour = json.numberList(QStringLiteral("arw_deg_per_sqrt_h"));
+    array.rrwDegPerHourPerSqrtHour = json.numberList(QStringLiteral("rrw_deg_per_h_per_sqrt_h"));
+    if (array.arwDegPerSqrtHour.size() != array.rrwDegPerHourPerSqrtHour.size()) {
+        json.fail(QStringLiteral("rrw_deg_per_h_per_sqrt_h"),
+                  QStringLiteral("one value per gyro, as many as arw_deg_per_sqrt_h"));
+    }
+    if (json.has(QStringLiteral("equal_correlation"))) {
+        array.equalCorrelation = json.number(QStringLiteral("equal_correlation"));
+    }
+    if (json.has(QStringLiteral("correlation_matrix"))) {
+        const std::vector<double> c = json.numberList(QStringLiteral("correlation_matrix"));
+        const auto n = static_cast<Eigen::Index>(array.arwDegPerSqrtHour.size());
+        if (static_cast<Eigen::Index>(c.size()) != n * n) {
+            json.fail(QStringLiteral("correlation_matrix"),
+                      QStringLiteral("%1 numbers (N x N)").arg(n * n));
+        }
+        array.correlationMatrix = Eigen::Map<const Eigen::MatrixXd>(c.data(), n, n);
+    }
+    const QString initial = json.text(QStringLiteral("initial_state"));
+    if (initial != QLatin1String("zero") && initial != QLatin1String("first")) {
+        json.fail(QStringLiteral("initial_state"), QStringLiteral("\"zero\" or \"first\""));
+    }
+    array.options.initialState =
+        initial == QLatin1String("zero") ? InitialStateMode::Zero : InitialStateMode::FirstSample;
+    array.options.initialBiasVarianceDps2 = json.number(QStringLiteral("p0_bias_dps2"));
+    array.options.initialRateVarianceDps2 = json.number(QStringLiteral("p0_rate_dps2"));
+    return array;
+}
+
+} // namespace
+
+QByteArray sessionToJson(const Session& session, const QString& sessionDirectory) {
+    const ReferencePanel::Values& r = session.referenceValues;
+    QJsonObject reference{{QStringLiteral("mode"), ReferencePanel::modeName(session.referenceMode)},
+                          {QStringLiteral("constant_dps"), r.constantDps},
+                          {QStringLiteral("amplitude_dps"), r.amplitudeDps},
+                          {QStringLiteral("frequency_hz"), r.frequencyHz},
+                          {QStringLiteral("phase_deg"), r.phaseDeg},
+                          {QStringLiteral("offset_dps"), r.offsetDps},
+                          {QStringLiteral("fit_min_hz"), r.fitMinHz},
+                          {QStringLiteral("fit_max_hz"), r.fitMaxHz}};
+    QJsonObject view{{QStringLiteral("compared_gyro"), session.comparedGyro + 1}};
+    if (session.view) {
+        view[QStringLiteral("t0_s")] = session.view->t0S;
+        view[QStringLiteral("t1_s")] = session.view->t1S;
+    }
+    const QJsonObject root{
+        {QStringLiteral("format"), QStringLiteral("vgyro-session")},
+        {QStringLiteral("version"), kSessionFormatVersion},
+        {QStringLiteral("source"), originToJson(session.origin, sessionDirectory)},
+        {QStringLiteral("array"), arrayToJson(session.array)},
+        {QStringLiteral("q_omega_deg_per_h"), session.qOmega},
+        {QStringLiteral("reference"), reference},
+        {QStringLiteral("view"), view}};
+    return QJsonDocument(root).toJson(QJsonDocument::Indented);
+}
+
+Session sessionFromJson(const QByteArray& json, const QString& fileName,
+                        const QString& sessionDirectory) {
+    QJsonParseError error;
+    const QJsonDocument document = QJsonDocument::fromJson(json, &error);
+    if (error.error != QJsonParseError::NoError) {
+        // Line and column of the byte offset, as an editor shows them.
+        const QByteArray before = json.left(error.offset);
+        const qsizetype line = before.count('\n') + 1;
+        const qsizetype column = error.offset - (before.lastIndexOf('\n') + 1) + 1;
+        throw SessionError(QStringLiteral("%1:%2:%3: not valid JSON: %4")
+                               .arg(fileName)
+                               .arg(line)
+                               .arg(column)
+                               .arg(error.errorString())
+                               .toStdString());
+    }
+    if (!document.isObject()) {
+        throw SessionError((fileName + QStringLiteral(": expected a JSON object")).toStdString());
+    }
+    const Reader root(document.object(), fileName, QString());
+    if (!root.has(QStringLiteral("format")) ||
+        root.text(QStringLiteral("format")) != QLatin1String("vgyro-session")) {
+        root.fail(QStringLiteral("format"), QStringLiteral("\"vgyro-session\""));
+    }
+    if (root.number(QStringLiteral("version")) != kSessionFormatVersion) {
+        root.fail(QStringLiteral("version"), QString::number(kSessionFormatVersion));
+    }
+    Session session;
+    session.origin = originFromJson(root.object(QStringLiteral("source")), sessionDirectory);
+    session.array = arrayFromJson(root.object(QStringLiteral("array")));
+    session.qOmega = root.number(QStringLiteral("q_omega_deg_per_h"));
+    if (!(session.qOmega > 0.0)) {
+        root.fail(QStringLiteral("q_omega_deg_per_h"), QStringLiteral("a number > 0"));
+    }
+    const Reader reference = root.object(QStringLiteral("reference"));
+    try {
+        session.referenceMode =
+            ReferencePanel::modeFromName(reference.text(QStringLiteral("mode")));
+    } catch (const std::invalid_argument& e) {
+        reference.fail(QStringLiteral("mode"), QString::fromStdString(e.what()));
+    }
+    session.referenceValues = {reference.number(QStringLiteral("constant_dps")),
+                               reference.number(QStringLiteral("amplitude_dps")),
+                               reference.number(QStringLiteral("frequency_hz")),
+                               reference.number(QStringLiteral("phase_deg")),
+                               reference.number(QStringLiteral("offset_dps")),
+                               reference.number(QStringLiteral("fit_min_hz")),
+                               reference.number(QStringLiteral("fit_max_hz"))};
+    const Reader view = root.object(QStringLiteral("view"));
+    session.comparedGyro = static_cast<int>(view.number(QStringLiteral("compared_gyro"))) - 1;
+    if (view.has(QStringLiteral("t0_s"))) {
+        session.view =
+            TimeRange{view.number(QStringLiteral("t0_s")), view.number(QStringLiteral("t1_s"))};
+        if (!(session.view->t0S < session.view->t1S)) {
+            view.fail(QStringLiteral("t1_s"), QStringLiteral("a time after t0_s"));
+        }
+    }
+    return session;
+}
+
+void writeSessionFile(const QString& path, const Session& session) {
+    QSaveFile file(path);
+    const QByteArray json = sessionToJson(session, QFileInfo(path).absolutePath());
+    if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
+        throw SessionError(QStringLiteral("%1: cannot write the session: %2")
+                               .arg(path, file.errorString())
+                               .toStdString());
+    }
+}
+
+Session readSessionFile(const QString& path) {
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        throw SessionError(QStringLiteral("%1: cannot read the session: %2")
+                               .arg(path, file.errorString())
+                               .toStdString());
+    }
+    return sessionFromJson(file.readAll(), path, QFileInfo(path).absolutePath());
+}
+
+} // namespace vgyro::ui

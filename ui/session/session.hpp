@@ -1,0 +1,46 @@
+#pragma once
+// A session file (JSON): the source, the array model, q_omega, the reference and the view,
+// so that reopening it gives the same picture. Paths are stored absolute and relative to
+// the session file, and the relative one is tried when the absolute one is gone.
+
+#include "ui/panels/array_model_panel.hpp"
+#include "ui/panels/reference_panel.hpp"
+#include "ui/plots/time_plot.hpp"
+#include "ui/source/loaded_source.hpp"
+
+#include <QByteArray>
+#include <QString>
+#include <optional>
+#include <stdexcept>
+
+namespace vgyro::ui {
+
+struct Session {
+    SourceOrigin origin;
+    ArrayParameters array;
+    double qOmega = 1e4;
+    ReferencePanel::Mode referenceMode = ReferencePanel::Mode::Column;
+    ReferencePanel::Values referenceValues;
+    std::optional<TimeRange> view; // the zoomed time range, none for the whole recording
+    int comparedGyro = 0;
+};
+
+// A session file that cannot be read: what() names the file and the field.
+class SessionError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+inline constexpr int kSessionFormatVersion = 1;
+
+// sessionDirectory: where relative paths are taken from.
+QByteArray sessionToJson(const Session& session, const QString& sessionDirectory);
+// Throws SessionError naming fileName and what is wrong.
+Session sessionFromJson(const QByteArray& json, const QString& fileName,
+                        const QString& sessionDirectory);
+
+// Through QSaveFile; throws SessionError when the file cannot be written or read.
+void writeSessionFile(const QString& path, const Session& session);
+Session readSessionFile(const QString& path);
+
+} // namespace vgyro::ui

@@ -1,0 +1,95 @@
+#include "ui/source/loaded_source.hpp"
+
+#include "io/csv_reader.hpp"
+#include "io/mat_file.hpp"
+#include "model/units.hpp"
+#include "sim/scenarios.hpp"
+
+#include <QFileInfo>
+
+namespace vgyro::ui {
+
+namespace {
+
+io::NoiseParameters noiseOf(const GyroArrayModel& array) {
+    io::NoiseParameters noise;
+    for (const GyroNoise& gyro : array.gyros()) {
+        noise.arwDegPerSqrtHour.push_back(units::arwToDegPerSqrtHour(gyro.arwDpsPerSqrtHz));
+        noise.rrwDegPerHourPerSqrtHour.push_back(
+            units::rrwToDegPerHourPerSqrtHour(gyro.rrwDpsPerSqrtS));
+    }
+    if (array.hasCorrelation()) {
+        noise.arwCorrelation = array.arwCorrelation();
+    }
+    return noise;
+}
+
+LoadedSource fromCsv(const QString& path, LoadProgress* progress) {
+    io::CsvReadOptions options;
+    if (progress) {
+        options.progress = [progress](std::size_t done, std::size_t total) {
+            progress->fraction =
+                total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
+            return !progress->cancel.load();
+        };
+    }
+    io::CsvReadResult result = io::readCsvFile(path.toStdString(), options);
+    LoadedSource source;
+    const io::CsvReport& report = result.report;
+    if (report.skippedLines > 0) {
+        source.warnings << QStringLiteral("%1 bad lines skipped").arg(report.skippedLines);
+    }
+    if (report.timeGaps > 0) {
+        source.warnings << QStringLiteral("%1 gaps in the time stamps (steps > 1.5 sample periods)")
+                               .arg(report.timeGaps);
+    }
+    source.recording = std::make_shared<const Recording>(std::move(result.recording));
+    return source;
+}
+
+} // namespace
+
+LoadOutcome loadRecordingFile(const QString& path, LoadProgress* progress) {
+    try {
+        const bool mat =
+            QFileInfo(path).suffix().compare(QStringLiteral("mat"), Qt::CaseInsensitive) == 0;
+        LoadedSource source;
+        if (mat) {
+            source.recording = std::make_shared<const Recording>(
+                io::readMatFile(path.toStdString(), io::MatReadOptions{}).recording);
+        } else {
+            source = fromCsv(path, progress);
+            source.noise = io::noiseFromHeader(io::readHeaderParameters(path.toStdString()),
+                                               source.recording->gyroCount());
+        }
+        source.origin = {SourceOrigin::Kind::File, path, {}, 0};
+        source.title = QFileInfo(path).fileName();
+        return {std::move(source), {}};
+    } catch (const io::CsvCancelled&) {
+        return {std::nullopt, QStringLiteral("loading %1 was cancelled").arg(path)};
+    } catch (const std::exception& error) {
+        return {std::nullopt, QString::fromStdString(error.what())};
+    }
+}
+
+LoadOutcome simulateScenario(const QString& scenarioName, std::uint64_t seed) {
+    try {
+        const Scenario preset = scenario(scenarioName.toStdString(), seed);
+        LoadedSource source;
+        source.origin = {SourceOrigin::Kind::Simulation, {}, scenarioName, seed};
+        source.recording = std::make_shared<const Recording>(simulateArray(preset.spec));
+        source.title = QStringLiteral("simulation %1 (seed %2)").arg(scenarioName).arg(seed);
+        source.noise = noiseOf(preset.spec.array);
+        return {std::move(source), {}};
+    } catch (const std::exception& error) {
+        return {std::nullopt, QString::fromStdString(error.what())};
+    }
+}
+
+LoadOutcome loadOrigin(const SourceOrigin& origin, LoadProgress* progress) {
+    return origin.kind == SourceOrigin::Kind::File
+               ? loadRecordingFile(origin.filePath, progress)
+               : simulateScenario(origin.scenarioName, origin.seed);
+}
+
+} // namespace vgyro::ui

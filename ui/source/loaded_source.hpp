@@ -1,0 +1,53 @@
+#pragma once
+// A recording brought in from a file or the simulator, with what the GUI shows about it.
+// Loading runs off the GUI thread; errors come back as text, and a failed load leaves the
+// previous source in place.
+
+#include "io/noise_header.hpp"
+#include "model/recording.hpp"
+
+#include <QString>
+#include <QStringList>
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+
+namespace vgyro::ui {
+
+// Where a recording came from, enough to bring it in again (recent files, session files).
+struct SourceOrigin {
+    enum class Kind { File, Simulation };
+    Kind kind = Kind::File;
+    QString filePath;       // Kind::File
+    QString scenarioName;   // Kind::Simulation: a core/sim preset
+    std::uint64_t seed = 0; // Kind::Simulation
+};
+
+struct LoadedSource {
+    SourceOrigin origin;
+    std::shared_ptr<const Recording> recording;
+    QString title; // file name or "simulation <preset> (seed N)"
+    // The array's noise as the file's header or the simulation states it.
+    std::optional<io::NoiseParameters> noise;
+    QStringList warnings; // skipped lines, time-stamp gaps
+};
+
+struct LoadOutcome {
+    std::optional<LoadedSource> source;
+    QString error; // when source is empty: the reader's message (file:line:column: ...)
+};
+
+// Progress of a running load in 0..1, and a flag to cancel it, shared with the GUI.
+struct LoadProgress {
+    std::atomic<double> fraction{0.0};
+    std::atomic<bool> cancel{false};
+};
+
+// A CSV/TSV/text file, or a .mat file by its extension. Never throws.
+LoadOutcome loadRecordingFile(const QString& path, LoadProgress* progress = nullptr);
+// A preset of core/sim/scenarios. Never throws.
+LoadOutcome simulateScenario(const QString& scenarioName, std::uint64_t seed);
+LoadOutcome loadOrigin(const SourceOrigin& origin, LoadProgress* progress = nullptr);
+
+} // namespace vgyro::ui

@@ -1,0 +1,215 @@
+#include "ui/views/sweep_dialog.hpp"
+
+#include "filters/differencing_filter.hpp"
+#include "filters/direct_filter.hpp"
+#include "ui/export/result_export.hpp"
+#include "ui/fusion/fusion_computation.hpp"
+#include "ui/views/table_model.hpp"
+
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QRegularExpression>
+#include <QTableView>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+#include <cmath>
+
+namespace vgyro::ui {
+
+SweepDialog::SweepDialog(FusionRequest request, QString sourceTitle, QWidget* parent)
+    : QDialog(parent)
+    , request_(std::move(request))
+    , sourceTitle_(std::move(sourceTitle))
+    , qList_(new QLineEdit(defaultQOmegaList()))
+    , run_(new QPushButton(QStringLiteral("Run")))
+    , cancel_(new QPushButton(QStringLiteral("Cancel")))
+    , progressBar_(new QProgressBar)
+    , view_(new QTableView)
+    , model_(new TableModel(this))
+    , status_(new QLabel)
+    , watcher_(new QFutureWatcher<std::optional<io::Table>>(this)) {
+    setWindowTitle(QStringLiteral("q_omega sweep - %1").arg(sourceTitle_));
+    qList_->setToolTip(QStringLiteral("q_omega values [deg/h], separated by commas or blanks"));
+    view_->setModel(model_);
+    view_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    view_->verticalHeader()->hide();
+    status_->setWordWrap(true);
+    cancel_->setEnabled(false);
+    auto* exportCsv = new QPushButton(QStringLiteral("Export CSV..."));
+    auto* exportMarkdown = new QPushButton(QStringLiteral("Export Markdown..."));
+
+    auto* top = new QHBoxLayout;
+    top->addWidget(new QLabel(QStringLiteral("q_omega [deg/h]")));
+    top->addWidget(qList_, 1);
+    top->addWidget(run_);
+    top->addWidget(cancel_);
+    auto* bottom = new QHBoxLayout;
+    bottom->addWidget(progressBar_, 1);
+    bottom->addWidget(exportCsv);
+    bottom->addWidget(exportMarkdown);
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(top);
+    layout->addWidget(view_, 1);
+    layout->addWidget(status_);
+    layout->addLayout(bottom);
+    resize(1000, 420);
+
+    connect(run_, &QPushButton::clicked, this, &SweepDialog::start);
+    connect(cancel_, &QPushButton::clicked, this, [this] {
+        if (progress_) {
+            progress_->cancel = true;
+        }
+    });
+    connect(exportCsv, &QPushButton::clicked, this, [this] { exportTable(false); });
+    connect(exportMarkdown, &QPushButton::clicked, this, [this] { exportTable(true); });
+    connect(watcher_, &QFutureWatcher<std::optional<io::Table>>::finished, this,
+            &SweepDialog::onFinished);
+    auto* ticker = new QTimer(this);
+    connect(ticker, &QTimer::timeout, this, [this] {
+        if (progress_) {
+            progressBar_->setValue(progress_->done);
+        }
+    });
+    ticker->start(100);
+}
+
+SweepDialog::~SweepDialog() {
+    if (progress_) {
+        progress_->cancel = true;
+    }
+    watcher_->waitForFinished();
+}
+
+QString SweepDialog::defaultQOmegaList() {
+    return QStringLiteral("1e10, 1e8, 1e6, 1e5, 1e4, 1e3");
+}
+
+std::vector<double> SweepDialog::parseQOmegaList(const QString& text) {
+    std::vector<double> values;
+    for (const QString& item :
+         text.split(QRegularExpression(QStringLiteral("[,;\\s]+")), Qt::SkipEmptyParts)) {
+        bool ok = false;
+        const double q = item.toDouble(&ok);
+        if (!ok || !(q > 0.0) || !std::isfinite(q)) {
+            throw std::invalid_argument("'" + item.toStdString() + "' is not a q_omega > 0");
+        }
+        values.push_back(q);
+    }
+    if (values.empty()) {
+        throw std::invalid_argument("no q_omega values");
+    }
+    return values;
+}
+
+void SweepDialog::setQOmegaList(const QString& text) {
+    qList_->setText(text);
+}
+
+bool SweepDialog::isRunning() const {
+    return watcher_->isRunning();
+}
+
+void SweepDialog::start() {
+    if (isRunning()) {
+        return;
+    }
+    std::vector<double> qOmegas;
+    try {
+        qOmegas = parseQOmegaList(qList_->text());
+    } catch (const std::invalid_argument& error) {
+        status_->setText(QStringLiteral("q_omega list: %1").arg(QString::fromUtf8(error.what())));
+        return;
+    }
+    total_ = static_cast<int>(qOmegas.size()) + 1;
+    progressBar_->setRange(0, total_);
+    progressBar_->setValue(0);
+    progress_ = std::make_shared<Progress>();
+    run_->setEnabled(false);
+    cancel_->setEnabled(true);
+    status_->setText(QStringLiteral("running ..."));
+
+    const FusionRequest request = request_;
+    const std::string title = sourceTitle_.toStdString();
+    const auto progress = progress_;
+    watcher_->setFuture(
+        QtConcurrent::run([request, qOmegas, title, progress]() -> std::optional<io::Table> {
+            const Recording& recording = *request.recording;
+            const ReferenceSignal reference = resolveReference(request.reference, recording);
+            const auto cancelled = [&progress] { return progress->cancel.load(); };
+            FusionReportBuilder builder(recording, reference, request.statisticsSpan);
+            for (const double q : qOmegas) {
+                DirectFilter direct(*request.array, q, request.options);
+                builder.addDirect(q, runFilterInBlocks(direct, recording, cancelled),
+                                  directBandwidth(*request.array, q, request.options));
+                ++progress->done;
+            }
+            DifferencingFilter differencing(*request.array, request.options);
+            builder.addDifferencing(runFilterInBlocks(differencing, recording, cancelled));
+            ++progress->done;
+            FusionResult forProvenance;
+            forProvenance.request = request;
+            forProvenance.resolvedReference = reference;
+            std::vector<std::string> provenance = resultProvenance(forProvenance, title);
+            // The sweep has many q_omega: drop the single-value line.
+            std::erase_if(provenance, [](const std::string& line) {
+                return line.starts_with("q_omega_deg_per_h=");
+            });
+            return fusionTable(builder.finish(*request.array), "q_omega sweep", provenance);
+        }));
+}
+
+void SweepDialog::onFinished() {
+    run_->setEnabled(true);
+    cancel_->setEnabled(false);
+    std::optional<io::Table> table;
+    try {
+        table = watcher_->result();
+    } catch (const std::exception& error) {
+        // A cancel arrives as FusionSuperseded, a bad input as invalid_argument.
+        const bool cancelled = progress_ && progress_->cancel;
+        status_->setText(cancelled
+                             ? QStringLiteral("cancelled")
+                             : QStringLiteral("failed: %1").arg(QString::fromUtf8(error.what())));
+        emit finished(false);
+        return;
+    }
+    progressBar_->setValue(total_);
+    model_->setTable(std::move(*table));
+    QStringList notes;
+    for (const std::string& comment : model_->table()->comments()) {
+        if (comment.starts_with("note: ")) {
+            notes << QString::fromStdString(comment);
+        }
+    }
+    status_->setText(notes.join(QLatin1Char('\n')));
+    emit finished(true);
+}
+
+void SweepDialog::exportTable(bool markdown) {
+    if (!model_->table()) {
+        return;
+    }
+    const QString path = QFileDialog::getSaveFileName(
+        this, QStringLiteral("Export the sweep"),
+        markdown ? QStringLiteral("sweep.md") : QStringLiteral("sweep.csv"),
+        markdown ? QStringLiteral("Markdown (*.md)") : QStringLiteral("CSV (*.csv)"));
+    if (path.isEmpty()) {
+        return;
+    }
+    try {
+        markdown ? writeTableMarkdown(path.toStdString(), *model_->table())
+                 : writeTableCsv(path.toStdString(), *model_->table());
+    } catch (const std::exception& error) {
+        QMessageBox::warning(this, QStringLiteral("Cannot export the sweep"),
+                             QString::fromUtf8(error.what()));
+    }
+}
+
+} // namespace vgyro::ui

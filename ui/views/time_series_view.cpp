@@ -1,0 +1,159 @@
+#include "ui/views/time_series_view.hpp"
+
+#include "ui/plots/plot_style.hpp"
+#include "ui/plots/time_axis_group.hpp"
+#include "ui/plots/time_plot.hpp"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QSignalBlocker>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+namespace vgyro::ui {
+
+namespace {
+
+// A whole series over the recording's time stamps, kept alive by `owner`.
+SeriesView over(const Recording& recording, const std::shared_ptr<const void>& owner,
+                const double* values, qsizetype stride = 1) {
+    return {owner, recording.timeS.data(), values, recording.sampleCount(), stride};
+}
+
+SeriesView vectorOver(const Recording& recording, const std::shared_ptr<const Eigen::VectorXd>& v) {
+    return over(recording, v, v->data());
+}
+
+QString channelTitle(const Recording& recording, int gyro) {
+    return QString::fromStdString(recording.channelNames.at(static_cast<std::size_t>(gyro)));
+}
+
+} // namespace
+
+TimeSeriesView::TimeSeriesView(QWidget* parent)
+    : QWidget(parent)
+    , raw_(new TimePlot(QStringLiteral("raw gyro rate"), QStringLiteral("deg/s")))
+    , fused_(new TimePlot(QStringLiteral("fused rate"), QStringLiteral("deg/s")))
+    , errors_(new TimePlot(QStringLiteral("error vs reference"), QStringLiteral("deg/s")))
+    , axes_(new TimeAxisGroup(this))
+    , comparedGyro_(new QComboBox) {
+    raw_->setTitle(QStringLiteral("Raw gyro channels"));
+    fused_->setTitle(QStringLiteral("Fused rates"));
+    errors_->setTitle(QStringLiteral("Errors against the reference"));
+    raw_->setEmptyText(QStringLiteral("no data: open a file or simulate an array"));
+    fused_->setEmptyText(QStringLiteral("filtering..."));
+    errors_->setEmptyText(QStringLiteral("no reference: errors need a reference"));
+    for (TimePlot* plot : plots()) {
+        axes_->addPlot(plot);
+        plot->setMinimumSize(300, 150);
+    }
+    comparedGyro_->setToolTip(QStringLiteral("the raw gyro drawn beside the fused rates"));
+
+    auto* splitter = new QSplitter(Qt::Vertical);
+    splitter->addWidget(raw_);
+    splitter->addWidget(fused_);
+    splitter->addWidget(errors_);
+    auto* bar = new QHBoxLayout;
+    bar->addWidget(new QLabel(QStringLiteral("compare with")));
+    bar->addWidget(comparedGyro_);
+    bar->addStretch();
+    auto* hint = new QLabel(QStringLiteral("drag: zoom - right click: back - Ctrl+right click: all "
+                                           "- middle drag: pan - wheel: time zoom"));
+    hint->setEnabled(false);
+    bar->addWidget(hint);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addLayout(bar);
+    layout->addWidget(splitter, 1);
+
+    connect(axes_, &TimeAxisGroup::rangeChanged, this, &TimeSeriesView::timeRangeChanged);
+    connect(comparedGyro_, &QComboBox::currentIndexChanged, this, &TimeSeriesView::showFused);
+}
+
+void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording) {
+    recording_ = std::move(recording);
+    result_.reset();
+    {
+        const QSignalBlocker block(comparedGyro_);
+        comparedGyro_->clear();
+        for (int i = 0; i < recording_->gyroCount(); ++i) {
+            comparedGyro_->addItem(channelTitle(*recording_, i));
+        }
+    }
+    std::vector<TimeCurve> curves;
+    for (int i = 0; i < recording_->gyroCount(); ++i) {
+        curves.push_back({channelTitle(*recording_, i),
+                          over(*recording_, recording_, recording_->ratesDps.data() + i,
+                               recording_->gyroCount()),
+                          PlotStyle::channelColor(i), 1.0, true});
+    }
+    raw_->setCurves(std::move(curves));
+    fused_->setCurves({});
+    errors_->setCurves({});
+    axes_->resetAll();
+}
+
+void TimeSeriesView::showResult(const FusionResultPtr& result) {
+    result_ = result;
+    showFused();
+}
+
+void TimeSeriesView::showFused() {
+    if (!result_ || !recording_ || result_->request.recording != recording_) {
+        return;
+    }
+    const Recording& recording = *recording_;
+    const FusionResult& r = *result_;
+    const int gyro = std::max(0, comparedGyro_->currentIndex());
+    const QString gyroTitle = channelTitle(recording, gyro);
+    const QString directTitle =
+        QStringLiteral("direct (q_omega=%1)").arg(r.request.qOmega, 0, 'g', 4);
+    const QColor gyroColor = PlotStyle::withAlpha(PlotStyle::channelColor(gyro), 160);
+    // Titles without q_omega keep their visibility while the slider moves.
+    std::vector<TimeCurve> fused;
+    fused.push_back(
+        {gyroTitle,
+         over(recording, recording_, recording.ratesDps.data() + gyro, recording.gyroCount()),
+         gyroColor, 1.0, true});
+    if (r.referenceDps) {
+        fused.push_back({QStringLiteral("reference"), vectorOver(recording, r.referenceDps),
+                         PlotStyle::roleColor(SeriesRole::Reference), 1.5, true});
+    }
+    fused.push_back({QStringLiteral("differencing"), vectorOver(recording, r.differencingDps),
+                     PlotStyle::roleColor(SeriesRole::Differencing), 1.5, true});
+    fused.push_back({QStringLiteral("direct"), vectorOver(recording, r.directDps),
+                     PlotStyle::roleColor(SeriesRole::Direct), 1.5, true});
+    fused_->setTitle(QStringLiteral("Fused rates - %1").arg(directTitle));
+    fused_->setCurves(std::move(fused));
+
+    std::vector<TimeCurve> errors;
+    if (r.gyroErrorsDps) {
+        errors.push_back({gyroTitle,
+                          over(recording, r.gyroErrorsDps, r.gyroErrorsDps->data() + gyro,
+                               recording.gyroCount()),
+                          gyroColor, 1.0, true});
+        errors.push_back({QStringLiteral("differencing"),
+                          vectorOver(recording, r.differencingErrorDps),
+                          PlotStyle::roleColor(SeriesRole::Differencing), 1.5, true});
+        errors.push_back({QStringLiteral("direct"), vectorOver(recording, r.directErrorDps),
+                          PlotStyle::roleColor(SeriesRole::Direct), 1.5, true});
+    }
+    errors_->setCurves(std::move(errors));
+}
+
+void TimeSeriesView::resetZoom() {
+    axes_->resetAll();
+}
+
+int TimeSeriesView::comparedGyro() const {
+    return std::max(0, comparedGyro_->currentIndex());
+}
+
+void TimeSeriesView::setComparedGyro(int gyro) {
+    if (gyro >= 0 && gyro < comparedGyro_->count()) {
+        comparedGyro_->setCurrentIndex(gyro);
+    }
+}
+
+} // namespace vgyro::ui

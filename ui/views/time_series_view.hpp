@@ -1,0 +1,54 @@
+#pragma once
+// The three time plots, their time axes kept in step: raw gyro channels, fused rates
+// (reference, direct, differencing and one gyro to compare), and errors against the
+// reference. Draws straight from the recording and the published fusion result.
+
+#include "ui/fusion/fusion_request.hpp"
+
+#include <QWidget>
+#include <memory>
+#include <vector>
+
+class QComboBox;
+
+namespace vgyro::ui {
+
+class TimeAxisGroup;
+class TimePlot;
+
+class TimeSeriesView : public QWidget {
+    Q_OBJECT
+public:
+    explicit TimeSeriesView(QWidget* parent = nullptr);
+
+    // A new source: the raw plot at once, the others cleared until the filters are done.
+    void showRecording(std::shared_ptr<const Recording> recording);
+    void showResult(const FusionResultPtr& result);
+    void resetZoom();
+
+    TimePlot* rawPlot() const { return raw_; }
+    TimePlot* fusedPlot() const { return fused_; }
+    TimePlot* errorPlot() const { return errors_; }
+    std::vector<TimePlot*> plots() const { return {raw_, fused_, errors_}; }
+    TimeAxisGroup* axisGroup() const { return axes_; }
+    // The gyro drawn beside the fused rates (0-based).
+    int comparedGyro() const;
+    void setComparedGyro(int gyro);
+
+signals:
+    // The common visible time range changed by the user (zoom, pan, reset).
+    void timeRangeChanged(double t0S, double t1S);
+
+private:
+    void showFused();
+
+    TimePlot* raw_;
+    TimePlot* fused_;
+    TimePlot* errors_;
+    TimeAxisGroup* axes_;
+    QComboBox* comparedGyro_;
+    std::shared_ptr<const Recording> recording_;
+    FusionResultPtr result_;
+};
+
+} // namespace vgyro::ui
