@@ -12,6 +12,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <numbers>
 #include <sstream>
@@ -181,6 +182,12 @@ public:
         }
         return true;
     }
+    // Ends the progress line, so an error message starts on a line of its own.
+    void interrupted() const {
+        if (shownPercent_ >= 0 && shownPercent_ < 100) {
+            std::cerr << '\n';
+        }
+    }
 
 private:
     std::string path_;
@@ -193,7 +200,7 @@ bool showsProgress(const std::string& path) {
     return !error && bytes > kProgressMinBytes && ::isatty(STDERR_FILENO) == 1;
 }
 
-io::CsvReadOptions csvOptions(const std::string& path, const Arguments& args) {
+io::CsvReadOptions csvOptions(const Arguments& args) {
     io::CsvReadOptions options;
     options.delimiter = delimiterOption(args);
     options.hasHeader = yesNoOption(args, "header");
@@ -204,9 +211,6 @@ io::CsvReadOptions csvOptions(const std::string& path, const Arguments& args) {
     options.offset = numberListOption(args, "offset");
     if (args.has("skip-bad-lines")) {
         options.badLines = io::CsvReadOptions::BadLinePolicy::Skip;
-    }
-    if (showsProgress(path)) {
-        options.progress = TerminalProgress(path);
     }
     return options;
 }
@@ -230,7 +234,19 @@ void addSkipNotes(const io::CsvReport& report, std::vector<std::string>& notes) 
 
 LoadedRecording loadCsv(const std::string& path, const Arguments& args) {
     rejectOptions(args, {"mat-var", "samples-in", "simulink"}, ".mat");
-    io::CsvReadResult result = io::readCsvFile(path, csvOptions(path, args));
+    io::CsvReadOptions options = csvOptions(args);
+    TerminalProgress progress(path);
+    if (showsProgress(path)) {
+        options.progress = std::ref(progress);
+    }
+    io::CsvReadResult result = [&] {
+        try {
+            return io::readCsvFile(path, options);
+        } catch (...) {
+            progress.interrupted();
+            throw;
+        }
+    }();
     LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}, {}};
     if (args.has("skip-bad-lines")) {
         addSkipNotes(result.report, loaded.notes);

@@ -319,17 +319,17 @@ private:
 };
 
 // Field f's place in a parsed row: gyros first, then time, then reference.
-std::vector<std::size_t> rowSlots(const FileLayout& layout, const ColumnSelection& selection) {
+std::vector<std::size_t> rowSlots(const FileLayout& layout, const ColumnSelection& selection,
+                                  std::size_t timeSlot, std::size_t referenceSlot) {
     std::vector<std::size_t> slots(layout.fieldCount, scan::kIgnoredField);
-    const std::size_t gyroCount = selection.gyros.size();
-    for (std::size_t i = 0; i < gyroCount; ++i) {
+    for (std::size_t i = 0; i < selection.gyros.size(); ++i) {
         slots[selection.gyros[i]] = i;
     }
     if (selection.time) {
-        slots[*selection.time] = gyroCount;
+        slots[*selection.time] = timeSlot;
     }
     if (selection.reference) {
-        slots[*selection.reference] = gyroCount + (selection.time ? 1 : 0);
+        slots[*selection.reference] = referenceSlot;
     }
     return slots;
 }
@@ -345,9 +345,10 @@ public:
         , source_(source)
         , options_(options)
         , progress_(progress)
-        , parser_(plan.layout.delimiter, rowSlots(plan.layout, plan.selection))
         , gyroCount_(plan.selection.gyros.size())
         , referenceSlot_(gyroCount_ + (plan.selection.time ? 1 : 0))
+        , parser_(plan.layout.delimiter,
+                  rowSlots(plan.layout, plan.selection, gyroCount_, referenceSlot_))
         , row_(referenceSlot_ + 1)
         , capacity_(capacity)
         , nextLineNumber_(plan.layout.dataLineNumber) {
@@ -372,7 +373,8 @@ public:
     ParsedData finish() {
         progress_.finished();
         if (data_.sampleCount < capacity_) { // skipped lines
-            // Shrinking keeps the rows, so Eigen reallocates in place rather than copying.
+            // Same rows, fewer columns: Eigen shrinks with realloc, which keeps the data in
+            // place instead of copying it.
             data_.gyroDps.conservativeResize(Eigen::NoChange, data_.sampleCount);
             data_.timeS.conservativeResize(plan_.selection.time ? data_.sampleCount : 0);
             data_.referenceDps.conservativeResize(plan_.selection.reference ? data_.sampleCount
@@ -421,9 +423,9 @@ private:
     const std::string& source_;
     const CsvReadOptions& options_;
     ProgressReporter& progress_;
-    const scan::DataLineParser parser_;
-    const std::size_t gyroCount_;
+    const std::size_t gyroCount_; // also the time slot of a row
     const std::size_t referenceSlot_;
+    const scan::DataLineParser parser_;
     std::vector<double> row_;
     const Eigen::Index capacity_;
     ParsedData data_;
