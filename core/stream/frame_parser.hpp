@@ -1,0 +1,95 @@
+#pragma once
+// Bytes in, samples out: a stream parser for one FrameFormat. Bytes may arrive in any
+// chunking (a frame split over several feed() calls is assembled); garbage before or between
+// frames is skipped with resynchronisation on the next sync bytes (binary) or line break
+// (ASCII). Nothing here allocates per frame once the internal buffer and the output block
+// have grown to their working size.
+
+#include "stream/frame_format.hpp"
+#include "stream/sample_block.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace vgyro::stream {
+
+// Counters over the whole stream since construction or reset(). The frame counters are
+// disjoint: every frame the parser recognised is counted in exactly one of framesOk,
+// badFrames, checksumFailures and overlongLines.
+struct FrameParserStats {
+    std::uint64_t bytesIn = 0;
+    std::uint64_t framesOk = 0;
+    // Frames with the wrong number of fields, a field that is not a number, a counter out of
+    // its range or a non-finite value.
+    std::uint64_t badFrames = 0;
+    std::uint64_t checksumFailures = 0;
+    // ASCII lines longer than the bound; their bytes are skipped up to the next line break.
+    std::uint64_t overlongLines = 0;
+    // Bytes skipped while looking for the next frame (binary garbage, a failed frame's
+    // bytes after its first sync byte, the bytes of overlong lines).
+    std::uint64_t resyncBytesSkipped = 0;
+    // Samples missing according to the counter field (wrap-around taken into account).
+    std::uint64_t droppedSamples = 0;
+    // Times the counter went backwards (a device restart or a repeated frame): a jump of
+    // half the counter range or more is taken as a restart, not as dropped samples.
+    std::uint64_t counterRestarts = 0;
+};
+
+struct FrameParserOptions {
+    // ASCII line length bound [bytes, line break excluded]; 0 = format.defaultMaxLineBytes().
+    std::size_t maxLineBytes = 0;
+};
+
+class FrameParser {
+public:
+    // Throws FrameFormatError when the format is not valid.
+    explicit FrameParser(FrameFormat format, FrameParserOptions options = {});
+
+    // Parses what the bytes complete and appends the samples to block (whose gyroCount is
+    // set to the format's; a block holding samples of another gyro count is an
+    // std::invalid_argument). An incomplete frame at the end is kept for the next call.
+    void feed(std::span<const std::uint8_t> bytes, SampleBlock& block);
+    void feed(std::string_view bytes, SampleBlock& block);
+    // End of stream: an ASCII line without a final line break is parsed; an incomplete
+    // binary frame is counted as skipped bytes.
+    void finish(SampleBlock& block);
+    // Forgets buffered bytes, counter continuity and the statistics.
+    void reset();
+
+    const FrameFormat& format() const { return format_; }
+    const FrameParserStats& stats() const { return stats_; }
+    std::size_t maxLineBytes() const { return maxLineBytes_; }
+    // The most recent problem in words with its stream byte offset, e.g. "byte 1234: line
+    // has 5 fields, expected 7"; empty while the stream has been clean.
+    const std::string& lastProblem() const { return lastProblem_; }
+
+private:
+    void parseBuffered(SampleBlock& block);
+    std::size_t parseAsciiLines(SampleBlock& block, bool endOfStream);
+    std::size_t parseBinaryFrames(SampleBlock& block);
+    bool parseAsciiLine(std::string_view line, std::uint64_t lineOffset, SampleBlock& block);
+    bool decodeBinaryFrame(const std::uint8_t* frame, std::uint64_t frameOffset,
+                           SampleBlock& block);
+    void acceptSample(const double* ratesDps, bool hasCounter, std::uint32_t counter,
+                      double timeS, double referenceDps, SampleBlock& block);
+    void noteProblem(std::uint64_t offset, std::string_view what);
+
+    FrameFormat format_;
+    std::size_t maxLineBytes_;
+    std::size_t frameBytes_ = 0; // binary
+    FrameParserStats stats_;
+    std::string lastProblem_;
+    std::vector<std::uint8_t> buffer_; // bytes not yet consumed
+    std::uint64_t bufferOffset_ = 0;   // stream offset of buffer_[0]
+    bool discardingLine_ = false;      // inside an overlong ASCII line
+    std::vector<double> fieldValues_;  // one frame's gyro rates [deg/s]
+    bool haveLastCounter_ = false;
+    std::uint32_t lastCounter_ = 0;
+    std::uint64_t nextSampleIndex_ = 0;
+};
+
+} // namespace vgyro::stream
