@@ -18,8 +18,9 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 target_link_libraries(vgyro_io PRIVATE PkgConfig::MATIO)
 vgyro_core_library(filters filters vgyro::model)
 vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io)
+vgyro_core_library(stream stream vgyro::model)
 
 add_library(vgyro_core INTERFACE)
 add_library(vgyro::core ALIAS vgyro_core)
 target_link_libraries(vgyro_core INTERFACE vgyro::model vgyro::sim vgyro::io vgyro::filters
-                                           vgyro::analysis)
+                                           vgyro::analysis vgyro::stream)

@@ -64,7 +64,9 @@ struct FrameFormat {
 
     // Throws FrameFormatError naming the offending key and value.
     static FrameFormat parse(std::string_view spec);
-    // The canonical spec: parse(f.spec()) == f for every valid f.
+    // The canonical spec: parse(f.spec()) == f for every valid f. Fields the encoding does
+    // not use (the separator of a binary format, the counter width without a counter, sync
+    // bytes past syncLength) are not part of it.
     std::string spec() const;
     // Throws FrameFormatError when a field is out of range (gyro count 1..256, counter
     // width, sync length 1..4, scale finite and non-zero, time only in ASCII).
@@ -79,7 +81,8 @@ struct FrameFormat {
     // ASCII only: the default bound on a line's length (generous for 17-digit numbers).
     std::size_t defaultMaxLineBytes() const;
 
-    bool operator==(const FrameFormat&) const = default;
+    // Equal when the specs are: two formats that frame the bytes the same way.
+    bool operator==(const FrameFormat& other) const { return spec() == other.spec(); }
 };
 
 // Spelling of the enumerations in the spec ("comma", "int16", "le", "crc16", ...).

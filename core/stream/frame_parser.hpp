@@ -29,10 +29,12 @@ struct FrameParserStats {
     std::uint64_t checksumFailures = 0;
     // ASCII lines longer than the bound; their bytes are skipped up to the next line break.
     std::uint64_t overlongLines = 0;
-    // Bytes skipped while looking for the next frame (binary garbage, a failed frame's
-    // bytes after its first sync byte, the bytes of overlong lines).
+    // Bytes that are in no ok or bad frame: garbage before a sync, the bytes of frames that
+    // failed their checksum (the search for a sync restarts one byte after the failed one),
+    // the bytes of overlong lines and an incomplete frame at finish().
     std::uint64_t resyncBytesSkipped = 0;
-    // Samples missing according to the counter field (wrap-around taken into account).
+    // Samples missing according to the counter field (wrap-around taken into account),
+    // whether lost on the way or in a bad frame.
     std::uint64_t droppedSamples = 0;
     // Times the counter went backwards (a device restart or a repeated frame): a jump of
     // half the counter range or more is taken as a restart, not as dropped samples.
@@ -68,14 +70,13 @@ public:
     const std::string& lastProblem() const { return lastProblem_; }
 
 private:
-    void parseBuffered(SampleBlock& block);
     std::size_t parseAsciiLines(SampleBlock& block, bool endOfStream);
     std::size_t parseBinaryFrames(SampleBlock& block);
     bool parseAsciiLine(std::string_view line, std::uint64_t lineOffset, SampleBlock& block);
     bool decodeBinaryFrame(const std::uint8_t* frame, std::uint64_t frameOffset,
                            SampleBlock& block);
-    void acceptSample(const double* ratesDps, bool hasCounter, std::uint32_t counter,
-                      double timeS, double referenceDps, SampleBlock& block);
+    void acceptSample(const double* ratesDps, std::uint32_t counter, double timeS,
+                      double referenceDps, SampleBlock& block);
     void noteProblem(std::uint64_t offset, std::string_view what);
 
     FrameFormat format_;

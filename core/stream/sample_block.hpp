@@ -16,9 +16,9 @@ struct SampleBlock {
     // K stream positions: the first sample is 0, each further sample adds 1 plus the samples
     // the counter field says were dropped before it (so index / fs is a time axis with gaps).
     std::vector<std::uint64_t> sampleIndex;
-    std::vector<std::uint32_t> counters;   // K raw counter fields, empty without a counter
-    std::vector<double> deviceTimeS;       // K device time stamps [s], empty without time
-    std::vector<double> referenceDps;      // K reference rates [deg/s], empty without one
+    std::vector<std::uint32_t> counters; // K raw counter fields, empty without a counter
+    std::vector<double> deviceTimeS;     // K device time stamps [s], empty without time
+    std::vector<double> referenceDps;    // K reference rates [deg/s], empty without one
 
     Eigen::Index sampleCount() const { return static_cast<Eigen::Index>(sampleIndex.size()); }
     bool empty() const { return sampleIndex.empty(); }
