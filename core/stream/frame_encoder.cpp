@@ -34,17 +34,23 @@ std::string numberText(double value) {
     return {text, std::to_chars(text, text + sizeof text, value).ptr};
 }
 
+// "gyro 3" or "reference": value number gyroCount + 1 is the reference.
+std::string valueName(int valueNumber, int gyroCount) {
+    return valueNumber > gyroCount ? "reference" : "gyro " + std::to_string(valueNumber);
+}
+
 // The counts a value of deg/s becomes, or a range error saying what would fit.
-template <typename Signed> Signed countsFor(double valueDps, double scale, int valueNumber) {
+template <typename Signed>
+Signed countsFor(double valueDps, double scale, int valueNumber, int gyroCount) {
     const double counts = std::nearbyint(valueDps / scale);
     constexpr auto lowest = static_cast<double>(std::numeric_limits<Signed>::min());
     constexpr auto highest = static_cast<double>(std::numeric_limits<Signed>::max());
     if (!(counts >= lowest && counts <= highest)) {
         throw std::range_error(
-            "frame encoder: value " + std::to_string(valueNumber) + " (" + numberText(valueDps) +
-            " deg/s) does not fit " + std::to_string(8 * sizeof(Signed)) + "-bit counts at " +
-            numberText(scale) + " deg/s per count (range " + numberText(lowest * scale) + " to " +
-            numberText(highest * scale) + " deg/s)");
+            "frame encoder: " + valueName(valueNumber, gyroCount) + " rate " +
+            numberText(valueDps) + " deg/s does not fit " + std::to_string(8 * sizeof(Signed)) +
+            "-bit counts at " + numberText(scale) + " deg/s per count (range " +
+            numberText(lowest * scale) + " to " + numberText(highest * scale) + " deg/s)");
     }
     return static_cast<Signed>(counts);
 }
@@ -130,21 +136,22 @@ void FrameEncoder::storeValue(double valueDps, int valueNumber, std::uint8_t* da
     const double scale = format_.scaleDpsPerUnit;
     switch (format_.sampleType) {
     case SampleType::Int16:
-        bytes::store(
-            std::bit_cast<std::uint16_t>(countsFor<std::int16_t>(valueDps, scale, valueNumber)),
-            data, format_.byteOrder);
+        bytes::store(std::bit_cast<std::uint16_t>(
+                         countsFor<std::int16_t>(valueDps, scale, valueNumber, format_.gyroCount)),
+                     data, format_.byteOrder);
         break;
     case SampleType::Int32:
-        bytes::store(
-            std::bit_cast<std::uint32_t>(countsFor<std::int32_t>(valueDps, scale, valueNumber)),
-            data, format_.byteOrder);
+        bytes::store(std::bit_cast<std::uint32_t>(
+                         countsFor<std::int32_t>(valueDps, scale, valueNumber, format_.gyroCount)),
+                     data, format_.byteOrder);
         break;
     case SampleType::Float32: {
         const auto value = static_cast<float>(valueDps / scale);
         if (!std::isfinite(value)) {
-            throw std::range_error("frame encoder: value " + std::to_string(valueNumber) + " (" +
-                                   numberText(valueDps) + " deg/s) overflows float32 at " +
-                                   numberText(scale) + " deg/s per unit");
+            throw std::range_error("frame encoder: " + valueName(valueNumber, format_.gyroCount) +
+                                   " rate " + numberText(valueDps) +
+                                   " deg/s overflows float32 at " + numberText(scale) +
+                                   " deg/s per unit");
         }
         bytes::store(std::bit_cast<std::uint32_t>(value), data, format_.byteOrder);
         break;
