@@ -14,5 +14,6 @@ int sweepCommand(const std::vector<std::string>& args, std::ostream& out);
 int bodeCommand(const std::vector<std::string>& args, std::ostream& out);
 int allanCommand(const std::vector<std::string>& args, std::ostream& out);
 int convertCommand(const std::vector<std::string>& args, std::ostream& out);
+int streamCommand(const std::vector<std::string>& args, std::ostream& out);
 
 } // namespace vgyro::cli

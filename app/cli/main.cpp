@@ -22,6 +22,7 @@ const char* const kUsage =
     "  bode       frequency response, DC gain and -3 dB bandwidth per q_omega\n"
     "  allan      Allan deviation of a static recording -> ARW, RRW, bias instability\n"
     "  convert    a recording from CSV to .mat or back (by the file extensions)\n"
+    "  stream     a simulated array board: live ASCII or binary frames, real-time paced\n"
     "\n"
     "'vgyro-cli COMMAND --help' describes each command.\n";
 
@@ -32,7 +33,8 @@ int main(int argc, char** argv) {
     const std::map<std::string, Command> commands = {
         {"simulate", vgyro::cli::simulateCommand}, {"fuse", vgyro::cli::fuseCommand},
         {"sweep", vgyro::cli::sweepCommand},       {"bode", vgyro::cli::bodeCommand},
-        {"allan", vgyro::cli::allanCommand},       {"convert", vgyro::cli::convertCommand}};
+        {"allan", vgyro::cli::allanCommand},       {"convert", vgyro::cli::convertCommand},
+        {"stream", vgyro::cli::streamCommand}};
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args.front() == "--help" || args.front() == "-h") {
         std::cout << kUsage;

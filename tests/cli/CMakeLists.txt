@@ -122,3 +122,43 @@ set_tests_properties(cli.header_forced_off cli.header_forced_off.exit_code cli.n
                      PROPERTIES FIXTURES_REQUIRED sim_csv)
 set_tests_properties(cli.csv_option_for_mat cli.csv_option_for_mat.exit_code PROPERTIES
                      FIXTURES_REQUIRED sim_mat)
+# The simulated array board: unpaced captures to files, checked frame by frame.
+set(check_capture "${CMAKE_CURRENT_SOURCE_DIR}/check_stream_capture.cmake")
+set(binary_format "binary:gyros=6,type=int16,order=be,sync=AA55,counter=16,checksum=crc16,scale=0.01")
+vgyro_cli_test(stream_ascii_file
+               "streamed 400 samples \\(2 s at 200 Hz\\), [0-9]+ bytes as ascii:gyros=6,sep=comma,counter,time,reference,scale=1 to stream.txt"
+               stream table5-turntable-swing --speed max --duration 2 -o stream.txt)
+# 6 gyros + counter + time + reference per line
+add_test(NAME cli.stream_ascii_file_check COMMAND ${CMAKE_COMMAND} -DFILE=${work}/stream.txt
+         -DLINES=400 -DFIELDS=9 -P ${check_capture})
+vgyro_cli_test(stream_binary_file "streamed 300 samples \\(3 s at 100 Hz\\), 5400 bytes"
+               stream static --speed max --duration 3 --format ${binary_format} -o stream.bin)
+# sync 2 + counter 2 + 6 x int16 + CRC 2 = 18 bytes per frame
+add_test(NAME cli.stream_binary_file_check COMMAND ${CMAKE_COMMAND} -DFILE=${work}/stream.bin
+         -DFRAME_BYTES=18 -DFRAMES=300 -DSYNC=AA55 -P ${check_capture})
+set_tests_properties(cli.stream_ascii_file PROPERTIES FIXTURES_SETUP stream_txt)
+set_tests_properties(cli.stream_ascii_file_check PROPERTIES FIXTURES_REQUIRED stream_txt)
+set_tests_properties(cli.stream_binary_file PROPERTIES FIXTURES_SETUP stream_bin)
+set_tests_properties(cli.stream_binary_file_check PROPERTIES FIXTURES_REQUIRED stream_bin)
+# Paced at 20 x real time: 1 s of a 100 Hz array to standard output, summary on stderr.
+vgyro_cli_test(stream_paced_stdout "\n99,0.99,[^\n]*\nstreamed 100 samples"
+               stream --gyros 3 --fs 100 --input sine:10,1 --arw 1 --rrw 10 --duration 1 --speed 20)
+# An endless stream into a reader that stops after 1000 bytes ends cleanly with a message.
+add_test(NAME cli.stream_reader_closes
+         COMMAND sh -c "'$<TARGET_FILE:vgyro-cli>' stream static --speed max | head -c 1000 >/dev/null")
+set_tests_properties(cli.stream_reader_closes PROPERTIES TIMEOUT 30
+                     PASS_REGULAR_EXPRESSION "the reader closed standard output after [0-9]+ samples")
+vgyro_cli_error_test(stream_bad_format
+                     "frame format 'binary:gyros=6,type=int8': key 'type': 'int8' is not a sample type; expected int16, int32 or float32"
+                     stream static --duration 1 --format binary:gyros=6,type=int8 -o x.bin)
+vgyro_cli_error_test(stream_gyro_mismatch "--format has gyros=4 but the simulated array has 6 gyros"
+                     stream static --duration 1 --format ascii:gyros=4 -o x.txt)
+vgyro_cli_error_test(stream_bad_speed "--speed: expected a positive number or max, got '0'"
+                     stream static --duration 1 --speed 0 -o x.txt)
+# The swing reaches 62.8 deg/s: int16 counts of 0.001 deg/s reach only 32.767 deg/s.
+vgyro_cli_error_test(stream_value_does_not_fit "does not fit 16-bit counts at 0.001 deg/s per count"
+                     stream table5-turntable-swing --speed max --duration 1 -o x.bin
+                     --format binary:gyros=6,type=int16,scale=0.001)
+vgyro_cli_error_test(stream_unwritable "no-such-dir/x.txt" stream static --duration 1 -o no-such-dir/x.txt)
+vgyro_cli_error_test(stream_bad_baud "--baud: 12345 is not a standard rate"
+                     stream static --duration 1 --baud 12345)
