@@ -109,7 +109,6 @@ MainWindow::MainWindow(QWidget* parent)
     , statusRun_(new QLabel)
     , recentMenu_(nullptr) {
     setWindowTitle(QStringLiteral("vgyro - virtual gyroscope"));
-    setWindowIcon(QIcon(QStringLiteral(":/vgyro/vgyro.svg")));
     bodePlot_->setTitle(QStringLiteral("Frequency response: common rate to fused rate"));
     bodePlot_->setEmptyText(QStringLiteral("no filter yet"));
     tabs_->addTab(timeView_, QStringLiteral("Time"));

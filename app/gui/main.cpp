@@ -7,6 +7,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QEventLoop>
+#include <QIcon>
 #include <QImage>
 #include <QTimer>
 #include <cstdio>
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName(QStringLiteral("vgyro"));
     QApplication::setApplicationName(QStringLiteral("vgyro"));
     QApplication::setApplicationVersion(QStringLiteral("0.2"));
+    QApplication::setWindowIcon(QIcon(QStringLiteral(":/vgyro/vgyro.svg")));
 
     QCommandLineParser parser;
     parser.setApplicationDescription(QStringLiteral(

@@ -19,3 +19,6 @@ endfunction()
 vgyro_add_qt_test(plot_export_test.cpp vgyro::ui)
 vgyro_add_qt_test(fusion_worker_test.cpp vgyro::ui vgyro::sim)
 vgyro_add_qt_test(plots_test.cpp vgyro::ui)
+vgyro_add_qt_test(main_window_test.cpp vgyro::ui)
+target_compile_definitions(vgyro_main_window_test
+  PRIVATE VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")

@@ -1,0 +1,256 @@
+// The main window driven offscreen as a user would: open a sample file, move the q_omega
+// slider, open a bad file, export, save and reopen a session.
+
+#include "analysis/fusion_report.hpp"
+#include "io/csv_reader.hpp"
+#include "io/noise_header.hpp"
+#include "model/units.hpp"
+#include "ui/main_window.hpp"
+#include "ui/panels/filter_panel.hpp"
+#include "ui/panels/reference_panel.hpp"
+#include "ui/plots/bode_plot.hpp"
+#include "ui/views/table_model.hpp"
+
+#include <QFile>
+#include <QImage>
+#include <QMessageBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QXmlStreamReader>
+#include <QtTest>
+#include <qwt_plot_curve.h>
+
+using namespace vgyro;
+using namespace vgyro::ui;
+
+namespace {
+
+const QString kSwingFile = QStringLiteral(VGYRO_SAMPLE_DATA_DIR "/table5-turntable-swing.csv");
+constexpr int kTimeoutMs = 60000;
+
+// The table column with this header.
+int column(const TableModel& model, const QString& header) {
+    for (int c = 0; c < model.columnCount(); ++c) {
+        if (model.headerData(c, Qt::Horizontal).toString() == header) {
+            return c;
+        }
+    }
+    return -1;
+}
+
+QString cell(const TableModel& model, int row, const QString& header) {
+    return model.data(model.index(row, column(model, header))).toString();
+}
+
+void waitForPicture(MainWindow& window) {
+    QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() && !window.isBusy(), kTimeoutMs);
+}
+
+} // namespace
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void tableMatchesTheCoreFigures() {
+        MainWindow window;
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+
+        // The core's own report for the same file, parameters from its header.
+        const io::CsvReadResult csv = io::readCsvFile(kSwingFile.toStdString(), {});
+        const auto noise =
+            io::noiseFromHeader(io::readHeaderParameters(kSwingFile.toStdString()), 6).value();
+        std::vector<GyroNoise> gyros;
+        for (std::size_t i = 0; i < 6; ++i) {
+            gyros.push_back({units::arwToDpsPerSqrtHz(noise.arwDegPerSqrtHour[i]),
+                             units::rrwToDpsPerSqrtS(noise.rrwDegPerHourPerSqrtHour[i])});
+        }
+        const FusionReport core =
+            fusionReport(csv.recording, {GyroArrayModel(gyros, csv.recording.fsHz),
+                                         {},
+                                         ReferenceSignal::recordingColumn(),
+                                         {window.filterPanel()->qOmega()},
+                                         {}});
+        const io::Table expected = fusionTable(core, "", {});
+        const TableModel& model = *window.statisticsModel();
+        QCOMPARE(model.rowCount(), static_cast<int>(expected.rows().size()));
+        QCOMPARE(model.columnCount(), static_cast<int>(expected.columns().size()));
+        for (int r = 0; r < model.rowCount(); ++r) {
+            for (int c = 0; c < model.columnCount(); ++c) {
+                QCOMPARE(
+                    model.data(model.index(r, c)).toString().toStdString(),
+                    expected.displayText(static_cast<std::size_t>(r), static_cast<std::size_t>(c)));
+            }
+        }
+        QVERIFY(window.windowTitle().contains(QStringLiteral("table5-turntable-swing.csv")));
+    }
+
+    void theSliderMovesTheDirectRowAndTheBodeCurveOnly() {
+        MainWindow window;
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        const TableModel& model = *window.statisticsModel();
+        const QString sigma = QStringLiteral("1-sigma error [deg/s]");
+        const QString directBefore = cell(model, 0, sigma);
+        const QString differencingBefore = cell(model, 1, sigma);
+        const FusionResultPtr before = window.lastResult();
+
+        auto* slider = window.filterPanel()->findChild<QSlider*>();
+        QVERIFY(slider);
+        slider->setValue(slider->value() - 2 * FilterPanel::kSliderStepsPerDecade); // q / 100
+        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() != before && !window.isBusy(), kTimeoutMs);
+        QCOMPARE(window.lastResult()->request.qOmega, before->request.qOmega / 100.0);
+        QVERIFY(cell(model, 0, sigma) != directBefore);
+        QCOMPARE(cell(model, 1, sigma), differencingBefore);
+        QCOMPARE(cell(model, 0, QStringLiteral("q_omega [deg/h]")),
+                 QString::number(before->request.qOmega / 100.0, 'g', 3));
+        // The strong Bode curve is the new q_omega's and its magnitude moved.
+        const auto current = [](const FusionResult& r) {
+            return std::find_if(r.bode.begin(), r.bode.end(),
+                                [](const BodeSeries& s) { return s.current; });
+        };
+        QVERIFY(current(*window.lastResult())->curve.magnitudeDb !=
+                current(*before)->curve.magnitudeDb);
+        QVERIFY(window.bodePlot()->responseCount() > 1);
+    }
+
+    void aBadFileShowsTheErrorAndKeepsTheData() {
+        QTemporaryDir dir;
+        const QString bad = dir.filePath(QStringLiteral("bad.csv"));
+        QFile file(bad);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("time_s,g1,g2\n0,1,2\n0.01,1,oops\n");
+        file.close();
+
+        MainWindow window;
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        const auto recording = window.source()->recording;
+        QSignalSpy failures(&window, &MainWindow::loadFailed);
+        window.openFile(bad);
+        QTRY_COMPARE_WITH_TIMEOUT(failures.count(), 1, kTimeoutMs);
+        const QString message = failures.takeFirst().at(0).toString();
+        QVERIFY2(message.contains(bad + QStringLiteral(":3:")), qPrintable(message));
+        const auto boxes = window.findChildren<QMessageBox*>();
+        QCOMPARE(boxes.size(), 1);
+        QVERIFY(boxes.front()->text().contains(QStringLiteral("oops")) ||
+                boxes.front()->text().contains(bad));
+        QVERIFY(window.source()->recording == recording);
+        QVERIFY(window.statisticsModel()->rowCount() > 0);
+    }
+
+    void theReportHoldsFilesThatParse() {
+        MainWindow window;
+        window.resize(1400, 900);
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        QTemporaryDir dir;
+        window.writeReport(dir.path());
+
+        for (const QString& name : {QStringLiteral("raw"), QStringLiteral("fused"),
+                                    QStringLiteral("errors"), QStringLiteral("bode")}) {
+            const QImage png(dir.filePath(name + QStringLiteral(".png")));
+            QVERIFY2(!png.isNull() && png.width() > 500, qPrintable(name));
+            QFile svg(dir.filePath(name + QStringLiteral(".svg")));
+            QVERIFY(svg.open(QIODevice::ReadOnly));
+            QXmlStreamReader xml(&svg);
+            int paths = 0;
+            while (!xml.atEnd()) {
+                if (xml.readNext() == QXmlStreamReader::StartElement &&
+                    xml.name() == QLatin1String("path")) {
+                    ++paths;
+                }
+            }
+            QVERIFY2(!xml.hasError(), qPrintable(xml.errorString()));
+            QVERIFY(paths > 0);
+        }
+        QFile fused(dir.filePath(QStringLiteral("fused.csv")));
+        QVERIFY(fused.open(QIODevice::ReadOnly));
+        QByteArray line;
+        int dataLines = 0;
+        QByteArray header;
+        while (!(line = fused.readLine()).isEmpty()) {
+            if (line.startsWith('#')) {
+                continue;
+            }
+            header.isEmpty() ? void(header = line.trimmed()) : void(++dataLines);
+        }
+        QCOMPARE(header, QByteArray("time_s,reference_dps,direct_dps,differencing_dps,"
+                                    "direct_error_dps,differencing_error_dps"));
+        QCOMPARE(dataLines, static_cast<int>(window.source()->recording->sampleCount()));
+        QFile index(dir.filePath(QStringLiteral("index.md")));
+        QVERIFY(index.open(QIODevice::ReadOnly));
+        const QByteArray markdown = index.readAll();
+        QVERIFY(markdown.contains("![bode](bode.png)"));
+        QVERIFY(markdown.contains("| direct"));
+        QFile statistics(dir.filePath(QStringLiteral("statistics.csv")));
+        QVERIFY(statistics.open(QIODevice::ReadOnly));
+        QVERIFY(statistics.readAll().contains("model,q_omega [deg/h],mean [deg/s]"));
+    }
+
+    void aSessionReopensWithTheSameParameters() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("s.vgyro.json"));
+        {
+            MainWindow window;
+            window.show();
+            window.openFile(kSwingFile);
+            waitForPicture(window);
+            window.filterPanel()->setQOmega(12345.0);
+            window.referencePanel()->setValues({2.5, 60.0, 0.25, 10.0, 0.0, 0.02, 5.0});
+            window.referencePanel()->setMode(ReferencePanel::Mode::Constant);
+            window.saveSession(path);
+        }
+        MainWindow reopened;
+        reopened.show();
+        reopened.openSession(path);
+        waitForPicture(reopened);
+        QCOMPARE(reopened.filterPanel()->qOmega(), 12345.0);
+        QCOMPARE(reopened.lastResult()->request.qOmega, 12345.0);
+        QCOMPARE(reopened.referencePanel()->mode(), ReferencePanel::Mode::Constant);
+        QCOMPARE(reopened.referencePanel()->values().constantDps, 2.5);
+        QCOMPARE(reopened.referencePanel()->values().fitMaxHz, 5.0);
+        const auto* constant =
+            std::get_if<ReferenceSignal::Constant>(&reopened.lastResult()->resolvedReference.kind);
+        QVERIFY(constant && constant->valueDps == 2.5);
+        QCOMPARE(reopened.source()->origin.filePath, kSwingFile);
+    }
+
+    void aBrokenSessionNamesTheField() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("broken.json"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(
+            "{\"format\": \"vgyro-session\", \"version\": 1, \"source\": {\"kind\": \"tape\"}}");
+        file.close();
+        MainWindow window;
+        QSignalSpy failures(&window, &MainWindow::loadFailed);
+        window.openSession(path);
+        QCOMPARE(failures.count(), 1);
+        QVERIFY2(failures.front().at(0).toString().contains(QStringLiteral("'source.kind'")),
+                 qPrintable(failures.front().at(0).toString()));
+    }
+
+    void aPresetSimulatesAndShows() {
+        MainWindow window;
+        window.show();
+        window.simulate(QStringLiteral("table2-constant"), 3);
+        waitForPicture(window);
+        QCOMPARE(window.source()->recording->gyroCount(), 6);
+        QVERIFY(window.source()->recording->referenceDps.has_value());
+        QCOMPARE(window.source()->origin.kind, SourceOrigin::Kind::Simulation);
+    }
+};
+
+QTEST_MAIN(MainWindowTest)
+#include "main_window_test.moc"
