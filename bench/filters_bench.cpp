@@ -1,9 +1,13 @@
-// Throughput of the fusion filters: N = 6 gyros, one hour at 200 Hz (720,000 samples).
+// Throughput of the fusion filters: N = 6 gyros, one hour at 200 Hz (720,000 samples), and
+// the cost of the discrete bandwidth and DC gain of one q_omega (what the GUI's q_omega
+// slider asks for on every move).
+#include "analysis/frequency_response.hpp"
 #include "filters/differencing_filter.hpp"
 #include "filters/direct_filter.hpp"
 #include "sim/array_simulator.hpp"
 
 #include <benchmark/benchmark.h>
+#include <cmath>
 
 namespace {
 
@@ -73,5 +77,27 @@ void BM_DirectSteadyState(benchmark::State& state) {
     reportSamples(state, rec.sampleCount());
 }
 BENCHMARK(BM_DirectSteadyState)->Unit(benchmark::kMillisecond);
+
+// The converged discrete direct filter of one q_omega (argument: log10 q_omega) and its
+// -3 dB bandwidth and DC gain, for the ADXRS300-like array above (slow bias modes).
+void BM_DirectBandwidthOfOneQOmega(benchmark::State& state) {
+    const double qOmega = std::pow(10.0, static_cast<double>(state.range(0)));
+    for (auto _ : state) {
+        const DiscreteResponse response = discreteDirectResponse(array(), qOmega);
+        benchmark::DoNotOptimize(bandwidthHz(response));
+        benchmark::DoNotOptimize(response.at(0.0));
+    }
+}
+BENCHMARK(BM_DirectBandwidthOfOneQOmega)
+    ->DenseRange(1, 10, 3)
+    ->Unit(benchmark::kMillisecond);
+
+// The differencing filter's converged form (independent of q_omega).
+void BM_DifferencingSteadyState(benchmark::State& state) {
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(discreteDifferencingResponse(array()).at(0.0));
+    }
+}
+BENCHMARK(BM_DifferencingSteadyState)->Unit(benchmark::kMillisecond);
 
 } // namespace
