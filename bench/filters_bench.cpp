@@ -88,9 +88,7 @@ void BM_DirectBandwidthOfOneQOmega(benchmark::State& state) {
         benchmark::DoNotOptimize(response.at(0.0));
     }
 }
-BENCHMARK(BM_DirectBandwidthOfOneQOmega)
-    ->DenseRange(1, 10, 3)
-    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DirectBandwidthOfOneQOmega)->DenseRange(1, 10, 3)->Unit(benchmark::kMillisecond);
 
 // The differencing filter's converged form (independent of q_omega).
 void BM_DifferencingSteadyState(benchmark::State& state) {

@@ -2,7 +2,7 @@
 
 #include "filters/differencing_filter.hpp"
 #include "filters/direct_filter.hpp"
-#include "filters/kalman_engine.hpp"
+#include "filters/steady_state.hpp"
 #include "model/units.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -17,8 +17,8 @@ namespace vgyro {
 namespace {
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
-// Samples the covariance recursion may take to converge: 1e8 is hours at any fs in use
-// and a few seconds of computation.
+// Samples the covariance recursion may take to converge where the doubling does not: 1e8
+// is hours at any fs in use and a few seconds of computation.
 constexpr long long kMaxConvergenceSamples = 100'000'000;
 
 double sigmaOmegaSquared(double qOmega) {

@@ -54,8 +54,10 @@ private:
     double fsHz_;
 };
 
-// The discrete steady-state filters of the two models (the covariance recursion is run
-// to convergence without data).
+// The discrete steady-state filters of the two models, from the steady-state Riccati
+// equation solved by doubling (microseconds; filters/steady_state.hpp). Where the doubling
+// does not converge, the covariance recursion runs instead, and std::runtime_error says when
+// that has not converged within its sample budget either.
 DiscreteResponse discreteDirectResponse(const GyroArrayModel& array, double qOmega,
                                         const FilterOptions& options = {});
 DiscreteResponse discreteDifferencingResponse(const GyroArrayModel& array,

@@ -14,10 +14,9 @@
 // W = H^T R^-1 H), so it is diagonalised with an orthogonal eigensolver (Bayard and
 // Ploen's modal form) and each sample costs one N-vector product per mode.
 
+#include "filters/modal_decomposition.hpp"
 #include "filters/scalar_measurement_model.hpp"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -91,7 +90,7 @@ public:
         if (!steady_) {
             return std::nullopt;
         }
-        return ModalForm{eigenvalues_, modalInput_, modalOutput_, outputFromReading_};
+        return form_;
     }
     // Physical state (biases, rate) in deg/s.
     StateVector state() const { return toPhysical_ * (steady_ ? StateVector(modes_ * zeta_) : x_); }
@@ -189,47 +188,20 @@ private:
         }
     }
 
-    // Runs once per convergence, so it works on dynamic-size matrices: one instantiation
-    // of the eigensolver serves every array size (and keeps compile times sane).
+    // Runs once per convergence, on dynamic-size matrices: one instantiation of the
+    // eigensolver serves every array size (and keeps compile times sane).
     void enterSteadyState() {
-        const Eigen::MatrixXd p = p_;
-        const Eigen::LLT<Eigen::MatrixXd> pLlt(p);
-        if (pLlt.info() != Eigen::Success) {
+        const std::optional<ModalDecomposition> modal = modalDecomposition(
+            p_, noiseVariance_, transform_, outputFromState_, outputFromReading_);
+        if (!modal) {
             return; // keep the time-varying filter, which is always right
         }
-        const auto states = stateCount();
-        const auto measured = measurementCount();
-        // W = H^T R^-1 H = diag(1/r_j, 0).
-        Eigen::VectorXd wDiagonal = Eigen::VectorXd::Zero(states);
-        wDiagonal.head(measured) = noiseVariance_.cwiseInverse();
-        const Eigen::MatrixXd l = pLlt.matrixL();
-        const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(
-            Eigen::MatrixXd::Identity(states, states) - l.transpose() * wDiagonal.asDiagonal() * l);
-        if (eig.info() != Eigen::Success) {
-            return;
-        }
-        // A = S diag(lambda) S^-1 with S = L U, S^-1 = U^T L^-1.
-        const Eigen::MatrixXd modes = l * eig.eigenvectors();
-        const Eigen::MatrixXd modesInverse =
-            eig.eigenvectors().transpose() *
-            l.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd::Identity(states, states));
-        Eigen::MatrixXd input =
-            modesInverse * Eigen::MatrixXd(gain()) * Eigen::MatrixXd(transform_);
-        Eigen::VectorXd eigenvalues = eig.eigenvalues();
-        // Unobservable modes (H s_j = 0, eigenvalue 1) cannot be driven by the data; their
-        // input is rounding noise, which an eigenvalue of 1 would integrate for ever.
-        for (Eigen::Index j = 0; j < states; ++j) {
-            const double seen = modes.col(j).head(measured).cwiseAbs().maxCoeff();
-            if (seen <= kUnobservableTolerance * modes.col(j).cwiseAbs().maxCoeff()) {
-                input.row(j).setZero();
-                eigenvalues(j) = 1.0;
-            }
-        }
-        modes_ = modes;
-        modalInput_ = input;
-        eigenvalues_ = eigenvalues;
-        modalOutput_ = modes.transpose() * Eigen::VectorXd(outputFromState_);
-        zeta_ = modesInverse * Eigen::VectorXd(x_);
+        modes_ = modal->modes;
+        form_ = modal->form;
+        modalInput_ = form_.modalInput;
+        eigenvalues_ = form_.eigenvalues;
+        modalOutput_ = form_.modalOutput;
+        zeta_ = modal->modesInverse * Eigen::VectorXd(x_);
         steady_ = true;
         steadySince_ = samples_ + 1;
     }
@@ -253,7 +225,6 @@ private:
     static constexpr long long kGainCheckInterval = 16;
     static constexpr double kRelativeGainTolerance = 1e-12;
     static constexpr int kQuietChecksToConverge = 4;
-    static constexpr double kUnobservableTolerance = 1e-9;
 
     // The model, in fixed-size form.
     TransformMatrix transform_;
@@ -278,7 +249,8 @@ private:
     double lastChange_ = 0.0;
     int quietChecks_ = 0;
 
-    // Steady-state modal form.
+    // Steady-state filter: as computed, and in fixed-size copies for the per-sample loop.
+    ModalForm form_;
     StateMatrix modes_;
     InputMatrix modalInput_;
     StateVector eigenvalues_;

@@ -3,7 +3,6 @@
 #include "filters/array_kalman_engine.hpp"
 
 #include <stdexcept>
-#include <string>
 #include <utility>
 
 namespace vgyro::detail {
@@ -57,7 +56,13 @@ public:
     Eigen::MatrixXd covariance() const override {
         return engine_.covariance().topLeftCorner(modelStates_, modelStates_);
     }
-    std::optional<ModalForm> modalForm() const override { return engine_.modalForm(); }
+    std::optional<ModalForm> modalForm() const override {
+        std::optional<ModalForm> form = engine_.modalForm();
+        if (form) {
+            form->gain.conservativeResize(modelStates_, Eigen::NoChange); // padding has none
+        }
+        return form;
+    }
 
 private:
     ArrayKalmanEngine<S, N, M> engine_;
@@ -109,22 +114,3 @@ std::unique_ptr<KalmanEngine> makeKalmanEngine(const ScalarMeasurementModel& mod
 }
 
 } // namespace vgyro::detail
-
-namespace vgyro {
-
-ModalForm convergedModalForm(const ScalarMeasurementModel& model, long long maxSamples) {
-    const auto engine = detail::makeKalmanEngine(model, true);
-    constexpr Eigen::Index kBlock = 4096;
-    const Eigen::MatrixXd zeros = Eigen::MatrixXd::Zero(model.readingCount(), kBlock);
-    Eigen::VectorXd scratch(kBlock);
-    while (!engine->isSteady() && engine->sampleCount() < maxSamples) {
-        engine->process(zeros, scratch);
-    }
-    if (auto form = engine->modalForm()) {
-        return *form;
-    }
-    throw std::runtime_error("the Kalman gain did not converge within " +
-                             std::to_string(maxSamples) + " samples");
-}
-
-} // namespace vgyro

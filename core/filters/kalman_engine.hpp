@@ -32,12 +32,3 @@ std::unique_ptr<KalmanEngine> makeKalmanEngine(const ScalarMeasurementModel& mod
                                                bool steadyStateFastPath);
 
 } // namespace vgyro::detail
-
-namespace vgyro {
-
-// Runs the model's covariance recursion (no data needed: the gain does not depend on it)
-// until the gain has converged, and returns the steady-state filter. Throws
-// std::runtime_error if it has not converged within maxSamples.
-ModalForm convergedModalForm(const ScalarMeasurementModel& model, long long maxSamples);
-
-} // namespace vgyro

@@ -36,6 +36,9 @@ struct ModalForm {
     Eigen::MatrixXd modalInput;        // S x N, row j is g_j^T
     Eigen::VectorXd modalOutput;       // c, S
     Eigen::VectorXd outputFromReading; // d, N
+    // The steady-state Kalman gain K = P H^T R^-1 (P posterior) in the model's coordinates:
+    // S x M, one column per scalar measurement.
+    Eigen::MatrixXd gain;
 };
 
 } // namespace vgyro

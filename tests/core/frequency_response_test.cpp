@@ -1,12 +1,16 @@
 // Tests of the frequency responses (paper eqs. 20-22): DC gain theory, the continuous
 // steady-state direct filter in closed form, the discrete filter against a textbook Riccati
 // recursion and a complex solve written here, bandwidths, the flat differencing response,
-// and the Bode helpers.
+// the doubling steady state against the sample-by-sample recursion, and the Bode helpers.
 
 #include "analysis/frequency_response.hpp"
 #include "array_spec.hpp"
+#include "filters/differencing_filter.hpp"
 #include "filters/direct_filter.hpp"
 #include "filters/filter_options.hpp"
+#include "filters/kalman_engine.hpp"
+#include "filters/modal_decomposition.hpp"
+#include "filters/steady_state.hpp"
 #include "model/gyro_array.hpp"
 
 #include <Eigen/Cholesky>
@@ -329,6 +333,129 @@ TEST(DiscreteResponse, OfAHandMadeModalForm) {
         const std::complex<double> expected = 0.25 + 0.5 * 0.6 / (1.0 - 0.9 * zInverse);
         EXPECT_LT(std::abs(response.at(f) - expected), 1e-14) << f;
     }
+}
+
+// ---------------------------------------------------------------- doubling vs recursion
+
+// Largest |a - b| entry relative to b's largest entry.
+double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    return (a - b).cwiseAbs().maxCoeff() / b.cwiseAbs().maxCoeff();
+}
+
+// The posterior covariance of the sample-by-sample recursion (the engine without its fast
+// path, on zeros), run until its gain K = P H^T R^-1 moves by less than 1e-14 of its largest
+// entry over 2^16 samples. (The engine's own switch to its fast path stops earlier: its
+// rounding floor is set by the unbounded mean-bias variance, which leaves slow gains off by
+// up to ~1e-6.)
+Eigen::MatrixXd convergedRecursionCovariance(const ScalarMeasurementModel& model) {
+    const auto engine = detail::makeKalmanEngine(model, false);
+    constexpr Eigen::Index kBlock = Eigen::Index{1} << 16;
+    const Eigen::MatrixXd zeros = Eigen::MatrixXd::Zero(model.readingCount(), kBlock);
+    Eigen::VectorXd scratch(kBlock);
+    const auto gain = [&] {
+        return Eigen::MatrixXd(engine->covariance().leftCols(model.measurementCount()) *
+                               model.noiseVariance.cwiseInverse().asDiagonal());
+    };
+    Eigen::MatrixXd previous = gain();
+    for (int block = 0; block < 200; ++block) {
+        engine->process(zeros, scratch);
+        const Eigen::MatrixXd k = gain();
+        const double change = relativeDifference(k, previous);
+        previous = k;
+        if (change < 1e-14) {
+            return engine->covariance();
+        }
+    }
+    ADD_FAILURE() << "the recursion has not converged in 200 * 2^16 samples";
+    return engine->covariance();
+}
+
+// The doubling's steady filter against the recursion run to convergence: the gain K
+// (S x M, on the scale of its largest entry) and, for a rate common to all gyros, the -3 dB
+// bandwidth of the discrete response (the recursion's through the modal form the engine
+// would build from its covariance) and the DC gain (against theory).
+void expectSameSteadyFilter(const ScalarMeasurementModel& model, double fsHz, double dcGainTheory) {
+    const std::optional<ModalForm> doubled = steadyStateByDoubling(model);
+    ASSERT_TRUE(doubled.has_value());
+    const std::optional<detail::ModalDecomposition> recursed = detail::modalDecomposition(
+        convergedRecursionCovariance(model), model.noiseVariance, model.readingTransform,
+        model.outputFromState, model.outputFromReading);
+    ASSERT_TRUE(recursed.has_value());
+    ASSERT_EQ(doubled->gain.rows(), model.stateCount());
+    ASSERT_EQ(doubled->gain.cols(), model.measurementCount());
+    EXPECT_LT(relativeDifference(doubled->gain, recursed->form.gain), 1e-9);
+    const DiscreteResponse fromDoubling(*doubled, fsHz);
+    const DiscreteResponse fromRecursion(recursed->form, fsHz);
+    EXPECT_NEAR(std::abs(fromDoubling.at(0.0)), dcGainTheory, 1e-10 * dcGainTheory);
+    const std::optional<double> bandwidth = bandwidthHz(fromRecursion);
+    ASSERT_EQ(bandwidthHz(fromDoubling).has_value(), bandwidth.has_value());
+    if (bandwidth) {
+        EXPECT_NEAR(*bandwidthHz(fromDoubling), *bandwidth, 1e-9 * *bandwidth);
+    }
+}
+
+// N = 2, 3, 6, unequal gyros, uncorrelated and correlated ARW (the ADXRS300-like slow bias
+// modes make the recursion take ~1e6 samples).
+std::vector<ArraySpec> unequalArrays() {
+    return {
+        ArraySpec{{6.0, 9.0}, {100.0, 300.0}, 0.0, 200.0},
+        ArraySpec{{1.0, 2.0, 3.0}, {100.0, 300.0, 900.0}, -0.3, 200.0},
+        ArraySpec{
+            {6.2, 5.0, 7.0, 6.0, 8.0, 4.5}, {100.0, 150.0, 80.0, 120.0, 200.0, 90.0}, 0.2, 200.0},
+        fastMixedSpec()};
+}
+
+TEST(SteadyStateByDoubling, DirectModelEqualsTheRecursionForQOmegaFrom1To1e10) {
+    for (const ArraySpec& spec : unequalArrays()) {
+        for (double qOmega : {1.0, 10.0, 1e2, 1e4, 1e6, 1e8, 1e10}) {
+            SCOPED_TRACE("N " + std::to_string(spec.gyroCount()) + ", q_omega " +
+                         std::to_string(qOmega));
+            expectSameSteadyFilter(directModel(spec.model(), qOmega, {}), spec.fsHz,
+                                   dcGainByHand(spec, qOmega));
+        }
+    }
+}
+
+TEST(SteadyStateByDoubling, DifferencingModelEqualsTheRecursion) {
+    for (const ArraySpec& spec : unequalArrays()) {
+        SCOPED_TRACE("N " + std::to_string(spec.gyroCount()));
+        // A common rate cancels in the differences: the response is flat at 1.
+        expectSameSteadyFilter(differencingModel(spec.model(), {}), spec.fsHz, 1.0);
+    }
+}
+
+TEST(SteadyStateByDoubling, KeepsTheMeanBiasModeUndriven) {
+    // The mean bias (the last model state) is unobservable: one mode with eigenvalue 1 and
+    // no input, and its gain row is the closed form K_u = Q_um P^-1, not zero.
+    const ArraySpec spec = unequalArrays()[2];
+    for (double qOmega : {1.0, 1e4, 1e10}) {
+        const ScalarMeasurementModel model = directModel(spec.model(), qOmega, {});
+        const ModalForm form = *steadyStateByDoubling(model);
+        int undriven = 0;
+        for (Eigen::Index j = 0; j < form.eigenvalues.size(); ++j) {
+            if (form.modalInput.row(j).isZero(0.0)) {
+                ++undriven;
+                EXPECT_EQ(form.eigenvalues(j), 1.0);
+            } else {
+                EXPECT_LT(form.eigenvalues(j), 1.0);
+                EXPECT_GE(form.eigenvalues(j), 0.0);
+            }
+        }
+        EXPECT_EQ(undriven, 1) << qOmega;
+        EXPECT_GT(form.gain.bottomRows(1).cwiseAbs().maxCoeff(), 0.0) << qOmega;
+    }
+}
+
+TEST(SteadyStateByDoubling, GivesUpWhereAMeasuredDirectionHasNoProcessNoise) {
+    // Two of three gyros without drift: the differencing model's measured states have a
+    // direction without process noise, whose gain only decays to 0 in the limit. The
+    // doubling leaves that case to the recursion.
+    const ArraySpec spec{{6.0, 6.0, 6.0}, {0.0, 0.0, 600.0}, 0.0, 200.0};
+    const ScalarMeasurementModel model = differencingModel(spec.model(), {});
+    EXPECT_FALSE(steadyStateByDoubling(model).has_value());
+    // convergedModalForm then runs the recursion, whose gain decays only like 1/samples here:
+    // within a small budget it reports that it has not converged.
+    EXPECT_THROW(convergedModalForm(model, 10'000), std::runtime_error);
 }
 
 // ---------------------------------------------------------------- differencing
