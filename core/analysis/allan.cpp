@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -14,24 +16,31 @@ namespace {
 // Probability in each tail outside +-1 sigma of a normal distribution.
 constexpr double kOneSigmaTail = 0.5 * (1.0 - 0.6826894921370859);
 // Terms summed in double before the partial sum joins the long double total: short enough
-// that the double rounding stays near 1e-13 relative, long enough for Eigen's vector loop.
+// that the double rounding stays near 1e-13 relative, long enough for the vector loop.
 constexpr Eigen::Index kChunkTerms = Eigen::Index{1} << 14;
+// Cluster sizes whose stencil (2m + 1 doubles) fits a 1 MiB L2 cache share one sweep over the
+// angles, in chunks short enough that all their stencils' current rows stay in L1/L2.
+constexpr Eigen::Index kSharedSweepMaxCluster = Eigen::Index{1} << 16;
+constexpr Eigen::Index kSharedSweepChunk = 512;
 
-void requireRates(const Eigen::Ref<const Eigen::VectorXd>& rateDps, double fsHz) {
+void requireSampleRate(double fsHz) {
     if (!(fsHz > 0.0) || !std::isfinite(fsHz)) {
         throw std::invalid_argument("Allan deviation: the sample rate must be > 0 Hz and finite");
     }
-    if (rateDps.size() < 3) {
+}
+
+void requireLength(Eigen::Index sampleCount) {
+    if (sampleCount < 3) {
         throw std::invalid_argument(
             "recording too short for an Allan deviation (need at least 3 samples, got " +
-            std::to_string(rateDps.size()) + ")");
+            std::to_string(sampleCount) + ")");
     }
-    if (!rateDps.allFinite()) {
-        throw std::invalid_argument("Allan deviation: the rates contain NaN or infinite values");
-    }
-    if (rateDps.maxCoeff() == rateDps.minCoeff()) {
+}
+
+void requireNotConstant(double minDps, double maxDps) {
+    if (maxDps == minDps) {
         std::ostringstream msg;
-        msg << "Allan deviation: the rate is constant (" << rateDps(0)
+        msg << "Allan deviation: the rate is constant (" << minDps
             << " deg/s in every sample), so its Allan deviation is identically 0 and no noise "
                "can be identified";
         throw std::invalid_argument(msg.str());
@@ -84,30 +93,70 @@ void requireClusterSizesInRange(const std::vector<long long>& sizes, long long m
     }
 }
 
-// theta_k = T sum_{j<k} (y_j - mean y), k = 0..n. Removing the mean changes theta by a ramp,
-// which second differences cancel, and keeps theta (hence the rounding of its differences)
-// small; the running sum is long double so that long records do not drift.
-Eigen::VectorXd angleSeriesDeg(const Eigen::Ref<const Eigen::VectorXd>& rateDps, double fsHz) {
-    const double meanDps = rateDps.mean();
-    const long double samplePeriodS = 1.0L / static_cast<long double>(fsHz);
-    Eigen::VectorXd thetaDeg = Eigen::VectorXd::Zero(rateDps.size() + 1);
-    long double sumDps = 0.0L;
-    for (Eigen::Index k = 0; k < rateDps.size(); ++k) {
-        sumDps += static_cast<long double>(rateDps(k) - meanDps);
-        thetaDeg(k + 1) = static_cast<double>(sumDps * samplePeriodS);
-    }
-    return thetaDeg;
-}
+// What the angle series of one channel needs to know first: its mean (to remove) and whether
+// it is constant.
+struct ChannelSpread {
+    double sumDps = 0.0;
+    double minDps = std::numeric_limits<double>::infinity();
+    double maxDps = -std::numeric_limits<double>::infinity();
+    Eigen::Index count = 0;
 
-// sum_{j<count} (theta_{sj+2m} - 2 theta_{sj+m} + theta_{sj})^2 for one chunk, s the stride
-// of Span (1 when Span has no stride argument).
-template <typename Span, typename... Stride>
-double chunkSquaredSecondDifferences(const double* thetaDeg, Eigen::Index m, Eigen::Index count,
-                                     Stride... stride) {
-    const Span later(thetaDeg + 2 * m, count, stride...);
-    const Span middle(thetaDeg + m, count, stride...);
-    const Span first(thetaDeg, count, stride...);
-    return (later - 2.0 * middle + first).squaredNorm();
+    void add(double rateDps) {
+        sumDps += rateDps;
+        minDps = std::min(minDps, rateDps);
+        maxDps = std::max(maxDps, rateDps);
+        ++count;
+    }
+    double meanDps() const { return sumDps / static_cast<double>(count); }
+};
+
+// The overlapping kernel below is compiled for AVX-512, AVX2 and baseline x86-64, and the
+// loader picks the widest the processor has. Every version adds the same numbers in the same
+// order (no fused multiply-add: the build has -ffp-contract=off), so all give the same bits.
+#if defined(__GNUC__) && defined(__x86_64__)
+#define VGYRO_WIDEST_SIMD __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define VGYRO_WIDEST_SIMD
+#endif
+
+// sum_{j<count} (theta_{j+2m} - 2 theta_{j+m} + theta_j)^2 in 16 independent partial sums,
+// two vectors of 8 lanes (GCC vector types: one zmm register each with AVX-512, two ymm with
+// AVX2, four xmm otherwise), so the rounding order is the same whatever the vector width.
+VGYRO_WIDEST_SIMD double overlappingChunkSum(const double* thetaDeg, Eigen::Index m,
+                                             Eigen::Index count) {
+    using Lanes = double __attribute__((vector_size(8 * sizeof(double))));
+    constexpr Eigen::Index kLanes = 8;
+    // Loads through memcpy: theta + j is not aligned, and no vector crosses a function
+    // boundary (that would change the ABI between the versions).
+    const auto addSquares = [&](Lanes& sums, Eigen::Index j) {
+        Lanes later;
+        Lanes middle;
+        Lanes first;
+        std::memcpy(&later, thetaDeg + j + 2 * m, sizeof(Lanes));
+        std::memcpy(&middle, thetaDeg + j + m, sizeof(Lanes));
+        std::memcpy(&first, thetaDeg + j, sizeof(Lanes));
+        const Lanes d = (later - 2.0 * middle) + first;
+        sums += d * d;
+    };
+    Lanes low = {};
+    Lanes high = {};
+    Eigen::Index j = 0;
+    for (; j + 2 * kLanes <= count; j += 2 * kLanes) {
+        addSquares(low, j);
+        addSquares(high, j + kLanes);
+    }
+    double sum = 0.0;
+    for (Eigen::Index l = 0; l < kLanes; ++l) {
+        sum += low[l];
+    }
+    for (Eigen::Index l = 0; l < kLanes; ++l) {
+        sum += high[l];
+    }
+    for (; j < count; ++j) {
+        const double d = (thetaDeg[j + 2 * m] - 2.0 * thetaDeg[j + m]) + thetaDeg[j];
+        sum += d * d;
+    }
+    return sum;
 }
 
 // Second differences summed for cluster size m: every overlapping one, or one per pair of
@@ -116,32 +165,58 @@ Eigen::Index termCount(Eigen::Index n, Eigen::Index m, bool overlapping) {
     return overlapping ? n + 1 - 2 * m : n / m - 1;
 }
 
-// The sums of squared second differences for every cluster size (ascending). The chunk loop
-// is outside the cluster-size loop so that a chunk of theta (and, for small m, its whole
-// stencil) is read from cache once for all sizes instead of from memory once per size.
-std::vector<long double> secondDifferenceSums(const Eigen::VectorXd& thetaDeg,
-                                              const std::vector<long long>& sizes,
-                                              bool overlapping) {
+// The overlapping sums for every cluster size (ascending). Each term reads theta at j, j + m
+// and j + 2m, so the work is memory traffic: sizes up to kSharedSweepMaxCluster share one
+// sweep over theta in short chunks (their stencils span at most 1 MiB, which stays in a
+// core's L2 cache as the sweep passes, so theta comes from memory once for all of them);
+// each larger size gets its own sweep, whose span stays in the last-level cache.
+std::vector<long double> overlappingSums(const Eigen::Ref<const Eigen::VectorXd>& thetaDeg,
+                                         const std::vector<long long>& sizes) {
     const Eigen::Index n = thetaDeg.size() - 1;
     std::vector<long double> sums(sizes.size(), 0.0L);
-    const Eigen::Index mostTerms =
-        termCount(n, static_cast<Eigen::Index>(sizes.front()), overlapping);
-    for (Eigen::Index done = 0; done < mostTerms; done += kChunkTerms) {
-        for (std::size_t i = 0; i < sizes.size(); ++i) {
-            const auto m = static_cast<Eigen::Index>(sizes[i]);
-            const Eigen::Index count = termCount(n, m, overlapping);
-            if (done >= count) {
-                break; // larger sizes have fewer terms still
+    std::size_t shared = 0;
+    while (shared < sizes.size() && sizes[shared] <= kSharedSweepMaxCluster) {
+        ++shared;
+    }
+    if (shared > 0) {
+        const Eigen::Index mostTerms = termCount(n, static_cast<Eigen::Index>(sizes[0]), true);
+        for (Eigen::Index done = 0; done < mostTerms; done += kSharedSweepChunk) {
+            for (std::size_t i = 0; i < shared; ++i) {
+                const auto m = static_cast<Eigen::Index>(sizes[i]);
+                const Eigen::Index count = termCount(n, m, true);
+                if (done >= count) {
+                    break; // larger sizes have fewer terms still
+                }
+                sums[i] += static_cast<long double>(overlappingChunkSum(
+                    thetaDeg.data() + done, m, std::min(kSharedSweepChunk, count - done)));
             }
-            const Eigen::Index terms = std::min(kChunkTerms, count - done);
-            const double part =
-                overlapping ? chunkSquaredSecondDifferences<Eigen::Map<const Eigen::VectorXd>>(
-                                  thetaDeg.data() + done, m, terms)
-                            : chunkSquaredSecondDifferences<
-                                  Eigen::Map<const Eigen::VectorXd, 0, Eigen::InnerStride<>>>(
-                                  thetaDeg.data() + done * m, m, terms, Eigen::InnerStride<>(m));
-            sums[i] += static_cast<long double>(part);
         }
+    }
+    for (std::size_t i = shared; i < sizes.size(); ++i) {
+        const auto m = static_cast<Eigen::Index>(sizes[i]);
+        const Eigen::Index count = termCount(n, m, true);
+        for (Eigen::Index done = 0; done < count; done += kChunkTerms) {
+            sums[i] += static_cast<long double>(overlappingChunkSum(
+                thetaDeg.data() + done, m, std::min(kChunkTerms, count - done)));
+        }
+    }
+    return sums;
+}
+
+// The non-overlapping sums: n / m - 1 terms per size, few enough for a plain strided loop.
+std::vector<long double> nonOverlappingSums(const Eigen::Ref<const Eigen::VectorXd>& thetaDeg,
+                                            const std::vector<long long>& sizes) {
+    const Eigen::Index n = thetaDeg.size() - 1;
+    std::vector<long double> sums;
+    for (const long long size : sizes) {
+        const auto m = static_cast<Eigen::Index>(size);
+        long double sum = 0.0L;
+        for (Eigen::Index j = 0; j < termCount(n, m, false); ++j) {
+            const double d =
+                (thetaDeg((j + 2) * m) - 2.0 * thetaDeg((j + 1) * m)) + thetaDeg(j * m);
+            sum += static_cast<long double>(d * d);
+        }
+        sums.push_back(sum);
     }
     return sums;
 }
@@ -199,28 +274,78 @@ double regularizedLowerGamma(double a, double x) {
     return 1.0 - std::exp(logPrefactor) * h;
 }
 
+// Allan curves of several channels of one length, one channel at a time in one angle buffer:
+// a fresh buffer for every channel would cost more in page faults (tens of ms per 10^7
+// samples) than reading the rates again.
+class AllanCurveMaker {
+public:
+    AllanCurveMaker(Eigen::Index sampleCount, double fsHz, const AllanOptions& options,
+                    bool overlapping)
+        : fsHz_(fsHz)
+        , options_(options)
+        , overlapping_(overlapping)
+        , sizes_(allanClusterSizes(sampleCount, fsHz, options))
+        , thetaDeg_(sampleCount + 1) {}
+
+    // rateAt(k) is the rate of sample k [deg/s]; spread its mean, minimum and maximum.
+    template <typename RateAt> AllanCurve curve(const RateAt& rateAt, const ChannelSpread& spread) {
+        requireNotConstant(spread.minDps, spread.maxDps);
+        fillAngleSeries(rateAt, spread.meanDps());
+        const Eigen::Index n = thetaDeg_.size() - 1;
+        const std::vector<long double> sums = overlapping_ ? overlappingSums(thetaDeg_, sizes_)
+                                                           : nonOverlappingSums(thetaDeg_, sizes_);
+        AllanCurve curve;
+        for (std::size_t i = 0; i < sizes_.size(); ++i) {
+            const long long clusterSize = sizes_[i];
+            const auto m = static_cast<Eigen::Index>(clusterSize);
+            const double tauS = static_cast<double>(m) / fsHz_;
+            const Eigen::Index terms = termCount(n, m, overlapping_);
+            const double avarDps2 =
+                static_cast<double>(sums[i] / (2.0L * static_cast<long double>(tauS * tauS) *
+                                               static_cast<long double>(terms)));
+            const double edf = overlapping_
+                                   ? overlappingAllanEdf(n, clusterSize, options_.confidenceNoise)
+                                   : static_cast<double>(terms);
+            appendPoint(curve, clusterSize, fsHz_, avarDps2, edf);
+        }
+        return curve;
+    }
+
+private:
+    // theta_k = T sum_{j<k} (y_j - mean y), k = 0..n. Removing the mean changes theta by a
+    // ramp, which second differences cancel, and keeps theta (hence the rounding of its
+    // differences) small whatever the rate's offset; the running sum is long double so that
+    // long records do not drift.
+    template <typename RateAt> void fillAngleSeries(const RateAt& rateAt, double meanDps) {
+        const long double samplePeriodS = 1.0L / static_cast<long double>(fsHz_);
+        long double sumDps = 0.0L;
+        thetaDeg_(0) = 0.0;
+        for (Eigen::Index k = 0; k + 1 < thetaDeg_.size(); ++k) {
+            sumDps += static_cast<long double>(rateAt(k) - meanDps);
+            thetaDeg_(k + 1) = static_cast<double>(sumDps * samplePeriodS);
+        }
+    }
+
+    double fsHz_;
+    AllanOptions options_;
+    bool overlapping_;
+    std::vector<long long> sizes_;
+    Eigen::VectorXd thetaDeg_;
+};
+
 AllanCurve allanDeviation(const Eigen::Ref<const Eigen::VectorXd>& rateDps, double fsHz,
                           const AllanOptions& options, bool overlapping) {
-    requireRates(rateDps, fsHz);
-    const Eigen::Index n = rateDps.size();
-    const std::vector<long long> sizes = allanClusterSizes(n, fsHz, options);
-    const Eigen::VectorXd thetaDeg = angleSeriesDeg(rateDps, fsHz);
-    const std::vector<long double> sums = secondDifferenceSums(thetaDeg, sizes, overlapping);
-    AllanCurve curve;
-    for (std::size_t i = 0; i < sizes.size(); ++i) {
-        const long long clusterSize = sizes[i];
-        const auto m = static_cast<Eigen::Index>(clusterSize);
-        const double tauS = static_cast<double>(m) / fsHz;
-        const Eigen::Index terms = termCount(n, m, overlapping);
-        const double avarDps2 =
-            static_cast<double>(sums[i] / (2.0L * static_cast<long double>(tauS * tauS) *
-                                           static_cast<long double>(terms)));
-        const double edf = overlapping
-                               ? overlappingAllanEdf(n, clusterSize, options.confidenceNoise)
-                               : static_cast<double>(terms);
-        appendPoint(curve, clusterSize, fsHz, avarDps2, edf);
+    requireSampleRate(fsHz);
+    requireLength(rateDps.size());
+    if (!rateDps.allFinite()) {
+        throw std::invalid_argument("Allan deviation: the rates contain NaN or infinite values");
     }
-    return curve;
+    AllanCurveMaker maker(rateDps.size(), fsHz, options, overlapping);
+    ChannelSpread spread;
+    for (const double rate : rateDps) {
+        spread.add(rate);
+    }
+    return maker.curve([&](Eigen::Index k) { return rateDps(k); }, spread);
 }
 
 std::string channelLabel(const Recording& recording, int channel) {
@@ -314,15 +439,27 @@ double chiSquareQuantile(double p, double dof) {
 std::vector<ChannelAllanCurve> recordingAllanCurves(const Recording& recording,
                                                     const AllanOptions& options) {
     recording.validate();
-    std::vector<ChannelAllanCurve> curves;
-    for (int channel = 0; channel < recording.gyroCount(); ++channel) {
-        curves.push_back({channelLabel(recording, channel),
-                          overlappingAllanDeviation(recording.ratesDps.row(channel).transpose(),
-                                                    recording.fsHz, options)});
+    requireLength(recording.sampleCount());
+    const Eigen::MatrixXd& rates = recording.ratesDps;
+    const int gyros = recording.gyroCount();
+    const double gyroWeight = 1.0 / gyros;
+    const auto meanOfGyrosAt = [&](Eigen::Index k) { return rates.col(k).sum() * gyroWeight; };
+    // Spreads of every gyro and of their mean in one pass over the samples (sample-major).
+    std::vector<ChannelSpread> spreads(static_cast<std::size_t>(gyros) + 1);
+    for (Eigen::Index k = 0; k < recording.sampleCount(); ++k) {
+        for (int g = 0; g < gyros; ++g) {
+            spreads[static_cast<std::size_t>(g)].add(rates(g, k));
+        }
+        spreads.back().add(meanOfGyrosAt(k));
     }
-    curves.push_back({std::string(kMeanOfGyrosLabel),
-                      overlappingAllanDeviation(recording.ratesDps.colwise().mean().transpose(),
-                                                recording.fsHz, options)});
+    AllanCurveMaker maker(recording.sampleCount(), recording.fsHz, options, true);
+    std::vector<ChannelAllanCurve> curves;
+    for (int g = 0; g < gyros; ++g) {
+        curves.push_back(
+            {channelLabel(recording, g), maker.curve([&](Eigen::Index k) { return rates(g, k); },
+                                                     spreads[static_cast<std::size_t>(g)])});
+    }
+    curves.push_back({std::string(kMeanOfGyrosLabel), maker.curve(meanOfGyrosAt, spreads.back())});
     return curves;
 }
 

@@ -115,6 +115,82 @@ TEST(AllanDeviation, PrefixSumEqualsTextbookDoubleLoop) {
     }
 }
 
+// Overlapping AVAR computed independently of the library's angle series: sliding cluster
+// sums S_k = y_k + .. + y_{k+m-1} of the raw rates (offset included), updated by
+// y_{k+m} - y_k (exact for rates of one sign and magnitude) with Kahan compensation in long
+// double, and AVAR = sum_k (S_{k+m} - S_k)^2 / (2 m^2 (n - 2m + 1)).
+double slidingSumOverlappingAvar(const Eigen::VectorXd& y, long long m) {
+    const auto n = static_cast<long long>(y.size());
+    std::vector<long double> clusterSums(static_cast<std::size_t>(n - m + 1));
+    long double sum = 0.0L;
+    long double compensation = 0.0L;
+    const auto add = [&](long double term) {
+        const long double corrected = term - compensation;
+        const long double next = sum + corrected;
+        compensation = (next - sum) - corrected;
+        sum = next;
+    };
+    for (long long i = 0; i < m; ++i) {
+        add(y(i));
+    }
+    clusterSums[0] = sum - compensation;
+    for (long long k = 1; k + m <= n; ++k) {
+        add(static_cast<long double>(y(k + m - 1)) - static_cast<long double>(y(k - 1)));
+        clusterSums[static_cast<std::size_t>(k)] = sum - compensation;
+    }
+    long double squares = 0.0L;
+    for (long long k = 0; k + 2 * m <= n; ++k) {
+        const long double d =
+            clusterSums[static_cast<std::size_t>(k + m)] - clusterSums[static_cast<std::size_t>(k)];
+        squares += d * d;
+    }
+    const auto mm = static_cast<long double>(m);
+    return static_cast<double>(squares /
+                               (2.0L * mm * mm * static_cast<long double>(n - 2 * m + 1)));
+}
+
+TEST(AllanDeviation, LargeOffsetOverAMillionSamplesKeepsItsDigits) {
+    // 100 deg/s of offset on white noise (0.1 deg/s per sample) and a rate random walk: an
+    // angle series of the raw rates would reach 1e6 deg, whose double rounding alone is
+    // 1e-10 deg, against second differences of 1e-3 deg at m = 1 (1e-7 of the ADEV). The
+    // mean-free angles keep the result to 1e-11 of the independent long double computation.
+    const Eigen::Index n = 1'000'000;
+    const double fsHz = 100.0;
+    const Eigen::VectorXd y =
+        (whiteRates(n, fsHz, 0.01, 21) + randomWalkRates(n, fsHz, 0.002, 22)).array() + 100.0;
+    AllanOptions options;
+    // Both sides of the shared-sweep boundary (2^16) and the largest size.
+    options.clusterSizes = {1, 2, 10, 100, 1000, 65536, 65537, 100000, maxClusterSize(n)};
+    const AllanCurve curve = overlappingAllanDeviation(y, fsHz, options);
+    ASSERT_EQ(curve.clusterSize.size(), options.clusterSizes.size());
+    for (std::size_t i = 0; i < curve.clusterSize.size(); ++i) {
+        const double expected = std::sqrt(slidingSumOverlappingAvar(y, curve.clusterSize[i]));
+        EXPECT_NEAR(curve.adevDps[i], expected, 1e-11 * expected) << "m = " << curve.clusterSize[i];
+    }
+}
+
+TEST(AllanDeviation, RecordingCurvesAreThoseOfEachChannelAndOfTheMean) {
+    // The one-pass recording path against the single-channel function on each row and on
+    // the column means (the mean channel is summed in a different order: 1e-13).
+    const GyroArrayModel array = GyroArrayModel::identical(3, 50.0, 2.0, 300.0);
+    const Recording recording = simulateArray({array, RateProfile::constant(40.0), 400.0, 4, {}});
+    const std::vector<ChannelAllanCurve> curves = recordingAllanCurves(recording);
+    ASSERT_EQ(curves.size(), 4U);
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+        const Eigen::VectorXd rates =
+            c < 3 ? Eigen::VectorXd(recording.ratesDps.row(static_cast<Eigen::Index>(c)))
+                  : Eigen::VectorXd(recording.ratesDps.colwise().mean());
+        const AllanCurve expected = overlappingAllanDeviation(rates, recording.fsHz);
+        ASSERT_EQ(curves[c].curve.adevDps.size(), expected.adevDps.size());
+        for (std::size_t i = 0; i < expected.adevDps.size(); ++i) {
+            EXPECT_NEAR(curves[c].curve.adevDps[i], expected.adevDps[i],
+                        1e-13 * expected.adevDps[i])
+                << curves[c].label << ", m = " << expected.clusterSize[i];
+            EXPECT_EQ(curves[c].curve.edf[i], expected.edf[i]);
+        }
+    }
+}
+
 TEST(AllanDeviation, NonOverlappingEqualsHandLoop) {
     const Eigen::VectorXd y = whiteRates(257, 4.0, 0.3, 12) + randomWalkRates(257, 4.0, 0.05, 13);
     AllanOptions options;
