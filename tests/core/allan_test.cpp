@@ -1,4 +1,5 @@
 #include "analysis/allan.hpp"
+#include "analysis/fused_allan.hpp"
 #include "analysis/noise_fit.hpp"
 #include "model/units.hpp"
 #include "sim/array_simulator.hpp"
@@ -99,6 +100,15 @@ template <typename Fn> void expectInvalidArgumentMentioning(Fn&& fn, const std::
         EXPECT_NE(std::string(error.what()).find(text), std::string::npos) << error.what();
     }
 }
+
+// Four gyros with different bias drifts at 50 Hz (ARW 2 deg/sqrt(h), RRW 200 .. 800).
+struct ArrayModelForTest {
+    GyroArrayModel array{{{2.0 / 60.0, 200.0 / 216000.0},
+                          {2.0 / 60.0, 400.0 / 216000.0},
+                          {2.0 / 60.0, 600.0 / 216000.0},
+                          {2.0 / 60.0, 800.0 / 216000.0}},
+                         50.0};
+};
 
 TEST(AllanDeviation, PrefixSumEqualsTextbookDoubleLoop) {
     const Eigen::VectorXd y = (whiteRates(301, 10.0, 0.1, 11).array() + 25.0).matrix();
@@ -308,6 +318,85 @@ TEST(AllanDeviation, SimulatedArrayGivesBothArwAndRrw) {
     const NoiseFit mean = fitNoise(curves[2].curve);
     ASSERT_TRUE(mean.arw);
     EXPECT_NEAR(mean.arw->arwDegPerSqrtHour, arw / std::sqrt(2.0), 0.05 * arw / std::sqrt(2.0));
+}
+
+TEST(FusedAllan, MeanOfIndependentWhiteGyrosIsLowerBySqrtN) {
+    // White rate noise only: ADEV(tau) = sigma_n / sqrt(tau) per gyro, and the plain mean of
+    // N independent gyros has sigma_n / sqrt(N) (theory). Within 5 % where EDF > 400.
+    const int n = 4;
+    const double arwDegPerSqrtHour = 1.5;
+    const double sigmaN = arwDegPerSqrtHour / 60.0;
+    const GyroArrayModel array = GyroArrayModel::identical(n, 100.0, arwDegPerSqrtHour, 0.0);
+    const Recording recording = simulateArray({array, RateProfile::constant(0.0), 2000.0, 5, {}});
+    const std::vector<ChannelAllanCurve> curves =
+        fusedAllanCurves(recording, array, 1e3, FilterOptions{});
+    ASSERT_EQ(curves.size(), static_cast<std::size_t>(n + 3));
+    EXPECT_EQ(curves[n].label, "mean of gyros");
+    EXPECT_EQ(curves[n + 1].label, "direct");
+    EXPECT_EQ(curves[n + 2].label, "differencing");
+    const AllanCurve& mean = curves[static_cast<std::size_t>(n)].curve;
+    int checked = 0;
+    for (std::size_t i = 0; i < mean.tauS.size(); ++i) {
+        if (mean.edf[i] < 400.0) {
+            continue;
+        }
+        ++checked;
+        const double gyroTheory = sigmaN / std::sqrt(mean.tauS[i]);
+        for (int g = 0; g < n; ++g) {
+            EXPECT_NEAR(curves[static_cast<std::size_t>(g)].curve.adevDps[i], gyroTheory,
+                        0.05 * gyroTheory);
+        }
+        const double meanTheory = gyroTheory / std::sqrt(static_cast<double>(n));
+        EXPECT_NEAR(mean.adevDps[i], meanTheory, 0.05 * meanTheory) << "tau " << mean.tauS[i];
+    }
+    EXPECT_GT(checked, 20);
+}
+
+TEST(FusedAllan, FusedOutputsAreBelowEveryGyroAtLongTau) {
+    // Different bias drifts: at long tau each gyro's ADEV rises on its RRW (+1/2 line), the
+    // fused outputs carry only the part of the drift the models cannot remove.
+    const ArrayModelForTest spec;
+    const Recording recording =
+        simulateArray({spec.array, RateProfile::constant(0.0), 4000.0, 6, {}});
+    const std::vector<ChannelAllanCurve> curves =
+        fusedAllanCurves(recording, spec.array, 1e3, FilterOptions{});
+    ASSERT_EQ(curves.size(), 7U);
+    const AllanCurve& direct = curves[5].curve;
+    const AllanCurve& differencing = curves[6].curve;
+    int checked = 0;
+    for (std::size_t i = 0; i < direct.tauS.size(); ++i) {
+        if (direct.tauS[i] < 50.0 || direct.edf[i] < 10.0) {
+            continue;
+        }
+        ++checked;
+        for (int g = 0; g < 4; ++g) {
+            const double gyroAdev = curves[static_cast<std::size_t>(g)].curve.adevDps[i];
+            EXPECT_LT(direct.adevDps[i], gyroAdev) << "tau " << direct.tauS[i];
+            EXPECT_LT(differencing.adevDps[i], gyroAdev) << "tau " << direct.tauS[i];
+        }
+    }
+    EXPECT_GT(checked, 3);
+}
+
+TEST(FusedAllan, IdentifiedArrayModelGivesTheSimulatedNoiseBack) {
+    const ArrayModelForTest spec;
+    const Recording recording =
+        simulateArray({spec.array, RateProfile::constant(0.0), 20000.0, 7, {}});
+    const std::vector<ChannelAllanCurve> curves = recordingAllanCurves(recording);
+    const GyroArrayModel identified = identifiedArrayModel(recording, curves);
+    ASSERT_EQ(identified.gyroCount(), 4);
+    for (int g = 0; g < 4; ++g) {
+        const GyroNoise& truth = spec.array.gyro(g);
+        EXPECT_NEAR(identified.gyro(g).arwDpsPerSqrtHz, truth.arwDpsPerSqrtHz,
+                    0.05 * truth.arwDpsPerSqrtHz);
+        EXPECT_NEAR(identified.gyro(g).rrwDpsPerSqrtS, truth.rrwDpsPerSqrtS,
+                    0.25 * truth.rrwDpsPerSqrtS);
+    }
+    // White noise only has no +1/2 region: the error names the gyro.
+    const GyroArrayModel white = GyroArrayModel::identical(2, 50.0, 2.0, 0.0);
+    const Recording flat = simulateArray({white, RateProfile::constant(0.0), 200.0, 8, {}});
+    expectInvalidArgumentMentioning([&] { identifiedArrayModel(flat, recordingAllanCurves(flat)); },
+                                    "gyro1 has no +1/2");
 }
 
 TEST(NoiseFit, TheoreticalCurveGivesItsTermsAndBiasInstability) {

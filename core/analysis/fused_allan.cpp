@@ -1,0 +1,56 @@
+#include "analysis/fused_allan.hpp"
+
+#include "analysis/fusion_report.hpp"
+#include "filters/differencing_filter.hpp"
+#include "filters/direct_filter.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace vgyro {
+
+std::vector<ChannelAllanCurve> fusedAllanCurves(const Recording& recording,
+                                                const GyroArrayModel& array, double qOmega,
+                                                const FilterOptions& options,
+                                                const AllanOptions& allanOptions) {
+    if (array.gyroCount() != recording.gyroCount() || array.fsHz() != recording.fsHz) {
+        throw std::invalid_argument(
+            "fused Allan deviation: the array model (" + std::to_string(array.gyroCount()) +
+            " gyros) does not match the recording (" + std::to_string(recording.gyroCount()) +
+            " gyros) or its sample rate differs");
+    }
+    std::vector<ChannelAllanCurve> curves = recordingAllanCurves(recording, allanOptions);
+    DirectFilter direct(array, qOmega, options);
+    curves.push_back(
+        {std::string(kDirectFusedLabel),
+         overlappingAllanDeviation(runFilter(direct, recording), recording.fsHz, allanOptions)});
+    DifferencingFilter differencing(array, options);
+    curves.push_back({std::string(kDifferencingFusedLabel),
+                      overlappingAllanDeviation(runFilter(differencing, recording), recording.fsHz,
+                                                allanOptions)});
+    return curves;
+}
+
+GyroArrayModel identifiedArrayModel(const Recording& recording,
+                                    const std::vector<ChannelAllanCurve>& gyroCurves,
+                                    const NoiseFitOptions& fitOptions) {
+    if (static_cast<int>(gyroCurves.size()) < recording.gyroCount()) {
+        throw std::invalid_argument("noise identification: one Allan curve per gyro is needed");
+    }
+    std::vector<GyroNoise> gyros;
+    for (int g = 0; g < recording.gyroCount(); ++g) {
+        const ChannelAllanCurve& channel = gyroCurves[static_cast<std::size_t>(g)];
+        const NoiseFit fit = fitNoise(channel.curve, fitOptions);
+        if (!fit.arw || !fit.rrw) {
+            throw std::invalid_argument(
+                "noise identification: the Allan curve of " + channel.label + " has no " +
+                (fit.arw ? "+1/2 (RRW)" : "-1/2 (ARW)") +
+                " region, so its noise cannot be fitted; give the noise parameters by hand");
+        }
+        gyros.push_back({fit.arw->arwDpsPerSqrtHz, fit.rrw->rrwDpsPerSqrtS});
+    }
+    return GyroArrayModel(std::move(gyros), recording.fsHz, arwCorrelation(recording));
+}
+
+} // namespace vgyro
