@@ -1,4 +1,5 @@
 #include "analysis/allan.hpp"
+#include "analysis/fused_allan.hpp"
 #include "analysis/noise_fit.hpp"
 #include "model/units.hpp"
 #include "sim/array_simulator.hpp"
@@ -100,6 +101,15 @@ template <typename Fn> void expectInvalidArgumentMentioning(Fn&& fn, const std::
     }
 }
 
+// Four gyros with different bias drifts at 50 Hz (ARW 2 deg/sqrt(h), RRW 200 .. 800).
+struct ArrayModelForTest {
+    GyroArrayModel array{{{2.0 / 60.0, 200.0 / 216000.0},
+                          {2.0 / 60.0, 400.0 / 216000.0},
+                          {2.0 / 60.0, 600.0 / 216000.0},
+                          {2.0 / 60.0, 800.0 / 216000.0}},
+                         50.0};
+};
+
 TEST(AllanDeviation, PrefixSumEqualsTextbookDoubleLoop) {
     const Eigen::VectorXd y = (whiteRates(301, 10.0, 0.1, 11).array() + 25.0).matrix();
     AllanOptions every;
@@ -112,6 +122,82 @@ TEST(AllanDeviation, PrefixSumEqualsTextbookDoubleLoop) {
         const double expected = std::sqrt(textbookOverlappingAvar(y, curve.clusterSize[i]));
         EXPECT_NEAR(curve.adevDps[i], expected, 1e-12 * expected) << "m = " << curve.clusterSize[i];
         EXPECT_DOUBLE_EQ(curve.tauS[i], static_cast<double>(curve.clusterSize[i]) / 10.0);
+    }
+}
+
+// Overlapping AVAR computed independently of the library's angle series: sliding cluster
+// sums S_k = y_k + .. + y_{k+m-1} of the raw rates (offset included), updated by
+// y_{k+m} - y_k (exact for rates of one sign and magnitude) with Kahan compensation in long
+// double, and AVAR = sum_k (S_{k+m} - S_k)^2 / (2 m^2 (n - 2m + 1)).
+double slidingSumOverlappingAvar(const Eigen::VectorXd& y, long long m) {
+    const auto n = static_cast<long long>(y.size());
+    std::vector<long double> clusterSums(static_cast<std::size_t>(n - m + 1));
+    long double sum = 0.0L;
+    long double compensation = 0.0L;
+    const auto add = [&](long double term) {
+        const long double corrected = term - compensation;
+        const long double next = sum + corrected;
+        compensation = (next - sum) - corrected;
+        sum = next;
+    };
+    for (long long i = 0; i < m; ++i) {
+        add(y(i));
+    }
+    clusterSums[0] = sum - compensation;
+    for (long long k = 1; k + m <= n; ++k) {
+        add(static_cast<long double>(y(k + m - 1)) - static_cast<long double>(y(k - 1)));
+        clusterSums[static_cast<std::size_t>(k)] = sum - compensation;
+    }
+    long double squares = 0.0L;
+    for (long long k = 0; k + 2 * m <= n; ++k) {
+        const long double d =
+            clusterSums[static_cast<std::size_t>(k + m)] - clusterSums[static_cast<std::size_t>(k)];
+        squares += d * d;
+    }
+    const auto mm = static_cast<long double>(m);
+    return static_cast<double>(squares /
+                               (2.0L * mm * mm * static_cast<long double>(n - 2 * m + 1)));
+}
+
+TEST(AllanDeviation, LargeOffsetOverAMillionSamplesKeepsItsDigits) {
+    // 100 deg/s of offset on white noise (0.1 deg/s per sample) and a rate random walk: an
+    // angle series of the raw rates would reach 1e6 deg, whose double rounding alone is
+    // 1e-10 deg, against second differences of 1e-3 deg at m = 1 (1e-7 of the ADEV). The
+    // mean-free angles keep the result to 1e-11 of the independent long double computation.
+    const Eigen::Index n = 1'000'000;
+    const double fsHz = 100.0;
+    const Eigen::VectorXd y =
+        (whiteRates(n, fsHz, 0.01, 21) + randomWalkRates(n, fsHz, 0.002, 22)).array() + 100.0;
+    AllanOptions options;
+    // Both sides of the shared-sweep boundary (2^16) and the largest size.
+    options.clusterSizes = {1, 2, 10, 100, 1000, 65536, 65537, 100000, maxClusterSize(n)};
+    const AllanCurve curve = overlappingAllanDeviation(y, fsHz, options);
+    ASSERT_EQ(curve.clusterSize.size(), options.clusterSizes.size());
+    for (std::size_t i = 0; i < curve.clusterSize.size(); ++i) {
+        const double expected = std::sqrt(slidingSumOverlappingAvar(y, curve.clusterSize[i]));
+        EXPECT_NEAR(curve.adevDps[i], expected, 1e-11 * expected) << "m = " << curve.clusterSize[i];
+    }
+}
+
+TEST(AllanDeviation, RecordingCurvesAreThoseOfEachChannelAndOfTheMean) {
+    // The one-pass recording path against the single-channel function on each row and on
+    // the column means (the mean channel is summed in a different order: 1e-13).
+    const GyroArrayModel array = GyroArrayModel::identical(3, 50.0, 2.0, 300.0);
+    const Recording recording = simulateArray({array, RateProfile::constant(40.0), 400.0, 4, {}});
+    const std::vector<ChannelAllanCurve> curves = recordingAllanCurves(recording);
+    ASSERT_EQ(curves.size(), 4U);
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+        const Eigen::VectorXd rates =
+            c < 3 ? Eigen::VectorXd(recording.ratesDps.row(static_cast<Eigen::Index>(c)))
+                  : Eigen::VectorXd(recording.ratesDps.colwise().mean());
+        const AllanCurve expected = overlappingAllanDeviation(rates, recording.fsHz);
+        ASSERT_EQ(curves[c].curve.adevDps.size(), expected.adevDps.size());
+        for (std::size_t i = 0; i < expected.adevDps.size(); ++i) {
+            EXPECT_NEAR(curves[c].curve.adevDps[i], expected.adevDps[i],
+                        1e-13 * expected.adevDps[i])
+                << curves[c].label << ", m = " << expected.clusterSize[i];
+            EXPECT_EQ(curves[c].curve.edf[i], expected.edf[i]);
+        }
     }
 }
 
@@ -232,6 +318,85 @@ TEST(AllanDeviation, SimulatedArrayGivesBothArwAndRrw) {
     const NoiseFit mean = fitNoise(curves[2].curve);
     ASSERT_TRUE(mean.arw);
     EXPECT_NEAR(mean.arw->arwDegPerSqrtHour, arw / std::sqrt(2.0), 0.05 * arw / std::sqrt(2.0));
+}
+
+TEST(FusedAllan, MeanOfIndependentWhiteGyrosIsLowerBySqrtN) {
+    // White rate noise only: ADEV(tau) = sigma_n / sqrt(tau) per gyro, and the plain mean of
+    // N independent gyros has sigma_n / sqrt(N) (theory). Within 5 % where EDF > 400.
+    const int n = 4;
+    const double arwDegPerSqrtHour = 1.5;
+    const double sigmaN = arwDegPerSqrtHour / 60.0;
+    const GyroArrayModel array = GyroArrayModel::identical(n, 100.0, arwDegPerSqrtHour, 0.0);
+    const Recording recording = simulateArray({array, RateProfile::constant(0.0), 2000.0, 5, {}});
+    const std::vector<ChannelAllanCurve> curves =
+        fusedAllanCurves(recording, array, 1e3, FilterOptions{});
+    ASSERT_EQ(curves.size(), static_cast<std::size_t>(n + 3));
+    EXPECT_EQ(curves[n].label, "mean of gyros");
+    EXPECT_EQ(curves[n + 1].label, "direct");
+    EXPECT_EQ(curves[n + 2].label, "differencing");
+    const AllanCurve& mean = curves[static_cast<std::size_t>(n)].curve;
+    int checked = 0;
+    for (std::size_t i = 0; i < mean.tauS.size(); ++i) {
+        if (mean.edf[i] < 400.0) {
+            continue;
+        }
+        ++checked;
+        const double gyroTheory = sigmaN / std::sqrt(mean.tauS[i]);
+        for (int g = 0; g < n; ++g) {
+            EXPECT_NEAR(curves[static_cast<std::size_t>(g)].curve.adevDps[i], gyroTheory,
+                        0.05 * gyroTheory);
+        }
+        const double meanTheory = gyroTheory / std::sqrt(static_cast<double>(n));
+        EXPECT_NEAR(mean.adevDps[i], meanTheory, 0.05 * meanTheory) << "tau " << mean.tauS[i];
+    }
+    EXPECT_GT(checked, 20);
+}
+
+TEST(FusedAllan, FusedOutputsAreBelowEveryGyroAtLongTau) {
+    // Different bias drifts: at long tau each gyro's ADEV rises on its RRW (+1/2 line), the
+    // fused outputs carry only the part of the drift the models cannot remove.
+    const ArrayModelForTest spec;
+    const Recording recording =
+        simulateArray({spec.array, RateProfile::constant(0.0), 4000.0, 6, {}});
+    const std::vector<ChannelAllanCurve> curves =
+        fusedAllanCurves(recording, spec.array, 1e3, FilterOptions{});
+    ASSERT_EQ(curves.size(), 7U);
+    const AllanCurve& direct = curves[5].curve;
+    const AllanCurve& differencing = curves[6].curve;
+    int checked = 0;
+    for (std::size_t i = 0; i < direct.tauS.size(); ++i) {
+        if (direct.tauS[i] < 50.0 || direct.edf[i] < 10.0) {
+            continue;
+        }
+        ++checked;
+        for (int g = 0; g < 4; ++g) {
+            const double gyroAdev = curves[static_cast<std::size_t>(g)].curve.adevDps[i];
+            EXPECT_LT(direct.adevDps[i], gyroAdev) << "tau " << direct.tauS[i];
+            EXPECT_LT(differencing.adevDps[i], gyroAdev) << "tau " << direct.tauS[i];
+        }
+    }
+    EXPECT_GT(checked, 3);
+}
+
+TEST(FusedAllan, IdentifiedArrayModelGivesTheSimulatedNoiseBack) {
+    const ArrayModelForTest spec;
+    const Recording recording =
+        simulateArray({spec.array, RateProfile::constant(0.0), 20000.0, 7, {}});
+    const std::vector<ChannelAllanCurve> curves = recordingAllanCurves(recording);
+    const GyroArrayModel identified = identifiedArrayModel(recording, curves);
+    ASSERT_EQ(identified.gyroCount(), 4);
+    for (int g = 0; g < 4; ++g) {
+        const GyroNoise& truth = spec.array.gyro(g);
+        EXPECT_NEAR(identified.gyro(g).arwDpsPerSqrtHz, truth.arwDpsPerSqrtHz,
+                    0.05 * truth.arwDpsPerSqrtHz);
+        EXPECT_NEAR(identified.gyro(g).rrwDpsPerSqrtS, truth.rrwDpsPerSqrtS,
+                    0.25 * truth.rrwDpsPerSqrtS);
+    }
+    // White noise only has no +1/2 region: the error names the gyro.
+    const GyroArrayModel white = GyroArrayModel::identical(2, 50.0, 2.0, 0.0);
+    const Recording flat = simulateArray({white, RateProfile::constant(0.0), 200.0, 8, {}});
+    expectInvalidArgumentMentioning([&] { identifiedArrayModel(flat, recordingAllanCurves(flat)); },
+                                    "gyro1 has no +1/2");
 }
 
 TEST(NoiseFit, TheoreticalCurveGivesItsTermsAndBiasInstability) {
