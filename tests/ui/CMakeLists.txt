@@ -18,3 +18,7 @@ endfunction()
 
 vgyro_add_qt_test(plot_export_test.cpp vgyro::ui)
 vgyro_add_qt_test(plots_test.cpp vgyro::ui)
+# Every plot drawn from real core data; the PNGs stay in the build tree for review.
+vgyro_add_qt_test(plots_gallery_test.cpp vgyro::ui)
+target_compile_definitions(vgyro_plots_gallery_test PRIVATE
+  VGYRO_PLOTS_GALLERY_DIR="${CMAKE_CURRENT_BINARY_DIR}/plots-gallery")

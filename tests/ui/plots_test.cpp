@@ -32,6 +32,7 @@
 #include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
 #include <qwt_scale_map.h>
+#include <qwt_scale_widget.h>
 #include <vector>
 
 Q_DECLARE_METATYPE(vgyro::ui::NoiseTerm)
@@ -202,8 +203,16 @@ private Q_SLOTS:
         plot.setEmptyText(QStringLiteral("no reference: errors need a reference"));
         QVERIFY(plot.isShowingEmptyText());
         QCOMPARE(plot.emptyText(), QStringLiteral("no reference: errors need a reference"));
+        // No numbers without data: Qwt's default 0..1000 would be numbers of nothing.
+        const auto numbersShown = [&plot](QwtAxisId axis) {
+            return plot.axisWidget(axis)->palette().color(QPalette::Text).alpha() > 0;
+        };
+        QVERIFY(!numbersShown(QwtAxis::XBottom));
+        QVERIFY(!numbersShown(QwtAxis::YLeft));
         plot.setCurves({curveOf("direct", ramp(1, 10, 1))});
         QVERIFY(!plot.isShowingEmptyText());
+        QVERIFY(numbersShown(QwtAxis::XBottom));
+        QVERIFY(numbersShown(QwtAxis::YLeft));
         plot.setCurves({curveOf("direct", SeriesView{})});
         QVERIFY(plot.isShowingEmptyText());
         plot.setCurves({});
@@ -558,7 +567,10 @@ private Q_SLOTS:
             QImage image;
             QVERIFY(image.load(path, "PNG"));
             QCOMPARE(image.size(), QSize(472, 315));
-            QVERIFY2(inkedPixels(image) > 2000, qPrintable(name));
+            // The empty plot has only its text to show.
+            const int minimumInk = plot == &empty ? 300 : 2000;
+            QVERIFY2(inkedPixels(image) > minimumInk,
+                     qPrintable(QStringLiteral("%1: %2 pixels").arg(name).arg(inkedPixels(image))));
         }
     }
 };

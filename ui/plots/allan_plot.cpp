@@ -33,7 +33,8 @@ namespace {
 
 constexpr double activeWidthPx = 2.2;
 constexpr double otherWidthPx = 1.3;
-constexpr double fitLineWidthPx = 1.4;
+constexpr double activeFitLineWidthPx = 2.0;
+constexpr double otherFitLineWidthPx = 1.2;
 constexpr int symbolSizePx = 5;
 constexpr int barWidthPx = 6;
 constexpr int barAlpha = 150;
@@ -195,11 +196,9 @@ void AllanPlot::setChannels(std::vector<AllanChannel> channels) {
             *line = new QwtPlotCurve(spec.title + (line == &items.arwLine
                                                        ? QStringLiteral(" ARW line")
                                                        : QStringLiteral(" RRW line")));
-            (*line)->setPen(QPen(spec.color, fitLineWidthPx, Qt::DashLine));
             (*line)->setRenderHint(QwtPlotItem::RenderAntialiased, true);
             // The lines run beyond the data; they must not stretch the axes.
             (*line)->setItemAttribute(QwtPlotItem::AutoScale, false);
-            (*line)->setZ(28.0);
         }
         items.data = std::move(spec);
         channels_.push_back(std::move(items));
@@ -261,10 +260,17 @@ TauBounds AllanPlot::bandBounds(const AllanCurve& curve, const TauRegion& region
 
 void AllanPlot::styleForActiveChannel() {
     for (std::size_t c = 0; c < channels_.size(); ++c) {
+        ChannelItems& channel = channels_[c];
         const bool active = static_cast<int>(c) == activeChannel_;
-        channels_[c].adev->setPen(
-            QPen(channels_[c].data.color, active ? activeWidthPx : otherWidthPx));
-        updateFitLines(channels_[c], active);
+        channel.adev->setPen(QPen(channel.data.color, active ? activeWidthPx : otherWidthPx));
+        // The active channel's lines darker and over every curve, the others' under them.
+        const QPen linePen(active ? channel.data.color.darker(150) : channel.data.color,
+                           active ? activeFitLineWidthPx : otherFitLineWidthPx, Qt::DashLine);
+        for (QwtPlotCurve* line : {channel.arwLine, channel.rrwLine}) {
+            line->setPen(linePen);
+            line->setZ(active ? 40.0 : 20.0);
+        }
+        updateFitLines(channel, active);
     }
     updateBands();
 }

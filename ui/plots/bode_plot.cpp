@@ -23,6 +23,8 @@ constexpr double strongWidthPx = 2.0;
 constexpr double faintWidthPx = 1.0;
 constexpr int faintAlpha = 110;
 constexpr double guideLevelDb = -3.0;
+constexpr double magnitudeHeadroomDb = 1.0;
+constexpr double phaseHeadroomDeg = 5.0;
 
 void checkSpec(const BodeCurveSpec& spec) {
     if (spec.magnitudeDb.size() != spec.frequencyHz.size() ||
@@ -53,6 +55,9 @@ BodePlot::BodePlot(QWidget* parent)
     setAxisTitle(QwtAxis::YLeft, QStringLiteral("magnitude [dB] (solid)"));
     setAxisTitle(QwtAxis::YRight, QStringLiteral("phase [deg] (dashed)"));
     setAxisVisible(QwtAxis::YRight, true);
+    // Headroom above 0 dB and 0 deg: a flat response at 0 dB would run along the frame.
+    axisScaleEngine(QwtAxis::YLeft)->setMargins(0.0, magnitudeHeadroomDb);
+    axisScaleEngine(QwtAxis::YRight)->setMargins(0.0, phaseHeadroomDeg);
     setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine());
     // The second zoomer's x axis: hidden, but logarithmic like the visible one.
     setAxisScaleEngine(QwtAxis::XTop, new QwtLogScaleEngine());

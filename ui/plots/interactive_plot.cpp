@@ -5,6 +5,7 @@
 #include <QColor>
 #include <QEvent>
 #include <QMouseEvent>
+#include <QPalette>
 #include <QPen>
 #include <QWheelEvent>
 #include <algorithm>
@@ -12,11 +13,14 @@
 #include <qwt_legend.h>
 #include <qwt_legend_label.h>
 #include <qwt_plot_canvas.h>
+#include <qwt_plot_grid.h>
 #include <qwt_plot_panner.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
 #include <qwt_scale_map.h>
+#include <qwt_scale_widget.h>
 #include <qwt_text.h>
+#include <utility>
 
 namespace vgyro::ui {
 
@@ -26,6 +30,7 @@ namespace {
 constexpr double wheelZoomPerNotch = 0.8;
 constexpr double wheelUnitsPerNotch = 120.0;
 constexpr int readoutBackgroundAlpha = 225;
+constexpr int legendRightMarginPx = 12;
 
 } // namespace
 
@@ -54,10 +59,13 @@ private:
 
 InteractivePlot::InteractivePlot(QWidget* parent)
     : QwtPlot(parent) {
-    PlotStyle::apply(*this);
+    grid_ = PlotStyle::apply(*this);
+    scalePalette_ = axisWidget(QwtAxis::XBottom)->palette();
 
     legend_ = new QwtLegend();
     legend_->setDefaultItemMode(QwtLegendData::Checkable);
+    // Room after the longest entry: exports place the legend flush with the page's edge.
+    legend_->setContentsMargins(2, 0, legendRightMarginPx, 0);
     insertLegend(legend_, QwtPlot::RightLegend); // the plot owns the legend
     connect(legend_, &QwtLegend::checked, this,
             [this](const QVariant& itemInfo, bool on, int) { onLegendChecked(itemInfo, on); });
@@ -196,6 +204,24 @@ void InteractivePlot::addAxisZoomer(QwtAxisId xAxis, QwtAxisId yAxis) {
 
 void InteractivePlot::setHasData(bool hasData) {
     emptyLabel_->setVisible(!hasData);
+    grid_->setVisible(hasData);
+    // Numbers of nothing (Qwt's default 0..1000) would mislead: scales are drawn transparent,
+    // their titles keep an explicit colour. Only colours change, not the layout: a layout
+    // change of a plot that was never shown leaves its exports with scales that do not line
+    // up with the curves.
+    for (const QwtAxisId axis :
+         {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::XTop, QwtAxis::YRight}) {
+        QwtScaleWidget* scale = axisWidget(axis);
+        QwtText title = scale->title();
+        title.setColor(scalePalette_.color(QPalette::WindowText));
+        scale->setTitle(title);
+        QPalette palette = scalePalette_;
+        if (!hasData) {
+            palette.setColor(QPalette::Text, Qt::transparent);
+            palette.setColor(QPalette::WindowText, Qt::transparent);
+        }
+        scale->setPalette(palette);
+    }
 }
 
 void InteractivePlot::onZoomed() {

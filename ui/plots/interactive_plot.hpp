@@ -6,6 +6,7 @@
 // (middle drag), zoom of the x axis around the cursor (wheel), and a cursor readout whose
 // text each plot writes (readoutText).
 
+#include <QPalette>
 #include <QPointF>
 #include <QString>
 #include <qwt_axis_id.h>
@@ -13,6 +14,7 @@
 #include <vector>
 
 class QwtLegend;
+class QwtPlotGrid;
 class QwtPlotItem;
 class QwtPlotPanner;
 class QwtPlotTextLabel;
@@ -64,7 +66,8 @@ protected:
 
     // A zoomer for another pair of axes, driven by the same rubber band (a second y axis).
     void addAxisZoomer(QwtAxisId xAxis, QwtAxisId yAxis);
-    // Shows the empty-state text or not.
+    // Without data the plot shows its title, axis titles and the empty-state text: no grid
+    // and no scale numbers.
     void setHasData(bool hasData);
     // Rescales to the data without emitting zoomReset (new data, not a user action).
     void fitToData();
@@ -90,6 +93,8 @@ private:
     std::vector<QwtPlotZoomer*> zoomers_; // the first one shows the readout
     QwtPlotPanner* panner_ = nullptr;
     QwtPlotTextLabel* emptyLabel_ = nullptr;
+    QwtPlotGrid* grid_ = nullptr;
+    QPalette scalePalette_; // the scales' colours while there is data
     std::vector<Entry> entries_;
     bool zoomed_ = false;
 };

@@ -50,7 +50,7 @@ QColor PlotStyle::guideColor() {
     return QColor::fromRgb(0x555555);
 }
 
-void PlotStyle::apply(QwtPlot& plot) {
+QwtPlotGrid* PlotStyle::apply(QwtPlot& plot) {
     plot.setAutoReplot(false);
     plot.setCanvasBackground(canvasBackground());
     if (auto* canvas = qobject_cast<QwtPlotCanvas*>(plot.canvas())) {
@@ -63,6 +63,7 @@ void PlotStyle::apply(QwtPlot& plot) {
     grid->setMajorPen(QColor::fromRgb(0xc8c8c8), 0.0, Qt::SolidLine);
     grid->setMinorPen(QColor::fromRgb(0xe6e6e6), 0.0, Qt::DotLine);
     grid->attach(&plot); // owned by the plot
+    return grid;
 }
 
 } // namespace vgyro::ui

@@ -6,6 +6,7 @@
 #include <QColor>
 
 class QwtPlot;
+class QwtPlotGrid;
 
 namespace vgyro::ui {
 
@@ -24,9 +25,9 @@ struct PlotStyle {
     static QColor canvasBackground();
     static QColor guideColor(); // guide lines (-3 dB) and axis-like markers
 
-    // Canvas background and frame, a major/minor grid, and auto-replot off (the plots
-    // replot explicitly, once per change).
-    static void apply(QwtPlot& plot);
+    // Canvas background and frame, a major/minor grid (returned, owned by the plot), and
+    // auto-replot off (the plots replot explicitly, once per change).
+    static QwtPlotGrid* apply(QwtPlot& plot);
 };
 
 } // namespace vgyro::ui
