@@ -365,6 +365,29 @@ private Q_SLOTS:
                 QStringLiteral("top of curve at row %1, spike at %2").arg(topRow).arg(spikeRow)));
     }
 
+    void zoomedCurveReachesBothCanvasEdges() {
+        // y = t at 1 Hz; the view 40.5..59.5 s starts and ends between samples, so only the
+        // samples beyond the view (t = 40 s and 60 s) carry the line to the edges.
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        plot.setCurves({{"ramp", ramp(1.0, 1.0, 100.0), QColor(0, 0, 255), 1.0, true}});
+        plot.setTimeRange(40.5, 59.5);
+        const QImage image = plot.canvas()->grab().toImage();
+        const auto blueInColumns = [&image](int first, int last) {
+            for (int col = first; col <= last; ++col) {
+                for (int row = 0; row < image.height(); ++row) {
+                    const QColor c = image.pixelColor(col, row);
+                    if (c.blue() > 200 && c.red() < 60 && c.green() < 60) {
+                        return true;
+                    }
+                }
+            }
+            return false;
+        };
+        QVERIFY(blueInColumns(0, 3));
+        QVERIFY(blueInColumns(image.width() - 4, image.width() - 1));
+    }
+
     void bodePlotHasLogAxesAndBothCurves() {
         const vgyro::GyroArrayModel array = vgyro::GyroArrayModel::identical(6, 200.0, 6.0, 100.0);
         const std::vector<double> f = vgyro::logSpacedFrequencies(1e-3, 100.0, 20);

@@ -9,9 +9,40 @@
 #include <qwt_plot_curve.h>
 #include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
+#include <qwt_scale_map.h>
 #include <qwt_scale_widget.h>
 
 namespace vgyro::ui {
+
+namespace {
+
+// A curve over an ascending time axis that maps only the samples inside the visible time
+// range (and one beyond each end, so the line reaches the canvas edges): a zoom into a few
+// seconds of an hour-long recording costs the samples shown, not all of them.
+class TimeSeriesCurve final : public QwtPlotCurve {
+public:
+    using QwtPlotCurve::QwtPlotCurve;
+
+protected:
+    void drawSeries(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                    const QRectF& canvasRect, int from, int to) const override {
+        const SeriesView* view = seriesViewOf(*this);
+        if (view != nullptr && !view->empty()) {
+            const double* const begin = view->x;
+            const double* const end = view->x + view->count;
+            const double t0 = std::min(xMap.s1(), xMap.s2());
+            const double t1 = std::max(xMap.s1(), xMap.s2());
+            const auto first = static_cast<int>(std::lower_bound(begin, end, t0) - begin) - 1;
+            const auto last = static_cast<int>(std::upper_bound(begin, end, t1) - begin);
+            from = std::max(from, first);
+            to = to < 0 ? last : std::min(to, last);
+            to = std::min(to, static_cast<int>(view->count) - 1);
+        }
+        QwtPlotCurve::drawSeries(painter, xMap, yMap, canvasRect, std::max(from, 0), to);
+    }
+};
+
+} // namespace
 
 TimePlot::TimePlot(const QString& yQuantity, const QString& yUnit, QWidget* parent)
     : InteractivePlot(parent)
@@ -36,7 +67,7 @@ void TimePlot::setCurves(std::vector<TimeCurve> curves) {
     bool hasData = false;
     for (TimeCurve& spec : curves) {
         hasData = hasData || !spec.series.empty();
-        auto* curve = new QwtPlotCurve(spec.title);
+        auto* curve = new TimeSeriesCurve(spec.title);
         curve->setPen(spec.color, spec.widthPx);
         curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
         curve->setData(new SeriesData(std::move(spec.series))); // the curve owns its data
