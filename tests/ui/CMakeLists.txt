@@ -22,3 +22,7 @@ vgyro_add_qt_test(plots_test.cpp vgyro::ui)
 vgyro_add_qt_test(main_window_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_main_window_test
   PRIVATE VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")
+# Every plot drawn from real core data; the PNGs stay in the build tree for review.
+vgyro_add_qt_test(plots_gallery_test.cpp vgyro::ui)
+target_compile_definitions(vgyro_plots_gallery_test PRIVATE
+  VGYRO_PLOTS_GALLERY_DIR="${CMAKE_CURRENT_BINARY_DIR}/plots-gallery")

@@ -32,6 +32,7 @@
 #include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
 #include <qwt_scale_map.h>
+#include <qwt_scale_widget.h>
 #include <vector>
 
 Q_DECLARE_METATYPE(vgyro::ui::NoiseTerm)
@@ -202,8 +203,16 @@ private Q_SLOTS:
         plot.setEmptyText(QStringLiteral("no reference: errors need a reference"));
         QVERIFY(plot.isShowingEmptyText());
         QCOMPARE(plot.emptyText(), QStringLiteral("no reference: errors need a reference"));
+        // No numbers without data: Qwt's default 0..1000 would be numbers of nothing.
+        const auto numbersShown = [&plot](QwtAxisId axis) {
+            return plot.axisWidget(axis)->palette().color(QPalette::Text).alpha() > 0;
+        };
+        QVERIFY(!numbersShown(QwtAxis::XBottom));
+        QVERIFY(!numbersShown(QwtAxis::YLeft));
         plot.setCurves({curveOf("direct", ramp(1, 10, 1))});
         QVERIFY(!plot.isShowingEmptyText());
+        QVERIFY(numbersShown(QwtAxis::XBottom));
+        QVERIFY(numbersShown(QwtAxis::YLeft));
         plot.setCurves({curveOf("direct", SeriesView{})});
         QVERIFY(plot.isShowingEmptyText());
         plot.setCurves({});
@@ -354,6 +363,29 @@ private Q_SLOTS:
             std::abs(topRow - spikeRow) <= 1.0,
             qPrintable(
                 QStringLiteral("top of curve at row %1, spike at %2").arg(topRow).arg(spikeRow)));
+    }
+
+    void zoomedCurveReachesBothCanvasEdges() {
+        // y = t at 1 Hz; the view 40.5..59.5 s starts and ends between samples, so only the
+        // samples beyond the view (t = 40 s and 60 s) carry the line to the edges.
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        plot.setCurves({{"ramp", ramp(1.0, 1.0, 100.0), QColor(0, 0, 255), 1.0, true}});
+        plot.setTimeRange(40.5, 59.5);
+        const QImage image = plot.canvas()->grab().toImage();
+        const auto blueInColumns = [&image](int first, int last) {
+            for (int col = first; col <= last; ++col) {
+                for (int row = 0; row < image.height(); ++row) {
+                    const QColor c = image.pixelColor(col, row);
+                    if (c.blue() > 200 && c.red() < 60 && c.green() < 60) {
+                        return true;
+                    }
+                }
+            }
+            return false;
+        };
+        QVERIFY(blueInColumns(0, 3));
+        QVERIFY(blueInColumns(image.width() - 4, image.width() - 1));
     }
 
     void bodePlotHasLogAxesAndBothCurves() {
@@ -558,7 +590,10 @@ private Q_SLOTS:
             QImage image;
             QVERIFY(image.load(path, "PNG"));
             QCOMPARE(image.size(), QSize(472, 315));
-            QVERIFY2(inkedPixels(image) > 2000, qPrintable(name));
+            // The empty plot has only its text to show.
+            const int minimumInk = plot == &empty ? 300 : 2000;
+            QVERIFY2(inkedPixels(image) > minimumInk,
+                     qPrintable(QStringLiteral("%1: %2 pixels").arg(name).arg(inkedPixels(image))));
         }
     }
 };
