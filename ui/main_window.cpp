@@ -10,10 +10,12 @@
 #include "ui/panels/filter_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
 #include "ui/panels/source_panel.hpp"
+#include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/time_axis_group.hpp"
 #include "ui/session/session.hpp"
+#include "ui/views/allan_view.hpp"
 #include "ui/views/sweep_dialog.hpp"
 #include "ui/views/table_model.hpp"
 #include "ui/views/time_series_view.hpp"
@@ -101,6 +103,7 @@ MainWindow::MainWindow(QWidget* parent)
     , tabs_(new QTabWidget)
     , timeView_(new TimeSeriesView)
     , bodePlot_(new BodePlot)
+    , allanView_(new AllanView)
     , statisticsView_(new QTableView)
     , statisticsModel_(new TableModel(this))
     , statisticsSpanLabel_(new QLabel)
@@ -113,6 +116,7 @@ MainWindow::MainWindow(QWidget* parent)
     bodePlot_->setEmptyText(QStringLiteral("no filter yet"));
     tabs_->addTab(timeView_, QStringLiteral("Time"));
     tabs_->addTab(bodePlot_, QStringLiteral("Bode"));
+    tabs_->addTab(allanView_, QStringLiteral("Allan"));
 
     statisticsView_->setModel(statisticsModel_);
     statisticsView_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -152,6 +156,42 @@ MainWindow::MainWindow(QWidget* parent)
     connect(arrayPanel_, &ArrayModelPanel::changed, this, &MainWindow::onDataParametersChanged);
     connect(referencePanel_, &ReferencePanel::changed, this, &MainWindow::requestFusion);
     connect(timeView_, &TimeSeriesView::timeRangeChanged, this, &MainWindow::onTimeRangeChanged);
+    connect(allanView_, &AllanView::applyRequested, this, &MainWindow::applyNoise);
+    // The Allan curves cost a second on long records: computed when the tab is looked at.
+    connect(tabs_, &QTabWidget::currentChanged, this, [this] {
+        if (tabs_->currentWidget() == allanView_) {
+            computeAllan();
+        }
+    });
+}
+
+void MainWindow::computeAllan() {
+    if (!lastResult_) {
+        return;
+    }
+    const std::pair key{lastResult_->request.dataRevision, lastResult_->request.qOmega};
+    if (allanShows_ != key) {
+        allanShows_ = key;
+        allanView_->compute(lastResult_->request);
+    }
+}
+
+void MainWindow::applyNoise(const std::vector<double>& arwDegPerSqrtHour,
+                            const std::vector<std::optional<double>>& rrwDegPerHourPerSqrtHour,
+                            const std::optional<Eigen::MatrixXd>& correlation) {
+    ArrayParameters current = arrayPanel_->parameters();
+    for (std::size_t i = 0;
+         i < rrwDegPerHourPerSqrtHour.size() && i < current.rrwDegPerHourPerSqrtHour.size(); ++i) {
+        if (rrwDegPerHourPerSqrtHour[i]) {
+            current.rrwDegPerHourPerSqrtHour[i] = *rrwDegPerHourPerSqrtHour[i];
+        }
+    }
+    try {
+        arrayPanel_->setNoise(arwDegPerSqrtHour, current.rrwDegPerHourPerSqrtHour,
+                              correlation ? correlation : current.correlationMatrix);
+    } catch (const std::invalid_argument& error) {
+        showError(QStringLiteral("Cannot apply the fit"), QString::fromUtf8(error.what()));
+    }
 }
 
 MainWindow::~MainWindow() = default;
@@ -210,6 +250,8 @@ void MainWindow::createMenus() {
                     [this] { tabs_->setCurrentWidget(timeView_); });
     view->addAction(QStringLiteral("&Bode plot"), QKeySequence(QStringLiteral("Ctrl+2")), this,
                     [this] { tabs_->setCurrentWidget(bodePlot_); });
+    view->addAction(QStringLiteral("&Allan deviation"), QKeySequence(QStringLiteral("Ctrl+3")),
+                    this, [this] { tabs_->setCurrentWidget(allanView_); });
     view->addSeparator();
     for (QDockWidget* d : findChildren<QDockWidget*>()) {
         view->addAction(d->toggleViewAction());
@@ -413,6 +455,9 @@ void MainWindow::showResult(const FusionResultPtr& result) {
     bodePlot_->setBandwidthMarkers(markers);
     statisticsModel_->setTable(statisticsTable(*result, source_->title.toStdString()));
     statusRun_->setText(QStringLiteral("filters: %1 ms").arg(result->elapsedMs, 0, 'f', 1));
+    if (tabs_->currentWidget() == allanView_) {
+        computeAllan();
+    }
     if (pendingView_) {
         timeView_->axisGroup()->setRange(pendingView_->t0S, pendingView_->t1S);
         pendingView_.reset();
@@ -484,10 +529,15 @@ void MainWindow::openSession(const QString& path) {
 // ------------------------------------------------------------------------------- exports
 
 std::vector<std::pair<QString, QwtPlot*>> MainWindow::namedPlots() const {
-    return {{QStringLiteral("raw"), timeView_->rawPlot()},
-            {QStringLiteral("fused"), timeView_->fusedPlot()},
-            {QStringLiteral("errors"), timeView_->errorPlot()},
-            {QStringLiteral("bode"), bodePlot_}};
+    std::vector<std::pair<QString, QwtPlot*>> plots = {
+        {QStringLiteral("raw"), timeView_->rawPlot()},
+        {QStringLiteral("fused"), timeView_->fusedPlot()},
+        {QStringLiteral("errors"), timeView_->errorPlot()},
+        {QStringLiteral("bode"), bodePlot_}};
+    if (allanView_->plot()->channelCount() > 0) {
+        plots.emplace_back(QStringLiteral("allan"), allanView_->plot());
+    }
+    return plots;
 }
 
 void MainWindow::writeReport(const QString& folder) const {
@@ -570,8 +620,12 @@ void MainWindow::chooseSessionToSave() {
 }
 
 void MainWindow::exportCurrentPlot() {
-    QwtPlot* plot = tabs_->currentWidget() == bodePlot_ ? static_cast<QwtPlot*>(bodePlot_)
-                                                        : timeView_->fusedPlot();
+    QwtPlot* plot = timeView_->fusedPlot();
+    if (tabs_->currentWidget() == bodePlot_) {
+        plot = bodePlot_;
+    } else if (tabs_->currentWidget() == allanView_) {
+        plot = allanView_->plot();
+    }
     const QString path =
         QFileDialog::getSaveFileName(this, QStringLiteral("Export the plot"),
                                      QStringLiteral("plot.png"), plotExportFileFilter());

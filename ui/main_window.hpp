@@ -23,6 +23,7 @@ class QwtPlot;
 
 namespace vgyro::ui {
 
+class AllanView;
 class ArrayModelPanel;
 class BodePlot;
 class FilterPanel;
@@ -57,6 +58,9 @@ public:
     ReferencePanel* referencePanel() const { return referencePanel_; }
     TimeSeriesView* timeView() const { return timeView_; }
     BodePlot* bodePlot() const { return bodePlot_; }
+    AllanView* allanView() const { return allanView_; }
+    // Computes the Allan tab for the current data and parameters (also from the menu).
+    void computeAllan();
     TableModel* statisticsModel() const { return statisticsModel_; }
     // Every plot with a file-name stem ("raw", "fused", "errors", "bode").
     std::vector<std::pair<QString, QwtPlot*>> namedPlots() const;
@@ -100,6 +104,9 @@ private:
     void exportFusedSeries();
     void chooseReportFolder();
     void showSweepDialog();
+    void applyNoise(const std::vector<double>& arwDegPerSqrtHour,
+                    const std::vector<std::optional<double>>& rrwDegPerHourPerSqrtHour,
+                    const std::optional<Eigen::MatrixXd>& correlation);
 
     FusionController* fusion_;
     SourcePanel* sourcePanel_;
@@ -109,6 +116,7 @@ private:
     QTabWidget* tabs_;
     TimeSeriesView* timeView_;
     BodePlot* bodePlot_;
+    AllanView* allanView_;
     QTableView* statisticsView_;
     TableModel* statisticsModel_;
     QLabel* statisticsSpanLabel_;
@@ -122,6 +130,8 @@ private:
     std::uint64_t dataRevision_ = 0;
     std::optional<SampleSpan> statisticsSpan_;
     FusionResultPtr lastResult_;
+    // The data revision and q_omega the Allan tab shows, to recompute only when they change.
+    std::optional<std::pair<std::uint64_t, double>> allanShows_;
     std::optional<TimeRange> pendingView_; // from a session, applied after the first result
 };
 

@@ -11,7 +11,7 @@
 #include "filters/direct_filter.hpp"
 #include "model/units.hpp"
 #include "sim/scenarios.hpp"
-#include "ui/plot_export.hpp"
+#include "ui/export/plot_export.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
 #include "ui/plots/plot_style.hpp"

@@ -1,0 +1,137 @@
+// The real main window driven offscreen, for issue 4's targets on one hour of six gyros at
+// 200 Hz (720,000 samples): opening the file to a first full picture, and moving the q_omega
+// slider to an updated plot and table, while a 1 ms timer measures how long the GUI thread's
+// event loop was blocked (counter gui_max_block_ms). Wall time (UseManualTime).
+#include "io/csv_writer.hpp"
+#include "io/noise_header.hpp"
+#include "sim/array_simulator.hpp"
+#include "sim/rate_profile.hpp"
+#include "ui/main_window.hpp"
+#include "ui/panels/filter_panel.hpp"
+
+#include <QApplication>
+#include <QDir>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTimer>
+#include <algorithm>
+#include <benchmark/benchmark.h>
+
+namespace {
+
+using namespace vgyro;
+
+constexpr double kFsHz = 200.0;
+constexpr double kDurationS = 3600.0;
+constexpr int kGyros = 6;
+
+void ensureApplication() {
+    static int argc = 1;
+    static char name[] = "vgyro_gui_bench";
+    static char* argv[] = {name, nullptr};
+    if (QApplication::instance() == nullptr) {
+        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+            qputenv("QT_QPA_PLATFORM", "offscreen");
+        }
+        QStandardPaths::setTestModeEnabled(true);
+        static QApplication application(argc, argv);
+    }
+}
+
+// An hour of six ADXRS300-like gyros on a 0.25 Hz swing, written once as CSV.
+const QString& hourFile() {
+    static const QString path = [] {
+        const GyroArrayModel array = GyroArrayModel::identical(kGyros, kFsHz, 6.2, 100.0);
+        SimulationSpec spec{array, RateProfile::sine(40.0, 0.25), kDurationS, 11, {}};
+        const Recording recording = simulateArray(spec);
+        const QString file = QDir::temp().filePath(QStringLiteral("vgyro_gui_bench_hour.csv"));
+        io::writeRecordingCsv(file.toStdString(), recording, io::noiseHeaderLines(array));
+        return file;
+    }();
+    return path;
+}
+
+// Longest gap between ticks of a 1 ms timer on the GUI thread while it runs.
+class EventLoopMonitor {
+public:
+    EventLoopMonitor() {
+        QObject::connect(&timer_, &QTimer::timeout, [this] {
+            maxGapMs_ = std::max(maxGapMs_, static_cast<double>(clock_.nsecsElapsed()) * 1e-6);
+            clock_.restart();
+        });
+        timer_.setTimerType(Qt::PreciseTimer);
+        clock_.start();
+        timer_.start(1);
+    }
+    double maxGapMs() const { return maxGapMs_; }
+
+private:
+    QTimer timer_;
+    QElapsedTimer clock_;
+    double maxGapMs_ = 0.0;
+};
+
+// Runs the event loop until the window shows a result and is idle.
+void waitForPicture(ui::MainWindow& window) {
+    QEventLoop loop;
+    QObject::connect(&window, &ui::MainWindow::resultShown, &loop, [&] {
+        if (!window.isBusy()) {
+            loop.quit();
+        }
+    });
+    QObject::connect(&window, &ui::MainWindow::loadFailed, &loop, &QEventLoop::quit);
+    loop.exec();
+}
+
+void BM_OpenFileToFirstPicture(benchmark::State& state) {
+    ensureApplication();
+    const QString file = hourFile();
+    double worstBlockMs = 0.0;
+    for (auto _ : state) {
+        ui::MainWindow window;
+        window.resize(1600, 1000);
+        window.show();
+        QApplication::processEvents();
+        EventLoopMonitor monitor;
+        QElapsedTimer clock;
+        clock.start();
+        window.openFile(file);
+        waitForPicture(window);
+        state.SetIterationTime(static_cast<double>(clock.nsecsElapsed()) * 1e-9);
+        worstBlockMs = std::max(worstBlockMs, monitor.maxGapMs());
+    }
+    state.counters["gui_max_block_ms"] = worstBlockMs;
+    state.counters["samples"] = kFsHz * kDurationS;
+}
+BENCHMARK(BM_OpenFileToFirstPicture)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_SliderStepToUpdatedPicture(benchmark::State& state) {
+    ensureApplication();
+    ui::MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    window.openFile(hourFile());
+    waitForPicture(window);
+    auto* slider = window.filterPanel()->findChild<QSlider*>();
+    double worstBlockMs = 0.0;
+    int step = 0;
+    for (auto _ : state) {
+        EventLoopMonitor monitor;
+        QElapsedTimer clock;
+        clock.start();
+        // A tenth of a decade up and down around q_omega = 1e4, as a drag does.
+        slider->setValue(slider->value() + (step++ % 2 == 0 ? 10 : -10));
+        waitForPicture(window);
+        state.SetIterationTime(static_cast<double>(clock.nsecsElapsed()) * 1e-9);
+        worstBlockMs = std::max(worstBlockMs, monitor.maxGapMs());
+    }
+    state.counters["gui_max_block_ms"] = worstBlockMs;
+}
+BENCHMARK(BM_SliderStepToUpdatedPicture)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
+
+} // namespace

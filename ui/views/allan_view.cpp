@@ -1,0 +1,228 @@
+#include "ui/views/allan_view.hpp"
+
+#include "analysis/fused_allan.hpp"
+#include "ui/plots/allan_plot.hpp"
+#include "ui/plots/plot_style.hpp"
+
+#include <QCheckBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent>
+
+namespace vgyro::ui {
+
+namespace {
+
+QColor channelColor(const std::string& label, int index, int gyroCount) {
+    if (label == kMeanOfGyrosLabel) {
+        return PlotStyle::roleColor(SeriesRole::MeanOfGyros);
+    }
+    if (label == kDirectFusedLabel) {
+        return PlotStyle::roleColor(SeriesRole::Direct);
+    }
+    if (label == kDifferencingFusedLabel) {
+        return PlotStyle::roleColor(SeriesRole::Differencing);
+    }
+    return PlotStyle::channelColor(index < gyroCount ? index : 0);
+}
+
+AllanOutcome computeAllan(const FusionRequest& request) {
+    AllanOutcome outcome;
+    try {
+        const Recording& recording = *request.recording;
+        outcome.gyroCount = recording.gyroCount();
+        outcome.curves =
+            fusedAllanCurves(recording, *request.array, request.qOmega, request.options);
+        for (const ChannelAllanCurve& channel : outcome.curves) {
+            outcome.fits.push_back(fitNoise(channel.curve));
+        }
+        try {
+            outcome.correlation = arwCorrelation(recording);
+        } catch (const std::invalid_argument&) {
+            // Not a valid correlation (e.g. identical channels): offer none.
+        }
+    } catch (const std::exception& error) {
+        outcome.curves.clear();
+        outcome.error = QString::fromUtf8(error.what());
+    }
+    return outcome;
+}
+
+QString figure(const std::optional<double>& value, int digits = 4) {
+    return value ? QString::number(*value, 'g', digits) : QStringLiteral("-");
+}
+
+} // namespace
+
+AllanView::AllanView(QWidget* parent)
+    : QWidget(parent)
+    , plot_(new AllanPlot)
+    , table_(new QTableWidget(0, 6))
+    , status_(new QLabel)
+    , apply_(new QPushButton(QStringLiteral("Apply to array model")))
+    , withCorrelation_(new QCheckBox(QStringLiteral("with the ARW correlation")))
+    , watcher_(new QFutureWatcher<AllanOutcome>(this)) {
+    plot_->setTitle(QStringLiteral("Allan deviation"));
+    plot_->setEmptyText(QStringLiteral("no Allan curves yet: they need a static recording"));
+    table_->setHorizontalHeaderLabels(
+        {QStringLiteral("channel"), QStringLiteral("ARW [deg/sqrt(h)]"),
+         QStringLiteral("RRW [deg/h/sqrt(h)]"), QStringLiteral("bias instability [deg/h]"),
+         QStringLiteral("ARW region tau [s]"), QStringLiteral("RRW region tau [s]")});
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->verticalHeader()->hide();
+    table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    apply_->setEnabled(false);
+    apply_->setToolTip(
+        QStringLiteral("set the array model's ARW and RRW of every gyro from the fits above"));
+    status_->setWordWrap(true);
+
+    auto* bar = new QHBoxLayout;
+    bar->addWidget(status_, 1);
+    bar->addWidget(withCorrelation_);
+    bar->addWidget(apply_);
+    auto* lower = new QWidget;
+    auto* lowerLayout = new QVBoxLayout(lower);
+    lowerLayout->setContentsMargins(0, 0, 0, 0);
+    lowerLayout->addLayout(bar);
+    lowerLayout->addWidget(table_);
+    auto* splitter = new QSplitter(Qt::Vertical);
+    splitter->addWidget(plot_);
+    splitter->addWidget(lower);
+    splitter->setStretchFactor(0, 3);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(splitter);
+
+    connect(watcher_, &QFutureWatcher<AllanOutcome>::finished, this, [this] {
+        outcome_ = watcher_->result();
+        if (pending_) {
+            const FusionRequest next = *pending_;
+            pending_.reset();
+            compute(next);
+            return;
+        }
+        showOutcome();
+    });
+    connect(plot_, &AllanPlot::fitRegionChanged, this,
+            [this](int channel, NoiseTerm term, TauBounds bounds) {
+                refit(channel, term == NoiseTerm::Arw ? 0 : 1, bounds);
+            });
+    connect(plot_, &AllanPlot::activeChannelChanged, table_, &QTableWidget::selectRow);
+    connect(table_, &QTableWidget::cellClicked, plot_,
+            [this](int row, int) { plot_->setActiveChannel(row); });
+    connect(apply_, &QPushButton::clicked, this, &AllanView::apply);
+}
+
+AllanView::~AllanView() {
+    watcher_->waitForFinished();
+}
+
+void AllanView::compute(const FusionRequest& request) {
+    if (watcher_->isRunning()) {
+        pending_ = request; // the newest wins once the running one is done
+        return;
+    }
+    status_->setText(QStringLiteral("computing the Allan deviation of %1 samples ...")
+                         .arg(request.recording->sampleCount()));
+    watcher_->setFuture(QtConcurrent::run([request] { return computeAllan(request); }));
+}
+
+bool AllanView::isComputing() const {
+    return watcher_->isRunning() || pending_.has_value();
+}
+
+void AllanView::showOutcome() {
+    fitOptions_.assign(outcome_.curves.size(), NoiseFitOptions{});
+    std::vector<AllanChannel> channels;
+    for (std::size_t i = 0; i < outcome_.curves.size(); ++i) {
+        const ChannelAllanCurve& c = outcome_.curves[i];
+        channels.push_back({QString::fromStdString(c.label), c.curve, outcome_.fits[i],
+                            channelColor(c.label, static_cast<int>(i), outcome_.gyroCount)});
+    }
+    plot_->setChannels(std::move(channels));
+    fillTable();
+    apply_->setEnabled(!outcome_.curves.empty());
+    withCorrelation_->setEnabled(outcome_.correlation.has_value());
+    status_->setText(outcome_.error.isEmpty()
+                         ? QStringLiteral("ARW read at tau = 1 s on the -1/2 line, RRW at 3 s on "
+                                          "the +1/2 line; drag a shaded region's edge to refit")
+                         : QStringLiteral("no Allan curves: %1").arg(outcome_.error));
+    emit computed();
+}
+
+void AllanView::fillTable() {
+    table_->setRowCount(static_cast<int>(outcome_.curves.size()));
+    for (int row = 0; row < table_->rowCount(); ++row) {
+        const auto i = static_cast<std::size_t>(row);
+        const NoiseFit& fit = outcome_.fits[i];
+        const auto region = [](const auto& term) {
+            return term ? QStringLiteral("%1 .. %2 (%3 points)")
+                              .arg(term->region.minTauS, 0, 'g', 3)
+                              .arg(term->region.maxTauS, 0, 'g', 3)
+                              .arg(term->region.pointCount)
+                        : QStringLiteral("no region");
+        };
+        const QStringList cells = {
+            QString::fromStdString(outcome_.curves[i].label),
+            figure(fit.arw ? std::optional(fit.arw->arwDegPerSqrtHour) : std::nullopt),
+            figure(fit.rrw ? std::optional(fit.rrw->rrwDegPerHourPerSqrtHour) : std::nullopt),
+            figure(fit.biasInstability
+                       ? std::optional(fit.biasInstability->biasInstabilityDegPerHour)
+                       : std::nullopt),
+            region(fit.arw),
+            region(fit.rrw)};
+        for (int c = 0; c < cells.size(); ++c) {
+            auto* item = new QTableWidgetItem(cells[c]);
+            item->setTextAlignment(c == 0 ? Qt::AlignLeft | Qt::AlignVCenter
+                                          : Qt::AlignRight | Qt::AlignVCenter);
+            table_->setItem(row, c, item);
+        }
+    }
+}
+
+void AllanView::refit(int channel, int term, const TauBounds& bounds) {
+    const auto i = static_cast<std::size_t>(channel);
+    if (i >= outcome_.curves.size()) {
+        return;
+    }
+    NoiseFitOptions options = fitOptions_[i];
+    (term == 0 ? options.arwRegion : options.rrwRegion) = bounds;
+    try {
+        outcome_.fits[i] = fitNoise(outcome_.curves[i].curve, options);
+        fitOptions_[i] = options;
+        plot_->setFit(channel, outcome_.fits[i]);
+        fillTable();
+    } catch (const std::invalid_argument& error) {
+        status_->setText(QStringLiteral("refit: %1").arg(QString::fromUtf8(error.what())));
+    }
+}
+
+void AllanView::apply() {
+    std::vector<double> arw;
+    std::vector<std::optional<double>> rrw;
+    for (int g = 0; g < outcome_.gyroCount; ++g) {
+        const NoiseFit& fit = outcome_.fits.at(static_cast<std::size_t>(g));
+        if (!fit.arw) {
+            status_->setText(
+                QStringLiteral("gyro %1 has no ARW region: drag one on the plot").arg(g + 1));
+            return;
+        }
+        arw.push_back(fit.arw->arwDegPerSqrtHour);
+        rrw.push_back(fit.rrw ? std::optional(fit.rrw->rrwDegPerHourPerSqrtHour) : std::nullopt);
+    }
+    const bool allRrw =
+        std::all_of(rrw.begin(), rrw.end(), [](const auto& v) { return v.has_value(); });
+    status_->setText(allRrw ? QStringLiteral("applied to the array model")
+                            : QStringLiteral("applied; gyros without a +1/2 region keep their RRW "
+                                             "(the record is too short to show the drift)"));
+    emit applyRequested(arw, rrw,
+                        withCorrelation_->isChecked() ? outcome_.correlation : std::nullopt);
+}
+
+} // namespace vgyro::ui

@@ -1,0 +1,73 @@
+#pragma once
+// The Allan tab: the overlapping Allan deviation of every gyro, of their mean and of both
+// fused outputs, with error bars, the fitted ARW/RRW lines and their regions (drag a region's
+// edges to refit), a table of ARW, RRW and bias instability per channel, and "Apply to array
+// model" to feed the fitted noise to the filters. Computed in the background.
+
+#include "analysis/allan.hpp"
+#include "analysis/noise_fit.hpp"
+#include "ui/fusion/fusion_request.hpp"
+
+#include <QFutureWatcher>
+#include <QWidget>
+#include <optional>
+#include <vector>
+
+class QCheckBox;
+class QLabel;
+class QPushButton;
+class QTableWidget;
+
+namespace vgyro::ui {
+
+class AllanPlot;
+
+// What an Allan run gives back: the curves with their fits, or why there are none.
+struct AllanOutcome {
+    std::vector<ChannelAllanCurve> curves;
+    std::vector<NoiseFit> fits;
+    int gyroCount = 0;
+    std::optional<Eigen::MatrixXd> correlation; // ARW correlation of the gyros, if valid
+    QString error;
+};
+
+class AllanView : public QWidget {
+    Q_OBJECT
+public:
+    explicit AllanView(QWidget* parent = nullptr);
+    ~AllanView() override;
+
+    // Computes the curves of the request's recording, fused with its array, options and
+    // q_omega (the last request the window made).
+    void compute(const FusionRequest& request);
+    bool isComputing() const;
+    AllanPlot* plot() const { return plot_; }
+    const AllanOutcome& outcome() const { return outcome_; }
+
+signals:
+    // "Apply to array model": the fitted noise of each gyro in data-sheet units (an RRW is
+    // empty when the curve shows no +1/2 region: keep the model's), and the ARW correlation
+    // when the user asked for it.
+    void applyRequested(const std::vector<double>& arwDegPerSqrtHour,
+                        const std::vector<std::optional<double>>& rrwDegPerHourPerSqrtHour,
+                        const std::optional<Eigen::MatrixXd>& correlation);
+    void computed();
+
+private:
+    void showOutcome();
+    void fillTable();
+    void refit(int channel, int term, const TauBounds& bounds);
+    void apply();
+
+    AllanPlot* plot_;
+    QTableWidget* table_;
+    QLabel* status_;
+    QPushButton* apply_;
+    QCheckBox* withCorrelation_;
+    QFutureWatcher<AllanOutcome>* watcher_;
+    std::optional<FusionRequest> pending_; // asked for while a run was going
+    AllanOutcome outcome_;
+    std::vector<NoiseFitOptions> fitOptions_; // per channel: dragged regions
+};
+
+} // namespace vgyro::ui
