@@ -165,6 +165,19 @@ MainWindow::MainWindow(QWidget* parent)
     });
 }
 
+bool MainWindow::showTab(const QString& name) {
+    const std::pair<QString, QWidget*> tabs[] = {{QStringLiteral("time"), timeView_},
+                                                 {QStringLiteral("bode"), bodePlot_},
+                                                 {QStringLiteral("allan"), allanView_}};
+    for (const auto& [tabName, widget] : tabs) {
+        if (tabName == name) {
+            tabs_->setCurrentWidget(widget);
+            return true;
+        }
+    }
+    return false;
+}
+
 void MainWindow::computeAllan() {
     if (!lastResult_) {
         return;

@@ -61,6 +61,8 @@ public:
     AllanView* allanView() const { return allanView_; }
     // Computes the Allan tab for the current data and parameters (also from the menu).
     void computeAllan();
+    // Shows the tab "time", "bode" or "allan"; false for another name.
+    bool showTab(const QString& name);
     TableModel* statisticsModel() const { return statisticsModel_; }
     // Every plot with a file-name stem ("raw", "fused", "errors", "bode").
     std::vector<std::pair<QString, QwtPlot*>> namedPlots() const;

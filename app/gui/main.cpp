@@ -3,6 +3,7 @@
 //         [--screenshot OUT.png [--size WxH]]
 #include "ui/main_window.hpp"
 #include "ui/panels/filter_panel.hpp"
+#include "ui/views/allan_view.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -72,7 +73,10 @@ int main(int argc, char** argv) {
     const QCommandLineOption size(QStringLiteral("size"),
                                   QStringLiteral("window size for --screenshot"),
                                   QStringLiteral("WxH"), QStringLiteral("1600x1000"));
-    parser.addOptions({simulate, seed, session, qOmega, screenshot, size});
+    const QCommandLineOption tab(QStringLiteral("tab"),
+                                 QStringLiteral("tab to show: time, bode or allan"),
+                                 QStringLiteral("name"), QStringLiteral("time"));
+    parser.addOptions({simulate, seed, session, qOmega, screenshot, size, tab});
     parser.process(app);
 
     vgyro::ui::MainWindow window;
@@ -91,6 +95,11 @@ int main(int argc, char** argv) {
         window.resize(wh.value(0).toInt() > 0 ? wh.value(0).toInt() : 1600,
                       wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 1000);
     }
+    if (!window.showTab(parser.value(tab))) {
+        std::fprintf(stderr, "vgyro: --tab: expected time, bode or allan, got '%s'\n",
+                     qPrintable(parser.value(tab)));
+        return 2;
+    }
     window.show();
     if (parser.isSet(session)) {
         window.openSession(parser.value(session));
@@ -108,6 +117,15 @@ int main(int argc, char** argv) {
     if (hasData && !waitForPicture(window, 120000)) {
         std::fprintf(stderr, "vgyro: --screenshot: no picture (the load failed or timed out)\n");
         return 1;
+    }
+    if (parser.value(tab) == QLatin1String("allan")) {
+        QEventLoop loop;
+        QObject::connect(window.allanView(), &vgyro::ui::AllanView::computed, &loop,
+                         &QEventLoop::quit);
+        QTimer::singleShot(120000, &loop, &QEventLoop::quit);
+        if (window.allanView()->isComputing()) {
+            loop.exec();
+        }
     }
     QApplication::processEvents();
     const QString path = parser.value(screenshot);

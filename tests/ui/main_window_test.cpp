@@ -6,14 +6,18 @@
 #include "io/noise_header.hpp"
 #include "model/units.hpp"
 #include "ui/main_window.hpp"
+#include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/filter_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
+#include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
+#include "ui/views/allan_view.hpp"
 #include "ui/views/table_model.hpp"
 
 #include <QFile>
 #include <QImage>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -239,6 +243,33 @@ private slots:
         QCOMPARE(failures.count(), 1);
         QVERIFY2(failures.front().at(0).toString().contains(QStringLiteral("'source.kind'")),
                  qPrintable(failures.front().at(0).toString()));
+    }
+
+    void theAllanFitFeedsTheArrayModel() {
+        MainWindow window;
+        window.show();
+        window.simulate(QStringLiteral("static"), 5);
+        waitForPicture(window);
+        // Start from a wrong model: the fit must bring the simulator's ARW back.
+        const int n = window.source()->recording->gyroCount();
+        window.arrayPanel()->setNoise(std::vector<double>(static_cast<std::size_t>(n), 1.0),
+                                      std::vector<double>(static_cast<std::size_t>(n), 100.0),
+                                      std::nullopt);
+        waitForPicture(window);
+        QSignalSpy computed(window.allanView(), &AllanView::computed);
+        QVERIFY(window.showTab(QStringLiteral("allan")));
+        QTRY_COMPARE_WITH_TIMEOUT(computed.count(), 1, kTimeoutMs);
+        // Every gyro, their mean and both fused outputs.
+        QCOMPARE(window.allanView()->plot()->channelCount(), n + 3);
+        for (QPushButton* button : window.allanView()->findChildren<QPushButton*>()) {
+            if (button->text().startsWith(QStringLiteral("Apply"))) {
+                button->click();
+            }
+        }
+        const ArrayParameters applied = window.arrayPanel()->parameters();
+        for (const double arw : applied.arwDegPerSqrtHour) {
+            QVERIFY2(std::abs(arw - 6.2) < 0.1 * 6.2, qPrintable(QString::number(arw)));
+        }
     }
 
     void aPresetSimulatesAndShows() {
