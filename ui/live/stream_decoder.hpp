@@ -1,0 +1,67 @@
+#pragma once
+// The byte-to-block stage shared by the serial port and the raw-capture replay: a
+// stream::FrameParser plus the time axis of the samples. Bytes go in as they arrive; the
+// samples they complete wait here until the owner takes them as one LiveBlock.
+
+#include "stream/frame_format.hpp"
+#include "stream/frame_parser.hpp"
+#include "stream/sample_block.hpp"
+#include "ui/live/live_source.hpp"
+
+#include <chrono>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace vgyro::ui {
+
+// Where LiveBlock::timeS comes from, chosen from what the stream offers.
+enum class TimeBase {
+    DeviceTime,  // the frames' own time field [s]
+    SampleIndex, // sample index / nominal fs: a regular axis, dropped samples leave gaps
+    Arrival,     // seconds since the decoder started, spread evenly over each read
+};
+
+class StreamDecoder {
+public:
+    using Clock = std::chrono::steady_clock;
+
+    // DeviceTime when the format has a time field, else SampleIndex when nominalFsHz > 0,
+    // else Arrival (counted from start). Throws stream::FrameFormatError for an invalid
+    // format and std::invalid_argument for a negative or non-finite nominalFsHz.
+    StreamDecoder(const stream::FrameFormat& format, double nominalFsHz, Clock::time_point start);
+
+    TimeBase timeBase() const { return timeBase_; }
+    // One line for file headers, e.g. "sample index / 1000 Hz".
+    std::string timeBaseDescription() const;
+    const stream::FrameFormat& format() const { return parser_.format(); }
+    const stream::FrameParser& parser() const { return parser_; }
+
+    // Parses bytes read at `arrival` (later than the previous call's).
+    void feed(std::span<const std::uint8_t> bytes, Clock::time_point arrival);
+    // End of the stream: a final ASCII line without line break still counts.
+    void finish(Clock::time_point arrival);
+
+    Eigen::Index pendingSampleCount() const { return pending_.sampleCount(); }
+    // The samples decoded since the last call (an empty block when there are none).
+    LiveBlock takeBlock();
+    // What the counters grew by since the last call.
+    LiveCounters takeCountIncrements();
+
+private:
+    void stampNewSamples(Eigen::Index firstNew, Clock::time_point arrival);
+
+    stream::FrameParser parser_;
+    double nominalFsHz_;
+    TimeBase timeBase_;
+    Clock::time_point start_;
+    double previousArrivalS_ = 0.0; // of the previous feed, seconds since start_
+    double lastTimeS_ = 0.0;        // of the newest sample, for the Arrival base
+    Clock::time_point newestArrival_;
+    stream::SampleBlock pending_;
+    std::vector<double> pendingTimeS_;
+    stream::FrameParserStats countedStats_; // the stats at the last takeCountIncrements()
+};
+
+} // namespace vgyro::ui
