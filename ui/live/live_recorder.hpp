@@ -10,6 +10,8 @@
 #include <QFile>
 #include <QString>
 #include <QStringList>
+#include <cstdint>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>

@@ -155,6 +155,7 @@ void SerialPortWorker::handleError(QSerialPort::SerialPortError error) {
     case QSerialPort::TimeoutError:
         return;
     case QSerialPort::ResourceError:
+    case QSerialPort::ReadError: // a tty that hung up reads as end of file
     case QSerialPort::DeviceNotFoundError:
     case QSerialPort::PermissionError:
         deviceLost(describeRunError(settings_.portName, error, port_->errorString()));

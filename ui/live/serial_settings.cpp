@@ -98,7 +98,8 @@ QString describeRunError(const QString& portName, QSerialPort::SerialPortError e
     case QSerialPort::ResourceError:
         return QStringLiteral("device %1 is gone (unplugged?): %2").arg(path, systemText);
     case QSerialPort::ReadError:
-        return QStringLiteral("reading %1 failed: %2").arg(path, systemText);
+        // A hang-up reads as end of file, whose system text ("Success") would confuse.
+        return QStringLiteral("device %1 is gone (reading failed; unplugged?)").arg(path);
     default:
         return QStringLiteral("port %1: %2").arg(path, systemText);
     }

@@ -51,7 +51,7 @@ QString portWithSerialNumber(const QString& serialNumber);
 // group", "port ... does not exist (unplugged?)", ...
 QString describeOpenError(const QString& portName, QSerialPort::SerialPortError error,
                           const QString& systemText);
-// Errors while running: "device ... is gone (unplugged?)", "reading ... failed: ...".
+// Errors while running: "device ... is gone (unplugged?): ...", ...
 QString describeRunError(const QString& portName, QSerialPort::SerialPortError error,
                          const QString& systemText);
 

@@ -1,0 +1,332 @@
+// SerialLiveSource over a real pseudo-terminal pair: every sample arrives in order, an
+// unplug is reported in words, the recording holds exactly what arrived, reconnecting finds
+// the port again, and open errors say what is wrong.
+
+#include "io/csv_reader.hpp"
+#include "stream/frame_encoder.hpp"
+#include "tests/ui/pty_pair.hpp"
+#include "ui/live/serial_live_source.hpp"
+
+#include <QDir>
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <array>
+#include <chrono>
+#include <thread>
+#include <vector>
+
+using vgyro::ui::LiveBlock;
+using vgyro::ui::LiveSource;
+using vgyro::ui::SerialLiveSource;
+using vgyro::ui::SerialSettings;
+using State = vgyro::ui::LiveSource::State;
+
+namespace {
+
+constexpr int kGyros = 4;
+constexpr double kScaleDps = 0.01;
+constexpr double kFsHz = 1000.0;
+
+// The rate of gyro i in sample k: whole multiples of the scale, so the int16 frames carry
+// them exactly.
+double expectedRateDps(std::uint64_t k, int i) {
+    const auto count =
+        static_cast<long long>((k * 37U + static_cast<std::uint64_t>(i) * 101U) % 4001U) - 2000;
+    return static_cast<double>(count) * kScaleDps;
+}
+
+std::vector<std::uint8_t> encodeFrames(const vgyro::stream::FrameFormat& format,
+                                       std::uint64_t first, std::uint64_t count) {
+    const vgyro::stream::FrameEncoder encoder(format);
+    std::vector<std::uint8_t> bytes;
+    std::array<double, kGyros> rates{};
+    for (std::uint64_t k = first; k < first + count; ++k) {
+        for (int i = 0; i < kGyros; ++i) {
+            rates[static_cast<std::size_t>(i)] = expectedRateDps(k, i);
+        }
+        vgyro::stream::StreamSample sample;
+        sample.ratesDps = rates;
+        sample.counter = k;
+        sample.timeS = static_cast<double>(k) / kFsHz;
+        encoder.append(sample, bytes);
+    }
+    return bytes;
+}
+
+// Writes bytes in uneven pieces (1..173 bytes) with short pauses, as a UART would deliver
+// them, so frames are split across reads at many different boundaries.
+void writeInPieces(const vgyro::test::PtyPair& pty, const std::vector<std::uint8_t>& bytes) {
+    std::size_t offset = 0;
+    std::size_t piece = 1;
+    int pieces = 0;
+    while (offset < bytes.size()) {
+        const std::size_t size = std::min(piece, bytes.size() - offset);
+        if (!pty.write(std::span(bytes).subspan(offset, size))) {
+            return;
+        }
+        offset += size;
+        piece = piece * 7 % 173 + 1;
+        if (++pieces % 16 == 0) {
+            std::this_thread::sleep_for(std::chrono::microseconds(300));
+        }
+    }
+}
+
+// Takes blocks until `count` samples have arrived or the timeout passes.
+std::vector<LiveBlock> collect(LiveSource& source, std::uint64_t count,
+                               std::chrono::seconds timeout = std::chrono::seconds(30)) {
+    std::vector<LiveBlock> blocks;
+    std::uint64_t received = 0;
+    const auto deadline = std::chrono::steady_clock::now() + timeout;
+    while (received < count && std::chrono::steady_clock::now() < deadline) {
+        QCoreApplication::processEvents();
+        for (LiveBlock& block : source.takeBlocks()) {
+            received += static_cast<std::uint64_t>(block.sampleCount());
+            blocks.push_back(std::move(block));
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    return blocks;
+}
+
+SerialSettings settingsFor(const std::string& portPath, const std::string& spec) {
+    SerialSettings settings;
+    settings.portName = QString::fromStdString(portPath);
+    settings.baudRateBd = 115200;
+    settings.frameFormat = vgyro::stream::FrameFormat::parse(spec);
+    settings.nominalFsHz = kFsHz;
+    return settings;
+}
+
+const std::string kBinarySpec =
+    "binary:gyros=4,type=int16,order=le,sync=AA55,counter=16,checksum=crc16,scale=0.01";
+
+// Checks that the blocks hold samples first, first+1, ... in order with the expected rates,
+// and returns how many there were.
+std::uint64_t checkInOrder(const std::vector<LiveBlock>& blocks, std::uint64_t first) {
+    std::uint64_t k = first;
+    for (const LiveBlock& block : blocks) {
+        if (block.gyroCount() != kGyros) {
+            QTest::qFail("wrong gyro count", __FILE__, __LINE__);
+            return 0;
+        }
+        for (Eigen::Index j = 0; j < block.sampleCount(); ++j, ++k) {
+            if (block.sampleIndex[static_cast<std::size_t>(j)] != k ||
+                block.timeS[j] != static_cast<double>(k) / kFsHz) {
+                QTest::qFail(qPrintable(QStringLiteral("sample %1 out of order").arg(k)), __FILE__,
+                             __LINE__);
+                return 0;
+            }
+            for (int i = 0; i < kGyros; ++i) {
+                if (block.ratesDps(i, j) != expectedRateDps(k, i)) {
+                    QTest::qFail(
+                        qPrintable(QStringLiteral("sample %1 gyro %2 wrong").arg(k).arg(i)),
+                        __FILE__, __LINE__);
+                    return 0;
+                }
+            }
+        }
+    }
+    return k - first;
+}
+
+QByteArray readFile(const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+} // namespace
+
+class SerialLiveSourceTest : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void streamsEverySampleInOrderRecordsItAndReportsTheUnplug() {
+        constexpr std::uint64_t kSamples = 6000;
+        vgyro::test::PtyPair pty;
+        QTemporaryDir recordDir;
+        SerialSettings settings = settingsFor(pty.slavePath(), kBinarySpec);
+        settings.recordFolder = recordDir.path();
+        SerialLiveSource source(settings);
+        QSignalSpy states(&source, &LiveSource::stateChanged);
+        source.start();
+        QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
+
+        const std::vector<std::uint8_t> bytes = encodeFrames(settings.frameFormat, 0, kSamples);
+        std::thread writer([&] { writeInPieces(pty, bytes); });
+        const std::vector<LiveBlock> blocks = collect(source, kSamples);
+        writer.join();
+        QCOMPARE(checkInOrder(blocks, 0), kSamples);
+        // Batches, not one block per frame: at most one block per read, and far fewer
+        // than frames.
+        QVERIFY(blocks.size() < kSamples / 10);
+
+        pty.closeMaster();
+        QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Failed, 5000);
+        QVERIFY2(source.stateMessage().contains(QStringLiteral("gone")),
+                 qPrintable(source.stateMessage()));
+        QVERIFY(source.stateMessage().contains(QString::fromStdString(pty.slavePath())));
+
+        const vgyro::ui::LiveCounters counters = source.counters();
+        QCOMPARE(counters.frames, kSamples);
+        QCOMPARE(counters.bytes, static_cast<std::uint64_t>(bytes.size()));
+        QCOMPARE(counters.badFrames, 0U);
+        QCOMPARE(counters.checksumFailures, 0U);
+        QCOMPARE(counters.droppedSamples, 0U);
+
+        // The recording is closed after the unplug: raw bytes exactly as written, and a CSV
+        // of whole lines that reads back as every received sample.
+        const QStringList files = source.recordingFiles();
+        QCOMPARE(files.size(), 2);
+        QVERIFY(files[0].endsWith(QStringLiteral(".bin")));
+        const QByteArray raw = readFile(files[0]);
+        QCOMPARE(raw, QByteArray(reinterpret_cast<const char*>(bytes.data()),
+                                 static_cast<qsizetype>(bytes.size())));
+        const QByteArray csv = readFile(files[1]);
+        QVERIFY(csv.endsWith('\n'));
+        QVERIFY(csv.contains(QByteArray("# frame format: ") +
+                             QByteArray::fromStdString(settings.frameFormat.spec())));
+        QVERIFY(csv.contains("time_s,gyro1_dps,gyro2_dps,gyro3_dps,gyro4_dps\n"));
+        const vgyro::io::CsvReadResult read = vgyro::io::readCsvFile(files[1].toStdString(), {});
+        QCOMPARE(read.recording.sampleCount(), static_cast<Eigen::Index>(kSamples));
+        QCOMPARE(read.recording.gyroCount(), kGyros);
+        QCOMPARE(read.report.fsHz, kFsHz);
+        for (Eigen::Index k = 0; k < read.recording.sampleCount(); ++k) {
+            QCOMPARE(read.recording.timeS[k], static_cast<double>(k) / kFsHz);
+            for (int i = 0; i < kGyros; ++i) {
+                QCOMPARE(read.recording.ratesDps(i, k),
+                         expectedRateDps(static_cast<std::uint64_t>(k), i));
+            }
+        }
+        // Connecting, Running, Failed: nothing more.
+        QCOMPARE(states.size(), 3);
+    }
+
+    void asciiLinesOnArrivalTimeGetStrictlyIncreasingTimes() {
+        constexpr std::uint64_t kSamples = 2000;
+        vgyro::test::PtyPair pty;
+        SerialSettings settings = settingsFor(pty.slavePath(), "ascii:gyros=4,sep=comma");
+        settings.nominalFsHz = 0.0; // no time field, no rate: arrival time
+        SerialLiveSource source(settings);
+        source.start();
+        QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
+        const auto started = std::chrono::steady_clock::now();
+        std::thread writer(
+            [&] { writeInPieces(pty, encodeFrames(settings.frameFormat, 0, kSamples)); });
+        const std::vector<LiveBlock> blocks = collect(source, kSamples);
+        writer.join();
+        const double elapsedS =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        double previousS = 0.0;
+        std::uint64_t k = 0;
+        for (const LiveBlock& block : blocks) {
+            for (Eigen::Index j = 0; j < block.sampleCount(); ++j, ++k) {
+                QVERIFY(block.timeS[j] > previousS);
+                previousS = block.timeS[j];
+                QCOMPARE(block.ratesDps(2, j), expectedRateDps(k, 2));
+            }
+        }
+        QCOMPARE(k, kSamples);
+        // Seconds since connecting: no later than the moment the test took the last block.
+        QVERIFY(previousS <= elapsedS + 5.0);
+    }
+
+    void reconnectsWhenThePortComesBack() {
+        // The port is a symbolic link; re-pointing it to a new pty is the device coming back
+        // under the same name.
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("gyro-board"));
+        auto first = std::make_unique<vgyro::test::PtyPair>();
+        QVERIFY(QFile::link(QString::fromStdString(first->slavePath()), link));
+        SerialSettings settings = settingsFor(link.toStdString(), kBinarySpec);
+        settings.autoReconnect = true;
+        SerialLiveSource source(settings);
+        source.start();
+        QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
+        QVERIFY(first->write(encodeFrames(settings.frameFormat, 0, 100)));
+        QCOMPARE(checkInOrder(collect(source, 100), 0), 100U);
+
+        first->closeMaster();
+        QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Reconnecting, 5000);
+        QVERIFY2(source.stateMessage().contains(QStringLiteral("waiting")),
+                 qPrintable(source.stateMessage()));
+
+        vgyro::test::PtyPair second;
+        QVERIFY(QFile::remove(link));
+        QVERIFY(QFile::link(QString::fromStdString(second.slavePath()), link));
+        QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
+        QVERIFY(source.stateMessage().startsWith(QStringLiteral("reconnected")));
+        // The board was "off" for samples 100..199: the counter says they were dropped.
+        QVERIFY(second.write(encodeFrames(settings.frameFormat, 200, 100)));
+        const std::vector<LiveBlock> after = collect(source, 100);
+        QCOMPARE(checkInOrder(after, 200), 100U);
+        QCOMPARE(source.counters().droppedSamples, 100U);
+        source.stop();
+        QCOMPARE(source.state(), State::Idle);
+    }
+
+    void openErrorsAreInPlainWords() {
+        SerialSettings settings = settingsFor("/dev/vgyro-no-such-port", kBinarySpec);
+        SerialLiveSource missing(settings);
+        missing.start();
+        QTRY_COMPARE_WITH_TIMEOUT(missing.state(), State::Failed, 5000);
+        QVERIFY2(missing.stateMessage().contains(QStringLiteral("does not exist")),
+                 qPrintable(missing.stateMessage()));
+
+        vgyro::test::PtyPair pty;
+        SerialLiveSource holder(settingsFor(pty.slavePath(), kBinarySpec));
+        holder.start();
+        QTRY_COMPARE_WITH_TIMEOUT(holder.state(), State::Running, 5000);
+        SerialLiveSource second(settingsFor(pty.slavePath(), kBinarySpec));
+        second.start();
+        QTRY_COMPARE_WITH_TIMEOUT(second.state(), State::Failed, 5000);
+        QVERIFY2(second.stateMessage().contains(QStringLiteral("busy")),
+                 qPrintable(second.stateMessage()));
+    }
+
+    void noPermissionIsNamed() {
+        if (::geteuid() == 0) {
+            QSKIP("root may open any file");
+        }
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("locked-port"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.close();
+        QVERIFY(file.setPermissions(QFileDevice::Permissions()));
+        SerialLiveSource source(settingsFor(path.toStdString(), kBinarySpec));
+        source.start();
+        QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Failed, 5000);
+        QVERIFY2(source.stateMessage().contains(QStringLiteral("no permission")),
+                 qPrintable(source.stateMessage()));
+    }
+
+    void invalidSettingsAreRejectedAtOnce() {
+        SerialSettings settings = settingsFor("/dev/ttyUSB0", kBinarySpec);
+        settings.portName.clear();
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SerialLiveSource{settings});
+        settings = settingsFor("/dev/ttyUSB0", kBinarySpec);
+        settings.nominalFsHz = -1.0;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SerialLiveSource{settings});
+    }
+
+    void recordingIntoAnUncreatableFolderFailsTheStart() {
+        vgyro::test::PtyPair pty;
+        QTemporaryDir dir;
+        QFile blocker(dir.filePath(QStringLiteral("file")));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        SerialSettings settings = settingsFor(pty.slavePath(), kBinarySpec);
+        settings.recordFolder = dir.filePath(QStringLiteral("file/sub"));
+        SerialLiveSource source(settings);
+        source.start();
+        QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Failed, 5000);
+        QVERIFY2(source.stateMessage().startsWith(QStringLiteral("cannot record")),
+                 qPrintable(source.stateMessage()));
+    }
+};
+
+QTEST_GUILESS_MAIN(SerialLiveSourceTest)
+#include "serial_live_source_test.moc"
