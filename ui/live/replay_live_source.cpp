@@ -14,10 +14,8 @@ ReplaySettings::FileKind kindOf(const ReplaySettings& settings) {
     if (settings.kind != ReplaySettings::FileKind::Auto) {
         return settings.kind;
     }
-    const QString suffix = QFileInfo(settings.filePath).suffix().toLower();
-    const bool recording = suffix == QLatin1String("csv") || suffix == QLatin1String("tsv") ||
-                           suffix == QLatin1String("txt") || suffix == QLatin1String("mat");
-    return recording ? ReplaySettings::FileKind::Recording : ReplaySettings::FileKind::RawCapture;
+    return looksLikeRecordingFile(settings.filePath) ? ReplaySettings::FileKind::Recording
+                                                     : ReplaySettings::FileKind::RawCapture;
 }
 
 ReplaySettings checked(ReplaySettings settings) {
@@ -40,6 +38,12 @@ ReplaySettings checked(ReplaySettings settings) {
 }
 
 } // namespace
+
+bool looksLikeRecordingFile(const QString& path) {
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    return suffix == QLatin1String("csv") || suffix == QLatin1String("tsv") ||
+           suffix == QLatin1String("txt") || suffix == QLatin1String("mat");
+}
 
 ReplayLiveSource::ReplayLiveSource(ReplaySettings settings, QObject* parent)
     : LiveSource(parent)

@@ -32,6 +32,9 @@ struct ReplaySettings {
     bool operator==(const ReplaySettings&) const = default;
 };
 
+// True for the files FileKind::Auto reads as recordings: .csv, .tsv, .txt and .mat.
+bool looksLikeRecordingFile(const QString& path);
+
 class ReplayLiveSource : public LiveSource {
     Q_OBJECT
 

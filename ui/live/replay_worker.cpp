@@ -188,8 +188,8 @@ bool ReplayWorker::release(double timeLimitS, Eigen::Index maxSamples) {
         }
         Eigen::Index end = position_;
         const Eigen::Index endMax =
-            std::min({current_.sampleCount(), position_ + ReplayLiveSource::kMaxBlockSamples,
-                      position_ + (maxSamples - released)});
+            position_ + std::min({current_.sampleCount() - position_,
+                                  ReplayLiveSource::kMaxBlockSamples, maxSamples - released});
         while (end < endMax && current_.timeS[end] <= timeLimitS) {
             ++end;
         }

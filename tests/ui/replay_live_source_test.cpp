@@ -1,0 +1,263 @@
+// ReplayLiveSource: a recording (CSV, .mat) or a raw byte capture replayed through the live
+// pipeline delivers exactly its samples, in order, paced by their time stamps.
+
+#include "io/csv_writer.hpp"
+#include "io/mat_file.hpp"
+#include "stream/frame_encoder.hpp"
+#include "ui/live/replay_live_source.hpp"
+
+#include <QFile>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+using vgyro::ui::LiveBlock;
+using vgyro::ui::LiveSource;
+using vgyro::ui::ReplayLiveSource;
+using vgyro::ui::ReplaySettings;
+using State = vgyro::ui::LiveSource::State;
+
+namespace {
+
+// A recording whose every value is different: rate of gyro i at sample k = i + k / 1000 and
+// a reference of -k / 1000, at fsHz.
+vgyro::Recording makeRecording(int gyros, Eigen::Index samples, double fsHz) {
+    vgyro::Recording recording;
+    recording.fsHz = fsHz;
+    recording.timeS = vgyro::Recording::uniformTimeS(samples, fsHz);
+    recording.ratesDps.resize(gyros, samples);
+    Eigen::VectorXd reference(samples);
+    for (Eigen::Index k = 0; k < samples; ++k) {
+        for (int i = 0; i < gyros; ++i) {
+            recording.ratesDps(i, k) = static_cast<double>(i) + static_cast<double>(k) / 1000.0;
+        }
+        reference[k] = -static_cast<double>(k) / 1000.0;
+    }
+    recording.referenceDps = reference;
+    recording.channelNames = vgyro::Recording::defaultChannelNames(gyros);
+    return recording;
+}
+
+// Takes blocks until the source has finished (or failed) and the queue is empty.
+std::vector<LiveBlock> collectToEnd(LiveSource& source) {
+    std::vector<LiveBlock> blocks;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+        QCoreApplication::processEvents();
+        const bool ended = source.state() == State::Finished || source.state() == State::Failed;
+        for (LiveBlock& block : source.takeBlocks()) {
+            blocks.push_back(std::move(block));
+        }
+        if (ended) {
+            break; // taken after the end: nothing more can come
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return blocks;
+}
+
+// The blocks, joined, must equal the recording sample for sample.
+void compareWithRecording(const std::vector<LiveBlock>& blocks, const vgyro::Recording& expected) {
+    Eigen::Index k = 0;
+    for (const LiveBlock& block : blocks) {
+        QCOMPARE(block.gyroCount(), expected.gyroCount());
+        QCOMPARE(block.referenceDps.has_value(), expected.referenceDps.has_value());
+        for (Eigen::Index j = 0; j < block.sampleCount(); ++j, ++k) {
+            QVERIFY(k < expected.sampleCount());
+            QCOMPARE(block.timeS[j], expected.timeS[k]);
+            QCOMPARE(block.sampleIndex[static_cast<std::size_t>(j)], static_cast<std::uint64_t>(k));
+            for (int i = 0; i < expected.gyroCount(); ++i) {
+                QCOMPARE(block.ratesDps(i, j), expected.ratesDps(i, k));
+            }
+            if (expected.referenceDps) {
+                QCOMPARE((*block.referenceDps)[j], (*expected.referenceDps)[k]);
+            }
+        }
+    }
+    QCOMPARE(k, expected.sampleCount());
+}
+
+} // namespace
+
+class ReplayLiveSourceTest : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void csvRecordingAtFullSpeedDeliversExactlyItsSamples() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("run.csv"));
+        const vgyro::Recording recording = makeRecording(3, 50000, 1000.0);
+        vgyro::io::writeRecordingCsv(path.toStdString(), recording, {});
+        ReplaySettings settings;
+        settings.filePath = path;
+        settings.speed = 0.0;
+        ReplayLiveSource source(settings);
+        QCOMPARE(source.resolvedKind(), ReplaySettings::FileKind::Recording);
+        QSignalSpy ready(&source, &LiveSource::blocksReady);
+        source.start();
+        const std::vector<LiveBlock> blocks = collectToEnd(source);
+        QCOMPARE(source.state(), State::Finished);
+        QVERIFY2(source.stateMessage().contains(QStringLiteral("50000 samples")),
+                 qPrintable(source.stateMessage()));
+        compareWithRecording(blocks, recording);
+        QCOMPARE(source.counters().frames, 50000U);
+        for (const LiveBlock& block : blocks) {
+            QVERIFY(block.sampleCount() <= ReplayLiveSource::kMaxBlockSamples);
+        }
+        // blocksReady is emitted only when the queue becomes non-empty: never more often
+        // than the blocks taken.
+        QVERIFY(ready.size() >= 1);
+        QVERIFY(static_cast<std::size_t>(ready.size()) <= blocks.size());
+    }
+
+    void matRecordingReplaysToo() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("run.mat"));
+        const vgyro::Recording recording = makeRecording(2, 3000, 200.0);
+        vgyro::io::writeMatFile(path.toStdString(), recording);
+        ReplaySettings settings;
+        settings.filePath = path;
+        settings.speed = 0.0;
+        ReplayLiveSource source(settings);
+        source.start();
+        compareWithRecording(collectToEnd(source), recording);
+        QCOMPARE(source.state(), State::Finished);
+    }
+
+    void rawCaptureGoesThroughTheFrameParser() {
+        // Frames of 3 gyros and a reference with a sample counter; the bytes between the
+        // frames hold garbage and one frame has a broken checksum.
+        const auto format = vgyro::stream::FrameFormat::parse(
+            "binary:gyros=3,type=float32,order=be,sync=A55A,counter=8,reference,checksum=sum8");
+        const vgyro::stream::FrameEncoder encoder(format);
+        constexpr double kFsHz = 500.0;
+        const vgyro::Recording expected = makeRecording(3, 1000, kFsHz);
+        std::vector<std::uint8_t> bytes = {0x01, 0x02, 0xA5}; // garbage before the first frame
+        std::vector<double> rates(3);
+        for (Eigen::Index k = 0; k < expected.sampleCount(); ++k) {
+            for (int i = 0; i < 3; ++i) {
+                // float32 frames: the replayed values are the recording's rounded to float.
+                rates[static_cast<std::size_t>(i)] =
+                    static_cast<double>(static_cast<float>(expected.ratesDps(i, k)));
+            }
+            vgyro::stream::StreamSample sample;
+            sample.ratesDps = rates;
+            sample.counter = static_cast<std::uint64_t>(k);
+            sample.referenceDps =
+                static_cast<double>(static_cast<float>((*expected.referenceDps)[k]));
+            encoder.append(sample, bytes);
+        }
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("capture.bin"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
+        file.close();
+
+        ReplaySettings settings;
+        settings.filePath = path;
+        settings.frameFormat = format;
+        settings.nominalFsHz = kFsHz;
+        settings.speed = 0.0;
+        ReplayLiveSource source(settings);
+        QCOMPARE(source.resolvedKind(), ReplaySettings::FileKind::RawCapture);
+        source.start();
+        const std::vector<LiveBlock> blocks = collectToEnd(source);
+        QCOMPARE(source.state(), State::Finished);
+        Eigen::Index k = 0;
+        for (const LiveBlock& block : blocks) {
+            for (Eigen::Index j = 0; j < block.sampleCount(); ++j, ++k) {
+                QCOMPARE(block.timeS[j], static_cast<double>(k) / kFsHz);
+                QCOMPARE(block.ratesDps(1, j),
+                         static_cast<double>(static_cast<float>(expected.ratesDps(1, k))));
+                QCOMPARE((*block.referenceDps)[j],
+                         static_cast<double>(static_cast<float>((*expected.referenceDps)[k])));
+            }
+        }
+        QCOMPARE(k, expected.sampleCount());
+        QCOMPARE(source.counters().bytes, static_cast<std::uint64_t>(bytes.size()));
+        QCOMPARE(source.counters().frames, 1000U);
+    }
+
+    void pacedReplayTakesTheRecordedTimeOverSpeed() {
+        // 1 s of data at 4x: about 0.25 s; at most the first sample is there at once.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("second.csv"));
+        const vgyro::Recording recording = makeRecording(2, 1000, 1000.0);
+        vgyro::io::writeRecordingCsv(path.toStdString(), recording, {});
+        ReplaySettings settings;
+        settings.filePath = path;
+        settings.speed = 4.0;
+        ReplayLiveSource source(settings);
+        const auto started = std::chrono::steady_clock::now();
+        source.start();
+        QTRY_VERIFY_WITH_TIMEOUT(source.state() == State::Running, 5000);
+        const std::vector<LiveBlock> blocks = collectToEnd(source);
+        const double elapsedS =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        compareWithRecording(blocks, recording);
+        // The last sample is at 0.999 s of recorded time: 0.24975 s at 4x.
+        QVERIFY2(elapsedS >= 0.999 / 4.0, qPrintable(QString::number(elapsedS)));
+        QVERIFY2(elapsedS < 2.0, qPrintable(QString::number(elapsedS)));
+        // Released tick by tick, not all at once.
+        QVERIFY(blocks.size() >= 10);
+    }
+
+    void problemsAreReported() {
+        ReplaySettings settings;
+        settings.filePath = QStringLiteral("/nonexistent/run.csv");
+        ReplayLiveSource missing(settings);
+        missing.start();
+        QTRY_COMPARE_WITH_TIMEOUT(missing.state(), State::Failed, 5000);
+        QVERIFY2(missing.stateMessage().contains(QStringLiteral("/nonexistent/run.csv")),
+                 qPrintable(missing.stateMessage()));
+
+        // A bad line names its file, line and column.
+        QTemporaryDir dir;
+        const QString bad = dir.filePath(QStringLiteral("bad.csv"));
+        QFile file(bad);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("time_s,gyro1_dps,gyro2_dps\n0,1,2\n0.001,1,x\n");
+        file.close();
+        settings.filePath = bad;
+        ReplayLiveSource broken(settings);
+        broken.start();
+        QTRY_COMPARE_WITH_TIMEOUT(broken.state(), State::Failed, 5000);
+        QVERIFY2(broken.stateMessage().contains(QStringLiteral("bad.csv:3:3")),
+                 qPrintable(broken.stateMessage()));
+
+        // A raw capture without time field or sample rate has nothing to pace by.
+        ReplaySettings raw;
+        raw.filePath = QStringLiteral("capture.bin");
+        raw.frameFormat = vgyro::stream::FrameFormat::parse("binary:gyros=2,type=int16");
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, ReplayLiveSource{raw});
+        raw.nominalFsHz = 100.0;
+        raw.speed = -1.0;
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, ReplayLiveSource{raw});
+    }
+
+    void stopDuringAReplayEndsIt() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("long.csv"));
+        vgyro::io::writeRecordingCsv(path.toStdString(), makeRecording(2, 20000, 100.0), {});
+        ReplaySettings settings;
+        settings.filePath = path;
+        ReplayLiveSource source(settings); // 200 s at 1x
+        source.start();
+        QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
+        source.stop();
+        QCOMPARE(source.state(), State::Idle);
+        const std::vector<LiveBlock> blocks = source.takeBlocks();
+        Eigen::Index samples = 0;
+        for (const LiveBlock& block : blocks) {
+            samples += block.sampleCount();
+        }
+        QVERIFY(samples < 20000);
+    }
+};
+
+QTEST_GUILESS_MAIN(ReplayLiveSourceTest)
+#include "replay_live_source_test.moc"
