@@ -1,10 +1,18 @@
 find_package(benchmark REQUIRED)
 # Google Benchmark programs; `cmake --build <dir> --target bench` builds and runs them all.
+# vgyro_add_benchmark(<source> [OWN_MAIN] libraries...): OWN_MAIN for a program with its own
+# main() (one that needs a QCoreApplication around the benchmarks).
 add_custom_target(bench)
 function(vgyro_add_benchmark source)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "OWN_MAIN" "" "")
   get_filename_component(name "${source}" NAME_WE)
   add_executable(vgyro_${name} "${source}")
-  target_link_libraries(vgyro_${name} PRIVATE ${ARGN} benchmark::benchmark_main vgyro_build_options)
+  if(arg_OWN_MAIN)
+    set(main benchmark::benchmark)
+  else()
+    set(main benchmark::benchmark_main)
+  endif()
+  target_link_libraries(vgyro_${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} ${main} vgyro_build_options)
   add_custom_command(TARGET bench POST_BUILD COMMAND vgyro_${name} --benchmark_min_time=0.5
                      WORKING_DIRECTORY "${CMAKE_BINARY_DIR}" VERBATIM)
   add_dependencies(bench vgyro_${name})
@@ -13,3 +21,6 @@ vgyro_add_benchmark(csv_bench.cpp vgyro::io)
 vgyro_add_benchmark(filters_bench.cpp vgyro::filters vgyro::sim)
 vgyro_add_benchmark(allan_bench.cpp vgyro::analysis vgyro::sim)
 vgyro_add_benchmark(stream_bench.cpp vgyro::stream)
+if(VGYRO_BUILD_UI)
+  vgyro_add_benchmark(live_bench.cpp OWN_MAIN vgyro::ui util)
+endif()

@@ -163,6 +163,17 @@ private Q_SLOTS:
         // than frames.
         QVERIFY(blocks.size() < kSamples / 10);
 
+        // Still connected, the files on disk already hold every sample in whole lines: they
+        // are flushed at least once a second.
+        const QStringList files = source.recordingFiles();
+        QCOMPARE(files.size(), 2);
+        const auto csvDataLines = [&files] {
+            const QByteArray csv = readFile(files[1]);
+            return csv.endsWith('\n') ? csv.count('\n') - csv.count("\n#") - 2 : -1;
+        };
+        QTRY_COMPARE_WITH_TIMEOUT(csvDataLines(), static_cast<qsizetype>(kSamples), 1000);
+        QCOMPARE(readFile(files[0]).size(), static_cast<qsizetype>(bytes.size()));
+
         pty.closeMaster();
         QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Failed, 5000);
         QVERIFY2(source.stateMessage().contains(QStringLiteral("gone")),
@@ -178,8 +189,7 @@ private Q_SLOTS:
 
         // The recording is closed after the unplug: raw bytes exactly as written, and a CSV
         // of whole lines that reads back as every received sample.
-        const QStringList files = source.recordingFiles();
-        QCOMPARE(files.size(), 2);
+        QCOMPARE(source.recordingFiles(), files);
         QVERIFY(files[0].endsWith(QStringLiteral(".bin")));
         const QByteArray raw = readFile(files[0]);
         QCOMPARE(raw, QByteArray(reinterpret_cast<const char*>(bytes.data()),
