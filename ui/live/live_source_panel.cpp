@@ -238,7 +238,7 @@ void LiveSourcePanel::buildFormatFields(QFormLayout* form) {
         QStringLiteral("Frame format spec. ascii:gyros=N,sep=comma|semicolon|tab|space[,counter]"
                        "[,time][,reference][,scale=deg/s per unit] or binary:gyros=N,"
                        "type=int16|int32|float32,order=le|be,sync=HEX[,counter=8|16|32]"
-                       "[,reference][,checksum=sum8|xor8|crc16][,scale=deg/s per count]"));
+                       "[,reference][,checksum=sum8|xor|crc16][,scale=deg/s per count]"));
     form->addRow(QStringLiteral("Frame format"), formatSpec_);
     formatCheck_ = named(new QLabel, "formatCheck", QStringLiteral("What the spec describes"));
     formatCheck_->setWordWrap(true);
