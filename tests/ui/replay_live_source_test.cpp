@@ -7,7 +7,6 @@
 #include "ui/live/replay_live_source.hpp"
 
 #include <QFile>
-#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <chrono>
@@ -96,7 +95,9 @@ private Q_SLOTS:
         settings.speed = 0.0;
         ReplayLiveSource source(settings);
         QCOMPARE(source.resolvedKind(), ReplaySettings::FileKind::Recording);
-        QSignalSpy ready(&source, &LiveSource::blocksReady);
+        QObject receiver; // signals queued to this thread
+        int ready = 0;
+        QObject::connect(&source, &LiveSource::blocksReady, &receiver, [&ready] { ++ready; });
         source.start();
         const std::vector<LiveBlock> blocks = collectToEnd(source);
         QCOMPARE(source.state(), State::Finished);
@@ -109,8 +110,9 @@ private Q_SLOTS:
         }
         // blocksReady is emitted only when the queue becomes non-empty: never more often
         // than the blocks taken.
-        QVERIFY(ready.size() >= 1);
-        QVERIFY(static_cast<std::size_t>(ready.size()) <= blocks.size());
+        QCoreApplication::processEvents();
+        QVERIFY(ready >= 1);
+        QVERIFY(static_cast<std::size_t>(ready) <= blocks.size());
     }
 
     void matRecordingReplaysToo() {

@@ -9,7 +9,6 @@
 
 #include <QDir>
 #include <QFile>
-#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <array>
@@ -150,7 +149,11 @@ private Q_SLOTS:
         SerialSettings settings = settingsFor(pty.slavePath(), kBinarySpec);
         settings.recordFolder = recordDir.path();
         SerialLiveSource source(settings);
-        QSignalSpy states(&source, &LiveSource::stateChanged);
+        // Received on this thread (queued), so the list is only touched here.
+        QObject receiver;
+        std::vector<State> states;
+        QObject::connect(&source, &LiveSource::stateChanged, &receiver,
+                         [&states](State state, const QString&) { states.push_back(state); });
         source.start();
         QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
 
@@ -211,7 +214,8 @@ private Q_SLOTS:
             }
         }
         // Connecting, Running, Failed: nothing more.
-        QCOMPARE(states.size(), 3);
+        QTRY_COMPARE(states.size(), 3U);
+        QCOMPARE(states, (std::vector<State>{State::Connecting, State::Running, State::Failed}));
     }
 
     void asciiLinesOnArrivalTimeGetStrictlyIncreasingTimes() {

@@ -10,7 +10,8 @@
 //     source->start();
 //     ... at each tick: for (LiveBlock& block : source->takeBlocks()) { ... }
 //     source->stop();
-// Every public function is thread-safe.
+// start() and stop() belong to the thread that owns the source (the GUI thread); every
+// other public function may be called from any thread (e.g. the fusion worker's).
 
 #include <Eigen/Core>
 #include <QObject>
