@@ -26,3 +26,7 @@ target_compile_definitions(vgyro_main_window_test
 vgyro_add_qt_test(plots_gallery_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_plots_gallery_test PRIVATE
   VGYRO_PLOTS_GALLERY_DIR="${CMAKE_CURRENT_BINARY_DIR}/plots-gallery")
+vgyro_add_qt_test(serial_live_source_test.cpp vgyro::ui util)
+vgyro_add_qt_test(replay_live_source_test.cpp vgyro::ui)
+vgyro_add_qt_test(live_source_panel_test.cpp vgyro::ui)
+vgyro_add_qt_test(live_pipeline_test.cpp vgyro::ui)
