@@ -5,7 +5,10 @@
 #include "sim/scenarios.hpp"
 #include "ui/export/plot_export.hpp"
 #include "ui/export/result_export.hpp"
+#include "ui/fusion/fusion_computation.hpp"
 #include "ui/fusion/fusion_worker.hpp"
+#include "ui/fusion/live_fusion.hpp"
+#include "ui/live/live_source_panel.hpp"
 #include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/filter_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
@@ -24,8 +27,10 @@
 #include <QCloseEvent>
 #include <QDir>
 #include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QFutureWatcher>
 #include <QHeaderView>
 #include <QLabel>
@@ -110,7 +115,11 @@ MainWindow::MainWindow(QWidget* parent)
     , statusSource_(new QLabel(QStringLiteral("no data")))
     , statusFrames_(new QLabel)
     , statusRun_(new QLabel)
-    , recentMenu_(nullptr) {
+    , recentMenu_(nullptr)
+    , livePanel_(new LiveSourcePanel)
+    , liveWindow_(new QDoubleSpinBox)
+    , liveTick_(new QTimer(this))
+    , liveStatistics_(new QTimer(this)) {
     setWindowTitle(QStringLiteral("vgyro - virtual gyroscope"));
     bodePlot_->setTitle(QStringLiteral("Frequency response: common rate to fused rate"));
     bodePlot_->setEmptyText(QStringLiteral("no filter yet"));
@@ -135,6 +144,24 @@ MainWindow::MainWindow(QWidget* parent)
     central->setSizes({700, 260});
     statisticsView_->setMinimumHeight(120);
     setCentralWidget(central);
+
+    liveWindow_->setRange(0.1, 3600.0);
+    liveWindow_->setValue(10.0);
+    liveWindow_->setSuffix(QStringLiteral(" s"));
+    liveWindow_->setToolTip(QStringLiteral("the time span the live plots show"));
+    auto* live = new QWidget;
+    auto* liveLayout = new QFormLayout(live);
+    liveLayout->setContentsMargins(0, 0, 0, 0);
+    liveLayout->addRow(livePanel_);
+    liveLayout->addRow(QStringLiteral("plot window"), liveWindow_);
+    sourcePanel_->addSection(QStringLiteral("Live (serial port or replay)"), live);
+    // Up to 30 frames/s for the plots, the statistics about once a second.
+    liveTick_->setInterval(33);
+    liveStatistics_->setInterval(1000);
+    connect(liveTick_, &QTimer::timeout, this, &MainWindow::showLiveTick);
+    connect(liveStatistics_, &QTimer::timeout, this, &MainWindow::showLiveStatistics);
+    connect(livePanel_, &LiveSourcePanel::sourceConnected, this, &MainWindow::startLive);
+    connect(livePanel_, &LiveSourcePanel::sourceDisconnected, this, &MainWindow::stopLive);
 
     createDocks();
     createMenus();
@@ -273,6 +300,12 @@ void MainWindow::createMenus() {
     QMenu* analysis = menuBar()->addMenu(QStringLiteral("&Analysis"));
     analysis->addAction(QStringLiteral("q_omega &sweep..."), QKeySequence(QStringLiteral("Ctrl+W")),
                         this, &MainWindow::showSweepDialog);
+    analysis->addAction(QStringLiteral("Re-filter the live &history with this q_omega"),
+                        QKeySequence(QStringLiteral("Ctrl+Shift+R")), this, [this] {
+                            if (live_) {
+                                live_->refilterHistory();
+                            }
+                        });
 
     QMenu* help = menuBar()->addMenu(QStringLiteral("&Help"));
     help->addAction(QStringLiteral("&About vgyro"), this, [this] {
@@ -385,10 +418,18 @@ void MainWindow::applySource(LoadedSource source, const Session* session) {
 
 void MainWindow::onDataParametersChanged() {
     ++dataRevision_;
+    if (live_) {
+        configureLive();
+        return;
+    }
     requestFusion();
 }
 
 void MainWindow::requestFusion() {
+    if (live_) {
+        live_->setQOmega(filterPanel_->qOmega()); // from the next block
+        return;
+    }
     if (!source_) {
         return;
     }
@@ -480,6 +521,107 @@ void MainWindow::showResult(const FusionResultPtr& result) {
 
 bool MainWindow::isBusy() const {
     return loadProgress_ != nullptr || fusion_->isBusy();
+}
+
+// ---------------------------------------------------------------------------------- live
+
+void MainWindow::startLive(std::shared_ptr<LiveSource> source) {
+    stopLive();
+    live_ = std::make_unique<LiveFusion>(std::move(source));
+    connect(live_.get(), &LiveFusion::shapeKnown, this, &MainWindow::onLiveShape);
+    connect(live_.get(), &LiveFusion::failed, this, [this](const QString& message) {
+        statusRun_->setText(QStringLiteral("live filter: %1").arg(message));
+    });
+    statusSource_->setText(
+        QStringLiteral("live: %1 (waiting for samples)").arg(live_->source()->description()));
+    liveTick_->start();
+    liveStatistics_->start();
+}
+
+void MainWindow::stopLive() {
+    liveTick_->stop();
+    liveStatistics_->stop();
+    if (live_) {
+        showLiveTick(); // the last picture stays
+        live_.reset();
+    }
+}
+
+void MainWindow::onLiveShape(const LiveShape& shape) {
+    arrayPanel_->setArrayShape(shape.gyroCount, shape.fsHz);
+    // No reference column in a stream unless its frames carry one; the panel decides.
+    configureLive();
+}
+
+void MainWindow::configureLive() {
+    if (!live_ || !live_->shape()) {
+        return;
+    }
+    try {
+        live_->configure(arrayPanel_->arrayModel(), arrayPanel_->filterOptions(),
+                         filterPanel_->qOmega());
+        arrayPanel_->showProblem({});
+    } catch (const std::invalid_argument& error) {
+        arrayPanel_->showProblem(QString::fromUtf8(error.what()));
+    }
+}
+
+void MainWindow::showLiveTick() {
+    if (!live_) {
+        return;
+    }
+    FusionResultPtr snapshot = live_->snapshot(liveWindow_->value());
+    const LiveCounters counters = live_->source()->counters();
+    statusFrames_->setText(QStringLiteral("frames %1, bad %2, checksum %3, dropped %4")
+                               .arg(counters.frames)
+                               .arg(counters.badFrames)
+                               .arg(counters.checksumFailures)
+                               .arg(counters.droppedSamples));
+    if (!snapshot) {
+        return;
+    }
+    auto result = std::make_shared<FusionResult>(*snapshot);
+    result->request.qOmega = filterPanel_->qOmega();
+    result->request.options = arrayPanel_->filterOptions();
+    try {
+        result->request.array = std::make_shared<const GyroArrayModel>(arrayPanel_->arrayModel());
+        attachReference(*result,
+                        resolveReference(referencePanel_->choice(), *result->request.recording));
+    } catch (const std::invalid_argument&) {
+        attachReference(*result, ReferenceSignal::none()); // e.g. no reference column in the stream
+    }
+    lastResult_ = result;
+    const Recording& recording = *result->request.recording;
+    statusSource_->setText(QStringLiteral("live: %1, %2 gyros at %3 Hz, %4 samples")
+                               .arg(live_->source()->description())
+                               .arg(recording.gyroCount())
+                               .arg(recording.fsHz, 0, 'g', 6)
+                               .arg(live_->samplesReceived()));
+    timeView_->showLive(result);
+}
+
+void MainWindow::showLiveStatistics() {
+    if (!live_ || !lastResult_ || !lastResult_->request.array) {
+        return;
+    }
+    try {
+        const FusionRequest& request = lastResult_->request;
+        const DirectBandwidth bandwidth =
+            directBandwidth(*request.array, request.qOmega, request.options);
+        auto result = std::make_shared<FusionResult>(*lastResult_);
+        result->report = statisticsOf(*result, bandwidth);
+        statisticsModel_->setTable(
+            statisticsTable(*result, live_->source()->description().toStdString()));
+        statisticsSpanLabel_->setText(
+            QStringLiteral("statistics over the last %1 s of the live stream")
+                .arg(liveWindow_->value()));
+        filterPanel_->showResponse(bandwidth.hz, bandwidth.converged,
+                                   directDcGainTheory(*request.array, request.qOmega),
+                                   request.recording->fsHz);
+    } catch (const std::exception& error) {
+        statusRun_->setText(
+            QStringLiteral("live statistics: %1").arg(QString::fromUtf8(error.what())));
+    }
 }
 
 // ----------------------------------------------------------------------------- sessions
@@ -772,6 +914,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     if (loadProgress_) {
         loadProgress_->cancel = true;
     }
+    stopLive();
     event->accept();
 }
 

@@ -15,6 +15,8 @@
 #include <optional>
 
 class QAction;
+class QDoubleSpinBox;
+class QTimer;
 class QLabel;
 class QMenu;
 class QTabWidget;
@@ -24,6 +26,10 @@ class QwtPlot;
 namespace vgyro::ui {
 
 class AllanView;
+class LiveFusion;
+class LiveSource;
+class LiveSourcePanel;
+struct LiveShape;
 class ArrayModelPanel;
 class BodePlot;
 class FilterPanel;
@@ -53,6 +59,12 @@ public:
     const std::optional<LoadedSource>& source() const { return source_; }
     FusionResultPtr lastResult() const { return lastResult_; }
     bool isBusy() const; // loading or filtering
+    // True while a live source (serial port or replay) feeds the window.
+    bool isLive() const { return live_ != nullptr; }
+    LiveSourcePanel* livePanel() const { return livePanel_; }
+    // Starts live mode on a source (what the live panel's Connect does).
+    void startLive(std::shared_ptr<LiveSource> source);
+    void stopLive();
     FilterPanel* filterPanel() const { return filterPanel_; }
     ArrayModelPanel* arrayPanel() const { return arrayPanel_; }
     ReferencePanel* referencePanel() const { return referencePanel_; }
@@ -106,6 +118,10 @@ private:
     void exportFusedSeries();
     void chooseReportFolder();
     void showSweepDialog();
+    void onLiveShape(const LiveShape& shape);
+    void configureLive();
+    void showLiveTick();
+    void showLiveStatistics();
     void applyNoise(const std::vector<double>& arwDegPerSqrtHour,
                     const std::vector<std::optional<double>>& rrwDegPerHourPerSqrtHour,
                     const std::optional<Eigen::MatrixXd>& correlation);
@@ -126,6 +142,11 @@ private:
     QLabel* statusFrames_;
     QLabel* statusRun_;
     QMenu* recentMenu_;
+    LiveSourcePanel* livePanel_;
+    QDoubleSpinBox* liveWindow_;
+    std::unique_ptr<LiveFusion> live_;
+    QTimer* liveTick_;
+    QTimer* liveStatistics_;
 
     std::optional<LoadedSource> source_;
     std::shared_ptr<LoadProgress> loadProgress_; // of the running load, if any

@@ -33,6 +33,27 @@ ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording&
     return std::get<ReferenceSignal>(choice.kind);
 }
 
+void attachReference(FusionResult& result, const ReferenceSignal& resolved) {
+    const Recording& recording = *result.request.recording;
+    result.resolvedReference = resolved;
+    if (auto reference = referenceValues(resolved, recording)) {
+        result.referenceDps = std::make_shared<const Eigen::VectorXd>(std::move(*reference));
+        result.directErrorDps = errorOf(*result.directDps, *result.referenceDps);
+        result.differencingErrorDps = errorOf(*result.differencingDps, *result.referenceDps);
+        result.gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
+            recording.ratesDps.rowwise() - result.referenceDps->transpose());
+    }
+}
+
+FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& bandwidth) {
+    const FusionRequest& request = result.request;
+    FusionReportBuilder builder(*request.recording, result.resolvedReference,
+                                request.statisticsSpan);
+    builder.addDirect(request.qOmega, *result.directDps, bandwidth);
+    builder.addDifferencing(*result.differencingDps);
+    return builder.finish(*request.array);
+}
+
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded) {
     Eigen::VectorXd estimate(recording.sampleCount());
@@ -125,23 +146,13 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     result->differencingDps = differencingDps_;
     result->directDps = directEstimate(request, superseded);
 
-    result->resolvedReference = resolveReference(request.reference, recording);
-    if (auto reference = referenceValues(result->resolvedReference, recording)) {
-        result->referenceDps = std::make_shared<const Eigen::VectorXd>(std::move(*reference));
-        result->directErrorDps = errorOf(*result->directDps, *result->referenceDps);
-        result->differencingErrorDps = errorOf(*result->differencingDps, *result->referenceDps);
-        result->gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
-            recording.ratesDps.rowwise() - result->referenceDps->transpose());
-    }
+    attachReference(*result, resolveReference(request.reference, recording));
 
     const DirectResponse& current = directResponse(request, request.qOmega);
     result->bandwidth = current.bandwidth;
     result->dcGain = directDcGainTheory(*request.array, request.qOmega);
 
-    FusionReportBuilder builder(recording, result->resolvedReference, request.statisticsSpan);
-    builder.addDirect(request.qOmega, *result->directDps, result->bandwidth);
-    builder.addDifferencing(*result->differencingDps);
-    result->report = builder.finish(*request.array);
+    result->report = statisticsOf(*result, result->bandwidth);
 
     for (int decade = -kNeighbourDecades; decade <= kNeighbourDecades; ++decade) {
         const double q = request.qOmega * std::pow(10.0, decade);

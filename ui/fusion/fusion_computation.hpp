@@ -58,6 +58,13 @@ private:
 // std::invalid_argument as fittedSineReference.
 ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording& recording);
 
+// Fills in result.resolvedReference and, when it has values, the reference and error series
+// of result's recording and estimates. Throws std::invalid_argument as referenceValues.
+void attachReference(FusionResult& result, const ReferenceSignal& resolved);
+
+// The statistics of result's estimates over its request's span, with the bandwidth given.
+FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& bandwidth);
+
 // The filter over the whole recording in blocks, asking superseded between them.
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded);

@@ -26,7 +26,10 @@ SeriesView vectorOver(const Recording& recording, const std::shared_ptr<const Ei
 }
 
 QString channelTitle(const Recording& recording, int gyro) {
-    return QString::fromStdString(recording.channelNames.at(static_cast<std::size_t>(gyro)));
+    const auto index = static_cast<std::size_t>(gyro);
+    return index < recording.channelNames.size()
+               ? QString::fromStdString(recording.channelNames[index])
+               : QStringLiteral("gyro%1").arg(gyro + 1);
 }
 
 } // namespace
@@ -71,10 +74,9 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     connect(comparedGyro_, &QComboBox::currentIndexChanged, this, &TimeSeriesView::showFused);
 }
 
-void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording) {
+void TimeSeriesView::setRecording(std::shared_ptr<const Recording> recording) {
     recording_ = std::move(recording);
-    result_.reset();
-    {
+    if (comparedGyro_->count() != recording_->gyroCount()) {
         const QSignalBlocker block(comparedGyro_);
         comparedGyro_->clear();
         for (int i = 0; i < recording_->gyroCount(); ++i) {
@@ -89,9 +91,20 @@ void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording) {
                           PlotStyle::channelColor(i), 1.0, true});
     }
     raw_->setCurves(std::move(curves));
+}
+
+void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording) {
+    comparedGyro_->clear(); // a new source: its own channel names
+    setRecording(std::move(recording));
+    result_.reset();
     fused_->setCurves({});
     errors_->setCurves({});
     axes_->resetAll();
+}
+
+void TimeSeriesView::showLive(const FusionResultPtr& result) {
+    setRecording(result->request.recording);
+    showResult(result);
 }
 
 void TimeSeriesView::showResult(const FusionResultPtr& result) {

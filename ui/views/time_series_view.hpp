@@ -24,6 +24,9 @@ public:
     // A new source: the raw plot at once, the others cleared until the filters are done.
     void showRecording(std::shared_ptr<const Recording> recording);
     void showResult(const FusionResultPtr& result);
+    // A live snapshot (the last seconds): raw and fused plots from the result's own recording,
+    // the axes following the newest sample unless the user has zoomed.
+    void showLive(const FusionResultPtr& result);
     void resetZoom();
 
     TimePlot* rawPlot() const { return raw_; }
@@ -40,6 +43,7 @@ signals:
     void timeRangeChanged(double t0S, double t1S);
 
 private:
+    void setRecording(std::shared_ptr<const Recording> recording);
     void showFused();
 
     TimePlot* raw_;

@@ -1,0 +1,113 @@
+#pragma once
+// Both fusion models run incrementally on the blocks of a live source (serial port or
+// replay), in their own thread: each arriving block goes through the direct and the
+// differencing filter once. The GUI takes immutable snapshots of the last seconds at its
+// display tick. A q_omega change takes effect from the next block; configure() (a new array
+// model) and refilterHistory() re-run both filters over the buffered history.
+
+#include "filters/differencing_filter.hpp"
+#include "filters/direct_filter.hpp"
+#include "ui/fusion/fusion_request.hpp"
+#include "ui/live/live_source.hpp"
+
+#include <QMutex>
+#include <QObject>
+#include <QThread>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace vgyro::ui {
+
+// What the array looks like once the first samples arrived.
+struct LiveShape {
+    int gyroCount = 0;
+    double fsHz = 0.0; // 1 / median time step of the first samples
+};
+
+// The samples kept, oldest first (up to a cap), with both models' estimates where the
+// filters have run. Guarded by LiveFusion's mutex.
+class LiveHistory {
+public:
+    explicit LiveHistory(Eigen::Index maxSamples);
+    void append(const LiveBlock& block);
+    // Appends the estimates of the samples from index filtered() on.
+    void appendEstimates(const Eigen::VectorXd& directDps, const Eigen::VectorXd& differencingDps);
+    void clearEstimates();
+    Eigen::Index size() const { return static_cast<Eigen::Index>(timeS_.size()); }
+    Eigen::Index filtered() const { return static_cast<Eigen::Index>(directDps_.size()); }
+    int gyroCount() const { return gyroCount_; }
+    bool hasReference() const { return hasReference_; }
+    // Samples first .. first + count - 1 as a recording (N x K rates), for the filters.
+    Recording recording(Eigen::Index first, Eigen::Index count, double fsHz) const;
+    // The last samples within windowS of the newest, with their estimates.
+    FusionResultPtr tail(double windowS, double fsHz) const;
+    std::uint64_t droppedFromFront() const { return dropped_; }
+
+private:
+    void trim();
+
+    Eigen::Index maxSamples_;
+    int gyroCount_ = 0;
+    bool hasReference_ = false;
+    std::vector<double> timeS_;
+    std::vector<double> ratesDps_; // N per sample, sample-major
+    std::vector<double> referenceDps_;
+    std::vector<double> directDps_;
+    std::vector<double> differencingDps_;
+    std::uint64_t dropped_ = 0;
+};
+
+class LiveFusion : public QObject {
+    Q_OBJECT
+public:
+    // An hour at 1 kHz.
+    static constexpr Eigen::Index kMaxHistorySamples = 3'600'000;
+    // Samples needed before the shape (N, fs) is reported.
+    static constexpr Eigen::Index kShapeSamples = 16;
+
+    explicit LiveFusion(std::shared_ptr<LiveSource> source, QObject* parent = nullptr);
+    ~LiveFusion() override;
+
+    // Thread-safe. The model to run: re-filters the whole history with it.
+    void configure(const GyroArrayModel& array, const FilterOptions& options, double qOmega);
+    // Thread-safe. From the next block on.
+    void setQOmega(double qOmega);
+    // Thread-safe. Both filters again over everything buffered, with the current q_omega.
+    void refilterHistory();
+    // Thread-safe: the last windowS seconds, or null before the filters have run.
+    FusionResultPtr snapshot(double windowS) const;
+    std::optional<LiveShape> shape() const;
+    std::uint64_t samplesReceived() const;
+    const std::shared_ptr<LiveSource>& source() const { return source_; }
+
+signals:
+    // Once, when enough samples arrived to know N and fs.
+    void shapeKnown(vgyro::ui::LiveShape shape);
+    void failed(const QString& message);
+
+private:
+    // Worker thread: takes the source's blocks, filters what is new.
+    void pull();
+    void filterPending();
+
+    std::shared_ptr<LiveSource> source_;
+    QThread thread_;
+    QObject* worker_; // lives in thread_, receives the queued calls
+    mutable QMutex mutex_;
+    LiveHistory history_;                         // guarded by mutex_
+    std::optional<LiveShape> shape_;              // guarded by mutex_
+    std::shared_ptr<const GyroArrayModel> array_; // guarded by mutex_
+    FilterOptions options_;                       // guarded by mutex_
+    double qOmega_ = 1e4;                         // guarded by mutex_
+    bool rebuild_ = false;                        // guarded by mutex_
+    std::uint64_t received_ = 0;                  // guarded by mutex_
+    // Worker thread only.
+    std::unique_ptr<DirectFilter> direct_;
+    std::unique_ptr<DifferencingFilter> differencing_;
+    double directQOmega_ = 0.0;
+};
+
+} // namespace vgyro::ui
+
+Q_DECLARE_METATYPE(vgyro::ui::LiveShape)
