@@ -1,10 +1,12 @@
 // allan: noise identification from a static recording (MODEL.md, "Noise identification").
 #include "analysis/allan.hpp"
+#include "analysis/fused_allan.hpp"
 #include "analysis/noise_fit.hpp"
 #include "cli_inputs.hpp"
 #include "commands.hpp"
 #include "io/csv_writer.hpp"
 #include "io/table.hpp"
+#include "model/units.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -28,9 +30,15 @@ std::vector<OptionSpec> allanOptions() {
                   {"arw-region", "T0:T1", "fit the -1/2 line over these taus [s] only"},
                   {"rrw-region", "T0:T1", "fit the +1/2 line over these taus [s] only"},
                   {"curves", "FILE", "write tau_s and every ADEV with its bounds as CSV"},
+                  {"fused", "",
+                   "also the curves of both models' fused outputs (direct at --q, "
+                   "differencing), with --arw/--rrw/--corr or else the noise fitted here"},
+                  {"q", "Q", "q_omega [deg/h] of the direct model for --fused"},
                   {"csv", "", "print the tables as CSV"},
                   {"help", "", "show this help"}},
-                 inputOptionSpecs()});
+                 inputOptionSpecs(),
+                 arrayOptionSpecs(),
+                 filterOptionSpecs()});
 }
 
 std::optional<TauBounds> tauBounds(const Arguments& args, const std::string& option) {
@@ -179,7 +187,7 @@ std::string columnStem(std::string label) {
 }
 
 void writeCurves(const std::string& path, const std::vector<ChannelAllanCurve>& curves,
-                 const std::string& source) {
+                 const std::string& source, const std::vector<std::string>& notes) {
     const auto asVector = [](const std::vector<double>& values) {
         return Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(
             values.data(), static_cast<Eigen::Index>(values.size())));
@@ -199,10 +207,11 @@ void writeCurves(const std::string& path, const std::vector<ChannelAllanCurve>& 
     for (std::size_t i = 0; i < series.size(); ++i) {
         columns.emplace_back(names[i], series[i]);
     }
-    io::writeColumnsCsv(path,
-                        {"vgyro overlapping Allan deviation of " + source,
-                         "bounds: 1-sigma (68.3 %) chi-square, white-FM EDF (NIST SP 1065)"},
-                        columns);
+    std::vector<std::string> header = {
+        "vgyro overlapping Allan deviation of " + source,
+        "bounds: 1-sigma (68.3 %) chi-square, white-FM EDF (NIST SP 1065)"};
+    header.insert(header.end(), notes.begin(), notes.end());
+    io::writeColumnsCsv(path, header, columns);
 }
 
 void writeTable(const io::Table& table, const Arguments& args, std::ostream& out) {
@@ -218,6 +227,37 @@ std::string sourceText(const std::string& path, int channels, Eigen::Index sampl
     text << "source: " << path << " (" << channels << (channels == 1 ? " channel, " : " gyros, ")
          << samples << " samples at " << fsHz << " Hz)";
     return text.str();
+}
+
+// "Identify, then feed the filters": the array model from --arw/--rrw/--corr when given,
+// else the one fitted on the gyros' curves; both models run over the recording and their
+// outputs' curves join the gyros'. Returns what the reader should know about them.
+std::vector<std::string> appendFused(std::vector<ChannelAllanCurve>& curves,
+                                     const std::optional<Recording>& array, const Arguments& args) {
+    if (!array) {
+        throw std::invalid_argument("allan: --fused needs a recording of the whole array, not a "
+                                    "single channel");
+    }
+    const auto q = args.value("q");
+    if (!q) {
+        throw std::invalid_argument("allan: --fused needs --q (q_omega of the direct model)");
+    }
+    const double qOmega = parseNumber(*q, "--q");
+    const bool given = args.has("arw") || args.has("rrw");
+    const GyroArrayModel model = given ? arrayModel(args, array->gyroCount(), array->fsHz, {})
+                                       : identifiedArrayModel(*array, curves, fitOptions(args));
+    appendFusedAllanCurves(curves, *array, model, qOmega, filterOptions(args), curveOptions(args));
+    std::ostringstream note;
+    note << "fused outputs: direct at q_omega = " << qOmega << " deg/h and differencing, noise "
+         << (given ? "from --arw/--rrw/--corr" : "as fitted here (ARW, RRW, ARW correlation)")
+         << ":";
+    for (int g = 0; g < model.gyroCount(); ++g) {
+        note << " gyro " << g + 1 << " ARW "
+             << units::arwToDegPerSqrtHour(model.gyro(g).arwDpsPerSqrtHz) << " deg/sqrt(h), RRW "
+             << units::rrwToDegPerHourPerSqrtHour(model.gyro(g).rrwDpsPerSqrtS)
+             << " deg/h/sqrt(h);";
+    }
+    return {note.str()};
 }
 
 } // namespace
@@ -260,16 +300,23 @@ int allanCommand(const std::vector<std::string>& argv, std::ostream& out) {
         source = sourceText(path, array->gyroCount(), array->sampleCount(), array->fsHz);
     }
 
+    std::vector<std::string> fusedNotes;
+    if (args.has("fused")) {
+        fusedNotes = appendFused(curves, array, args);
+    }
     io::Table fits = fitTable("Noise identification (overlapping Allan deviation): " + path, curves,
                               fitOptions(args));
     fits.addComment(source);
+    for (const std::string& note : fusedNotes) {
+        fits.addComment(note);
+    }
     writeTable(fits, args, out);
     if (array) {
         out << '\n';
         writeTable(correlationTable(*array), args, out);
     }
     if (const auto curvesPath = args.value("curves")) {
-        writeCurves(*curvesPath, curves, path);
+        writeCurves(*curvesPath, curves, path, fusedNotes);
         std::cerr << "vgyro-cli: wrote Allan deviation curves to " << *curvesPath << '\n';
     }
     return 0;

@@ -10,17 +10,15 @@
 
 namespace vgyro {
 
-std::vector<ChannelAllanCurve> fusedAllanCurves(const Recording& recording,
-                                                const GyroArrayModel& array, double qOmega,
-                                                const FilterOptions& options,
-                                                const AllanOptions& allanOptions) {
+void appendFusedAllanCurves(std::vector<ChannelAllanCurve>& curves, const Recording& recording,
+                            const GyroArrayModel& array, double qOmega,
+                            const FilterOptions& options, const AllanOptions& allanOptions) {
     if (array.gyroCount() != recording.gyroCount() || array.fsHz() != recording.fsHz) {
         throw std::invalid_argument(
             "fused Allan deviation: the array model (" + std::to_string(array.gyroCount()) +
             " gyros) does not match the recording (" + std::to_string(recording.gyroCount()) +
             " gyros) or its sample rate differs");
     }
-    std::vector<ChannelAllanCurve> curves = recordingAllanCurves(recording, allanOptions);
     DirectFilter direct(array, qOmega, options);
     curves.push_back(
         {std::string(kDirectFusedLabel),
@@ -29,6 +27,14 @@ std::vector<ChannelAllanCurve> fusedAllanCurves(const Recording& recording,
     curves.push_back({std::string(kDifferencingFusedLabel),
                       overlappingAllanDeviation(runFilter(differencing, recording), recording.fsHz,
                                                 allanOptions)});
+}
+
+std::vector<ChannelAllanCurve> fusedAllanCurves(const Recording& recording,
+                                                const GyroArrayModel& array, double qOmega,
+                                                const FilterOptions& options,
+                                                const AllanOptions& allanOptions) {
+    std::vector<ChannelAllanCurve> curves = recordingAllanCurves(recording, allanOptions);
+    appendFusedAllanCurves(curves, recording, array, qOmega, options, allanOptions);
     return curves;
 }
 

@@ -16,11 +16,16 @@ namespace vgyro {
 inline constexpr std::string_view kDirectFusedLabel = "direct";
 inline constexpr std::string_view kDifferencingFusedLabel = "differencing";
 
-// recordingAllanCurves (every gyro, then kMeanOfGyrosLabel), then the direct model's output
-// at qOmega [deg/h] (kDirectFusedLabel) and the differencing model's (kDifferencingFusedLabel),
-// both filters run over the whole recording with the given array model and options. Throws
-// std::invalid_argument when the array does not match the recording and as
-// recordingAllanCurves.
+// Appends to curves (the recording's own, from recordingAllanCurves) the curves of the
+// direct model's output at qOmega [deg/h] (kDirectFusedLabel) and of the differencing
+// model's (kDifferencingFusedLabel), both filters run over the whole recording with the
+// given array model and options. Throws std::invalid_argument when the array does not match
+// the recording and as overlappingAllanDeviation.
+void appendFusedAllanCurves(std::vector<ChannelAllanCurve>& curves, const Recording& recording,
+                            const GyroArrayModel& array, double qOmega,
+                            const FilterOptions& options, const AllanOptions& allanOptions = {});
+
+// recordingAllanCurves (every gyro, then kMeanOfGyrosLabel), then appendFusedAllanCurves.
 std::vector<ChannelAllanCurve> fusedAllanCurves(const Recording& recording,
                                                 const GyroArrayModel& array, double qOmega,
                                                 const FilterOptions& options,

@@ -67,6 +67,18 @@ vgyro_cli_error_test(mat_bad_variable "sim.mat: variable 'gyros' not found \\(va
 set_tests_properties(cli.fuse_mat cli.convert_mat_to_csv cli.mat_bad_variable
                      cli.mat_bad_variable.exit_code PROPERTIES FIXTURES_REQUIRED sim_mat)
 
+# allan --fused: a static array whose RRW shows within the record; the noise fitted from
+# it feeds both filters, whose output curves join the table and the --curves file.
+vgyro_cli_test(simulate_static_array "wrote static3.csv: 3 gyros, 200000 samples at 10 Hz"
+               simulate --gyros 3 --fs 10 --duration 20000 --input constant:0 --arw 2
+               --rrw 400,800,1200 --seed 4 -o static3.csv)
+set_tests_properties(cli.simulate_static_array PROPERTIES FIXTURES_SETUP static3_csv)
+vgyro_cli_test(allan_fused "fused outputs: direct at q_omega = 1000 deg/h.*as fitted here.*\ndirect +[0-9.]+ +[0-9.]+.*\ndifferencing +[0-9.]+"
+               allan static3.csv --fused --q 1e3 --curves fused_adev.csv)
+vgyro_cli_error_test(allan_fused_needs_q "--fused needs --q" allan static3.csv --fused)
+set_tests_properties(cli.allan_fused cli.allan_fused_needs_q cli.allan_fused_needs_q.exit_code
+                     PROPERTIES FIXTURES_REQUIRED static3_csv)
+
 # The paper's Table 2: from a zero start without initial uncertainty, q_omega = 10 keeps
 # only the DC gain sigma_omega^2 / (sigma_omega^2 + sigma_b^2 / N) = 6/7 of 25 deg/s.
 vgyro_cli_test(paper_table2_attenuation "\ndirect +10 +21\\.[34]"
