@@ -44,7 +44,7 @@ vgyro_cli_error_test(bad_field "bad_field.csv:3:3: expected a number, found 'abc
 vgyro_cli_error_test(short_row "short_row.csv:3:.*expected 4 fields" fuse short_row.csv --arw 1 --rrw 1)
 vgyro_cli_error_test(one_gyro "at least 2 gyro" fuse one_gyro.csv --arw 1 --rrw 1)
 vgyro_cli_error_test(no_time_no_fs "sample rate" fuse no_time.csv --arw 1 --rrw 1)
-vgyro_cli_error_test(unknown_column "unknown column 'gyro9'" fuse sim.csv --gyro-cols gyro1_dps,gyro9)
+vgyro_cli_error_test(unknown_column "unknown column 'gyro9'" fuse sim.csv --gyro-columns gyro1_dps,gyro9)
 vgyro_cli_error_test(wrong_channel_count "give one value or 6" fuse sim.csv --arw 1,2)
 vgyro_cli_error_test(fs_not_positive "fs must be > 0|sample rate" fuse no_time.csv --fs -5 --arw 1 --rrw 1)
 vgyro_cli_error_test(q_not_positive "q_omega must be > 0" fuse sim.csv --q 0)
@@ -81,3 +81,84 @@ vgyro_cli_test(simulate_profile "wrote profiled.csv: 2 gyros, 300 samples at 100
                --rrw 10 -o profiled.csv)
 vgyro_cli_error_test(bad_profile "bad_profile.csv:3: rate: expected a number, got 'abc'"
                      simulate --input profile:bad_profile.csv --arw 1 --rrw 1 -o x.csv)
+
+# Every CSV reading option from the command line. raw.txt: semicolons, no header, '%'
+# comments, ADC counts and a bad line. Line 3 (t = 0.01 s) has gyros 4 and 2 = 310 and 110
+# counts: 310 * 0.5 + 1 = 156 and 110 * 0.5 - 1 = 54 deg/s, reference 7 (column 5); line 2:
+# 300 * 0.5 + 1 = 151 and 100 * 0.5 - 1 = 49.
+file(WRITE "${work}/raw.txt"
+     "% logger v2\n0;100;200;300;7\n0.01;110;190;310;7\n0.02;x;200;300;7\n0.04;100;210;290;7\n0.05;100;200;300;7\n")
+set(raw_options --delimiter semicolon --header no --comment % --time-column 1
+    --reference-column 5 --gyro-columns 4,2 --scale 0.5 --offset 1,-1 --skip-bad-lines)
+vgyro_cli_test(csv_options_reach_the_reader "wrote raw_out.csv: 2 gyros, 4 samples at 100 Hz"
+               convert raw.txt raw_out.csv ${raw_options})
+vgyro_cli_test(skip_bad_lines_reports "raw.txt: 1 bad lines skipped \\(first: 4\\)\nvgyro-cli: raw.txt: time stamps: 1 gaps \\(steps > 1.5 sample periods\\), 0 steps not increasing, max jitter [0-9.e-]+ s"
+               convert raw.txt raw_skipped.csv ${raw_options})
+set_tests_properties(cli.csv_options_reach_the_reader PROPERTIES FIXTURES_SETUP raw_out)
+add_test(NAME cli.csv_options_values COMMAND ${CMAKE_COMMAND} -E cat raw_out.csv WORKING_DIRECTORY "${work}")
+set_tests_properties(cli.csv_options_values PROPERTIES FIXTURES_REQUIRED raw_out
+                     PASS_REGULAR_EXPRESSION "time_s,gyro1_dps,gyro2_dps,reference_dps\n0,151,49,7\n0.01,156,54,7\n0.04,146,49,7\n")
+vgyro_cli_error_test(bad_delimiter "--delimiter: expected comma, semicolon, tab or whitespace, got 'pipe'"
+                     convert raw.txt x.csv --delimiter pipe)
+vgyro_cli_error_test(bad_header_value "--header: expected yes or no, got 'maybe'"
+                     convert raw.txt x.csv --header maybe)
+vgyro_cli_error_test(column_zero "--time-column: column numbers count from 1"
+                     convert raw.txt x.csv --time-column 0)
+vgyro_cli_error_test(scale_wrong_count "raw.txt: 3 scale values given for 4 gyro channels"
+                     convert raw.txt x.csv --comment % --time-column 1 --skip-bad-lines --scale 1,2,3)
+vgyro_cli_error_test(header_forced_off "sim.csv:6:1: expected a number, found 'time_s'"
+                     convert sim.csv x.csv --header no)
+# Without the reference and the time column, both are gyros: 8 channels at the given fs.
+vgyro_cli_test(no_time_no_reference "# source: sim.csv \\(8 gyros, 12000 samples at 200 Hz\\)"
+               fuse sim.csv --time-column none --reference-column none --fs 200 --arw 6 --rrw 100 --q 1e4)
+vgyro_cli_test(sweep_gyro_columns "# source: sim.csv \\(2 gyros.*\ngyro3 .*\ngyro1 "
+               sweep sim.csv --gyro-columns 4,2 --arw 6 --rrw 100 --q 1e4)
+vgyro_cli_error_test(csv_option_for_mat "--delimiter applies to CSV files only"
+                     fuse sim.mat --delimiter tab --arw 6 --rrw 100)
+vgyro_cli_error_test(mat_option_for_csv "--mat-var applies to .mat files only"
+                     fuse sim.csv --mat-var vgyro)
+set_tests_properties(cli.header_forced_off cli.header_forced_off.exit_code cli.no_time_no_reference
+                     cli.sweep_gyro_columns cli.mat_option_for_csv cli.mat_option_for_csv.exit_code
+                     PROPERTIES FIXTURES_REQUIRED sim_csv)
+set_tests_properties(cli.csv_option_for_mat cli.csv_option_for_mat.exit_code PROPERTIES
+                     FIXTURES_REQUIRED sim_mat)
+# The simulated array board: unpaced captures to files, checked frame by frame.
+set(check_capture "${CMAKE_CURRENT_SOURCE_DIR}/check_stream_capture.cmake")
+set(binary_format "binary:gyros=6,type=int16,order=be,sync=AA55,counter=16,checksum=crc16,scale=0.01")
+vgyro_cli_test(stream_ascii_file
+               "streamed 400 samples \\(2 s at 200 Hz\\), [0-9]+ bytes as ascii:gyros=6,sep=comma,counter,time,reference,scale=1 to stream.txt"
+               stream table5-turntable-swing --speed max --duration 2 -o stream.txt)
+# 6 gyros + counter + time + reference per line
+add_test(NAME cli.stream_ascii_file_check COMMAND ${CMAKE_COMMAND} -DFILE=${work}/stream.txt
+         -DLINES=400 -DFIELDS=9 -P ${check_capture})
+vgyro_cli_test(stream_binary_file "streamed 300 samples \\(3 s at 100 Hz\\), 5400 bytes"
+               stream static --speed max --duration 3 --format ${binary_format} -o stream.bin)
+# sync 2 + counter 2 + 6 x int16 + CRC 2 = 18 bytes per frame
+add_test(NAME cli.stream_binary_file_check COMMAND ${CMAKE_COMMAND} -DFILE=${work}/stream.bin
+         -DFRAME_BYTES=18 -DFRAMES=300 -DSYNC=AA55 -P ${check_capture})
+set_tests_properties(cli.stream_ascii_file PROPERTIES FIXTURES_SETUP stream_txt)
+set_tests_properties(cli.stream_ascii_file_check PROPERTIES FIXTURES_REQUIRED stream_txt)
+set_tests_properties(cli.stream_binary_file PROPERTIES FIXTURES_SETUP stream_bin)
+set_tests_properties(cli.stream_binary_file_check PROPERTIES FIXTURES_REQUIRED stream_bin)
+# Paced at 20 x real time: 1 s of a 100 Hz array to standard output, summary on stderr.
+vgyro_cli_test(stream_paced_stdout "\n99,0.99,[^\n]*\nstreamed 100 samples"
+               stream --gyros 3 --fs 100 --input sine:10,1 --arw 1 --rrw 10 --duration 1 --speed 20)
+# An endless stream into a reader that stops after 1000 bytes ends cleanly with a message.
+add_test(NAME cli.stream_reader_closes
+         COMMAND sh -c "'$<TARGET_FILE:vgyro-cli>' stream static --speed max | head -c 1000 >/dev/null")
+set_tests_properties(cli.stream_reader_closes PROPERTIES TIMEOUT 30
+                     PASS_REGULAR_EXPRESSION "the reader closed standard output after [0-9]+ samples")
+vgyro_cli_error_test(stream_bad_format
+                     "frame format 'binary:gyros=6,type=int8': key 'type': 'int8' is not a sample type; expected int16, int32 or float32"
+                     stream static --duration 1 --format binary:gyros=6,type=int8 -o x.bin)
+vgyro_cli_error_test(stream_gyro_mismatch "--format has gyros=4 but the simulated array has 6 gyros"
+                     stream static --duration 1 --format ascii:gyros=4 -o x.txt)
+vgyro_cli_error_test(stream_bad_speed "--speed: expected a positive number or max, got '0'"
+                     stream static --duration 1 --speed 0 -o x.txt)
+# The swing reaches 62.8 deg/s: int16 counts of 0.001 deg/s reach only 32.767 deg/s.
+vgyro_cli_error_test(stream_value_does_not_fit "does not fit 16-bit counts at 0.001 deg/s per count"
+                     stream table5-turntable-swing --speed max --duration 1 -o x.bin
+                     --format binary:gyros=6,type=int16,scale=0.001)
+vgyro_cli_error_test(stream_unwritable "no-such-dir/x.txt" stream static --duration 1 -o no-such-dir/x.txt)
+vgyro_cli_error_test(stream_bad_baud "--baud: 12345 is not a standard rate"
+                     stream static --duration 1 --baud 12345)
