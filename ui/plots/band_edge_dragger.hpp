@@ -27,7 +27,6 @@ public:
     explicit BandEdgeDragger(QwtPlot& plot);
 
     void setBands(std::vector<QwtPlotZoneItem*> bands);
-    bool isDragging() const { return dragged_ != nullptr; }
 
 Q_SIGNALS:
     // A drag ended; `interval` is the band's new x interval (already shown).

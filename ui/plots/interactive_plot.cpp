@@ -30,7 +30,6 @@ namespace {
 constexpr double wheelZoomPerNotch = 0.8;
 constexpr double wheelUnitsPerNotch = 120.0;
 constexpr int readoutBackgroundAlpha = 225;
-constexpr int legendRightMarginPx = 12;
 
 } // namespace
 
@@ -64,8 +63,6 @@ InteractivePlot::InteractivePlot(QWidget* parent)
 
     legend_ = new QwtLegend();
     legend_->setDefaultItemMode(QwtLegendData::Checkable);
-    // Room after the longest entry: exports place the legend flush with the page's edge.
-    legend_->setContentsMargins(2, 0, legendRightMarginPx, 0);
     insertLegend(legend_, QwtPlot::RightLegend); // the plot owns the legend
     connect(legend_, &QwtLegend::checked, this,
             [this](const QVariant& itemInfo, bool on, int) { onLegendChecked(itemInfo, on); });
@@ -106,15 +103,6 @@ QString InteractivePlot::emptyText() const {
 
 bool InteractivePlot::isShowingEmptyText() const {
     return emptyLabel_->isVisible();
-}
-
-std::vector<QwtPlotItem*> InteractivePlot::entryItems() const {
-    std::vector<QwtPlotItem*> items;
-    items.reserve(entries_.size());
-    for (const Entry& entry : entries_) {
-        items.push_back(entry.main);
-    }
-    return items;
 }
 
 void InteractivePlot::resetZoom() {

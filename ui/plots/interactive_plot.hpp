@@ -41,9 +41,6 @@ public:
     // data then keep the view instead of rescaling to the data.
     bool isZoomed() const { return zoomed_; }
 
-    // Legend entries (their main items) in the order they were added.
-    std::vector<QwtPlotItem*> entryItems() const;
-
 public Q_SLOTS:
     // Rescales every axis to the data of the visible items and forgets the zoom steps.
     void resetZoom();

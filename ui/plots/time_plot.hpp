@@ -59,8 +59,6 @@ public:
     QString readoutText(const QPointF& position) const override;
     QString readoutAtTime(double timeS) const;
 
-    QString yUnit() const { return yUnit_; }
-
 public Q_SLOTS:
     // Shows t0S..t1S (t0S < t1S) without emitting timeRangeChanged.
     void setTimeRange(double t0S, double t1S);
