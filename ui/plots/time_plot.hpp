@@ -2,9 +2,10 @@
 // One time plot (x: "time [s]"): raw channels, fused rates or errors, drawn from SeriesViews
 // over the published results. Long curves are decimated per pixel column by Qwt
 // (FilterPointsAggressive keeps the first, lowest, highest and last point of each column),
-// so no sample's extreme is lost. The curves' visibility survives setCurves for curves
-// whose title stays the same, so a re-filter does not re-show what the user hid. Only the
-// samples in the visible time range are mapped (the x values must ascend).
+// so no sample's extreme is lost; vector exports (SVG, PDF) are not decimated. The curves'
+// visibility survives setCurves for curves whose title stays the same, so a re-filter does not
+// re-show what the user hid. Only the samples in the visible time range are mapped (the x values
+// must ascend).
 
 #include "ui/plots/interactive_plot.hpp"
 #include "ui/plots/series_view.hpp"
