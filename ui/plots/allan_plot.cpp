@@ -158,6 +158,12 @@ AllanPlot::AllanPlot(QWidget* parent)
     setHasData(false);
 }
 
+AllanPlot::~AllanPlot() {
+    // The canvas outlives this part of the object and still gets events (see InteractivePlot).
+    canvas()->removeEventFilter(dragger_);
+    canvas()->removeEventFilter(this);
+}
+
 void AllanPlot::setChannels(std::vector<AllanChannel> channels) {
     for (const AllanChannel& channel : channels) {
         checkChannel(channel);

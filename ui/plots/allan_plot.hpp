@@ -37,6 +37,7 @@ class AllanPlot : public InteractivePlot {
 
 public:
     explicit AllanPlot(QWidget* parent = nullptr);
+    ~AllanPlot() override;
 
     // Replaces the channels. Throws std::invalid_argument naming the channel and point when
     // the curve's vectors differ in length or a tau, ADEV or bound is not > 0 and finite (a

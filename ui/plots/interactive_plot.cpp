@@ -85,7 +85,11 @@ InteractivePlot::InteractivePlot(QWidget* parent)
     canvas()->installEventFilter(this);
 }
 
-InteractivePlot::~InteractivePlot() = default;
+InteractivePlot::~InteractivePlot() {
+    // The canvas outlives this part of the object (QWidget deletes it later) and still gets
+    // events; they must not reach a half-destroyed plot.
+    canvas()->removeEventFilter(this);
+}
 
 void InteractivePlot::setEmptyText(const QString& text) {
     QwtText label(text);
