@@ -2,6 +2,7 @@
 
 #include "io/csv_reader.hpp"
 #include "io/mat_file.hpp"
+#include "io/noise_header.hpp"
 #include "io/text_format.hpp"
 #include "model/units.hpp"
 
@@ -21,38 +22,6 @@
 namespace vgyro::cli {
 
 namespace {
-
-constexpr const char* kArwKey = "arw_deg_per_sqrt_h";
-constexpr const char* kRrwKey = "rrw_deg_per_h_per_sqrt_h";
-constexpr const char* kCorrelationKey = "arw_correlation";
-
-HeaderParameters readHeaderParameters(const std::string& path) {
-    HeaderParameters header;
-    std::ifstream in(path);
-    std::string line;
-    while (std::getline(in, line) && line.rfind('#', 0) == 0) {
-        const auto eq = line.find('=');
-        if (eq == std::string::npos) {
-            continue;
-        }
-        std::string key = line.substr(1, eq - 1);
-        key.erase(0, key.find_first_not_of(' '));
-        key.erase(key.find_last_not_of(' ') + 1);
-        header[key] = line.substr(eq + 1);
-    }
-    return header;
-}
-
-// Shortest text that reads back to the same double.
-std::string joinNumbers(const std::vector<double>& values) {
-    std::string text;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-        char buffer[32];
-        const auto result = std::to_chars(buffer, buffer + sizeof buffer, values[i]);
-        text += (i ? "," : "") + std::string(buffer, result.ptr);
-    }
-    return text;
-}
 
 std::vector<double> perGyro(const std::vector<double>& values, int gyroCount,
                             const std::string& what) {
@@ -246,7 +215,7 @@ LoadedRecording loadCsv(const std::string& path, const Arguments& args) {
             throw;
         }
     }();
-    LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}, {}};
+    LoadedRecording loaded{std::move(result.recording), io::readHeaderParameters(path), {}, {}};
     if (args.has("skip-bad-lines")) {
         addSkipNotes(result.report, loaded.notes);
     } else {
@@ -294,25 +263,7 @@ bool hasMatExtension(const std::string& path) {
 }
 
 std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array) {
-    std::vector<double> arw;
-    std::vector<double> rrw;
-    for (const GyroNoise& g : array.gyros()) {
-        arw.push_back(units::arwToDegPerSqrtHour(g.arwDpsPerSqrtHz));
-        rrw.push_back(units::rrwToDegPerHourPerSqrtHour(g.rrwDpsPerSqrtS));
-    }
-    std::vector<std::string> lines = {std::string(kArwKey) + "=" + joinNumbers(arw),
-                                      std::string(kRrwKey) + "=" + joinNumbers(rrw)};
-    if (array.hasCorrelation()) {
-        const Eigen::MatrixXd c = array.arwCorrelation();
-        std::vector<double> upper;
-        for (Eigen::Index i = 0; i < c.rows(); ++i) {
-            for (Eigen::Index j = i + 1; j < c.cols(); ++j) {
-                upper.push_back(c(i, j));
-            }
-        }
-        lines.push_back(std::string(kCorrelationKey) + "=" + joinNumbers(upper));
-    }
-    return lines;
+    return io::noiseHeaderLines(array);
 }
 
 std::vector<OptionSpec> inputOptionSpecs() {
@@ -391,9 +342,9 @@ GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,
                                     " (the file's header has no " + key + ")");
     };
     const std::vector<double> arw =
-        perGyro(parseNumberList(source("arw", kArwKey), "--arw"), gyroCount, "--arw");
+        perGyro(parseNumberList(source("arw", io::kArwHeaderKey), "--arw"), gyroCount, "--arw");
     const std::vector<double> rrw =
-        perGyro(parseNumberList(source("rrw", kRrwKey), "--rrw"), gyroCount, "--rrw");
+        perGyro(parseNumberList(source("rrw", io::kRrwHeaderKey), "--rrw"), gyroCount, "--rrw");
     std::vector<GyroNoise> gyros;
     for (int i = 0; i < gyroCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -409,21 +360,9 @@ GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,
         const double r = parseNumber(*rho, "--corr");
         correlation = Eigen::MatrixXd::Constant(gyroCount, gyroCount, r);
         correlation->diagonal().setOnes();
-    } else if (const auto it = header.find(kCorrelationKey); it != header.end()) {
-        const std::vector<double> upper = parseNumberList(it->second, kCorrelationKey);
-        const auto expected = static_cast<std::size_t>(gyroCount * (gyroCount - 1) / 2);
-        if (upper.size() != expected) {
-            throw std::invalid_argument(std::string(kCorrelationKey) + " in the header has " +
-                                        std::to_string(upper.size()) + " values, expected " +
-                                        std::to_string(expected));
-        }
-        correlation = Eigen::MatrixXd::Identity(gyroCount, gyroCount);
-        std::size_t k = 0;
-        for (int i = 0; i < gyroCount; ++i) {
-            for (int j = i + 1; j < gyroCount; ++j) {
-                (*correlation)(i, j) = (*correlation)(j, i) = upper[k++];
-            }
-        }
+    } else if (const auto it = header.find(io::kCorrelationHeaderKey); it != header.end()) {
+        correlation = io::correlationFromUpperTriangle(
+            parseNumberList(it->second, io::kCorrelationHeaderKey), gyroCount);
     }
     return GyroArrayModel(std::move(gyros), fsHz, correlation);
 }

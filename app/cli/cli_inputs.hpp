@@ -5,6 +5,7 @@
 #include "analysis/statistics.hpp"
 #include "arguments.hpp"
 #include "filters/filter_options.hpp"
+#include "io/noise_header.hpp"
 #include "model/gyro_array.hpp"
 #include "model/recording.hpp"
 
@@ -17,7 +18,7 @@ namespace vgyro::cli {
 
 // "# key=value" lines at the top of a recording file (vgyro writes its noise parameters
 // there), keyed by name.
-using HeaderParameters = std::map<std::string, std::string>;
+using HeaderParameters = io::HeaderParameters;
 
 // Header comment lines that store an array's noise parameters, read back by arrayModel.
 std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array);
