@@ -27,19 +27,6 @@ constexpr double kFsHz = 200.0;
 constexpr double kDurationS = 3600.0;
 constexpr int kGyros = 6;
 
-void ensureApplication() {
-    static int argc = 1;
-    static char name[] = "vgyro_gui_bench";
-    static char* argv[] = {name, nullptr};
-    if (QApplication::instance() == nullptr) {
-        if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-            qputenv("QT_QPA_PLATFORM", "offscreen");
-        }
-        QStandardPaths::setTestModeEnabled(true);
-        static QApplication application(argc, argv);
-    }
-}
-
 // An hour of six ADXRS300-like gyros on a 0.25 Hz swing, written once as CSV.
 const QString& hourFile() {
     static const QString path = [] {
@@ -86,7 +73,6 @@ void waitForPicture(ui::MainWindow& window) {
 }
 
 void BM_OpenFileToFirstPicture(benchmark::State& state) {
-    ensureApplication();
     const QString file = hourFile();
     double worstBlockMs = 0.0;
     for (auto _ : state) {
@@ -108,7 +94,6 @@ void BM_OpenFileToFirstPicture(benchmark::State& state) {
 BENCHMARK(BM_OpenFileToFirstPicture)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 void BM_SliderStepToUpdatedPicture(benchmark::State& state) {
-    ensureApplication();
     ui::MainWindow window;
     window.resize(1600, 1000);
     window.show();
@@ -135,3 +120,19 @@ BENCHMARK(BM_SliderStepToUpdatedPicture)
     ->Iterations(20);
 
 } // namespace
+
+int main(int argc, char** argv) {
+    // The window needs an application that outlives every benchmark (and its worker threads).
+    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+    }
+    QStandardPaths::setTestModeEnabled(true);
+    QApplication app(argc, argv);
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
+        return 1;
+    }
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

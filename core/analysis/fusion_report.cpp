@@ -71,27 +71,33 @@ SampleSpan checkedSpan(const Recording& recording, const std::optional<SampleSpa
 FusionReportBuilder::FusionReportBuilder(const Recording& recording,
                                          const ReferenceSignal& reference,
                                          const std::optional<SampleSpan>& span)
-    : reference_(reference)
-    , recordingSampleCount_(recording.sampleCount())
-    , span_(checkedSpan(recording, span))
-    , part_(slice(recording, span_))
-    , referenceDps_(referenceValues(reference, part_))
-    , individual_(individualGyroRows(part_, referenceDps_, reference))
-    , baseline_(noiseBaseline(individual_)) {
-    report_.hasReference = referenceDps_.has_value();
+    : recording_(&recording)
+    , reference_(reference)
+    , span_(checkedSpan(recording, span)) {
+    // The whole recording is used in place: a copy of an hour of data costs more than the
+    // statistics themselves.
+    const bool whole = span_.first == 0 && span_.count == recording.sampleCount();
+    const Recording part = whole ? Recording{} : slice(recording, span_);
+    const Recording& statistics = whole ? recording : part;
+    referenceDps_ = std::make_shared<const std::optional<Eigen::VectorXd>>(
+        referenceValues(reference, statistics));
+    individual_ = individualGyroRows(statistics, *referenceDps_, reference);
+    baseline_ = noiseBaseline(individual_);
+    report_.hasReference = referenceDps_->has_value();
 }
 
 void FusionReportBuilder::addRow(std::string label, std::optional<double> qOmega,
                                  const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
                                  std::optional<double> bandwidthHz) {
-    if (estimateDps.size() != recordingSampleCount_) {
+    if (estimateDps.size() != recording_->sampleCount()) {
         throw std::invalid_argument(
             "the " + label + " estimate has " + std::to_string(estimateDps.size()) +
-            " samples, the recording " + std::to_string(recordingSampleCount_));
+            " samples, the recording " + std::to_string(recording_->sampleCount()));
     }
     report_.rows.push_back(describeEstimate(std::move(label), qOmega,
                                             estimateDps.segment(span_.first, span_.count),
-                                            part_.timeS, referenceDps_, reference_, baseline_));
+                                            recording_->timeS.segment(span_.first, span_.count),
+                                            *referenceDps_, reference_, baseline_));
     report_.bandwidthHz.push_back(bandwidthHz);
 }
 

@@ -10,6 +10,7 @@
 #include "model/gyro_array.hpp"
 #include "model/recording.hpp"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -52,7 +53,8 @@ DirectBandwidth directBandwidth(const GyroArrayModel& array, double qOmega,
 // A FusionReport assembled row by row from estimates the caller already has, so that a
 // caller keeping them (the GUI re-runs only the direct model when q_omega moves, and
 // nothing when only the span moves) pays for the statistics alone. Estimates cover the
-// whole recording; the statistics cover the span.
+// whole recording; the statistics cover the span. The recording must outlive the builder;
+// copies of a builder share what they computed from it (a base to add estimates to).
 class FusionReportBuilder {
 public:
     // Throws std::invalid_argument when the recording is invalid, the span does not lie
@@ -72,11 +74,11 @@ private:
                 const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
                 std::optional<double> bandwidthHz);
 
+    const Recording* recording_;
     ReferenceSignal reference_;
-    Eigen::Index recordingSampleCount_;
     SampleSpan span_;
-    Recording part_;
-    std::optional<Eigen::VectorXd> referenceDps_; // over the span
+    // Over the span, shared by copies of the builder; holds nothing without a reference.
+    std::shared_ptr<const std::optional<Eigen::VectorXd>> referenceDps_;
     std::vector<EstimateRow> individual_;
     NoiseBaseline baseline_;
     FusionReport report_;

@@ -33,6 +33,7 @@ ErrorStatistics errorStatistics(const Eigen::Ref<const Eigen::VectorXd>& estimat
 struct SampleSpan {
     Eigen::Index first = 0;
     Eigen::Index count = 0;
+    bool operator==(const SampleSpan&) const = default;
 };
 
 // The samples with startS <= t <= endS on non-decreasing time stamps (a Recording's timeS).
@@ -43,9 +44,12 @@ SampleSpan sampleSpanForTime(const Eigen::Ref<const Eigen::VectorXd>& timeS, dou
 
 // What the true rate is.
 struct ReferenceSignal {
-    struct None {};
+    struct None {
+        bool operator==(const None&) const = default;
+    };
     struct Constant {
         double valueDps = 0.0;
+        bool operator==(const Constant&) const = default;
     };
     // offsetDps + amplitudeDps * sin(2 pi f t + phaseRad).
     struct Sine {
@@ -53,10 +57,14 @@ struct ReferenceSignal {
         double frequencyHz = 0.0;
         double phaseRad = 0.0;
         double offsetDps = 0.0;
+        bool operator==(const Sine&) const = default;
     };
-    struct RecordingColumn {}; // the recording's own referenceDps
+    struct RecordingColumn { // the recording's own referenceDps
+        bool operator==(const RecordingColumn&) const = default;
+    };
 
     std::variant<None, Constant, Sine, RecordingColumn> kind;
+    bool operator==(const ReferenceSignal&) const = default;
 
     static ReferenceSignal none() { return {None{}}; }
     static ReferenceSignal constant(double valueDps) { return {Constant{valueDps}}; }

@@ -68,10 +68,13 @@ Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recordi
 }
 
 void FusionComputation::resetFor(const FusionRequest& request) {
-    if (valid_ && request.dataRevision == dataRevision_) {
+    if (valid_ && request.dataRevision == dataRevision_ && request.recording == recording_) {
         return;
     }
     valid_ = false;
+    recording_ = request.recording;
+    reference_.reset();
+    statistics_.reset();
     directDps_.reset();
     directResponses_.clear();
     differencingDps_.reset();
@@ -96,6 +99,34 @@ FusionComputation::directEstimate(const FusionRequest& request, const Superseded
         directQOmega_ = request.qOmega;
     }
     return directDps_;
+}
+
+const FusionComputation::ReferenceSeries&
+FusionComputation::referenceSeries(const FusionRequest& request) {
+    if (!reference_ || !(reference_->choice == request.reference)) {
+        ReferenceSeries series{request.reference, resolveReference(request.reference, *recording_),
+                               nullptr, nullptr, nullptr};
+        if (auto values = referenceValues(series.resolved, *recording_)) {
+            series.valuesDps = std::make_shared<const Eigen::VectorXd>(std::move(*values));
+            series.gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
+                recording_->ratesDps.rowwise() - series.valuesDps->transpose());
+            series.differencingErrorDps = errorOf(*differencingDps_, *series.valuesDps);
+        }
+        reference_ = std::move(series);
+    }
+    return *reference_;
+}
+
+const FusionReportBuilder& FusionComputation::statisticsBase(const FusionRequest& request,
+                                                             const ReferenceSignal& resolved) {
+    if (!statistics_ || !(statistics_->choice == request.reference) ||
+        statistics_->span != request.statisticsSpan) {
+        statistics_.reset();
+        statistics_.emplace(
+            StatisticsBase{request.reference, request.statisticsSpan,
+                           FusionReportBuilder(*recording_, resolved, request.statisticsSpan)});
+    }
+    return statistics_->builder;
 }
 
 const FusionComputation::DirectResponse&
@@ -146,13 +177,23 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     result->differencingDps = differencingDps_;
     result->directDps = directEstimate(request, superseded);
 
-    attachReference(*result, resolveReference(request.reference, recording));
+    const ReferenceSeries& reference = referenceSeries(request);
+    result->resolvedReference = reference.resolved;
+    if (reference.valuesDps) {
+        result->referenceDps = reference.valuesDps;
+        result->gyroErrorsDps = reference.gyroErrorsDps;
+        result->differencingErrorDps = reference.differencingErrorDps;
+        result->directErrorDps = errorOf(*result->directDps, *reference.valuesDps);
+    }
 
     const DirectResponse& current = directResponse(request, request.qOmega);
     result->bandwidth = current.bandwidth;
     result->dcGain = directDcGainTheory(*request.array, request.qOmega);
 
-    result->report = statisticsOf(*result, result->bandwidth);
+    FusionReportBuilder builder = statisticsBase(request, reference.resolved);
+    builder.addDirect(request.qOmega, *result->directDps, result->bandwidth);
+    builder.addDifferencing(*result->differencingDps);
+    result->report = builder.finish(*request.array);
 
     for (int decade = -kNeighbourDecades; decade <= kNeighbourDecades; ++decade) {
         const double q = request.qOmega * std::pow(10.0, decade);

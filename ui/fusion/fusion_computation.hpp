@@ -44,7 +44,28 @@ private:
                                                           const Superseded& superseded);
     const DirectResponse& directResponse(const FusionRequest& request, double qOmega);
 
+    // The reference of this revision: resolved, its values and the gyros' errors [deg/s].
+    struct ReferenceSeries {
+        ReferenceChoice choice;
+        ReferenceSignal resolved;
+        std::shared_ptr<const Eigen::VectorXd> valuesDps;
+        std::shared_ptr<const Eigen::MatrixXd> gyroErrorsDps;
+        std::shared_ptr<const Eigen::VectorXd> differencingErrorDps;
+    };
+    // The statistics that do not depend on the estimates (the gyros' rows), per span.
+    struct StatisticsBase {
+        ReferenceChoice choice;
+        std::optional<SampleSpan> span;
+        FusionReportBuilder builder;
+    };
+    const ReferenceSeries& referenceSeries(const FusionRequest& request);
+    const FusionReportBuilder& statisticsBase(const FusionRequest& request,
+                                              const ReferenceSignal& resolved);
+
     std::uint64_t dataRevision_ = 0;
+    std::shared_ptr<const Recording> recording_; // of this revision (the builders point into it)
+    std::optional<ReferenceSeries> reference_;
+    std::optional<StatisticsBase> statistics_;
     bool valid_ = false;
     std::vector<double> bodeFrequenciesHz_;
     std::shared_ptr<const Eigen::VectorXd> differencingDps_;

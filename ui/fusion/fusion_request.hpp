@@ -26,8 +26,10 @@ struct ReferenceChoice {
     struct FittedSine {
         double minFrequencyHz = 0.0;
         double maxFrequencyHz = 0.0;
+        bool operator==(const FittedSine&) const = default;
     };
     std::variant<ReferenceSignal, FittedSine> kind = ReferenceSignal::none();
+    bool operator==(const ReferenceChoice&) const = default;
 };
 
 struct FusionRequest {

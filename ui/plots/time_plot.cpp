@@ -3,9 +3,12 @@
 #include "ui/plots/series_data.hpp"
 
 #include <QHash>
+#include <QPainter>
 #include <QPen>
+#include <QPolygonF>
 #include <algorithm>
 #include <cmath>
+#include <qwt_painter.h>
 #include <qwt_plot_curve.h>
 #include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
@@ -18,10 +21,14 @@ namespace {
 
 // A curve over an ascending time axis that maps only the samples inside the visible time
 // range (and one beyond each end, so the line reaches the canvas edges): a zoom into a few
-// seconds of an hour-long recording costs the samples shown, not all of them.
+// seconds of an hour-long recording costs the samples shown, not all of them. When many
+// samples share each pixel column, it draws a min/max envelope built once per curve instead
+// (the lowest and highest sample of every kEnvelopeBin, in time order), so a whole hour
+// replots in a fraction of a millisecond and still shows every extreme.
 class TimeSeriesCurve final : public QwtPlotCurve {
 public:
     using QwtPlotCurve::QwtPlotCurve;
+    static constexpr qsizetype kEnvelopeBin = 64;
 
 protected:
     void drawSeries(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
@@ -37,9 +44,85 @@ protected:
             from = std::max(from, first);
             to = to < 0 ? last : std::min(to, last);
             to = std::min(to, static_cast<int>(view->count) - 1);
+            const double pixels = std::abs(xMap.p2() - xMap.p1());
+            if (to - from > kEnvelopeBin * pixels) {
+                drawEnvelope(painter, xMap, yMap, *view, t0, t1);
+                return;
+            }
         }
         QwtPlotCurve::drawSeries(painter, xMap, yMap, canvasRect, std::max(from, 0), to);
     }
+
+private:
+    void drawEnvelope(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+                      const SeriesView& view, double t0, double t1) const {
+        if (envelope_.empty()) {
+            buildEnvelope(view);
+        }
+        const auto byTime = [](const QPointF& p, double t) { return p.x() < t; };
+        auto first = std::lower_bound(envelope_.begin(), envelope_.end(), t0, byTime);
+        auto last = std::lower_bound(first, envelope_.end(), t1, byTime);
+        first = first == envelope_.begin() ? first : first - 1;
+        last = last == envelope_.end() ? last : last + 1;
+        // At most the lowest and the highest point of every pixel column: a thick pen
+        // strokes a few thousand segments, not the whole envelope.
+        QPolygonF polyline;
+        polyline.reserve(4 * static_cast<qsizetype>(std::abs(xMap.p2() - xMap.p1()) + 2));
+        long column = 0;
+        QPointF low;
+        QPointF high;
+        bool lowFirst = true;
+        bool open = false;
+        const auto flush = [&] { polyline << (lowFirst ? low : high) << (lowFirst ? high : low); };
+        for (auto p = first; p != last; ++p) {
+            const QPointF pixel(xMap.transform(p->x()), yMap.transform(p->y()));
+            const long c = std::lround(std::floor(pixel.x()));
+            if (!open || c != column) {
+                if (open) {
+                    flush();
+                }
+                column = c;
+                low = high = pixel;
+                lowFirst = true;
+                open = true;
+            } else if (pixel.y() > low.y()) { // screen y grows downwards: larger y, lower value
+                low = pixel;
+                lowFirst = false;
+            } else if (pixel.y() < high.y()) {
+                high = pixel;
+                lowFirst = true;
+            }
+        }
+        if (open) {
+            flush();
+        }
+        painter->setPen(pen());
+        QwtPainter::drawPolyline(painter, polyline);
+    }
+
+    void buildEnvelope(const SeriesView& view) const {
+        for (qsizetype bin = 0; bin < view.count; bin += kEnvelopeBin) {
+            const qsizetype end = std::min(bin + kEnvelopeBin, view.count);
+            qsizetype low = -1;
+            qsizetype high = -1;
+            for (qsizetype i = bin; i < end; ++i) {
+                const double y = view.yAt(i);
+                if (!std::isfinite(y) || !std::isfinite(view.xAt(i))) {
+                    continue;
+                }
+                low = (low < 0 || y < view.yAt(low)) ? i : low;
+                high = (high < 0 || y > view.yAt(high)) ? i : high;
+            }
+            if (low < 0) {
+                continue;
+            }
+            for (const qsizetype i : {std::min(low, high), std::max(low, high)}) {
+                envelope_.emplace_back(view.xAt(i), view.yAt(i));
+            }
+        }
+    }
+
+    mutable std::vector<QPointF> envelope_; // built on the first wide draw; the data never change
 };
 
 } // namespace
