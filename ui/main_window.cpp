@@ -3,6 +3,7 @@
 #include "analysis/statistics.hpp"
 #include "io/atomic_file.hpp"
 #include "sim/scenarios.hpp"
+#include "ui/export/export_settings_dialog.hpp"
 #include "ui/export/plot_export.hpp"
 #include "ui/export/result_export.hpp"
 #include "ui/fusion/fusion_computation.hpp"
@@ -715,8 +716,9 @@ void MainWindow::writeReport(const QString& folder) const {
     table.writeMarkdown(index);
     index << "\nFiles: [statistics.csv](statistics.csv), [fused.csv](fused.csv)\n\n";
     for (const auto& [name, plot] : namedPlots()) {
-        exportPlot(*plot, dir.filePath(name + QStringLiteral(".png")));
-        exportPlot(*plot, dir.filePath(name + QStringLiteral(".svg")));
+        const PlotExportSettings settings = ExportSettingsDialog::remembered();
+        exportPlot(*plot, dir.filePath(name + QStringLiteral(".png")), settings);
+        exportPlot(*plot, dir.filePath(name + QStringLiteral(".svg")), settings);
         index << "## " << plot->title().text().toStdString() << "\n\n![" << name.toStdString()
               << "](" << name.toStdString() << ".png)\n\n[SVG](" << name.toStdString()
               << ".svg)\n\n";
@@ -787,8 +789,12 @@ void MainWindow::exportCurrentPlot() {
     if (path.isEmpty()) {
         return;
     }
+    const auto settings = ExportSettingsDialog::ask(this);
+    if (!settings) {
+        return;
+    }
     try {
-        exportPlot(*plot, path);
+        exportPlot(*plot, path, *settings);
         statusBar()->showMessage(QStringLiteral("plot written to %1").arg(path), 5000);
     } catch (const std::exception& error) {
         showError(QStringLiteral("Cannot export the plot"), QString::fromUtf8(error.what()));
@@ -801,10 +807,15 @@ void MainWindow::exportAllPlots() {
     if (folder.isEmpty()) {
         return;
     }
+    const auto settings = ExportSettingsDialog::ask(this);
+    if (!settings) {
+        return;
+    }
     try {
         for (const auto& [name, plot] : namedPlots()) {
             for (const QString& suffix : plotExportSuffixes()) {
-                exportPlot(*plot, QDir(folder).filePath(name + QLatin1Char('.') + suffix));
+                exportPlot(*plot, QDir(folder).filePath(name + QLatin1Char('.') + suffix),
+                           *settings);
             }
         }
         statusBar()->showMessage(QStringLiteral("plots written to %1").arg(folder), 5000);

@@ -1,5 +1,6 @@
 // Export of a QwtPlot to PNG, SVG and PDF through QwtPlotRenderer, headless.
 
+#include "ui/export/export_settings_dialog.hpp"
 #include "ui/export/plot_export.hpp"
 
 #include <QByteArray>
@@ -7,9 +8,12 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QLabel>
 #include <QPainterPath>
 #include <QPolygonF>
 #include <QRegularExpression>
+#include <QSettings>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 #include <QtTest>
@@ -214,6 +218,21 @@ private Q_SLOTS:
         const QString path = dir.filePath(QStringLiteral("no/such/folder/plot.pdf"));
         QVERIFY_THROWS_EXCEPTION(vgyro::ui::PlotExportError, vgyro::ui::exportPlot(*plot, path));
         QVERIFY(!QFileInfo::exists(path));
+    }
+
+    void theSizeDialogShowsThePngSizeAndRemembersTheChoice() {
+        QStandardPaths::setTestModeEnabled(true);
+        QSettings().clear();
+        vgyro::ui::ExportSettingsDialog dialog;
+        dialog.setSettings({254.0, 127.0, 100});
+        // 254 mm is 10 inches: 1000 px at 100 dpi; 127 mm is 500 px.
+        const auto labels = dialog.findChildren<QLabel*>();
+        QVERIFY(std::any_of(labels.begin(), labels.end(), [](const QLabel* label) {
+            return label->text() == QStringLiteral("1000 x 500 px");
+        }));
+        QCOMPARE(dialog.settings().dpi, 100);
+        QCOMPARE(vgyro::ui::ExportSettingsDialog::remembered().widthMm,
+                 vgyro::ui::PlotExportSettings{}.widthMm);
     }
 };
 
