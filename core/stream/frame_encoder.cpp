@@ -15,20 +15,6 @@ namespace vgyro::stream {
 
 namespace {
 
-char separatorChar(FieldSeparator separator) {
-    switch (separator) {
-    case FieldSeparator::Comma:
-        return ',';
-    case FieldSeparator::Semicolon:
-        return ';';
-    case FieldSeparator::Tab:
-        return '\t';
-    case FieldSeparator::Space:
-        return ' ';
-    }
-    return ',';
-}
-
 std::string numberText(double value) {
     char text[32];
     return {text, std::to_chars(text, text + sizeof text, value).ptr};
@@ -102,7 +88,7 @@ void FrameEncoder::appendNumber(double value, std::vector<std::uint8_t>& out) co
 }
 
 void FrameEncoder::appendAscii(const StreamSample& sample, std::vector<std::uint8_t>& out) const {
-    const auto separator = static_cast<std::uint8_t>(separatorChar(format_.separator));
+    const auto separator = static_cast<std::uint8_t>(separatorCharacter(format_.separator));
     bool first = true;
     const auto startField = [&] {
         if (!first) {

@@ -403,4 +403,18 @@ std::size_t FrameFormat::defaultMaxLineBytes() const {
     return 64 + 32 * static_cast<std::size_t>(asciiFieldCount());
 }
 
+char separatorCharacter(FieldSeparator separator) {
+    switch (separator) {
+    case FieldSeparator::Comma:
+        return ',';
+    case FieldSeparator::Semicolon:
+        return ';';
+    case FieldSeparator::Tab:
+        return '\t';
+    case FieldSeparator::Space:
+        return ' ';
+    }
+    return ',';
+}
+
 } // namespace vgyro::stream

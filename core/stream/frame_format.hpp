@@ -87,6 +87,9 @@ struct FrameFormat {
 
 // Spelling of the enumerations in the spec ("comma", "int16", "le", "crc16", ...).
 std::string_view specName(FieldSeparator separator);
+// The character an ASCII line uses between fields (' ' for Space, where the parser also
+// takes any run of blanks).
+char separatorCharacter(FieldSeparator separator);
 std::string_view specName(SampleType type);
 std::string_view specName(ByteOrder order);
 std::string_view specName(Checksum checksum);

@@ -60,7 +60,7 @@ public:
         if (separator_ == FieldSeparator::Space) {
             end = rest_.find_first_of(" \t");
         } else {
-            end = rest_.find(separatorChar());
+            end = rest_.find(separatorCharacter(separator_));
         }
         if (end == std::string_view::npos) {
             field = trimBlanks(rest_, separator_ != FieldSeparator::Tab);
@@ -76,20 +76,6 @@ public:
     }
 
 private:
-    char separatorChar() const {
-        switch (separator_) {
-        case FieldSeparator::Comma:
-            return ',';
-        case FieldSeparator::Semicolon:
-            return ';';
-        case FieldSeparator::Tab:
-            return '\t';
-        case FieldSeparator::Space:
-            return ' ';
-        }
-        return ',';
-    }
-
     std::string_view rest_;
     FieldSeparator separator_;
     bool done_ = false;
