@@ -73,7 +73,7 @@ void BM_TimePlotReplot(benchmark::State& state) {
     std::vector<ui::TimeCurve> curves;
     for (int g = 0; g < state.range(0); ++g) {
         curves.push_back({QStringLiteral("gyro%1").arg(g + 1), gyroView(recording, g),
-                          ui::PlotStyle::channelColor(g), 1.0, true});
+                          ui::PlotStyle::channelColor(g), 1.0, true, nullptr});
     }
     plot.setCurves(curves);
     runReplots(state, plot);

@@ -403,7 +403,7 @@ void MainWindow::applySource(LoadedSource source, const Session* session) {
                       QString::fromStdString(error.what()));
         }
     }
-    timeView_->showRecording(source_->recording);
+    timeView_->showRecording(source_->recording, source_->channelSummaries);
     if (session) {
         timeView_->setComparedGyro(session->comparedGyro);
         pendingView_ = session->view;

@@ -98,6 +98,37 @@ private slots:
         QVERIFY(*second->bandwidth.hz < *first->bandwidth.hz);
     }
 
+    void everySeriesComesWithItsPlotSummary() {
+        const Swing swing;
+        FusionComputation computation;
+        const FusionResultPtr first = computation.run(swing.request(1e4), 1, {});
+        const Recording& recording = *swing.recording;
+        const auto expectBounds = [&](const SeriesSummaryPtr& summary, const auto& values) {
+            QVERIFY(summary != nullptr);
+            QCOMPARE(summary->bounds.left(), recording.timeS(0));
+            QCOMPARE(summary->bounds.right(), recording.timeS(recording.sampleCount() - 1));
+            QCOMPARE(summary->bounds.top(), values.minCoeff());
+            QCOMPARE(summary->bounds.bottom(), values.maxCoeff());
+        };
+        const FusionSummaries& summaries = first->summaries;
+        expectBounds(summaries.directDps, *first->directDps);
+        expectBounds(summaries.differencingDps, *first->differencingDps);
+        expectBounds(summaries.referenceDps, *first->referenceDps);
+        expectBounds(summaries.directErrorDps, *first->directErrorDps);
+        expectBounds(summaries.differencingErrorDps, *first->differencingErrorDps);
+        QCOMPARE(static_cast<int>(summaries.gyroErrorsDps.size()), recording.gyroCount());
+        for (int gyro = 0; gyro < recording.gyroCount(); ++gyro) {
+            expectBounds(summaries.gyroErrorsDps[static_cast<std::size_t>(gyro)],
+                         first->gyroErrorsDps->row(gyro));
+        }
+        // A q_omega move summarises the new direct series only.
+        const FusionResultPtr second = computation.run(swing.request(1e6), 2, {});
+        QVERIFY(second->summaries.differencingDps == summaries.differencingDps);
+        QVERIFY(second->summaries.gyroErrorsDps == summaries.gyroErrorsDps);
+        QVERIFY(second->summaries.directDps != summaries.directDps);
+        expectBounds(second->summaries.directDps, *second->directDps);
+    }
+
     void aSpanChangeReusesBothEstimates() {
         const Swing swing;
         FusionComputation computation;

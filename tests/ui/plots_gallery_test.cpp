@@ -115,7 +115,8 @@ private Q_SLOTS:
         for (int g = 0; g < gyros; ++g) {
             rawCurves.push_back({QString::fromStdString(
                                      results->recording.channelNames[static_cast<std::size_t>(g)]),
-                                 gyroView(results, g), PlotStyle::channelColor(g), 1.0, true});
+                                 gyroView(results, g), PlotStyle::channelColor(g), 1.0, true,
+                                 nullptr});
         }
         raw.setCurves(rawCurves);
 
@@ -123,25 +124,26 @@ private Q_SLOTS:
         fused.setTitle(QStringLiteral("Fused rates"));
         fused.setCurves({
             {QStringLiteral("reference"), vectorView(results, *results->recording.referenceDps),
-             PlotStyle::roleColor(SeriesRole::Reference), 1.5, true},
-            {QStringLiteral("gyro1"), gyroView(results, 0), PlotStyle::channelColor(0), 1.0, true},
+             PlotStyle::roleColor(SeriesRole::Reference), 1.5, true, nullptr},
+            {QStringLiteral("gyro1"), gyroView(results, 0), PlotStyle::channelColor(0), 1.0, true,
+             nullptr},
             {QStringLiteral("mean of gyros"), vectorView(results, results->meanDps),
-             PlotStyle::roleColor(SeriesRole::MeanOfGyros), 1.0, true},
+             PlotStyle::roleColor(SeriesRole::MeanOfGyros), 1.0, true, nullptr},
             {QStringLiteral("differencing"), vectorView(results, results->differencingDps),
-             PlotStyle::roleColor(SeriesRole::Differencing), 1.0, true},
+             PlotStyle::roleColor(SeriesRole::Differencing), 1.0, true, nullptr},
             {direct, vectorView(results, results->directDps),
-             PlotStyle::roleColor(SeriesRole::Direct), 1.0, true},
+             PlotStyle::roleColor(SeriesRole::Direct), 1.0, true, nullptr},
         });
 
         vgyro::ui::TimePlot errors(QStringLiteral("error"), QStringLiteral("deg/s"));
         errors.setTitle(QStringLiteral("Errors against the reference"));
         errors.setCurves({
             {QStringLiteral("mean of gyros"), vectorView(results, results->meanErrorDps),
-             PlotStyle::roleColor(SeriesRole::MeanOfGyros), 1.0, true},
+             PlotStyle::roleColor(SeriesRole::MeanOfGyros), 1.0, true, nullptr},
             {QStringLiteral("differencing"), vectorView(results, results->differencingErrorDps),
-             PlotStyle::roleColor(SeriesRole::Differencing), 1.0, true},
+             PlotStyle::roleColor(SeriesRole::Differencing), 1.0, true, nullptr},
             {direct, vectorView(results, results->directErrorDps),
-             PlotStyle::roleColor(SeriesRole::Direct), 1.0, true},
+             PlotStyle::roleColor(SeriesRole::Direct), 1.0, true, nullptr},
         });
 
         // The three plots share one time axis; a zoom to 10..14 s shows on all.

@@ -57,7 +57,7 @@ SeriesView ramp(double slope, double fsHz, double durationS) {
 }
 
 TimeCurve curveOf(const QString& title, SeriesView series, bool visible = true) {
-    return {title, std::move(series), vgyro::ui::PlotStyle::channelColor(0), 1.0, visible};
+    return {title, std::move(series), vgyro::ui::PlotStyle::channelColor(0), 1.0, visible, nullptr};
 }
 
 bool legendChecked(const vgyro::ui::InteractivePlot& plot, const QwtPlotItem* item) {
@@ -155,6 +155,50 @@ private Q_SLOTS:
         QVERIFY(vgyro::ui::SeriesData(allNan).boundingRect().width() < 0.0);
         QVERIFY(vgyro::ui::SeriesData(SeriesView{}).boundingRect().width() < 0.0);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SeriesView::owning({1.0, 2.0}, {1.0}));
+    }
+
+    void summaryHasBoundsAndPerBinExtremesInTimeOrder() {
+        // Row 1 of a 2 x K matrix (stride 2): y = sin(k / 7) with a NaN, a spike of 50 and a
+        // dip of -40; the expected figures are found here by a plain scan of the same values.
+        constexpr qsizetype bin = vgyro::ui::SeriesSummary::kEnvelopeBin;
+        constexpr qsizetype count = 5 * bin + 17; // a last, partial bin
+        auto values = std::make_shared<std::vector<double>>(2 * count, 99.0);
+        auto time = std::make_shared<std::vector<double>>(count);
+        for (qsizetype k = 0; k < count; ++k) {
+            (*time)[static_cast<std::size_t>(k)] = 0.01 * static_cast<double>(k);
+            (*values)[static_cast<std::size_t>(2 * k + 1)] = std::sin(static_cast<double>(k) / 7.0);
+        }
+        (*values)[2 * 3 + 1] = std::numeric_limits<double>::quiet_NaN();
+        (*values)[2 * (2 * bin + 5) + 1] = 50.0;
+        (*values)[2 * (count - 2) + 1] = -40.0;
+        const SeriesView view{values, time->data(), values->data() + 1, count, 2};
+        const vgyro::ui::SeriesSummaryPtr summary = vgyro::ui::summarize(view);
+
+        QCOMPARE(summary->bounds, QRectF(QPointF(0.0, -40.0), QPointF(time->back(), 50.0)));
+        QCOMPARE(static_cast<qsizetype>(summary->envelope.size()), 2 * 6);
+        for (qsizetype b = 0; b < 6; ++b) {
+            double low = std::numeric_limits<double>::infinity();
+            double high = -low;
+            for (qsizetype k = b * bin; k < std::min(count, (b + 1) * bin); ++k) {
+                const double y = view.yAt(k);
+                if (!std::isnan(y)) {
+                    low = std::min(low, y);
+                    high = std::max(high, y);
+                }
+            }
+            const QPointF& a = summary->envelope[static_cast<std::size_t>(2 * b)];
+            const QPointF& c = summary->envelope[static_cast<std::size_t>(2 * b + 1)];
+            QVERIFY(a.x() <= c.x()); // in time order within the bin
+            QCOMPARE(std::min(a.y(), c.y()), low);
+            QCOMPARE(std::max(a.y(), c.y()), high);
+        }
+        // A given summary supplies the adapter's bounds; none leaves a series without any.
+        QCOMPARE(vgyro::ui::SeriesData(view, summary).boundingRect(), summary->bounds);
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const vgyro::ui::SeriesSummaryPtr none =
+            vgyro::ui::summarize(SeriesView::owning({0.0, 1.0}, {nan, nan}));
+        QVERIFY(none->bounds.width() < 0.0);
+        QVERIFY(none->envelope.empty());
     }
 
     void nearestSampleIsFoundByBinarySearch() {
@@ -323,7 +367,8 @@ private Q_SLOTS:
         TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
         showAndWait(plot);
         const QColor pen(0, 0, 255);
-        plot.setCurves({{"spiky", SeriesView::owning(std::move(t), std::move(y)), pen, 1.0, true}});
+        plot.setCurves(
+            {{"spiky", SeriesView::owning(std::move(t), std::move(y)), pen, 1.0, true, nullptr}});
         const QwtPlotCurve* curve = plot.curve("spiky");
         QVERIFY(curve->testPaintAttribute(QwtPlotCurve::FilterPointsAggressive));
 
@@ -370,7 +415,7 @@ private Q_SLOTS:
         // samples beyond the view (t = 40 s and 60 s) carry the line to the edges.
         TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
         showAndWait(plot);
-        plot.setCurves({{"ramp", ramp(1.0, 1.0, 100.0), QColor(0, 0, 255), 1.0, true}});
+        plot.setCurves({{"ramp", ramp(1.0, 1.0, 100.0), QColor(0, 0, 255), 1.0, true, nullptr}});
         plot.setTimeRange(40.5, 59.5);
         const QImage image = plot.canvas()->grab().toImage();
         const auto blueInColumns = [&image](int first, int last) {

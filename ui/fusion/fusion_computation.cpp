@@ -97,6 +97,7 @@ FusionComputation::directEstimate(const FusionRequest& request, const Superseded
         directDps_ = std::make_shared<const Eigen::VectorXd>(
             runFilterInBlocks(direct, *request.recording, superseded));
         directQOmega_ = request.qOmega;
+        directSummary_ = summarize(request.recording->timeS, *directDps_);
     }
     return directDps_;
 }
@@ -104,13 +105,23 @@ FusionComputation::directEstimate(const FusionRequest& request, const Superseded
 const FusionComputation::ReferenceSeries&
 FusionComputation::referenceSeries(const FusionRequest& request) {
     if (!reference_ || !(reference_->choice == request.reference)) {
-        ReferenceSeries series{request.reference, resolveReference(request.reference, *recording_),
-                               nullptr, nullptr, nullptr};
+        ReferenceSeries series{request.reference,
+                               resolveReference(request.reference, *recording_),
+                               nullptr,
+                               nullptr,
+                               nullptr,
+                               nullptr,
+                               {},
+                               nullptr};
         if (auto values = referenceValues(series.resolved, *recording_)) {
             series.valuesDps = std::make_shared<const Eigen::VectorXd>(std::move(*values));
             series.gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
                 recording_->ratesDps.rowwise() - series.valuesDps->transpose());
             series.differencingErrorDps = errorOf(*differencingDps_, *series.valuesDps);
+            series.valuesSummary = summarize(recording_->timeS, *series.valuesDps);
+            series.gyroErrorSummaries = summarizeRows(recording_->timeS, *series.gyroErrorsDps);
+            series.differencingErrorSummary =
+                summarize(recording_->timeS, *series.differencingErrorDps);
         }
         reference_ = std::move(series);
     }
@@ -173,9 +184,12 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         DifferencingFilter differencing(*request.array, request.options);
         differencingDps_ = std::make_shared<const Eigen::VectorXd>(
             runFilterInBlocks(differencing, recording, superseded));
+        differencingSummary_ = summarize(recording.timeS, *differencingDps_);
     }
     result->differencingDps = differencingDps_;
     result->directDps = directEstimate(request, superseded);
+    result->summaries.differencingDps = differencingSummary_;
+    result->summaries.directDps = directSummary_;
 
     const ReferenceSeries& reference = referenceSeries(request);
     result->resolvedReference = reference.resolved;
@@ -184,6 +198,10 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         result->gyroErrorsDps = reference.gyroErrorsDps;
         result->differencingErrorDps = reference.differencingErrorDps;
         result->directErrorDps = errorOf(*result->directDps, *reference.valuesDps);
+        result->summaries.referenceDps = reference.valuesSummary;
+        result->summaries.gyroErrorsDps = reference.gyroErrorSummaries;
+        result->summaries.differencingErrorDps = reference.differencingErrorSummary;
+        result->summaries.directErrorDps = summarize(recording.timeS, *result->directErrorDps);
     }
 
     const DirectResponse& current = directResponse(request, request.qOmega);

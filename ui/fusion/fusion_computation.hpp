@@ -51,6 +51,9 @@ private:
         std::shared_ptr<const Eigen::VectorXd> valuesDps;
         std::shared_ptr<const Eigen::MatrixXd> gyroErrorsDps;
         std::shared_ptr<const Eigen::VectorXd> differencingErrorDps;
+        SeriesSummaryPtr valuesSummary;
+        std::vector<SeriesSummaryPtr> gyroErrorSummaries;
+        SeriesSummaryPtr differencingErrorSummary;
     };
     // The statistics that do not depend on the estimates (the gyros' rows), per span.
     struct StatisticsBase {
@@ -69,9 +72,11 @@ private:
     bool valid_ = false;
     std::vector<double> bodeFrequenciesHz_;
     std::shared_ptr<const Eigen::VectorXd> differencingDps_;
+    SeriesSummaryPtr differencingSummary_;
     BodeCurve differencingBode_;
     double directQOmega_ = 0.0;
     std::shared_ptr<const Eigen::VectorXd> directDps_;
+    SeriesSummaryPtr directSummary_;
     std::map<double, DirectResponse> directResponses_; // by q_omega, this revision only
 };
 

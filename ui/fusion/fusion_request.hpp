@@ -9,6 +9,7 @@
 #include "filters/filter_options.hpp"
 #include "model/gyro_array.hpp"
 #include "model/recording.hpp"
+#include "ui/plots/series_summary.hpp"
 
 #include <QMetaType>
 #include <QString>
@@ -54,6 +55,18 @@ struct BodeSeries {
     std::optional<double> bandwidthHz;
 };
 
+// Bounds and min/max envelopes of a result's full-length series, for the time plots: made in
+// the worker, so the GUI thread never scans a whole series. Null where the series is null
+// (and in live snapshots, whose windows are short).
+struct FusionSummaries {
+    SeriesSummaryPtr directDps;
+    SeriesSummaryPtr differencingDps;
+    SeriesSummaryPtr referenceDps;
+    SeriesSummaryPtr directErrorDps;
+    SeriesSummaryPtr differencingErrorDps;
+    std::vector<SeriesSummaryPtr> gyroErrorsDps; // one per gyro
+};
+
 struct FusionResult {
     FusionRequest request;
     std::uint64_t generation = 0;
@@ -70,6 +83,7 @@ struct FusionResult {
     DirectBandwidth bandwidth;         // of the request's q_omega
     double dcGain = 0.0;               // direct model, MODEL.md closed form
     std::vector<BodeSeries> bode;
+    FusionSummaries summaries;
     double elapsedMs = 0.0; // wall time of this run in the worker
 };
 

@@ -8,9 +8,10 @@
 
 namespace vgyro::ui {
 
-SeriesData::SeriesData(SeriesView view)
-    : view_(std::move(view)) {
-    cachedBoundingRect = finiteBounds(view_);
+SeriesData::SeriesData(SeriesView view, SeriesSummaryPtr summary)
+    : view_(std::move(view))
+    , summary_(std::move(summary)) {
+    cachedBoundingRect = summary_ ? summary_->bounds : finiteBounds(view_);
 }
 
 size_t SeriesData::size() const {
@@ -29,6 +30,11 @@ QRectF SeriesData::boundingRect() const {
 const SeriesView* seriesViewOf(const QwtPlotCurve& curve) {
     const auto* data = dynamic_cast<const SeriesData*>(curve.data());
     return data == nullptr ? nullptr : &data->view();
+}
+
+const SeriesSummary* seriesSummaryOf(const QwtPlotCurve& curve) {
+    const auto* data = dynamic_cast<const SeriesData*>(curve.data());
+    return data == nullptr ? nullptr : data->summary();
 }
 
 QRectF finiteBounds(const SeriesView& view) {

@@ -1,8 +1,10 @@
 #pragma once
 // The one Qwt adapter over result data: a QwtSeriesData<QPointF> reading a SeriesView in place.
-// The bounding rectangle is computed once, when the adapter is made (Qwt asks for it on every
-// replot), and skips samples whose x or y is not finite.
+// The bounding rectangle (Qwt asks for it on every replot) skips samples whose x or y is not
+// finite; it comes from the series' summary when there is one, else it is computed once, when
+// the adapter is made.
 
+#include "ui/plots/series_summary.hpp"
 #include "ui/plots/series_view.hpp"
 
 #include <QPointF>
@@ -15,7 +17,7 @@ namespace vgyro::ui {
 
 class SeriesData final : public QwtSeriesData<QPointF> {
 public:
-    explicit SeriesData(SeriesView view);
+    explicit SeriesData(SeriesView view, SeriesSummaryPtr summary = nullptr);
 
     size_t size() const override;
     QPointF sample(size_t i) const override;
@@ -23,14 +25,18 @@ public:
     QRectF boundingRect() const override;
 
     const SeriesView& view() const { return view_; }
+    const SeriesSummary* summary() const { return summary_.get(); }
 
 private:
     SeriesView view_;
+    SeriesSummaryPtr summary_;
 };
 
 // The view behind a curve whose data is a SeriesData (every curve of the vgyro plots), else
 // nullptr.
 const SeriesView* seriesViewOf(const QwtPlotCurve& curve);
+// The summary of a curve's SeriesData, if it was given one.
+const SeriesSummary* seriesSummaryOf(const QwtPlotCurve& curve);
 
 // The bounds of the finite samples of `view`, or QRectF(1, 1, -2, -2) when there is none.
 QRectF finiteBounds(const SeriesView& view);

@@ -22,18 +22,17 @@ namespace {
 // A curve over an ascending time axis that maps only the samples inside the visible time
 // range (and one beyond each end, so the line reaches the canvas edges): a zoom into a few
 // seconds of an hour-long recording costs the samples shown, not all of them. When many
-// samples share each pixel column, it draws a min/max envelope built once per curve instead
-// (the lowest and highest sample of every kEnvelopeBin, in time order), so a whole hour
-// replots in a fraction of a millisecond and still shows every extreme.
+// samples share each pixel column, it draws the series' min/max envelope instead, so a whole
+// hour replots in a fraction of a millisecond and still shows every extreme.
 class TimeSeriesCurve final : public QwtPlotCurve {
 public:
     using QwtPlotCurve::QwtPlotCurve;
-    static constexpr qsizetype kEnvelopeBin = 64;
 
 protected:
     void drawSeries(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
                     const QRectF& canvasRect, int from, int to) const override {
         const SeriesView* view = seriesViewOf(*this);
+        const SeriesSummary* summary = seriesSummaryOf(*this);
         if (view != nullptr && !view->empty()) {
             const double* const begin = view->x;
             const double* const end = view->x + view->count;
@@ -45,8 +44,8 @@ protected:
             to = to < 0 ? last : std::min(to, last);
             to = std::min(to, static_cast<int>(view->count) - 1);
             const double pixels = std::abs(xMap.p2() - xMap.p1());
-            if (to - from > kEnvelopeBin * pixels) {
-                drawEnvelope(painter, xMap, yMap, *view, t0, t1);
+            if (summary != nullptr && to - from > SeriesSummary::kEnvelopeBin * pixels) {
+                drawEnvelope(painter, xMap, yMap, summary->envelope, t0, t1);
                 return;
             }
         }
@@ -55,15 +54,12 @@ protected:
 
 private:
     void drawEnvelope(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                      const SeriesView& view, double t0, double t1) const {
-        if (envelope_.empty()) {
-            buildEnvelope(view);
-        }
+                      const std::vector<QPointF>& envelope, double t0, double t1) const {
         const auto byTime = [](const QPointF& p, double t) { return p.x() < t; };
-        auto first = std::lower_bound(envelope_.begin(), envelope_.end(), t0, byTime);
-        auto last = std::lower_bound(first, envelope_.end(), t1, byTime);
-        first = first == envelope_.begin() ? first : first - 1;
-        last = last == envelope_.end() ? last : last + 1;
+        auto first = std::lower_bound(envelope.begin(), envelope.end(), t0, byTime);
+        auto last = std::lower_bound(first, envelope.end(), t1, byTime);
+        first = first == envelope.begin() ? first : first - 1;
+        last = last == envelope.end() ? last : last + 1;
         // At most the lowest and the highest point of every pixel column: a thick pen
         // strokes a few thousand segments, not the whole envelope.
         QPolygonF polyline;
@@ -99,30 +95,6 @@ private:
         painter->setPen(pen());
         QwtPainter::drawPolyline(painter, polyline);
     }
-
-    void buildEnvelope(const SeriesView& view) const {
-        for (qsizetype bin = 0; bin < view.count; bin += kEnvelopeBin) {
-            const qsizetype end = std::min(bin + kEnvelopeBin, view.count);
-            qsizetype low = -1;
-            qsizetype high = -1;
-            for (qsizetype i = bin; i < end; ++i) {
-                const double y = view.yAt(i);
-                if (!std::isfinite(y) || !std::isfinite(view.xAt(i))) {
-                    continue;
-                }
-                low = (low < 0 || y < view.yAt(low)) ? i : low;
-                high = (high < 0 || y > view.yAt(high)) ? i : high;
-            }
-            if (low < 0) {
-                continue;
-            }
-            for (const qsizetype i : {std::min(low, high), std::max(low, high)}) {
-                envelope_.emplace_back(view.xAt(i), view.yAt(i));
-            }
-        }
-    }
-
-    mutable std::vector<QPointF> envelope_; // built on the first wide draw; the data never change
 };
 
 } // namespace
@@ -153,7 +125,8 @@ void TimePlot::setCurves(std::vector<TimeCurve> curves) {
         auto* curve = new TimeSeriesCurve(spec.title);
         curve->setPen(spec.color, spec.widthPx);
         curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
-        curve->setData(new SeriesData(std::move(spec.series))); // the curve owns its data
+        SeriesSummaryPtr summary = spec.summary ? spec.summary : summarize(spec.series);
+        curve->setData(new SeriesData(std::move(spec.series), std::move(summary))); // owned
         addEntry(curve, {}, shownBefore.value(spec.title, spec.visible));
         curves_.push_back(curve);
     }

@@ -1,13 +1,15 @@
 #pragma once
 // One time plot (x: "time [s]"): raw channels, fused rates or errors, drawn from SeriesViews
-// over the published results. Long curves are decimated per pixel column by Qwt
-// (FilterPointsAggressive keeps the first, lowest, highest and last point of each column),
-// so no sample's extreme is lost; vector exports (SVG, PDF) are not decimated. The curves'
+// over the published results. Long curves are decimated per pixel column: from the series'
+// min/max envelope when many samples share a column, else by Qwt (FilterPointsAggressive
+// keeps the first, lowest, highest and last point of each column), so no sample's extreme is
+// lost. The curves'
 // visibility survives setCurves for curves whose title stays the same, so a re-filter does not
 // re-show what the user hid. Only the samples in the visible time range are mapped (the x values
 // must ascend).
 
 #include "ui/plots/interactive_plot.hpp"
+#include "ui/plots/series_summary.hpp"
 #include "ui/plots/series_view.hpp"
 
 #include <QColor>
@@ -27,6 +29,9 @@ struct TimeCurve {
     QColor color;
     double widthPx = 1.0;
     bool visible = true; // used for titles the plot has not shown before
+    // The series' bounds and envelope, computed where the series was made; null: setCurves
+    // computes it (fine for short series, a scan of every sample on the GUI thread otherwise).
+    SeriesSummaryPtr summary;
 };
 
 // A closed time interval t0S..t1S [s].

@@ -47,6 +47,12 @@ LoadedSource fromCsv(const QString& path, LoadProgress* progress) {
     return source;
 }
 
+// The outcome of a load that worked, with what the plots need of the new recording.
+LoadOutcome loaded(LoadedSource source) {
+    source.channelSummaries = summarizeRows(source.recording->timeS, source.recording->ratesDps);
+    return {std::move(source), {}};
+}
+
 } // namespace
 
 LoadOutcome loadRecordingFile(const QString& path, LoadProgress* progress) {
@@ -64,7 +70,7 @@ LoadOutcome loadRecordingFile(const QString& path, LoadProgress* progress) {
         }
         source.origin = {SourceOrigin::Kind::File, path, {}, 0};
         source.title = QFileInfo(path).fileName();
-        return {std::move(source), {}};
+        return loaded(std::move(source));
     } catch (const io::CsvCancelled&) {
         return {std::nullopt, QStringLiteral("loading %1 was cancelled").arg(path)};
     } catch (const std::exception& error) {
@@ -80,7 +86,7 @@ LoadOutcome simulateScenario(const QString& scenarioName, std::uint64_t seed) {
         source.recording = std::make_shared<const Recording>(simulateArray(preset.spec));
         source.title = QStringLiteral("simulation %1 (seed %2)").arg(scenarioName).arg(seed);
         source.noise = noiseOf(preset.spec.array);
-        return {std::move(source), {}};
+        return loaded(std::move(source));
     } catch (const std::exception& error) {
         return {std::nullopt, QString::fromStdString(error.what())};
     }

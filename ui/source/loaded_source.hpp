@@ -5,6 +5,7 @@
 
 #include "io/noise_header.hpp"
 #include "model/recording.hpp"
+#include "ui/plots/series_summary.hpp"
 
 #include <QString>
 #include <QStringList>
@@ -27,6 +28,8 @@ struct SourceOrigin {
 struct LoadedSource {
     SourceOrigin origin;
     std::shared_ptr<const Recording> recording;
+    // One per gyro, for the raw plots; made by the loading thread.
+    std::vector<SeriesSummaryPtr> channelSummaries;
     QString title; // file name or "simulation <preset> (seed N)"
     // The array's noise as the file's header or the simulation states it.
     std::optional<io::NoiseParameters> noise;

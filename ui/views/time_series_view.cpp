@@ -74,8 +74,10 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     connect(comparedGyro_, &QComboBox::currentIndexChanged, this, &TimeSeriesView::showFused);
 }
 
-void TimeSeriesView::setRecording(std::shared_ptr<const Recording> recording) {
+void TimeSeriesView::setRecording(std::shared_ptr<const Recording> recording,
+                                  std::vector<SeriesSummaryPtr> channelSummaries) {
     recording_ = std::move(recording);
+    channelSummaries_ = std::move(channelSummaries);
     if (comparedGyro_->count() != recording_->gyroCount()) {
         const QSignalBlocker block(comparedGyro_);
         comparedGyro_->clear();
@@ -88,14 +90,20 @@ void TimeSeriesView::setRecording(std::shared_ptr<const Recording> recording) {
         curves.push_back({channelTitle(*recording_, i),
                           over(*recording_, recording_, recording_->ratesDps.data() + i,
                                recording_->gyroCount()),
-                          PlotStyle::channelColor(i), 1.0, true});
+                          PlotStyle::channelColor(i), 1.0, true, channelSummary(i)});
     }
     raw_->setCurves(std::move(curves));
 }
 
-void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording) {
+SeriesSummaryPtr TimeSeriesView::channelSummary(int gyro) const {
+    const auto index = static_cast<std::size_t>(gyro);
+    return index < channelSummaries_.size() ? channelSummaries_[index] : nullptr;
+}
+
+void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording,
+                                   std::vector<SeriesSummaryPtr> channelSummaries) {
     comparedGyro_->clear(); // a new source: its own channel names
-    setRecording(std::move(recording));
+    setRecording(std::move(recording), std::move(channelSummaries));
     result_.reset();
     fused_->setCurves({});
     errors_->setCurves({});
@@ -103,7 +111,7 @@ void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording) {
 }
 
 void TimeSeriesView::showLive(const FusionResultPtr& result) {
-    setRecording(result->request.recording);
+    setRecording(result->request.recording, {});
     showResult(result);
 }
 
@@ -128,29 +136,37 @@ void TimeSeriesView::showFused() {
     fused.push_back(
         {gyroTitle,
          over(recording, recording_, recording.ratesDps.data() + gyro, recording.gyroCount()),
-         gyroColor, 1.0, true});
+         gyroColor, 1.0, true, channelSummary(gyro)});
     if (r.referenceDps) {
         fused.push_back({QStringLiteral("reference"), vectorOver(recording, r.referenceDps),
-                         PlotStyle::roleColor(SeriesRole::Reference), 1.5, true});
+                         PlotStyle::roleColor(SeriesRole::Reference), 1.5, true,
+                         r.summaries.referenceDps});
     }
     fused.push_back({QStringLiteral("differencing"), vectorOver(recording, r.differencingDps),
-                     PlotStyle::roleColor(SeriesRole::Differencing), 1.5, true});
+                     PlotStyle::roleColor(SeriesRole::Differencing), 1.5, true,
+                     r.summaries.differencingDps});
     fused.push_back({QStringLiteral("direct"), vectorOver(recording, r.directDps),
-                     PlotStyle::roleColor(SeriesRole::Direct), 1.5, true});
+                     PlotStyle::roleColor(SeriesRole::Direct), 1.5, true, r.summaries.directDps});
     fused_->setTitle(QStringLiteral("Fused rates - %1").arg(directTitle));
     fused_->setCurves(std::move(fused));
 
     std::vector<TimeCurve> errors;
     if (r.gyroErrorsDps) {
+        const auto gyroIndex = static_cast<std::size_t>(gyro);
+        const SeriesSummaryPtr gyroErrorSummary = gyroIndex < r.summaries.gyroErrorsDps.size()
+                                                      ? r.summaries.gyroErrorsDps[gyroIndex]
+                                                      : nullptr;
         errors.push_back({gyroTitle,
                           over(recording, r.gyroErrorsDps, r.gyroErrorsDps->data() + gyro,
                                recording.gyroCount()),
-                          gyroColor, 1.0, true});
+                          gyroColor, 1.0, true, gyroErrorSummary});
         errors.push_back({QStringLiteral("differencing"),
                           vectorOver(recording, r.differencingErrorDps),
-                          PlotStyle::roleColor(SeriesRole::Differencing), 1.5, true});
+                          PlotStyle::roleColor(SeriesRole::Differencing), 1.5, true,
+                          r.summaries.differencingErrorDps});
         errors.push_back({QStringLiteral("direct"), vectorOver(recording, r.directErrorDps),
-                          PlotStyle::roleColor(SeriesRole::Direct), 1.5, true});
+                          PlotStyle::roleColor(SeriesRole::Direct), 1.5, true,
+                          r.summaries.directErrorDps});
     }
     errors_->setCurves(std::move(errors));
 }

@@ -22,7 +22,9 @@ public:
     explicit TimeSeriesView(QWidget* parent = nullptr);
 
     // A new source: the raw plot at once, the others cleared until the filters are done.
-    void showRecording(std::shared_ptr<const Recording> recording);
+    // channelSummaries: one per gyro, or empty (then the plots summarise the channels).
+    void showRecording(std::shared_ptr<const Recording> recording,
+                       std::vector<SeriesSummaryPtr> channelSummaries = {});
     void showResult(const FusionResultPtr& result);
     // A live snapshot (the last seconds): raw and fused plots from the result's own recording,
     // the axes following the newest sample unless the user has zoomed.
@@ -43,7 +45,9 @@ signals:
     void timeRangeChanged(double t0S, double t1S);
 
 private:
-    void setRecording(std::shared_ptr<const Recording> recording);
+    void setRecording(std::shared_ptr<const Recording> recording,
+                      std::vector<SeriesSummaryPtr> channelSummaries);
+    SeriesSummaryPtr channelSummary(int gyro) const;
     void showFused();
 
     TimePlot* raw_;
@@ -52,6 +56,7 @@ private:
     TimeAxisGroup* axes_;
     QComboBox* comparedGyro_;
     std::shared_ptr<const Recording> recording_;
+    std::vector<SeriesSummaryPtr> channelSummaries_; // of recording_, or empty
     FusionResultPtr result_;
 };
 
