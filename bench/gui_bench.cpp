@@ -15,6 +15,7 @@
 #include <QEventLoop>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QTest>
 #include <QTimer>
 #include <algorithm>
 #include <benchmark/benchmark.h>
@@ -79,7 +80,12 @@ void BM_OpenFileToFirstPicture(benchmark::State& state) {
         ui::MainWindow window;
         window.resize(1600, 1000);
         window.show();
-        QApplication::processEvents();
+        // The window's first exposure (tens of milliseconds of layout and painting) is not
+        // part of opening a file.
+        if (!QTest::qWaitForWindowExposed(&window)) {
+            state.SkipWithError("the window was never exposed");
+            return;
+        }
         EventLoopMonitor monitor;
         QElapsedTimer clock;
         clock.start();

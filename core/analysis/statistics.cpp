@@ -155,13 +155,17 @@ ErrorStatistics errorStatistics(const Eigen::Ref<const Eigen::VectorXd>& estimat
     if (!estimateDps.allFinite() || !referenceDps.allFinite()) {
         throw std::invalid_argument("error statistics: samples contain NaN or infinite values");
     }
-    const Eigen::ArrayXd errorDps = estimateDps.array() - referenceDps.array();
+    // Expressions, not a stored error series: an hour of samples is megabytes per copy.
+    const auto errorDps = estimateDps.array() - referenceDps.array();
     ErrorStatistics statistics;
     statistics.meanDps = estimateDps.mean();
     statistics.meanErrorDps = errorDps.mean();
-    statistics.errorStdDps = std::sqrt((errorDps - statistics.meanErrorDps).square().mean());
-    statistics.rmsErrorDps = std::sqrt(errorDps.square().mean());
-    statistics.sampleCount = static_cast<std::size_t>(errorDps.size());
+    const double varianceDps2 = (errorDps - statistics.meanErrorDps).square().mean();
+    statistics.errorStdDps = std::sqrt(varianceDps2);
+    // mean(e^2) = var(e) + mean(e)^2, a sum of two non-negative terms: nothing cancels.
+    statistics.rmsErrorDps =
+        std::sqrt(varianceDps2 + statistics.meanErrorDps * statistics.meanErrorDps);
+    statistics.sampleCount = static_cast<std::size_t>(estimateDps.size());
     return statistics;
 }
 

@@ -5,6 +5,7 @@
 
 #include <QElapsedTimer>
 #include <cmath>
+#include <future>
 
 namespace vgyro::ui {
 
@@ -72,6 +73,13 @@ void FusionComputation::resetFor(const FusionRequest& request) {
         return;
     }
     valid_ = false;
+    const Recording& recording = *request.recording;
+    recording.validate(); // once per revision: it reads every sample
+    if (recording.gyroCount() != request.array->gyroCount()) {
+        throw std::invalid_argument("the recording has " + std::to_string(recording.gyroCount()) +
+                                    " gyros, the array model " +
+                                    std::to_string(request.array->gyroCount()));
+    }
     recording_ = request.recording;
     reference_.reset();
     statistics_.reset();
@@ -167,12 +175,6 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         throw std::invalid_argument("no recording or no array model");
     }
     const Recording& recording = *request.recording;
-    recording.validate();
-    if (recording.gyroCount() != request.array->gyroCount()) {
-        throw std::invalid_argument("the recording has " + std::to_string(recording.gyroCount()) +
-                                    " gyros, the array model " +
-                                    std::to_string(request.array->gyroCount()));
-    }
     validateQOmega(request.qOmega);
     validate(request.options);
     resetFor(request);
@@ -180,14 +182,22 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     auto result = std::make_shared<FusionResult>();
     result->request = request;
     result->generation = generation;
+    // A new revision needs both models: the differencing one runs on a thread of its own
+    // meanwhile (the future's destructor waits for it if the direct model throws).
+    std::future<std::shared_ptr<const Eigen::VectorXd>> differencing;
     if (!differencingDps_) {
-        DifferencingFilter differencing(*request.array, request.options);
-        differencingDps_ = std::make_shared<const Eigen::VectorXd>(
-            runFilterInBlocks(differencing, recording, superseded));
+        differencing = std::async(std::launch::async, [&request, &superseded] {
+            DifferencingFilter filter(*request.array, request.options);
+            return std::make_shared<const Eigen::VectorXd>(
+                runFilterInBlocks(filter, *request.recording, superseded));
+        });
+    }
+    result->directDps = directEstimate(request, superseded);
+    if (differencing.valid()) {
+        differencingDps_ = differencing.get();
         differencingSummary_ = summarize(recording.timeS, *differencingDps_);
     }
     result->differencingDps = differencingDps_;
-    result->directDps = directEstimate(request, superseded);
     result->summaries.differencingDps = differencingSummary_;
     result->summaries.directDps = directSummary_;
 
