@@ -83,6 +83,12 @@ QDockWidget* dock(QMainWindow& window, const QString& title, const QString& obje
     return d;
 }
 
+// The height at which a dock made by dock() shows all of its panel.
+int fullHeight(const QDockWidget& dock) {
+    const auto* scroll = static_cast<const QScrollArea*>(dock.widget());
+    return dock.height() - scroll->viewport()->height() + scroll->widget()->sizeHint().height();
+}
+
 QString describeSource(const LoadedSource& source) {
     const Recording& r = *source.recording;
     return QStringLiteral("%1: %2 gyros, %3 samples at %4 Hz (%5 s)")
@@ -170,7 +176,9 @@ MainWindow::MainWindow(QWidget* parent)
 
     QSettings settings;
     restoreGeometry(settings.value(kGeometryKey).toByteArray());
-    restoreState(settings.value(kStateKey).toByteArray());
+    if (restoreState(settings.value(kStateKey).toByteArray())) {
+        defaultDockSizes_ = nullptr; // the user's own layout
+    }
     filterPanel_->setQOmega(settings.value(kQOmegaKey, 1e4).toDouble());
 
     connect(fusion_, &FusionController::resultReady, this, &MainWindow::showResult);
@@ -238,14 +246,34 @@ void MainWindow::applyNoise(const std::vector<double>& arwDegPerSqrtHour,
 MainWindow::~MainWindow() = default;
 
 void MainWindow::createDocks() {
-    dock(*this, QStringLiteral("Filter"), QStringLiteral("filterDock"), filterPanel_,
-         Qt::LeftDockWidgetArea);
-    dock(*this, QStringLiteral("Source"), QStringLiteral("sourceDock"), sourcePanel_,
-         Qt::LeftDockWidgetArea);
-    dock(*this, QStringLiteral("Reference"), QStringLiteral("referenceDock"), referencePanel_,
-         Qt::LeftDockWidgetArea);
-    dock(*this, QStringLiteral("Array model"), QStringLiteral("arrayDock"), arrayPanel_,
-         Qt::RightDockWidgetArea);
+    // One column on the left, so the plots and the table get the window's width: the
+    // filter and the reference always in view, source and array model as tabs below.
+    QDockWidget* filter = dock(*this, QStringLiteral("Filter"), QStringLiteral("filterDock"),
+                               filterPanel_, Qt::LeftDockWidgetArea);
+    QDockWidget* reference =
+        dock(*this, QStringLiteral("Reference"), QStringLiteral("referenceDock"), referencePanel_,
+             Qt::LeftDockWidgetArea);
+    QDockWidget* source = dock(*this, QStringLiteral("Source"), QStringLiteral("sourceDock"),
+                               sourcePanel_, Qt::LeftDockWidgetArea);
+    QDockWidget* array = dock(*this, QStringLiteral("Array model"), QStringLiteral("arrayDock"),
+                              arrayPanel_, Qt::LeftDockWidgetArea);
+    tabifyDockWidget(source, array);
+    source->raise();
+    defaultDockSizes_ = [this, filter, reference, source] {
+        // The column as wide as its panels need (at most a third of the window), the filter
+        // and the reference as tall as theirs, the tabs get the rest.
+        const int width =
+            std::min(std::max({filterPanel_->sizeHint().width(), arrayPanel_->sizeHint().width(),
+                               sourcePanel_->sizeHint().width()}),
+                     this->width() / 3);
+        resizeDocks({filter}, {width}, Qt::Horizontal);
+        const int column = filter->height() + reference->height() + source->height();
+        const int filterHeight = fullHeight(*filter);
+        const int referenceHeight = fullHeight(*reference);
+        resizeDocks({filter, reference, source},
+                    {filterHeight, referenceHeight, column - filterHeight - referenceHeight},
+                    Qt::Vertical);
+    };
 }
 
 void MainWindow::createMenus() {
@@ -915,6 +943,14 @@ void MainWindow::updateRecentMenu() {
             ->setToolTip(path);
     }
     recentMenu_->setEnabled(!files.isEmpty());
+}
+
+void MainWindow::showEvent(QShowEvent* event) {
+    QMainWindow::showEvent(event);
+    if (defaultDockSizes_) {
+        // Once the window has its size: before that, the docks would share its growth.
+        QTimer::singleShot(0, this, std::exchange(defaultDockSizes_, nullptr));
+    }
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

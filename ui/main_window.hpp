@@ -92,6 +92,7 @@ signals:
     void resultShown();
 
 protected:
+    void showEvent(QShowEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
 
 private:
@@ -156,6 +157,8 @@ private:
     // The data revision and q_omega the Allan tab shows, to recompute only when they change.
     std::optional<std::pair<std::uint64_t, double>> allanShows_;
     std::optional<TimeRange> pendingView_; // from a session, applied after the first result
+    // Sizes the dock column on the first show, unless a saved layout was restored.
+    std::function<void()> defaultDockSizes_;
 };
 
 } // namespace vgyro::ui

@@ -6,6 +6,7 @@
 #include "ui/export/plot_export.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
+#include "ui/plots/canvas_aligner.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/series_data.hpp"
 #include "ui/plots/time_axis_group.hpp"
@@ -15,6 +16,7 @@
 #include <QPen>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <QtTest>
 #include <cmath>
@@ -321,6 +323,34 @@ private Q_SLOTS:
         }
         QCOMPARE(ranges.last().at(0).toDouble(), 0.0);
         QCOMPARE(ranges.last().at(1).toDouble(), 10.0);
+    }
+
+    void stackedCanvasesLineUp() {
+        // Tick labels of very different widths (-6 .. 6 and -80000 .. 80000), titles of
+        // different lengths and legends with short and long names.
+        QWidget column;
+        auto* layout = new QVBoxLayout(&column);
+        TimePlot narrow(QStringLiteral("error"), QStringLiteral("deg/s"));
+        TimePlot wide(QStringLiteral("a much longer quantity name"), QStringLiteral("deg/h"));
+        layout->addWidget(&narrow);
+        layout->addWidget(&wide);
+        narrow.setCurves({curveOf(QStringLiteral("e"), ramp(0.06, 10, 100))});
+        wide.setCurves(
+            {curveOf(QStringLiteral("direct q_omega=1e+04 and more"), ramp(800.0, 10, 100))});
+        vgyro::ui::CanvasAligner aligner;
+        aligner.addPlot(&narrow);
+        aligner.addPlot(&wide);
+        column.resize(900, 700);
+        showAndWait(column);
+        QTRY_COMPARE(narrow.canvas()->mapTo(&column, QPoint(0, 0)).x(),
+                     wide.canvas()->mapTo(&column, QPoint(0, 0)).x());
+        QCOMPARE(narrow.canvas()->width(), wide.canvas()->width());
+        // And again after the data change the labels' widths.
+        narrow.setCurves({curveOf(QStringLiteral("e"), ramp(5000.0, 10, 100))});
+        wide.setCurves({curveOf(QStringLiteral("d"), ramp(0.001, 10, 100))});
+        QTRY_COMPARE(narrow.canvas()->mapTo(&column, QPoint(0, 0)).x(),
+                     wide.canvas()->mapTo(&column, QPoint(0, 0)).x());
+        QCOMPARE(narrow.canvas()->width(), wide.canvas()->width());
     }
 
     void setTimeRangeDoesNotEcho() {

@@ -31,6 +31,18 @@ constexpr double wheelZoomPerNotch = 0.8;
 constexpr double wheelUnitsPerNotch = 120.0;
 constexpr int readoutBackgroundAlpha = 225;
 
+// A legend that can be made wider than its entries (setMinimumWidth), so that plots stacked in
+// a column can give their legends one width: QwtPlotLayout sizes a legend by its size hint.
+class WidenableLegend final : public QwtLegend {
+public:
+    using QwtLegend::QwtLegend;
+
+    QSize sizeHint() const override {
+        const QSize hint = QwtLegend::sizeHint();
+        return {std::max(hint.width(), minimumWidth()), hint.height()};
+    }
+};
+
 } // namespace
 
 // A zoomer whose tracker shows the plot's readout text.
@@ -61,7 +73,7 @@ InteractivePlot::InteractivePlot(QWidget* parent)
     grid_ = PlotStyle::apply(*this);
     scalePalette_ = axisWidget(QwtAxis::XBottom)->palette();
 
-    legend_ = new QwtLegend();
+    legend_ = new WidenableLegend();
     legend_->setDefaultItemMode(QwtLegendData::Checkable);
     insertLegend(legend_, QwtPlot::RightLegend); // the plot owns the legend
     connect(legend_, &QwtLegend::checked, this,

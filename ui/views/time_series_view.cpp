@@ -1,5 +1,6 @@
 #include "ui/views/time_series_view.hpp"
 
+#include "ui/plots/canvas_aligner.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/time_axis_group.hpp"
 #include "ui/plots/time_plot.hpp"
@@ -40,6 +41,7 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     , fused_(new TimePlot(QStringLiteral("fused rate"), QStringLiteral("deg/s")))
     , errors_(new TimePlot(QStringLiteral("error vs reference"), QStringLiteral("deg/s")))
     , axes_(new TimeAxisGroup(this))
+    , aligner_(new CanvasAligner(this))
     , comparedGyro_(new QComboBox) {
     raw_->setTitle(QStringLiteral("Raw gyro channels"));
     fused_->setTitle(QStringLiteral("Fused rates"));
@@ -49,6 +51,7 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     errors_->setEmptyText(QStringLiteral("no reference: errors need a reference"));
     for (TimePlot* plot : plots()) {
         axes_->addPlot(plot);
+        aligner_->addPlot(plot);
         plot->setMinimumSize(300, 150);
     }
     comparedGyro_->setToolTip(QStringLiteral("the raw gyro drawn beside the fused rates"));

@@ -13,6 +13,7 @@ class QComboBox;
 
 namespace vgyro::ui {
 
+class CanvasAligner;
 class TimeAxisGroup;
 class TimePlot;
 
@@ -54,6 +55,7 @@ private:
     TimePlot* fused_;
     TimePlot* errors_;
     TimeAxisGroup* axes_;
+    CanvasAligner* aligner_;
     QComboBox* comparedGyro_;
     std::shared_ptr<const Recording> recording_;
     std::vector<SeriesSummaryPtr> channelSummaries_; // of recording_, or empty
