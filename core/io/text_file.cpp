@@ -16,6 +16,20 @@ std::string systemErrorText(int errorNumber) {
     return std::generic_category().message(errorNumber);
 }
 
+// The bytes one read(2)-like call gives (0 at the end of the file), called again when a
+// signal interrupts it.
+template <typename Read> std::size_t readOnce(const std::string& path, const Read& read) {
+    for (;;) {
+        const ssize_t count = read();
+        if (count >= 0) {
+            return static_cast<std::size_t>(count);
+        }
+        if (errno != EINTR) {
+            throw CsvError(path, 0, 0, "cannot read: " + systemErrorText(errno));
+        }
+    }
+}
+
 } // namespace
 
 TextFile::TextFile(const std::string& path)
@@ -41,18 +55,13 @@ TextFile::~TextFile() {
 std::size_t TextFile::readAt(std::size_t offset, char* buffer, std::size_t bytes) const {
     std::size_t done = 0;
     while (done < bytes) {
-        const ssize_t count =
-            ::pread(fd_, buffer + done, bytes - done, static_cast<off_t>(offset + done));
-        if (count < 0 && errno == EINTR) {
-            continue;
-        }
-        if (count < 0) {
-            throw CsvError(path_, 0, 0, "cannot read: " + systemErrorText(errno));
-        }
+        const std::size_t count = readOnce(path_, [&] {
+            return ::pread(fd_, buffer + done, bytes - done, static_cast<off_t>(offset + done));
+        });
         if (count == 0) {
             break;
         }
-        done += static_cast<std::size_t>(count);
+        done += count;
     }
     return done;
 }
@@ -64,17 +73,12 @@ std::string TextFile::readAll() const {
         if (done == content.size()) {
             content.resize(2 * content.size());
         }
-        const ssize_t count = ::read(fd_, content.data() + done, content.size() - done);
-        if (count < 0 && errno == EINTR) {
-            continue;
-        }
-        if (count < 0) {
-            throw CsvError(path_, 0, 0, "cannot read: " + systemErrorText(errno));
-        }
+        const std::size_t count = readOnce(
+            path_, [&] { return ::read(fd_, content.data() + done, content.size() - done); });
         if (count == 0) {
             break;
         }
-        done += static_cast<std::size_t>(count);
+        done += count;
     }
     content.resize(done);
     return content;
