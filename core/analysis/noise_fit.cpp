@@ -36,18 +36,20 @@ struct PointRun {
 std::optional<PointRun> longestSlopeRun(const std::vector<double>& slopes, double target,
                                         double tolerance) {
     std::optional<PointRun> best;
-    std::optional<std::size_t> runStart;
+    bool inRun = false;
+    std::size_t runStart = 0;
     for (std::size_t i = 0; i <= slopes.size(); ++i) {
         const bool inside = i < slopes.size() && std::abs(slopes[i] - target) <= tolerance;
-        if (inside && !runStart) {
+        if (inside && !inRun) {
+            inRun = true;
             runStart = i;
         }
-        if (!inside && runStart) {
-            const PointRun run{*runStart, i - 1};
+        if (!inside && inRun) {
+            const PointRun run{runStart, i - 1};
             if (run.size() >= 2 && (!best || run.size() > best->size())) {
                 best = run;
             }
-            runStart.reset();
+            inRun = false;
         }
     }
     return best;
