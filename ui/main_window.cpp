@@ -327,6 +327,16 @@ void MainWindow::createMenus() {
     }
 
     QMenu* analysis = menuBar()->addMenu(QStringLiteral("&Analysis"));
+    // Tuning at the turntable without reaching for the mouse: a decade or a tenth of one.
+    for (const auto& [text, keys, decades] :
+         {std::tuple{"q_omega up a &decade", "Ctrl+Up", 1.0},
+          std::tuple{"q_omega down a d&ecade", "Ctrl+Down", -1.0},
+          std::tuple{"q_omega up a tenth of a decade", "Ctrl+Shift+Up", 0.1},
+          std::tuple{"q_omega down a tenth of a decade", "Ctrl+Shift+Down", -0.1}}) {
+        analysis->addAction(QString::fromUtf8(text), QKeySequence(QString::fromUtf8(keys)), this,
+                            [this, step = decades] { filterPanel_->stepDecades(step); });
+    }
+    analysis->addSeparator();
     analysis->addAction(QStringLiteral("q_omega &sweep..."), QKeySequence(QStringLiteral("Ctrl+W")),
                         this, &MainWindow::showSweepDialog);
     analysis->addAction(QStringLiteral("Re-filter the live &history with this q_omega"),

@@ -125,6 +125,23 @@ private slots:
         QVERIFY(window.bodePlot()->responseCount() > 1);
     }
 
+    void keysStepQOmegaByDecades() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        const FusionResultPtr before = window.lastResult();
+        QTest::keyClick(&window, Qt::Key_Up, Qt::ControlModifier);
+        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() != before && !window.isBusy(), kTimeoutMs);
+        QCOMPARE(window.lastResult()->request.qOmega, 10.0 * before->request.qOmega);
+        const FusionResultPtr up = window.lastResult();
+        QTest::keyClick(&window, Qt::Key_Down, Qt::ControlModifier | Qt::ShiftModifier);
+        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() != up && !window.isBusy(), kTimeoutMs);
+        QCOMPARE(window.lastResult()->request.qOmega,
+                 10.0 * before->request.qOmega * std::pow(10.0, -0.1));
+    }
+
     void aBadFileShowsTheErrorAndKeepsTheData() {
         QTemporaryDir dir;
         const QString bad = dir.filePath(QStringLiteral("bad.csv"));

@@ -72,6 +72,11 @@ void FilterPanel::setQOmega(double qOmega) {
         std::lround(std::log10(spinBox_->value() / kMinQOmega) * kSliderStepsPerDecade)));
 }
 
+void FilterPanel::stepDecades(double decades) {
+    slider_->setValue(slider_->value() +
+                      static_cast<int>(std::lround(decades * kSliderStepsPerDecade)));
+}
+
 void FilterPanel::fromSlider(int position) {
     const double qOmega =
         kMinQOmega * std::pow(10.0, static_cast<double>(position) / kSliderStepsPerDecade);

@@ -21,6 +21,8 @@ public:
     double qOmega() const;
     // Moves slider and spin box without emitting qOmegaChanged.
     void setQOmega(double qOmega);
+    // Moves the slider by `decades` (to the nearest tick, within the range), as a user would.
+    void stepDecades(double decades);
     // The figures of the current q_omega, once the worker has them.
     void showResponse(std::optional<double> bandwidthHz, bool bandwidthConverged, double dcGain,
                       double fsHz);
