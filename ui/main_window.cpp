@@ -19,6 +19,8 @@
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/time_axis_group.hpp"
 #include "ui/session/session.hpp"
+#include "ui/source/column_mapping_dialog.hpp"
+#include "ui/source/file_layout.hpp"
 #include "ui/views/allan_view.hpp"
 #include "ui/views/sweep_dialog.hpp"
 #include "ui/views/table_model.hpp"
@@ -179,6 +181,8 @@ MainWindow::MainWindow(QWidget* parent)
         arrayPanel_->showProblem(message);
     });
     connect(sourcePanel_, &SourcePanel::openFileRequested, this, &MainWindow::chooseFile);
+    connect(sourcePanel_, &SourcePanel::columnMappingRequested, this,
+            &MainWindow::editColumnMapping);
     connect(sourcePanel_, &SourcePanel::simulateRequested, this, &MainWindow::simulate);
     connect(filterPanel_, &FilterPanel::qOmegaChanged, this, &MainWindow::requestFusion);
     connect(arrayPanel_, &ArrayModelPanel::changed, this, &MainWindow::onDataParametersChanged);
@@ -252,6 +256,8 @@ void MainWindow::createMenus() {
     QMenu* file = menuBar()->addMenu(QStringLiteral("&File"));
     file->addAction(QStringLiteral("&Open recording..."), QKeySequence::Open, this,
                     &MainWindow::chooseFile);
+    file->addAction(QStringLiteral("Column &mapping..."), QKeySequence(QStringLiteral("Ctrl+M")),
+                    this, &MainWindow::editColumnMapping);
     recentMenu_ = file->addMenu(QStringLiteral("Open &recent"));
     QMenu* simulateMenu = file->addMenu(QStringLiteral("&Simulate preset"));
     for (const std::string& name : scenarioNames()) {
@@ -327,7 +333,59 @@ void MainWindow::createStatusBar() {
 // ------------------------------------------------------------------------------ sources
 
 void MainWindow::openFile(const QString& path) {
-    startLoad([path](LoadProgress* progress) { return loadRecordingFile(path, progress); }, path);
+    loadFile(path, MappingMemory::recallFor(path));
+}
+
+void MainWindow::loadFile(const QString& path, const std::optional<ColumnMapping>& mapping) {
+    mappingFile_ = path;
+    startLoad([path, mapping](
+                  LoadProgress* progress) { return loadRecordingFile(path, progress, mapping); },
+              path);
+}
+
+void MainWindow::openFileAskingMapping(const QString& path) {
+    if (MappingMemory::recallFor(path)) {
+        openFile(path);
+    } else {
+        askColumnMapping(path);
+    }
+}
+
+void MainWindow::editColumnMapping() {
+    if (mappingFile_.isEmpty()) {
+        showError(QStringLiteral("No file"), QStringLiteral("Open a recording first."));
+        return;
+    }
+    askColumnMapping(mappingFile_);
+}
+
+void MainWindow::askColumnMapping(const QString& path) {
+    try {
+        // The mapping the file is shown with, else the remembered one, else detection's.
+        std::optional<ColumnMapping> initial;
+        if (source_ && source_->origin.filePath == path) {
+            initial = source_->origin.mapping;
+        }
+        if (!initial) {
+            initial = MappingMemory::recallFor(path);
+        }
+        auto* dialog =
+            new ColumnMappingDialog(path, initial ? *initial : detectedMapping(path), this);
+        dialog->setAttribute(Qt::WA_DeleteOnClose);
+        connect(dialog, &QDialog::accepted, this, [this, dialog, path] {
+            const ColumnMapping mapping = dialog->mapping();
+            try {
+                MappingMemory::remember(fileLayoutKey(path), mapping);
+            } catch (const std::exception& error) {
+                statusBar()->showMessage(QString::fromUtf8(error.what()), 5000);
+            }
+            loadFile(path, mapping);
+        });
+        dialog->open();
+    } catch (const std::exception& error) {
+        showError(QStringLiteral("Cannot read the file"), QString::fromUtf8(error.what()));
+        emit loadFailed(QString::fromUtf8(error.what()));
+    }
 }
 
 void MainWindow::simulate(const QString& scenarioName, std::uint64_t seed) {
@@ -749,7 +807,7 @@ void MainWindow::chooseFile() {
                                                       QString::fromUtf8(kDataFileFilter));
     if (!path.isEmpty()) {
         settings.setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
-        openFile(path);
+        openFileAskingMapping(path);
     }
 }
 

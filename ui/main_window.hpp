@@ -48,7 +48,14 @@ public:
 
     // Loading runs in the background; the picture updates when it is done. A failed load
     // shows the error in a dialog and keeps the previous data.
+    // The file is read with the column mapping remembered for its layout, if any, else as
+    // the readers detect it.
     void openFile(const QString& path);
+    // What File > Open does with the chosen file: openFile when a mapping is remembered for
+    // its layout, else the column-mapping dialog, filled in by detection, asks first.
+    void openFileAskingMapping(const QString& path);
+    // File > Column mapping: the dialog for the last file opened, then reloads it.
+    void editColumnMapping();
     void simulate(const QString& scenarioName, std::uint64_t seed);
     // Restores a session file's source, parameters and view; errors as for openFile.
     void openSession(const QString& path);
@@ -107,6 +114,8 @@ private:
     void showError(const QString& title, const QString& text);
     void addRecentFile(const QString& path);
     void updateRecentMenu();
+    void loadFile(const QString& path, const std::optional<ColumnMapping>& mapping);
+    void askColumnMapping(const QString& path);
 
     // Menu actions.
     void chooseFile();
@@ -149,6 +158,7 @@ private:
     QTimer* liveStatistics_;
 
     std::optional<LoadedSource> source_;
+    QString mappingFile_; // the last file opened or tried, for File > Column mapping
     std::shared_ptr<LoadProgress> loadProgress_; // of the running load, if any
     std::uint64_t dataRevision_ = 0;
     std::optional<SampleSpan> statisticsSpan_;

@@ -100,16 +100,12 @@ std::optional<io::Delimiter> delimiterOption(const Arguments& args) {
     if (!text) {
         return std::nullopt;
     }
-    const std::map<std::string, io::Delimiter> names = {{"comma", io::Delimiter::Comma},
-                                                        {"semicolon", io::Delimiter::Semicolon},
-                                                        {"tab", io::Delimiter::Tab},
-                                                        {"whitespace", io::Delimiter::Whitespace}};
-    const auto it = names.find(*text);
-    if (it == names.end()) {
+    const auto delimiter = io::delimiterFromName(*text);
+    if (!delimiter) {
         throw std::invalid_argument(
             "--delimiter: expected comma, semicolon, tab or whitespace, got '" + *text + "'");
     }
-    return it->second;
+    return delimiter;
 }
 
 std::optional<bool> yesNoOption(const Arguments& args, const std::string& name) {

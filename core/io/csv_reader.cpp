@@ -561,6 +561,39 @@ CsvError::CsvError(std::string file, std::size_t line, std::size_t column,
 CsvCancelled::CsvCancelled(const std::string& sourceName)
     : std::runtime_error("reading '" + sourceName + "' was cancelled") {}
 
+std::string_view delimiterName(Delimiter delimiter) {
+    switch (delimiter) {
+    case Delimiter::Comma:
+        return "comma";
+    case Delimiter::Semicolon:
+        return "semicolon";
+    case Delimiter::Tab:
+        return "tab";
+    case Delimiter::Whitespace:
+        return "whitespace";
+    }
+    return "comma";
+}
+
+std::optional<Delimiter> delimiterFromName(std::string_view name) {
+    for (const Delimiter d :
+         {Delimiter::Comma, Delimiter::Semicolon, Delimiter::Tab, Delimiter::Whitespace}) {
+        if (delimiterName(d) == name) {
+            return d;
+        }
+    }
+    return std::nullopt;
+}
+
+CsvLayout detectCsvLayout(std::string_view head, const std::string& sourceName,
+                          const CsvReadOptions& options) {
+    const std::size_t bodyOffset = head.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
+    const FileLayout layout =
+        detectLayout(scanPrelude(head, bodyOffset, sourceName, options), sourceName, options);
+    return {layout.delimiter, layout.hasHeader, layout.names, layout.fieldCount,
+            layout.dataLineNumber};
+}
+
 CsvReadResult parseCsv(std::string_view text, const std::string& sourceName,
                        const CsvReadOptions& options) {
     const ReadPlan plan = planRead(text, sourceName, options);

@@ -43,6 +43,11 @@ using ColumnChoice = std::variant<DetectColumn, NoColumn, ColumnRef>;
 
 enum class Delimiter { Comma, Semicolon, Tab, Whitespace /* runs of spaces and tabs */ };
 
+// "comma", "semicolon", "tab", "whitespace": the names options and files use.
+std::string_view delimiterName(Delimiter delimiter);
+// nullopt for any other name.
+std::optional<Delimiter> delimiterFromName(std::string_view name);
+
 inline constexpr std::size_t kDefaultCsvBlockBytes = 8U << 20U;
 
 struct CsvReadOptions {
@@ -132,6 +137,22 @@ public:
 bool looksLikeTimeColumn(std::string_view name);
 // The header names detection takes for the reference column: starting with "ref" or "true".
 bool looksLikeReferenceColumn(std::string_view name);
+
+// The delimiter, header and columns of delimited text as the reader sees them, from its
+// first content lines (options.delimiter, hasHeader and commentPrefix pinned or detected as
+// for reading): what a file's layout is before any column is given a role.
+struct CsvLayout {
+    Delimiter delimiter = Delimiter::Comma;
+    bool hasHeader = false;
+    std::vector<std::string> columnNames; // empty without a header line
+    std::size_t columnCount = 0;          // fields of the first content line
+    std::size_t firstDataLine = 0;        // 1-based line number
+};
+
+// head: the start of the text in whole lines (10 content lines are enough). Throws
+// CsvError naming sourceName when there is no content line.
+CsvLayout detectCsvLayout(std::string_view head, const std::string& sourceName,
+                          const CsvReadOptions& options);
 
 // Reads a regular file in blocks of options.fileBlockBytes, twice: once counting its data
 // lines, then parsing them into storage of the final size, so the peak memory is the

@@ -1048,5 +1048,48 @@ TEST(Table, RejectsMalformedInput) {
     EXPECT_THROW(table.addComment("a\nb"), std::invalid_argument);
 }
 
+
+TEST(CsvLayoutDetection, HeaderNamesDelimiterAndFirstDataLine) {
+    const CsvLayout layout =
+        detectCsvLayout("# fs_hz=100\n\ntime_s;g1;g2\n0;1;2\n0.01;1;2\n", "a.csv", {});
+    EXPECT_EQ(layout.delimiter, Delimiter::Semicolon);
+    EXPECT_TRUE(layout.hasHeader);
+    EXPECT_EQ(layout.columnNames, (std::vector<std::string>{"time_s", "g1", "g2"}));
+    EXPECT_EQ(layout.columnCount, 3U);
+    EXPECT_EQ(layout.firstDataLine, 4U); // comment, blank line, header, then data
+}
+
+TEST(CsvLayoutDetection, PinnedOptionsWinAndNoHeaderMeansNoNames) {
+    CsvReadOptions options;
+    options.hasHeader = false;
+    options.commentPrefix = "%";
+    const CsvLayout layout = detectCsvLayout("% note\n1 2 3 4\n5 6 7 8\n", "b.txt", options);
+    EXPECT_EQ(layout.delimiter, Delimiter::Whitespace);
+    EXPECT_FALSE(layout.hasHeader);
+    EXPECT_TRUE(layout.columnNames.empty());
+    EXPECT_EQ(layout.columnCount, 4U);
+    EXPECT_EQ(layout.firstDataLine, 2U);
+}
+
+TEST(CsvLayoutDetection, TextWithoutContentLinesNamesTheSource) {
+    try {
+        detectCsvLayout("# only a comment\n\n", "empty.csv", {});
+        FAIL() << "expected a CsvError";
+    } catch (const CsvError& error) {
+        EXPECT_EQ(error.file(), "empty.csv");
+        EXPECT_EQ(std::string(error.what()), "empty.csv: no data lines");
+    }
+}
+
+TEST(CsvDelimiterNames, RoundTripAndUnknownNames) {
+    for (const Delimiter d :
+         {Delimiter::Comma, Delimiter::Semicolon, Delimiter::Tab, Delimiter::Whitespace}) {
+        EXPECT_EQ(delimiterFromName(delimiterName(d)), d);
+    }
+    EXPECT_EQ(delimiterName(Delimiter::Tab), "tab");
+    EXPECT_FALSE(delimiterFromName("pipe").has_value());
+    EXPECT_FALSE(delimiterFromName("").has_value());
+}
+
 } // namespace
 } // namespace vgyro::io

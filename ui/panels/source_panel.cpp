@@ -22,6 +22,10 @@ SourcePanel::SourcePanel(QWidget* parent)
     description_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     auto* open = new QPushButton(QStringLiteral("Open file..."));
     open->setToolTip(QStringLiteral("a CSV/TSV/text log or a MATLAB .mat file (Ctrl+O)"));
+    auto* mapping = new QPushButton(QStringLiteral("Column mapping..."));
+    mapping->setToolTip(
+        QStringLiteral("which column is time, reference or a gyro, the delimiter, scale and "
+                       "offset of the last file opened (Ctrl+M); remembered per file layout"));
 
     for (const std::string& name : scenarioNames()) {
         const Scenario preset = scenario(name, 0);
@@ -38,6 +42,7 @@ SourcePanel::SourcePanel(QWidget* parent)
     auto* fileGroup = new QGroupBox(QStringLiteral("Recorded file"));
     auto* fileLayout = new QVBoxLayout(fileGroup);
     fileLayout->addWidget(open);
+    fileLayout->addWidget(mapping);
     auto* simGroup = new QGroupBox(QStringLiteral("Simulated array"));
     auto* simForm = new QFormLayout(simGroup);
     simForm->addRow(QStringLiteral("preset"), scenario_);
@@ -50,6 +55,7 @@ SourcePanel::SourcePanel(QWidget* parent)
     layout_->addStretch();
 
     connect(open, &QPushButton::clicked, this, &SourcePanel::openFileRequested);
+    connect(mapping, &QPushButton::clicked, this, &SourcePanel::columnMappingRequested);
     connect(simulate, &QPushButton::clicked, this,
             [this] { emit simulateRequested(scenarioName(), seed()); });
 }

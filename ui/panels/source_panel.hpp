@@ -27,6 +27,7 @@ public:
 
 signals:
     void openFileRequested();
+    void columnMappingRequested();
     void simulateRequested(const QString& scenarioName, std::uint64_t seed);
 
 private:

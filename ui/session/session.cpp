@@ -1,5 +1,8 @@
 #include "ui/session/session.hpp"
 
+#include "ui/session/json_fields.hpp"
+#include "ui/session/mapping_json.hpp"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -21,59 +24,6 @@ QJsonArray numbers(const std::vector<double>& values) {
     return array;
 }
 
-// Reads fields of one JSON object, naming the file and the field in every error.
-class Reader {
-public:
-    Reader(QJsonObject object, QString fileName, QString path)
-        : object_(std::move(object))
-        , fileName_(std::move(fileName))
-        , path_(std::move(path)) {}
-
-    [[noreturn]] void fail(const QString& key, const QString& expected) const {
-        throw SessionError(QStringLiteral("%1: field '%2%3': expected %4")
-                               .arg(fileName_, path_, key, expected)
-                               .toStdString());
-    }
-    bool has(const QString& key) const { return object_.contains(key); }
-    Reader object(const QString& key) const {
-        if (!object_.value(key).isObject()) {
-            fail(key, QStringLiteral("an object"));
-        }
-        return {object_.value(key).toObject(), fileName_, path_ + key + QLatin1Char('.')};
-    }
-    double number(const QString& key) const {
-        const QJsonValue v = object_.value(key);
-        if (!v.isDouble() || !std::isfinite(v.toDouble())) {
-            fail(key, QStringLiteral("a finite number"));
-        }
-        return v.toDouble();
-    }
-    QString text(const QString& key) const {
-        if (!object_.value(key).isString()) {
-            fail(key, QStringLiteral("a string"));
-        }
-        return object_.value(key).toString();
-    }
-    std::vector<double> numberList(const QString& key) const {
-        if (!object_.value(key).isArray()) {
-            fail(key, QStringLiteral("an array of numbers"));
-        }
-        std::vector<double> values;
-        for (const QJsonValue& v : object_.value(key).toArray()) {
-            if (!v.isDouble()) {
-                fail(key, QStringLiteral("an array of numbers"));
-            }
-            values.push_back(v.toDouble());
-        }
-        return values;
-    }
-
-private:
-    QJsonObject object_;
-    QString fileName_;
-    QString path_;
-};
-
 QJsonObject originToJson(const SourceOrigin& origin, const QString& sessionDirectory) {
     QJsonObject json;
     if (origin.kind == SourceOrigin::Kind::File) {
@@ -81,6 +31,9 @@ QJsonObject originToJson(const SourceOrigin& origin, const QString& sessionDirec
         json[QStringLiteral("path")] = QFileInfo(origin.filePath).absoluteFilePath();
         json[QStringLiteral("relative_path")] =
             QDir(sessionDirectory).relativeFilePath(origin.filePath);
+        if (origin.mapping) {
+            json[QStringLiteral("mapping")] = columnMappingToJsonObject(*origin.mapping);
+        }
     } else {
         json[QStringLiteral("kind")] = QStringLiteral("simulation");
         json[QStringLiteral("scenario")] = origin.scenarioName;
@@ -89,7 +42,7 @@ QJsonObject originToJson(const SourceOrigin& origin, const QString& sessionDirec
     return json;
 }
 
-SourceOrigin originFromJson(const Reader& json, const QString& sessionDirectory) {
+SourceOrigin originFromJson(const JsonFields& json, const QString& sessionDirectory) {
     SourceOrigin origin;
     const QString kind = json.text(QStringLiteral("kind"));
     if (kind == QLatin1String("file")) {
@@ -101,6 +54,10 @@ SourceOrigin originFromJson(const Reader& json, const QString& sessionDirectory)
             if (QFileInfo::exists(relative)) {
                 origin.filePath = QDir::cleanPath(relative);
             }
+        }
+        // Sessions from before the column-mapping dialog have none: the file is detected.
+        if (json.has(QStringLiteral("mapping"))) {
+            origin.mapping = columnMappingFromJson(json.object(QStringLiteral("mapping")));
         }
     } else if (kind == QLatin1String("simulation")) {
         origin.kind = SourceOrigin::Kind::Simulation;
@@ -136,7 +93,7 @@ QJsonObject arrayToJson(const ArrayParameters& array) {
     return json;
 }
 
-ArrayParameters arrayFromJson(const Reader& json) {
+ArrayParameters arrayFromJson(const JsonFields& json) {
     ArrayParameters array;
     array.arwDegPerSqrtHour = json.numberList(QStringLiteral("arw_deg_per_sqrt_h"));
     array.rrwDegPerHourPerSqrtHour = json.numberList(QStringLiteral("rrw_deg_per_h_per_sqrt_h"));
@@ -214,7 +171,7 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
     if (!document.isObject()) {
         throw SessionError((fileName + QStringLiteral(": expected a JSON object")).toStdString());
     }
-    const Reader root(document.object(), fileName, QString());
+    const JsonFields root(document.object(), fileName, QString());
     if (!root.has(QStringLiteral("format")) ||
         root.text(QStringLiteral("format")) != QLatin1String("vgyro-session")) {
         root.fail(QStringLiteral("format"), QStringLiteral("\"vgyro-session\""));
@@ -229,7 +186,7 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
     if (!(session.qOmega > 0.0)) {
         root.fail(QStringLiteral("q_omega_deg_per_h"), QStringLiteral("a number > 0"));
     }
-    const Reader reference = root.object(QStringLiteral("reference"));
+    const JsonFields reference = root.object(QStringLiteral("reference"));
     try {
         session.referenceMode =
             ReferencePanel::modeFromName(reference.text(QStringLiteral("mode")));
@@ -243,7 +200,7 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
                                reference.number(QStringLiteral("offset_dps")),
                                reference.number(QStringLiteral("fit_min_hz")),
                                reference.number(QStringLiteral("fit_max_hz"))};
-    const Reader view = root.object(QStringLiteral("view"));
+    const JsonFields view = root.object(QStringLiteral("view"));
     session.comparedGyro = static_cast<int>(view.number(QStringLiteral("compared_gyro"))) - 1;
     if (view.has(QStringLiteral("t0_s"))) {
         session.view =

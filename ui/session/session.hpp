@@ -6,12 +6,12 @@
 #include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
 #include "ui/plots/time_plot.hpp"
+#include "ui/session/session_error.hpp"
 #include "ui/source/loaded_source.hpp"
 
 #include <QByteArray>
 #include <QString>
 #include <optional>
-#include <stdexcept>
 
 namespace vgyro::ui {
 
@@ -23,12 +23,6 @@ struct Session {
     ReferencePanel::Values referenceValues;
     std::optional<TimeRange> view; // the zoomed time range, none for the whole recording
     int comparedGyro = 0;
-};
-
-// A session file that cannot be read: what() names the file and the field.
-class SessionError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
 };
 
 inline constexpr int kSessionFormatVersion = 1;

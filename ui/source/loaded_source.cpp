@@ -4,6 +4,7 @@
 #include "io/mat_file.hpp"
 #include "model/units.hpp"
 #include "sim/scenarios.hpp"
+#include "ui/source/file_layout.hpp"
 
 #include <QFileInfo>
 
@@ -24,8 +25,9 @@ io::NoiseParameters noiseOf(const GyroArrayModel& array) {
     return noise;
 }
 
-LoadedSource fromCsv(const QString& path, LoadProgress* progress) {
-    io::CsvReadOptions options;
+LoadedSource fromCsv(const QString& path, LoadProgress* progress,
+                     const std::optional<ColumnMapping>& mapping) {
+    io::CsvReadOptions options = mapping ? csvReadOptions(*mapping) : io::CsvReadOptions{};
     if (progress) {
         options.progress = [progress](std::size_t done, std::size_t total) {
             progress->fraction =
@@ -55,20 +57,21 @@ LoadOutcome loaded(LoadedSource source) {
 
 } // namespace
 
-LoadOutcome loadRecordingFile(const QString& path, LoadProgress* progress) {
+LoadOutcome loadRecordingFile(const QString& path, LoadProgress* progress,
+                              const std::optional<ColumnMapping>& mapping) {
     try {
-        const bool mat =
-            QFileInfo(path).suffix().compare(QStringLiteral("mat"), Qt::CaseInsensitive) == 0;
         LoadedSource source;
-        if (mat) {
+        if (isMatFile(path)) {
             source.recording = std::make_shared<const Recording>(
-                io::readMatFile(path.toStdString(), io::MatReadOptions{}).recording);
+                io::readMatFile(path.toStdString(),
+                                mapping ? matReadOptions(*mapping) : io::MatReadOptions{})
+                    .recording);
         } else {
-            source = fromCsv(path, progress);
+            source = fromCsv(path, progress, mapping);
             source.noise = io::noiseFromHeader(io::readHeaderParameters(path.toStdString()),
                                                source.recording->gyroCount());
         }
-        source.origin = {SourceOrigin::Kind::File, path, {}, 0};
+        source.origin = {SourceOrigin::Kind::File, path, mapping, {}, 0};
         source.title = QFileInfo(path).fileName();
         return loaded(std::move(source));
     } catch (const io::CsvCancelled&) {
@@ -82,7 +85,7 @@ LoadOutcome simulateScenario(const QString& scenarioName, std::uint64_t seed) {
     try {
         const Scenario preset = scenario(scenarioName.toStdString(), seed);
         LoadedSource source;
-        source.origin = {SourceOrigin::Kind::Simulation, {}, scenarioName, seed};
+        source.origin = {SourceOrigin::Kind::Simulation, {}, std::nullopt, scenarioName, seed};
         source.recording = std::make_shared<const Recording>(simulateArray(preset.spec));
         source.title = QStringLiteral("simulation %1 (seed %2)").arg(scenarioName).arg(seed);
         source.noise = noiseOf(preset.spec.array);
@@ -94,7 +97,7 @@ LoadOutcome simulateScenario(const QString& scenarioName, std::uint64_t seed) {
 
 LoadOutcome loadOrigin(const SourceOrigin& origin, LoadProgress* progress) {
     return origin.kind == SourceOrigin::Kind::File
-               ? loadRecordingFile(origin.filePath, progress)
+               ? loadRecordingFile(origin.filePath, progress, origin.mapping)
                : simulateScenario(origin.scenarioName, origin.seed);
 }
 

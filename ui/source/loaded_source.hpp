@@ -6,6 +6,7 @@
 #include "io/noise_header.hpp"
 #include "model/recording.hpp"
 #include "ui/plots/series_summary.hpp"
+#include "ui/source/column_mapping.hpp"
 
 #include <QString>
 #include <QStringList>
@@ -20,7 +21,9 @@ namespace vgyro::ui {
 struct SourceOrigin {
     enum class Kind { File, Simulation };
     Kind kind = Kind::File;
-    QString filePath;       // Kind::File
+    QString filePath; // Kind::File
+    // Kind::File: how its columns are read; nullopt: as the readers detect them.
+    std::optional<ColumnMapping> mapping;
     QString scenarioName;   // Kind::Simulation: a core/sim preset
     std::uint64_t seed = 0; // Kind::Simulation
 };
@@ -47,8 +50,10 @@ struct LoadProgress {
     std::atomic<bool> cancel{false};
 };
 
-// A CSV/TSV/text file, or a .mat file by its extension. Never throws.
-LoadOutcome loadRecordingFile(const QString& path, LoadProgress* progress = nullptr);
+// A CSV/TSV/text file, or a .mat file by its extension, read with the mapping's options
+// (a mapping of the other format is an error). Never throws.
+LoadOutcome loadRecordingFile(const QString& path, LoadProgress* progress = nullptr,
+                              const std::optional<ColumnMapping>& mapping = std::nullopt);
 // A preset of core/sim/scenarios. Never throws.
 LoadOutcome simulateScenario(const QString& scenarioName, std::uint64_t seed);
 LoadOutcome loadOrigin(const SourceOrigin& origin, LoadProgress* progress = nullptr);

@@ -1,0 +1,90 @@
+#pragma once
+// Reading the fields of a JSON object for vgyro's files (sessions, remembered column
+// mappings): every error names the file and the field's path ("s.json: field
+// 'source.kind': expected ...") and is a SessionError.
+
+#include "ui/session/session_error.hpp"
+
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QString>
+#include <QStringList>
+#include <cmath>
+#include <vector>
+
+namespace vgyro::ui {
+
+// Fields of one JSON object; path is the object's own place ("source."), "" at the root.
+class JsonFields {
+public:
+    JsonFields(QJsonObject object, QString fileName, QString path)
+        : object_(std::move(object))
+        , fileName_(std::move(fileName))
+        , path_(std::move(path)) {}
+
+    [[noreturn]] void fail(const QString& key, const QString& expected) const {
+        throw SessionError(QStringLiteral("%1: field '%2%3': expected %4")
+                               .arg(fileName_, path_, key, expected)
+                               .toStdString());
+    }
+    bool has(const QString& key) const { return object_.contains(key); }
+    JsonFields object(const QString& key) const {
+        if (!object_.value(key).isObject()) {
+            fail(key, QStringLiteral("an object"));
+        }
+        return {object_.value(key).toObject(), fileName_, path_ + key + QLatin1Char('.')};
+    }
+    double number(const QString& key) const {
+        const QJsonValue v = object_.value(key);
+        if (!v.isDouble() || !std::isfinite(v.toDouble())) {
+            fail(key, QStringLiteral("a finite number"));
+        }
+        return v.toDouble();
+    }
+    bool boolean(const QString& key) const {
+        if (!object_.value(key).isBool()) {
+            fail(key, QStringLiteral("true or false"));
+        }
+        return object_.value(key).toBool();
+    }
+    QString text(const QString& key) const {
+        if (!object_.value(key).isString()) {
+            fail(key, QStringLiteral("a string"));
+        }
+        return object_.value(key).toString();
+    }
+    std::vector<double> numberList(const QString& key) const {
+        if (!object_.value(key).isArray()) {
+            fail(key, QStringLiteral("an array of numbers"));
+        }
+        std::vector<double> values;
+        for (const QJsonValue& v : object_.value(key).toArray()) {
+            if (!v.isDouble()) {
+                fail(key, QStringLiteral("an array of numbers"));
+            }
+            values.push_back(v.toDouble());
+        }
+        return values;
+    }
+
+    QStringList textList(const QString& key) const {
+        if (!object_.value(key).isArray()) {
+            fail(key, QStringLiteral("an array of strings"));
+        }
+        QStringList values;
+        for (const QJsonValue& v : object_.value(key).toArray()) {
+            if (!v.isString()) {
+                fail(key, QStringLiteral("an array of strings"));
+            }
+            values << v.toString();
+        }
+        return values;
+    }
+
+private:
+    QJsonObject object_;
+    QString fileName_;
+    QString path_;
+};
+
+} // namespace vgyro::ui
