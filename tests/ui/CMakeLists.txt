@@ -31,7 +31,7 @@ vgyro_add_qt_test(replay_live_source_test.cpp vgyro::ui)
 vgyro_add_qt_test(live_source_panel_test.cpp vgyro::ui)
 vgyro_add_qt_test(live_pipeline_test.cpp vgyro::ui)
 vgyro_add_qt_test(live_window_test.cpp vgyro::ui util)
-# The dialog's picture stays in the build tree for review.
+# The dialog's pictures stay in the build tree for review.
 vgyro_add_qt_test(column_mapping_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_column_mapping_test PRIVATE
-  VGYRO_COLUMN_MAPPING_PNG="${CMAKE_CURRENT_BINARY_DIR}/column-mapping-dialog.png")
+  VGYRO_COLUMN_MAPPING_PNG_DIR="${CMAKE_CURRENT_BINARY_DIR}")

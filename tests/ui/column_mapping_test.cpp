@@ -19,6 +19,7 @@
 #include <QSettings>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTableView>
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -228,6 +229,11 @@ private slots:
         QVERIFY2(dialog->problem().startsWith(good + QStringLiteral(":3:6: expected a number")),
                  qPrintable(dialog->problem()));
         QVERIFY(dialog->problem().contains(QStringLiteral("ok")));
+        // The offending field is the current one of the preview (line 3 is its first row).
+        const QModelIndex current =
+            dialog->findChild<QTableView*>()->selectionModel()->currentIndex();
+        QCOMPARE(current.row(), 1);
+        QCOMPARE(current.column(), 5);
         QVERIFY(!okButton(*dialog)->isEnabled());
         // The other choices stay; undoing the mistake makes the mapping good again.
         QCOMPARE(dialog->mapping().roles[4], ColumnRole::Reference);
@@ -354,17 +360,54 @@ private slots:
         QVERIFY(loaded.source->recording->ratesDps.isApprox(recording.ratesDps));
     }
 
+    void onlyTheHeadOfTheFileIsRead() {
+        QTemporaryDir dir;
+        const QString path = writeCountsFile(dir.filePath(QStringLiteral("long.csv")), 5000, 0);
+        const FileHead head = readFileHead(path);
+        QVERIFY(!head.wholeFile);
+        QCOMPARE(std::count(head.text.begin(), head.text.end(), '\n'),
+                 static_cast<std::ptrdiff_t>(kHeadMaxLines));
+        // A byte limit inside a line keeps the whole lines before it only.
+        const FileHead cut = readFileHead(path, kHeadMaxLines, 100);
+        QVERIFY(!cut.wholeFile);
+        QVERIFY(cut.text.ends_with('\n') && cut.text.size() <= 100);
+        QCOMPARE(QByteArray::fromStdString(cut.text),
+                 QByteArray("# logger v2, raw ADC counts\n") + kHeader + '\n' + "0;1;2;3;0;ok\n");
+        const QString shortFile = writeCountsFile(dir.filePath(QStringLiteral("s.csv")), 3, 0);
+        const FileHead whole = readFileHead(shortFile);
+        QVERIFY(whole.wholeFile);
+        QCOMPARE(std::count(whole.text.begin(), whole.text.end(), '\n'), 5);
+    }
+
+    // Pictures of the dialog for review: a good text mapping, a bad one, a .mat file.
     void theDialogRendersForReview() {
         QTemporaryDir dir;
         const QString path = writeCountsFile(dir.filePath(QStringLiteral("logger.csv")), 40, 0);
         ColumnMappingDialog dialog(path, detectedMapping(path));
         mapCountsFile(dialog);
+        save(dialog, QStringLiteral("column-mapping-dialog.png"));
+        setRole(dialog, 5, ColumnRole::Gyro);
+        save(dialog, QStringLiteral("column-mapping-dialog-error.png"));
+
+        Recording recording;
+        recording.fsHz = 100.0;
+        recording.ratesDps = Eigen::MatrixXd::Zero(4, 30);
+        recording.channelNames = {"a", "b", "c", "d"};
+        recording.timeS = Eigen::VectorXd::LinSpaced(30, 0.0, 0.29);
+        const QString mat = dir.filePath(QStringLiteral("array.mat"));
+        io::writeMatFile(mat.toStdString(), recording);
+        ColumnMappingDialog matDialog(mat, detectedMapping(mat));
+        save(matDialog, QStringLiteral("column-mapping-dialog-mat.png"));
+    }
+
+private:
+    static void save(ColumnMappingDialog& dialog, const QString& name) {
         dialog.resize(900, 640);
         dialog.show();
         QVERIFY(QTest::qWaitForWindowExposed(&dialog));
         const QImage image = dialog.grab().toImage();
         QVERIFY(image.width() >= 900);
-        QVERIFY(image.save(QStringLiteral(VGYRO_COLUMN_MAPPING_PNG)));
+        QVERIFY(image.save(QStringLiteral(VGYRO_COLUMN_MAPPING_PNG_DIR "/") + name));
     }
 };
 

@@ -292,11 +292,11 @@ void ColumnMappingDialog::rebuildPreview() {
     const ColumnMapping current = mapping();
     const auto delimiter = current.delimiter;
     std::vector<std::vector<std::string>> rows;
-    std::vector<std::size_t> lineNumbers;
     std::vector<std::string> names;
     io::scan::LineCursor lines(head_, 0, 1);
     io::scan::TextLine line;
     previewText_.clear();
+    previewLines_.clear();
     while (static_cast<int>(rows.size()) < kPreviewRows && lines.next(line)) {
         previewText_ = head_.substr(0, line.endOffset);
         if (io::scan::classify(line.text, current.commentPrefix) != io::scan::LineKind::Content) {
@@ -308,7 +308,7 @@ void ColumnMappingDialog::rebuildPreview() {
             continue;
         }
         rows.push_back(std::move(fields));
-        lineNumbers.push_back(line.number);
+        previewLines_.push_back(line.number);
     }
     std::size_t columns = names.size();
     for (const auto& row : rows) {
@@ -329,7 +329,7 @@ void ColumnMappingDialog::rebuildPreview() {
     for (std::size_t r = 0; r < rows.size(); ++r) {
         const int row = static_cast<int>(r) + 1;
         preview_->setVerticalHeaderItem(
-            row, new QStandardItem(QStringLiteral("line %1").arg(lineNumbers[r])));
+            row, new QStandardItem(QStringLiteral("line %1").arg(previewLines_[r])));
         for (std::size_t c = 0; c < rows[r].size(); ++c) {
             auto* item = new QStandardItem(QString::fromStdString(rows[r][c]));
             item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -396,9 +396,23 @@ void ColumnMappingDialog::check() {
         status_->setStyleSheet({});
         status_->setText(summary);
         buttons_->button(QDialogButtonBox::Ok)->setEnabled(true);
+    } catch (const io::CsvError& error) {
+        showProblem(QString::fromUtf8(error.what()));
+        showField(error.line(), error.column());
     } catch (const std::exception& error) {
         showProblem(QString::fromUtf8(error.what()));
     }
+}
+
+void ColumnMappingDialog::showField(std::size_t line, std::size_t column) {
+    const auto row = std::find(previewLines_.begin(), previewLines_.end(), line);
+    if (row == previewLines_.end() || column == 0) {
+        return;
+    }
+    const QModelIndex field = preview_->index(static_cast<int>(row - previewLines_.begin()) + 1,
+                                              static_cast<int>(column) - 1);
+    previewView_->setCurrentIndex(field);
+    previewView_->scrollTo(field);
 }
 
 QString ColumnMappingDialog::checkText() {

@@ -61,11 +61,14 @@ private:
     QString checkText();
     QString checkMat();
     void showProblem(const QString& text);
+    // Selects and scrolls to the preview field of a reader error (1-based), if shown.
+    void showField(std::size_t line, std::size_t column);
 
     QString path_;
     ColumnMapping::Format format_;
-    std::string head_;        // the file's first lines (text files)
-    std::string previewText_; // head_ up to the last preview row: what check() parses
+    std::string head_;                      // the file's first lines (text files)
+    std::string previewText_;               // head_ up to the last preview row: what check() parses
+    std::vector<std::size_t> previewLines_; // the file line of each preview row
     std::vector<io::MatVariableInfo> variables_;
 
     QComboBox* delimiter_ = nullptr;
