@@ -192,11 +192,12 @@ private slots:
         waitForSource(window, second);
         verifyCountsRecording(*window.source()->recording, 140, 7000);
 
-        // Another header is another layout: the dialog asks again.
+        // Another header is another layout: the dialog asks again (a byte order mark is no
+        // part of the first name).
         const QString other = dir.filePath(QStringLiteral("c.csv"));
         QFile file(other);
         QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write("time_s,g1,g2\n0,1,2\n0.1,1,2\n0.2,1,2\n");
+        file.write("\xEF\xBB\xBFtime_s,g1,g2\n0,1,2\n0.1,1,2\n0.2,1,2\n");
         file.close();
         QVERIFY(fileLayoutKey(other) != fileLayoutKey(first));
         window.openFileAskingMapping(other);
@@ -204,6 +205,8 @@ private slots:
         QVERIFY(dialog);
         QCOMPARE(dialog->mapping().roles,
                  (std::vector{ColumnRole::Time, ColumnRole::Gyro, ColumnRole::Gyro}));
+        QCOMPARE(dialog->previewModel()->headerData(0, Qt::Horizontal).toString(),
+                 QStringLiteral("1: time_s"));
         QVERIFY2(dialog->problem().isEmpty(), qPrintable(dialog->problem()));
     }
 

@@ -22,11 +22,13 @@
 #include <QVBoxLayout>
 #include <array>
 #include <cmath>
+#include <string_view>
 
 namespace vgyro::ui {
 
 namespace {
 
+constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr std::array kRoleChoices = {ColumnRole::Time, ColumnRole::Reference, ColumnRole::Gyro,
                                      ColumnRole::Ignore};
 constexpr std::array kDelimiters = {io::Delimiter::Comma, io::Delimiter::Semicolon,
@@ -293,7 +295,10 @@ void ColumnMappingDialog::rebuildPreview() {
     const auto delimiter = current.delimiter;
     std::vector<std::vector<std::string>> rows;
     std::vector<std::string> names;
-    io::scan::LineCursor lines(head_, 0, 1);
+    // A UTF-8 byte order mark is no part of the first column's name (the reader skips it).
+    const std::size_t textBegin =
+        std::string_view(head_).starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
+    io::scan::LineCursor lines(head_, textBegin, 1);
     io::scan::TextLine line;
     previewText_.clear();
     previewLines_.clear();

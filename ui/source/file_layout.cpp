@@ -56,7 +56,8 @@ FileHead readFileHead(const QString& path, int maxLines, qint64 maxBytes) {
     FileHead head;
     int lines = 0;
     while (lines < maxLines && static_cast<qint64>(head.text.size()) < maxBytes) {
-        const QByteArray chunk = file.read(std::min(kHeadChunkBytes, maxBytes));
+        const QByteArray chunk =
+            file.read(std::min(kHeadChunkBytes, maxBytes - static_cast<qint64>(head.text.size())));
         if (chunk.isEmpty()) {
             head.wholeFile = true;
             return head;
