@@ -17,6 +17,7 @@ function(vgyro_add_qt_test source)
 endfunction()
 
 vgyro_add_qt_test(plot_export_test.cpp vgyro::ui)
+vgyro_add_qt_test(fusion_computation_test.cpp vgyro::ui vgyro::sim)
 vgyro_add_qt_test(fusion_worker_test.cpp vgyro::ui vgyro::sim)
 vgyro_add_qt_test(plots_test.cpp vgyro::ui)
 vgyro_add_qt_test(main_window_test.cpp vgyro::ui)
