@@ -113,7 +113,9 @@ struct ChannelSpread {
 // The overlapping kernel below is compiled for AVX-512, AVX2 and baseline x86-64, and the
 // loader picks the widest the processor has. Every version adds the same numbers in the same
 // order (no fused multiply-add: the build has -ffp-contract=off), so all give the same bits.
-#if defined(__GNUC__) && defined(__x86_64__)
+// Not under ThreadSanitizer: the loader runs the clones' resolver before the sanitizer's
+// runtime is up, and the instrumented resolver crashes.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
 #define VGYRO_WIDEST_SIMD __attribute__((target_clones("avx512f", "avx2", "default")))
 #else
 #define VGYRO_WIDEST_SIMD
