@@ -118,9 +118,7 @@ MainWindow::MainWindow(QWidget* parent)
     , statusRun_(new QLabel)
     , recentMenu_(nullptr)
     , livePanel_(new LiveSourcePanel)
-    , liveWindow_(new QDoubleSpinBox)
-    , liveTick_(new QTimer(this))
-    , liveStatistics_(new QTimer(this)) {
+    , liveWindow_(new QDoubleSpinBox) {
     setWindowTitle(QStringLiteral("vgyro - virtual gyroscope"));
     bodePlot_->setTitle(QStringLiteral("Frequency response: common rate to fused rate"));
     bodePlot_->setEmptyText(QStringLiteral("no filter yet"));
@@ -147,7 +145,7 @@ MainWindow::MainWindow(QWidget* parent)
     setCentralWidget(central);
 
     liveWindow_->setRange(0.1, 3600.0);
-    liveWindow_->setValue(10.0);
+    liveWindow_->setValue(LiveFusion::kDefaultWindowS);
     liveWindow_->setSuffix(QStringLiteral(" s"));
     liveWindow_->setToolTip(QStringLiteral("the time span the live plots show"));
     auto* live = new QWidget;
@@ -156,11 +154,11 @@ MainWindow::MainWindow(QWidget* parent)
     liveLayout->addRow(livePanel_);
     liveLayout->addRow(QStringLiteral("plot window"), liveWindow_);
     sourcePanel_->addSection(QStringLiteral("Live (serial port or replay)"), live);
-    // Up to 30 frames/s for the plots, the statistics about once a second.
-    liveTick_->setInterval(33);
-    liveStatistics_->setInterval(1000);
-    connect(liveTick_, &QTimer::timeout, this, &MainWindow::showLiveTick);
-    connect(liveStatistics_, &QTimer::timeout, this, &MainWindow::showLiveStatistics);
+    connect(liveWindow_, &QDoubleSpinBox::valueChanged, this, [this](double windowS) {
+        if (live_) {
+            live_->setWindowS(windowS);
+        }
+    });
     connect(livePanel_, &LiveSourcePanel::sourceConnected, this, &MainWindow::startLive);
     connect(livePanel_, &LiveSourcePanel::sourceDisconnected, this, &MainWindow::stopLive);
 
@@ -429,6 +427,7 @@ void MainWindow::onDataParametersChanged() {
 void MainWindow::requestFusion() {
     if (live_) {
         live_->setQOmega(filterPanel_->qOmega()); // from the next block
+        live_->setReference(referencePanel_->choice());
         return;
     }
     if (!source_) {
@@ -533,17 +532,18 @@ void MainWindow::startLive(std::shared_ptr<LiveSource> source) {
     connect(live_.get(), &LiveFusion::failed, this, [this](const QString& message) {
         statusRun_->setText(QStringLiteral("live filter: %1").arg(message));
     });
+    // Both made in the live filters' thread, at most 30 frames/s and once a second.
+    connect(live_.get(), &LiveFusion::frameReady, this, &MainWindow::showLiveFrame);
+    connect(live_.get(), &LiveFusion::statisticsReady, this, &MainWindow::showLiveStatistics);
+    live_->setWindowS(liveWindow_->value());
+    live_->setReference(referencePanel_->choice());
     statusSource_->setText(
         QStringLiteral("live: %1 (waiting for samples)").arg(live_->source()->description()));
-    liveTick_->start();
-    liveStatistics_->start();
 }
 
 void MainWindow::stopLive() {
-    liveTick_->stop();
-    liveStatistics_->stop();
     if (live_) {
-        showLiveTick(); // the last picture stays
+        showLiveFrame(); // the last picture stays
         live_.reset();
     }
 }
@@ -567,62 +567,44 @@ void MainWindow::configureLive() {
     }
 }
 
-void MainWindow::showLiveTick() {
+void MainWindow::showLiveFrame() {
     if (!live_) {
         return;
     }
-    FusionResultPtr snapshot = live_->snapshot(liveWindow_->value());
+    FusionResultPtr frame = live_->latestFrame();
+    if (!frame || frame == lastResult_) {
+        return; // shown already (frames queued while the GUI was busy)
+    }
+    lastResult_ = frame;
     const LiveCounters counters = live_->source()->counters();
     statusFrames_->setText(QStringLiteral("frames %1, bad %2, checksum %3, dropped %4")
                                .arg(counters.frames)
                                .arg(counters.badFrames)
                                .arg(counters.checksumFailures)
                                .arg(counters.droppedSamples));
-    if (!snapshot) {
-        return;
-    }
-    auto result = std::make_shared<FusionResult>(*snapshot);
-    result->request.qOmega = filterPanel_->qOmega();
-    result->request.options = arrayPanel_->filterOptions();
-    try {
-        result->request.array = std::make_shared<const GyroArrayModel>(arrayPanel_->arrayModel());
-        attachReference(*result,
-                        resolveReference(referencePanel_->choice(), *result->request.recording));
-    } catch (const std::invalid_argument&) {
-        attachReference(*result, ReferenceSignal::none()); // e.g. no reference column in the stream
-    }
-    lastResult_ = result;
-    const Recording& recording = *result->request.recording;
+    const Recording& recording = *frame->request.recording;
     statusSource_->setText(QStringLiteral("live: %1, %2 gyros at %3 Hz, %4 samples")
                                .arg(live_->source()->description())
                                .arg(recording.gyroCount())
                                .arg(recording.fsHz, 0, 'g', 6)
                                .arg(live_->samplesReceived()));
-    timeView_->showLive(result);
+    timeView_->showLive(frame);
 }
 
-void MainWindow::showLiveStatistics() {
-    if (!live_ || !lastResult_ || !lastResult_->request.array) {
+void MainWindow::showLiveStatistics(const FusionResultPtr& result) {
+    if (!live_) {
         return;
     }
-    try {
-        const FusionRequest& request = lastResult_->request;
-        const DirectBandwidth bandwidth =
-            directBandwidth(*request.array, request.qOmega, request.options);
-        auto result = std::make_shared<FusionResult>(*lastResult_);
-        result->report = statisticsOf(*result, bandwidth);
-        statisticsModel_->setTable(
-            statisticsTable(*result, live_->source()->description().toStdString()));
-        statisticsSpanLabel_->setText(
-            QStringLiteral("statistics over the last %1 s of the live stream")
-                .arg(liveWindow_->value()));
-        filterPanel_->showResponse(bandwidth.hz, bandwidth.converged,
-                                   directDcGainTheory(*request.array, request.qOmega),
-                                   request.recording->fsHz);
-    } catch (const std::exception& error) {
-        statusRun_->setText(
-            QStringLiteral("live statistics: %1").arg(QString::fromUtf8(error.what())));
-    }
+    // Made in the live filters' thread: here only the table is filled.
+    statisticsModel_->setTable(
+        statisticsTable(*result, live_->source()->description().toStdString()));
+    statisticsSpanLabel_->setText(
+        QStringLiteral("statistics over the last %1 s of the live stream (%2 samples)")
+            .arg(liveWindow_->value())
+            .arg(result->request.recording->sampleCount()));
+    filterPanel_->showResponse(result->bandwidth.hz, result->bandwidth.converged, result->dcGain,
+                               result->request.recording->fsHz);
+    emit liveStatisticsShown();
 }
 
 // ----------------------------------------------------------------------------- sessions

@@ -16,7 +16,6 @@
 
 class QAction;
 class QDoubleSpinBox;
-class QTimer;
 class QLabel;
 class QMenu;
 class QTabWidget;
@@ -61,6 +60,8 @@ public:
     bool isBusy() const; // loading or filtering
     // True while a live source (serial port or replay) feeds the window.
     bool isLive() const { return live_ != nullptr; }
+    // The live filters while live, else null.
+    const LiveFusion* liveFusion() const { return live_.get(); }
     LiveSourcePanel* livePanel() const { return livePanel_; }
     // Starts live mode on a source (what the live panel's Connect does).
     void startLive(std::shared_ptr<LiveSource> source);
@@ -90,6 +91,8 @@ signals:
     void loadFailed(const QString& message);
     // A fusion result is on screen.
     void resultShown();
+    // A live statistics table is on screen (about once a second while live).
+    void liveStatisticsShown();
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -120,8 +123,8 @@ private:
     void showSweepDialog();
     void onLiveShape(const LiveShape& shape);
     void configureLive();
-    void showLiveTick();
-    void showLiveStatistics();
+    void showLiveFrame();
+    void showLiveStatistics(const FusionResultPtr& result);
     void applyNoise(const std::vector<double>& arwDegPerSqrtHour,
                     const std::vector<std::optional<double>>& rrwDegPerHourPerSqrtHour,
                     const std::optional<Eigen::MatrixXd>& correlation);
@@ -145,8 +148,6 @@ private:
     LiveSourcePanel* livePanel_;
     QDoubleSpinBox* liveWindow_;
     std::unique_ptr<LiveFusion> live_;
-    QTimer* liveTick_;
-    QTimer* liveStatistics_;
 
     std::optional<LoadedSource> source_;
     std::shared_ptr<LoadProgress> loadProgress_; // of the running load, if any

@@ -46,10 +46,10 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(source->state(), LiveSource::State::Running, 10000);
 
         // The board: a 1 Hz swing of 30 deg/s, each gyro off by its own constant bias.
-        std::thread board([&] {
+        const auto play = [&](int first, int count) {
             const stream::FrameEncoder encoder(format);
             std::vector<std::uint8_t> bytes;
-            for (int k = 0; k < kSamples; ++k) {
+            for (int k = first; k < first + count; ++k) {
                 const double t = k / kFsHz;
                 const double rate = 30.0 * std::sin(2.0 * std::numbers::pi * t);
                 std::vector<double> gyros;
@@ -63,7 +63,8 @@ private slots:
                     std::this_thread::sleep_for(std::chrono::milliseconds(5));
                 }
             }
-        });
+        };
+        std::thread board(play, 0, kSamples);
         board.join();
 
         QTRY_COMPARE_WITH_TIMEOUT(source->counters().frames, std::uint64_t{kSamples}, 20000);
@@ -85,9 +86,11 @@ private slots:
         QCOMPARE(window.statisticsModel()->data(window.statisticsModel()->index(0, 0)).toString(),
                  QStringLiteral("direct"));
 
-        // A q_omega change reaches the live filters.
+        // A q_omega change reaches the live filters with the next block.
         window.filterPanel()->setQOmega(100.0);
         emit window.filterPanel()->qOmegaChanged(100.0);
+        std::thread more(play, kSamples, 200);
+        more.join();
         QTRY_VERIFY_WITH_TIMEOUT(window.lastResult()->request.qOmega == 100.0, 5000);
 
         pty.closeMaster();

@@ -1,6 +1,9 @@
 #include "ui/fusion/live_fusion.hpp"
 
+#include "ui/fusion/fusion_computation.hpp"
+
 #include <QMetaObject>
+#include <QTimer>
 #include <algorithm>
 
 namespace vgyro::ui {
@@ -100,10 +103,20 @@ LiveFusion::LiveFusion(std::shared_ptr<LiveSource> source, QObject* parent)
     , worker_(new QObject)
     , history_(kMaxHistorySamples) {
     qRegisterMetaType<vgyro::ui::LiveShape>();
+    qRegisterMetaType<vgyro::ui::FusionResultPtr>();
     worker_->moveToThread(&thread_);
     connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
     // Runs in the worker thread: one pull per batch the source announces.
     connect(source_.get(), &LiveSource::blocksReady, worker_, [this] { pull(); });
+    // The timers belong to the worker thread: made there once it runs.
+    connect(&thread_, &QThread::started, worker_, [this] {
+        auto* frames = new QTimer(worker_);
+        connect(frames, &QTimer::timeout, worker_, [this] { publishFrame(false); });
+        frames->start(kFrameInterval);
+        auto* statistics = new QTimer(worker_);
+        connect(statistics, &QTimer::timeout, worker_, [this] { publishStatistics(); });
+        statistics->start(kStatisticsInterval);
+    });
     thread_.setObjectName(QStringLiteral("live fusion"));
     thread_.start();
 }
@@ -130,6 +143,26 @@ void LiveFusion::configure(const GyroArrayModel& array, const FilterOptions& opt
 void LiveFusion::setQOmega(double qOmega) {
     QMutexLocker lock(&mutex_);
     qOmega_ = qOmega;
+}
+
+void LiveFusion::setReference(const ReferenceChoice& reference) {
+    QMutexLocker lock(&mutex_);
+    if (!(reference == reference_)) {
+        reference_ = reference;
+        ++displayRevision_;
+    }
+}
+
+void LiveFusion::setWindowS(double windowS) {
+    if (!(windowS > 0.0)) {
+        throw std::invalid_argument("live plot window: " + std::to_string(windowS) +
+                                    " s is not a time span > 0");
+    }
+    QMutexLocker lock(&mutex_);
+    if (windowS != windowS_) {
+        windowS_ = windowS;
+        ++displayRevision_;
+    }
 }
 
 void LiveFusion::refilterHistory() {
@@ -233,6 +266,7 @@ void LiveFusion::filterPending() {
         const Eigen::Index kept = pending.sampleCount() - skip;
         if (kept > 0) {
             history_.appendEstimates(direct.tail(kept), differencing.tail(kept));
+            ++filterRuns_;
         }
         if (history_.filtered() >= history_.size()) {
             return;
@@ -240,12 +274,87 @@ void LiveFusion::filterPending() {
     }
 }
 
-FusionResultPtr LiveFusion::snapshot(double windowS) const {
-    QMutexLocker lock(&mutex_);
-    if (!shape_) {
-        return nullptr;
+void LiveFusion::publishFrame(bool refit) {
+    FusionResultPtr tail;
+    FusionRequest request;
+    std::uint64_t revision = 0;
+    {
+        QMutexLocker lock(&mutex_);
+        revision = displayRevision_;
+        if (!shape_ || !array_ || framed_ == std::pair{filterRuns_, revision}) {
+            return; // nothing new to show
+        }
+        tail = history_.tail(windowS_, shape_->fsHz);
+        request.array = array_;
+        request.options = options_;
+        request.reference = reference_;
     }
-    return history_.tail(windowS, shape_->fsHz);
+    if (!tail) {
+        return;
+    }
+    // The rest outside the lock: the GUI's latestFrame() never waits for the errors.
+    auto frame = std::make_shared<FusionResult>(*tail);
+    request.recording = frame->request.recording;
+    request.qOmega = directQOmega_; // of the newest estimates
+    frame->request = std::move(request);
+    try {
+        const ReferenceChoice& choice = frame->request.reference;
+        attachReference(*frame, referenceFor(choice, *frame->request.recording, refit));
+    } catch (const std::invalid_argument&) {
+        // A reference column the stream's frames do not carry, a sine that does not fit.
+        attachReference(*frame, ReferenceSignal::none());
+    }
+    framed_ = std::pair{filterRuns_, revision};
+    {
+        QMutexLocker lock(&mutex_);
+        frame_ = std::move(frame);
+    }
+    emit frameReady();
+}
+
+ReferenceSignal LiveFusion::referenceFor(const ReferenceChoice& choice, const Recording& window,
+                                         bool refit) {
+    if (std::holds_alternative<ReferenceChoice::FittedSine>(choice.kind)) {
+        // A frequency search per frame would cost more than the frame: once a second.
+        if (refit || !lastFit_) {
+            lastFit_ = resolveReference(choice, window);
+        }
+        return *lastFit_;
+    }
+    lastFit_.reset();
+    return std::get<ReferenceSignal>(choice.kind);
+}
+
+const DirectBandwidth& LiveFusion::bandwidthFor(const FusionRequest& request) {
+    if (!bandwidth_ || bandwidth_->array != request.array || bandwidth_->qOmega != request.qOmega) {
+        bandwidth_ =
+            CachedBandwidth{request.array, request.qOmega,
+                            directBandwidth(*request.array, request.qOmega, request.options)};
+    }
+    return bandwidth_->bandwidth;
+}
+
+void LiveFusion::publishStatistics() {
+    publishFrame(true); // of the newest samples
+    const FusionResultPtr frame = latestFrame();
+    if (!frame || frame == statisticsOf_) {
+        return;
+    }
+    statisticsOf_ = frame;
+    try {
+        auto result = std::make_shared<FusionResult>(*frame);
+        result->bandwidth = bandwidthFor(result->request);
+        result->dcGain = directDcGainTheory(*result->request.array, result->request.qOmega);
+        result->report = statisticsOf(*result, result->bandwidth);
+        emit statisticsReady(std::move(result));
+    } catch (const std::exception& error) {
+        emit failed(QStringLiteral("statistics: %1").arg(QString::fromUtf8(error.what())));
+    }
+}
+
+FusionResultPtr LiveFusion::latestFrame() const {
+    QMutexLocker lock(&mutex_);
+    return frame_;
 }
 
 std::optional<LiveShape> LiveFusion::shape() const {

@@ -1,9 +1,12 @@
 #pragma once
 // Both fusion models run incrementally on the blocks of a live source (serial port or
 // replay), in their own thread: each arriving block goes through the direct and the
-// differencing filter once. The GUI takes immutable snapshots of the last seconds at its
-// display tick. A q_omega change takes effect from the next block; configure() (a new array
-// model) and refilterHistory() re-run both filters over the buffered history.
+// differencing filter once. The same thread makes what the window shows, as immutable shared
+// results: a frame of the last windowS seconds (estimates, reference and errors) up to
+// kFrameInterval apart (frameReady, then latestFrame()), and the statistics of that
+// window about once a second (statisticsReady), so the GUI thread only draws. A q_omega
+// change takes effect from the next block; configure() (a new array model) and
+// refilterHistory() re-run both filters over the buffered history.
 
 #include "filters/differencing_filter.hpp"
 #include "filters/direct_filter.hpp"
@@ -13,6 +16,7 @@
 #include <QMutex>
 #include <QObject>
 #include <QThread>
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -65,6 +69,10 @@ public:
     static constexpr Eigen::Index kMaxHistorySamples = 3'600'000;
     // Samples needed before the shape (N, fs) is reported.
     static constexpr Eigen::Index kShapeSamples = 16;
+    // At most 30 frames per second; statistics once a second.
+    static constexpr std::chrono::milliseconds kFrameInterval{33};
+    static constexpr std::chrono::milliseconds kStatisticsInterval{1000};
+    static constexpr double kDefaultWindowS = 10.0;
 
     explicit LiveFusion(std::shared_ptr<LiveSource> source, QObject* parent = nullptr);
     ~LiveFusion() override;
@@ -75,8 +83,14 @@ public:
     void setQOmega(double qOmega);
     // Thread-safe. Both filters again over everything buffered, with the current q_omega.
     void refilterHistory();
-    // Thread-safe: the last windowS seconds, or null before the filters have run.
-    FusionResultPtr snapshot(double windowS) const;
+    // Thread-safe. The reference of the frames and statistics from the next frame on (a
+    // column the stream does not carry gives none).
+    void setReference(const ReferenceChoice& reference);
+    // Thread-safe. The time span of the frames and statistics [s], > 0.
+    void setWindowS(double windowS);
+    // Thread-safe: the newest frame, or null before the filters have run. Its request holds
+    // the model, the q_omega of the newest estimates and the reference choice.
+    FusionResultPtr latestFrame() const;
     std::optional<LiveShape> shape() const;
     std::uint64_t samplesReceived() const;
     const std::shared_ptr<LiveSource>& source() const { return source_; }
@@ -85,15 +99,27 @@ signals:
     // Once, when enough samples arrived to know N and fs.
     void shapeKnown(vgyro::ui::LiveShape shape);
     void failed(const QString& message);
+    // A new frame is ready for latestFrame() (at most every kFrameInterval).
+    void frameReady();
+    // About once a second while samples arrive: a frame with its report, bandwidth and DC
+    // gain (of its request's q_omega).
+    void statisticsReady(vgyro::ui::FusionResultPtr result);
 
 private:
     // Worker thread: takes the source's blocks, filters what is new.
     void pull();
     void filterPending();
+    // Worker thread: a frame of what was filtered since the last one; refit: fit a
+    // FittedSine reference again (else the last fit is reused between statistics).
+    void publishFrame(bool refit);
+    void publishStatistics();
+    ReferenceSignal referenceFor(const ReferenceChoice& choice, const Recording& window,
+                                 bool refit);
+    const DirectBandwidth& bandwidthFor(const FusionRequest& request);
 
     std::shared_ptr<LiveSource> source_;
     QThread thread_;
-    QObject* worker_; // lives in thread_, receives the queued calls
+    QObject* worker_; // lives in thread_, receives the queued calls and owns the timers
     mutable QMutex mutex_;
     LiveHistory history_;                         // guarded by mutex_
     std::optional<LiveShape> shape_;              // guarded by mutex_
@@ -102,10 +128,26 @@ private:
     double qOmega_ = 1e4;                         // guarded by mutex_
     bool rebuild_ = false;                        // guarded by mutex_
     std::uint64_t received_ = 0;                  // guarded by mutex_
+    ReferenceChoice reference_;                   // guarded by mutex_
+    double windowS_ = kDefaultWindowS;            // guarded by mutex_
+    // Bumped by every change of what a frame shows besides new samples.
+    std::uint64_t displayRevision_ = 0; // guarded by mutex_
+    FusionResultPtr frame_;             // guarded by mutex_
     // Worker thread only.
     std::unique_ptr<DirectFilter> direct_;
     std::unique_ptr<DifferencingFilter> differencing_;
     double directQOmega_ = 0.0;
+    std::uint64_t filterRuns_ = 0; // estimates appended so far
+    // What the last frame showed: filterRuns_ and displayRevision_ when it was made.
+    std::optional<std::pair<std::uint64_t, std::uint64_t>> framed_;
+    FusionResultPtr statisticsOf_; // the frame the last statistics were made of
+    std::optional<ReferenceSignal> lastFit_;
+    struct CachedBandwidth {
+        std::shared_ptr<const GyroArrayModel> array; // a new one for every configure()
+        double qOmega = 0.0;
+        DirectBandwidth bandwidth;
+    };
+    std::optional<CachedBandwidth> bandwidth_;
 };
 
 } // namespace vgyro::ui

@@ -31,6 +31,11 @@ public:
     static constexpr qsizetype kEnvelopeBin = 64;
 
 protected:
+    void dataChanged() override {
+        envelope_.clear(); // of the data replaced
+        QwtPlotCurve::dataChanged();
+    }
+
     void drawSeries(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
                     const QRectF& canvasRect, int from, int to) const override {
         const SeriesView* view = seriesViewOf(*this);
@@ -122,7 +127,7 @@ private:
         }
     }
 
-    mutable std::vector<QPointF> envelope_; // built on the first wide draw; the data never change
+    mutable std::vector<QPointF> envelope_; // built on the first wide draw of the current data
 };
 
 } // namespace
@@ -140,28 +145,54 @@ TimePlot::TimePlot(const QString& yQuantity, const QString& yUnit, QWidget* pare
     setHasData(false);
 }
 
-void TimePlot::setCurves(std::vector<TimeCurve> curves) {
-    QHash<QString, bool> shownBefore;
-    for (const QwtPlotCurve* curve : curves_) {
-        shownBefore.insert(curve->title().text(), curve->isVisible());
+bool TimePlot::sameCurvesAs(const std::vector<TimeCurve>& curves) const {
+    if (curves.size() != curves_.size()) {
+        return false;
     }
-    clearEntries();
-    curves_.clear();
-    bool hasData = false;
-    for (TimeCurve& spec : curves) {
-        hasData = hasData || !spec.series.empty();
-        auto* curve = new TimeSeriesCurve(spec.title);
-        curve->setPen(spec.color, spec.widthPx);
-        curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
-        curve->setData(new SeriesData(std::move(spec.series))); // the curve owns its data
-        addEntry(curve, {}, shownBefore.value(spec.title, spec.visible));
-        curves_.push_back(curve);
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        const QwtPlotCurve& shown = *curves_[i];
+        if (shown.title().text() != curves[i].title || shown.pen().color() != curves[i].color ||
+            shown.pen().widthF() != curves[i].widthPx) {
+            return false;
+        }
+    }
+    return true;
+}
+
+void TimePlot::setCurves(std::vector<TimeCurve> curves) {
+    const bool hasData = std::any_of(curves.begin(), curves.end(),
+                                     [](const TimeCurve& c) { return !c.series.empty(); });
+    if (!curves.empty() && sameCurvesAs(curves)) {
+        // The same curves over new data (a live frame, a re-filter): only the data change, and
+        // the plot items and their legend entries stay.
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            curves_[i]->setData(new SeriesData(std::move(curves[i].series)));
+        }
+    } else {
+        replaceCurves(std::move(curves));
     }
     setHasData(hasData);
     if (isZoomed()) {
         replot();
     } else {
         fitToData();
+    }
+}
+
+void TimePlot::replaceCurves(std::vector<TimeCurve> curves) {
+    QHash<QString, bool> shownBefore;
+    for (const QwtPlotCurve* curve : curves_) {
+        shownBefore.insert(curve->title().text(), curve->isVisible());
+    }
+    clearEntries();
+    curves_.clear();
+    for (TimeCurve& spec : curves) {
+        auto* curve = new TimeSeriesCurve(spec.title);
+        curve->setPen(spec.color, spec.widthPx);
+        curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
+        curve->setData(new SeriesData(std::move(spec.series))); // the curve owns its data
+        addEntry(curve, {}, shownBefore.value(spec.title, spec.visible));
+        curves_.push_back(curve);
     }
 }
 

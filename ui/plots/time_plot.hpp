@@ -72,6 +72,11 @@ Q_SIGNALS:
 private:
     void onTimeScaleChanged();
     QwtPlotCurve* findCurve(const QString& title) const;
+    // True when `curves` have the titles, colours and widths of the curves shown, in order.
+    bool sameCurvesAs(const std::vector<TimeCurve>& curves) const;
+    // New plot items (and legend entries) for `curves`; titles shown before keep their
+    // visibility.
+    void replaceCurves(std::vector<TimeCurve> curves);
 
     QString yUnit_;
     std::vector<QwtPlotCurve*> curves_; // in setCurves order, owned as plot entries
