@@ -452,8 +452,8 @@ void MainWindow::requestFusion() {
 }
 
 void MainWindow::onTimeRangeChanged(double t0S, double t1S) {
-    if (!source_) {
-        return;
+    if (!source_ || live_) {
+        return; // live statistics cover the window, whatever the plots show
     }
     const Recording& recording = *source_->recording;
     const double first = recording.timeS(0);
@@ -571,24 +571,27 @@ void MainWindow::showLiveFrame() {
     if (!live_) {
         return;
     }
-    FusionResultPtr frame = live_->latestFrame();
-    if (!frame || frame == lastResult_) {
+    const LiveFrame frame = live_->latestFrame();
+    if (!frame.samples || frame.samples == lastResult_) {
         return; // shown already (frames queued while the GUI was busy)
     }
-    lastResult_ = frame;
+    lastResult_ = frame.samples;
     const LiveCounters counters = live_->source()->counters();
     statusFrames_->setText(QStringLiteral("frames %1, bad %2, checksum %3, dropped %4")
                                .arg(counters.frames)
                                .arg(counters.badFrames)
                                .arg(counters.checksumFailures)
                                .arg(counters.droppedSamples));
-    const Recording& recording = *frame->request.recording;
+    const Recording& recording = *frame.samples->request.recording;
     statusSource_->setText(QStringLiteral("live: %1, %2 gyros at %3 Hz, %4 samples")
                                .arg(live_->source()->description())
                                .arg(recording.gyroCount())
                                .arg(recording.fsHz, 0, 'g', 6)
                                .arg(live_->samplesReceived()));
-    timeView_->showLive(frame);
+    // Two points per pixel column of the whole window, every sample once the user zoomed in.
+    const QWidget* canvas = timeView_->rawPlot()->canvas();
+    live_->setPlotColumns(static_cast<int>(canvas->width() * canvas->devicePixelRatioF()));
+    timeView_->showLive(timeView_->rawPlot()->isZoomed() ? frame.samples : frame.display);
 }
 
 void MainWindow::showLiveStatistics(const FusionResultPtr& result) {

@@ -278,6 +278,7 @@ void LiveFusion::publishFrame(bool refit) {
     FusionResultPtr tail;
     FusionRequest request;
     std::uint64_t revision = 0;
+    int columns = 0;
     {
         QMutexLocker lock(&mutex_);
         revision = displayRevision_;
@@ -288,6 +289,7 @@ void LiveFusion::publishFrame(bool refit) {
         request.array = array_;
         request.options = options_;
         request.reference = reference_;
+        columns = plotColumns_;
     }
     if (!tail) {
         return;
@@ -305,9 +307,11 @@ void LiveFusion::publishFrame(bool refit) {
         attachReference(*frame, ReferenceSignal::none());
     }
     framed_ = std::pair{filterRuns_, revision};
+    FusionResultPtr samples = std::move(frame);
+    LiveFrame published{samples, decimateToColumns(samples, columns)};
     {
         QMutexLocker lock(&mutex_);
-        frame_ = std::move(frame);
+        frame_ = std::move(published);
     }
     emit frameReady();
 }
@@ -336,7 +340,7 @@ const DirectBandwidth& LiveFusion::bandwidthFor(const FusionRequest& request) {
 
 void LiveFusion::publishStatistics() {
     publishFrame(true); // of the newest samples
-    const FusionResultPtr frame = latestFrame();
+    const FusionResultPtr frame = latestFrame().samples;
     if (!frame || frame == statisticsOf_) {
         return;
     }
@@ -352,7 +356,12 @@ void LiveFusion::publishStatistics() {
     }
 }
 
-FusionResultPtr LiveFusion::latestFrame() const {
+void LiveFusion::setPlotColumns(int columns) {
+    QMutexLocker lock(&mutex_);
+    plotColumns_ = std::max(0, columns);
+}
+
+LiveFrame LiveFusion::latestFrame() const {
     QMutexLocker lock(&mutex_);
     return frame_;
 }

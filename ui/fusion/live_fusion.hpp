@@ -11,6 +11,7 @@
 #include "filters/differencing_filter.hpp"
 #include "filters/direct_filter.hpp"
 #include "ui/fusion/fusion_request.hpp"
+#include "ui/fusion/live_frame.hpp"
 #include "ui/live/live_source.hpp"
 
 #include <QMutex>
@@ -88,9 +89,11 @@ public:
     void setReference(const ReferenceChoice& reference);
     // Thread-safe. The time span of the frames and statistics [s], > 0.
     void setWindowS(double windowS);
-    // Thread-safe: the newest frame, or null before the filters have run. Its request holds
-    // the model, the q_omega of the newest estimates and the reference choice.
-    FusionResultPtr latestFrame() const;
+    // Thread-safe. The pixel columns of the plots: frames are decimated to them (0: not).
+    void setPlotColumns(int columns);
+    // Thread-safe: the newest frame, null results before the filters have run. Its requests
+    // hold the model, the q_omega of the newest estimates and the reference choice.
+    LiveFrame latestFrame() const;
     std::optional<LiveShape> shape() const;
     std::uint64_t samplesReceived() const;
     const std::shared_ptr<LiveSource>& source() const { return source_; }
@@ -130,9 +133,10 @@ private:
     std::uint64_t received_ = 0;                  // guarded by mutex_
     ReferenceChoice reference_;                   // guarded by mutex_
     double windowS_ = kDefaultWindowS;            // guarded by mutex_
+    int plotColumns_ = 0;                         // guarded by mutex_
     // Bumped by every change of what a frame shows besides new samples.
     std::uint64_t displayRevision_ = 0; // guarded by mutex_
-    FusionResultPtr frame_;             // guarded by mutex_
+    LiveFrame frame_;                   // guarded by mutex_
     // Worker thread only.
     std::unique_ptr<DirectFilter> direct_;
     std::unique_ptr<DifferencingFilter> differencing_;
