@@ -144,10 +144,11 @@ MainWindow::MainWindow(QWidget* parent)
     statisticsView_->setMinimumHeight(120);
     setCentralWidget(central);
 
-    liveWindow_->setRange(0.1, 3600.0);
+    liveWindow_->setRange(LiveFusion::kMinWindowS, LiveFusion::kMaxWindowS);
     liveWindow_->setValue(LiveFusion::kDefaultWindowS);
     liveWindow_->setSuffix(QStringLiteral(" s"));
     liveWindow_->setToolTip(QStringLiteral("the time span the live plots show"));
+    liveWindow_->setObjectName(QStringLiteral("liveWindow"));
     auto* live = new QWidget;
     auto* liveLayout = new QFormLayout(live);
     liveLayout->setContentsMargins(0, 0, 0, 0);
@@ -625,6 +626,7 @@ Session MainWindow::session() const {
         s.view = timeView_->rawPlot()->visibleTimeRange();
     }
     s.comparedGyro = timeView_->comparedGyro();
+    s.live = LiveSession{livePanel_->fields(), liveWindow_->value()};
     return s;
 }
 
@@ -643,6 +645,10 @@ void MainWindow::openSession(const QString& path) {
         showError(QStringLiteral("Cannot open the session"), QString::fromUtf8(error.what()));
         emit loadFailed(QString::fromUtf8(error.what()));
         return;
+    }
+    if (session.live) {
+        livePanel_->setFields(session.live->fields);
+        liveWindow_->setValue(session.live->windowS);
     }
     auto progress = std::make_shared<LoadProgress>();
     loadProgress_ = progress;

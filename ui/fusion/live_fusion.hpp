@@ -73,7 +73,10 @@ public:
     // At most 30 frames per second; statistics once a second.
     static constexpr std::chrono::milliseconds kFrameInterval{33};
     static constexpr std::chrono::milliseconds kStatisticsInterval{1000};
+    // The time span of the frames [s]: 10 s unless chosen, from 0.1 s to an hour.
     static constexpr double kDefaultWindowS = 10.0;
+    static constexpr double kMinWindowS = 0.1;
+    static constexpr double kMaxWindowS = 3600.0;
 
     explicit LiveFusion(std::shared_ptr<LiveSource> source, QObject* parent = nullptr);
     ~LiveFusion() override;

@@ -255,7 +255,7 @@ void LiveSourcePanel::buildFormatFields(QFormLayout* form) {
                        QStringLiteral("Samples per second the board sends [Hz]. With it, the "
                                       "time axis is sample index / rate when frames carry no "
                                       "time stamp; 0 = unknown (time of arrival is used)."));
-    nominalFs_->setRange(0.0, 1.0e6);
+    nominalFs_->setRange(0.0, kMaxNominalFsHz);
     nominalFs_->setDecimals(3);
     nominalFs_->setSuffix(QStringLiteral(" Hz"));
     nominalFs_->setSpecialValueText(QStringLiteral("unknown"));
@@ -285,7 +285,7 @@ void LiveSourcePanel::buildReplayFields(QFormLayout* form) {
     speed_ = named(new QDoubleSpinBox, "speed",
                    QStringLiteral("Playback speed [x real time]: 1 = as recorded, 10 = ten "
                                   "times faster; 0 = as fast as the program takes it"));
-    speed_->setRange(0.0, 1000.0);
+    speed_->setRange(0.0, kMaxReplaySpeed);
     speed_->setDecimals(2);
     speed_->setValue(1.0);
     speed_->setSuffix(QStringLiteral(" x"));
@@ -362,24 +362,58 @@ ReplaySettings LiveSourcePanel::replaySettings() const {
 
 void LiveSourcePanel::setSerialSettings(const SerialSettings& settings) {
     setMode(Mode::Serial);
+    setPortFields(settings);
+    formatSpec_->setText(QString::fromStdString(settings.frameFormat.spec()));
+    record_->setChecked(!settings.recordFolder.isEmpty());
+}
+
+void LiveSourcePanel::setPortFields(const SerialSettings& settings) {
     const int portIndex = port_->findData(settings.portName);
     if (portIndex >= 0) {
         port_->setCurrentIndex(portIndex);
     } else {
         port_->setCurrentText(settings.portName);
     }
-    baud_->setCurrentText(QString::number(settings.baudRateBd));
+    baud_->setCurrentText(settings.baudRateBd > 0 ? QString::number(settings.baudRateBd)
+                                                  : QString());
     selectData(dataBits_, settings.dataBits);
     selectData(parity_, settings.parity);
     selectData(stopBits_, settings.stopBits);
     selectData(flowControl_, settings.flowControl);
-    formatSpec_->setText(QString::fromStdString(settings.frameFormat.spec()));
     nominalFs_->setValue(settings.nominalFsHz);
     reconnect_->setChecked(settings.autoReconnect);
-    record_->setChecked(!settings.recordFolder.isEmpty());
     if (!settings.recordFolder.isEmpty()) {
         recordFolder_->setText(settings.recordFolder);
     }
+}
+
+LiveSourcePanel::Fields LiveSourcePanel::fields() const {
+    Fields fields;
+    fields.mode = mode();
+    fields.serial.portName = chosenPortName();
+    fields.serial.baudRateBd = baud_->currentText().toInt();
+    fields.serial.dataBits = currentData<QSerialPort::DataBits>(dataBits_);
+    fields.serial.parity = currentData<QSerialPort::Parity>(parity_);
+    fields.serial.stopBits = currentData<QSerialPort::StopBits>(stopBits_);
+    fields.serial.flowControl = currentData<QSerialPort::FlowControl>(flowControl_);
+    fields.serial.nominalFsHz = nominalFs_->value();
+    fields.serial.autoReconnect = reconnect_->isChecked();
+    fields.serial.recordFolder = recordFolder_->text().trimmed();
+    fields.record = record_->isChecked();
+    fields.frameFormatSpec = formatSpec_->text();
+    fields.replayFile = replayFile_->text().trimmed();
+    fields.replaySpeed = speed_->value();
+    return fields;
+}
+
+void LiveSourcePanel::setFields(const Fields& fields) {
+    setPortFields(fields.serial);
+    recordFolder_->setText(fields.serial.recordFolder);
+    record_->setChecked(fields.record);
+    formatSpec_->setText(fields.frameFormatSpec);
+    replayFile_->setText(fields.replayFile);
+    speed_->setValue(fields.replaySpeed);
+    setMode(fields.mode);
 }
 
 void LiveSourcePanel::setReplaySettings(const ReplaySettings& settings) {

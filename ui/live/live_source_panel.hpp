@@ -36,6 +36,10 @@ public:
     };
     static QList<FormatPreset> formatPresets();
 
+    // The ranges of the nominal rate [Hz] and replay speed fields.
+    static constexpr double kMaxNominalFsHz = 1.0e6;
+    static constexpr double kMaxReplaySpeed = 1000.0;
+
     explicit LiveSourcePanel(QWidget* parent = nullptr);
     ~LiveSourcePanel() override;
 
@@ -45,9 +49,25 @@ public:
     // for the spec field) whose message names the field, e.g. "frame format: ...".
     SerialSettings serialSettings() const;
     ReplaySettings replaySettings() const;
-    // Fills the fields (to restore a saved session).
+    // Fills the fields.
     void setSerialSettings(const SerialSettings& settings);
     void setReplaySettings(const ReplaySettings& settings);
+
+    // What every field holds, sensible or not (a session stores them; serialSettings() and
+    // replaySettings() are where they are checked).
+    struct Fields {
+        Mode mode = Mode::Serial;
+        // Port, baud rate (0 when the field holds no number), framing, nominal rate (also the
+        // replay's), reconnect and the record folder field; its frameFormat is not used.
+        SerialSettings serial;
+        bool record = false;
+        QString frameFormatSpec;
+        QString replayFile;
+        double replaySpeed = 1.0;
+        bool operator==(const Fields&) const = default;
+    };
+    Fields fields() const;
+    void setFields(const Fields& fields);
 
     // The source connected last, while it is connected; null otherwise.
     std::shared_ptr<LiveSource> source() const { return source_; }
@@ -74,6 +94,8 @@ private:
     void showCounters();
     void showState(LiveSource::State state, const QString& message);
     QString chosenPortName() const;
+    // The port, baud rate, framing, nominal rate, reconnect and record folder fields.
+    void setPortFields(const SerialSettings& settings);
 
     QRadioButton* serialMode_;
     QRadioButton* replayMode_;

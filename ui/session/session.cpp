@@ -1,5 +1,7 @@
 #include "ui/session/session.hpp"
 
+#include "ui/fusion/live_fusion.hpp"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -53,6 +55,33 @@ public:
             fail(key, QStringLiteral("a string"));
         }
         return object_.value(key).toString();
+    }
+    // A finite number in minimum..maximum.
+    double numberIn(const QString& key, double minimum, double maximum) const {
+        const double v = number(key);
+        if (v < minimum || v > maximum) {
+            fail(key, QStringLiteral("a number from %1 to %2").arg(minimum).arg(maximum));
+        }
+        return v;
+    }
+    bool flag(const QString& key) const {
+        if (!object_.value(key).isBool()) {
+            fail(key, QStringLiteral("true or false"));
+        }
+        return object_.value(key).toBool();
+    }
+    // One of the names of `choices` (name, value pairs), as its value.
+    template <typename Value>
+    Value choice(const QString& key, const std::vector<std::pair<QString, Value>>& choices) const {
+        const QString name = text(key);
+        QStringList names;
+        for (const auto& [choiceName, value] : choices) {
+            if (choiceName == name) {
+                return value;
+            }
+            names << QLatin1Char('"') + choiceName + QLatin1Char('"');
+        }
+        fail(key, QStringLiteral("one of ") + names.join(QStringLiteral(", ")));
     }
     std::vector<double> numberList(const QString& key) const {
         if (!object_.value(key).isArray()) {
@@ -167,6 +196,102 @@ ArrayParameters arrayFromJson(const Reader& json) {
     return array;
 }
 
+// The names the session file gives the live panel's choices.
+const std::vector<std::pair<QString, LiveSourcePanel::Mode>>& liveModeNames() {
+    static const std::vector<std::pair<QString, LiveSourcePanel::Mode>> names = {
+        {QStringLiteral("serial"), LiveSourcePanel::Mode::Serial},
+        {QStringLiteral("replay"), LiveSourcePanel::Mode::Replay}};
+    return names;
+}
+const std::vector<std::pair<QString, QSerialPort::DataBits>>& dataBitsNames() {
+    static const std::vector<std::pair<QString, QSerialPort::DataBits>> names = {
+        {QStringLiteral("8"), QSerialPort::Data8},
+        {QStringLiteral("7"), QSerialPort::Data7},
+        {QStringLiteral("6"), QSerialPort::Data6},
+        {QStringLiteral("5"), QSerialPort::Data5}};
+    return names;
+}
+const std::vector<std::pair<QString, QSerialPort::Parity>>& parityNames() {
+    static const std::vector<std::pair<QString, QSerialPort::Parity>> names = {
+        {QStringLiteral("none"), QSerialPort::NoParity},
+        {QStringLiteral("even"), QSerialPort::EvenParity},
+        {QStringLiteral("odd"), QSerialPort::OddParity},
+        {QStringLiteral("space"), QSerialPort::SpaceParity},
+        {QStringLiteral("mark"), QSerialPort::MarkParity}};
+    return names;
+}
+const std::vector<std::pair<QString, QSerialPort::StopBits>>& stopBitsNames() {
+    static const std::vector<std::pair<QString, QSerialPort::StopBits>> names = {
+        {QStringLiteral("1"), QSerialPort::OneStop},
+        {QStringLiteral("1.5"), QSerialPort::OneAndHalfStop},
+        {QStringLiteral("2"), QSerialPort::TwoStop}};
+    return names;
+}
+const std::vector<std::pair<QString, QSerialPort::FlowControl>>& flowControlNames() {
+    static const std::vector<std::pair<QString, QSerialPort::FlowControl>> names = {
+        {QStringLiteral("none"), QSerialPort::NoFlowControl},
+        {QStringLiteral("hardware"), QSerialPort::HardwareControl},
+        {QStringLiteral("software"), QSerialPort::SoftwareControl}};
+    return names;
+}
+
+template <typename Value>
+QString nameOf(const std::vector<std::pair<QString, Value>>& names, Value value) {
+    for (const auto& [name, v] : names) {
+        if (v == value) {
+            return name;
+        }
+    }
+    return names.front().first;
+}
+
+QJsonObject liveToJson(const LiveSession& live) {
+    const LiveSourcePanel::Fields& f = live.fields;
+    return {{QStringLiteral("mode"), nameOf(liveModeNames(), f.mode)},
+            {QStringLiteral("port"), f.serial.portName},
+            {QStringLiteral("baud_bd"), f.serial.baudRateBd},
+            {QStringLiteral("data_bits"), nameOf(dataBitsNames(), f.serial.dataBits)},
+            {QStringLiteral("parity"), nameOf(parityNames(), f.serial.parity)},
+            {QStringLiteral("stop_bits"), nameOf(stopBitsNames(), f.serial.stopBits)},
+            {QStringLiteral("flow_control"), nameOf(flowControlNames(), f.serial.flowControl)},
+            {QStringLiteral("frame_format"), f.frameFormatSpec},
+            {QStringLiteral("nominal_fs_hz"), f.serial.nominalFsHz},
+            {QStringLiteral("auto_reconnect"), f.serial.autoReconnect},
+            {QStringLiteral("record"), f.record},
+            {QStringLiteral("record_folder"), f.serial.recordFolder},
+            {QStringLiteral("replay_file"), f.replayFile},
+            {QStringLiteral("replay_speed"), f.replaySpeed},
+            {QStringLiteral("window_s"), live.windowS}};
+}
+
+LiveSession liveFromJson(const Reader& json) {
+    LiveSession live;
+    LiveSourcePanel::Fields& f = live.fields;
+    f.mode = json.choice(QStringLiteral("mode"), liveModeNames());
+    f.serial.portName = json.text(QStringLiteral("port"));
+    const double baud = json.numberIn(QStringLiteral("baud_bd"), 0.0, 1e9);
+    if (baud != std::floor(baud)) {
+        json.fail(QStringLiteral("baud_bd"), QStringLiteral("a whole number of Bd"));
+    }
+    f.serial.baudRateBd = static_cast<qint32>(baud);
+    f.serial.dataBits = json.choice(QStringLiteral("data_bits"), dataBitsNames());
+    f.serial.parity = json.choice(QStringLiteral("parity"), parityNames());
+    f.serial.stopBits = json.choice(QStringLiteral("stop_bits"), stopBitsNames());
+    f.serial.flowControl = json.choice(QStringLiteral("flow_control"), flowControlNames());
+    f.frameFormatSpec = json.text(QStringLiteral("frame_format"));
+    f.serial.nominalFsHz =
+        json.numberIn(QStringLiteral("nominal_fs_hz"), 0.0, LiveSourcePanel::kMaxNominalFsHz);
+    f.serial.autoReconnect = json.flag(QStringLiteral("auto_reconnect"));
+    f.record = json.flag(QStringLiteral("record"));
+    f.serial.recordFolder = json.text(QStringLiteral("record_folder"));
+    f.replayFile = json.text(QStringLiteral("replay_file"));
+    f.replaySpeed =
+        json.numberIn(QStringLiteral("replay_speed"), 0.0, LiveSourcePanel::kMaxReplaySpeed);
+    live.windowS =
+        json.numberIn(QStringLiteral("window_s"), LiveFusion::kMinWindowS, LiveFusion::kMaxWindowS);
+    return live;
+}
+
 } // namespace
 
 QByteArray sessionToJson(const Session& session, const QString& sessionDirectory) {
@@ -184,14 +309,16 @@ QByteArray sessionToJson(const Session& session, const QString& sessionDirectory
         view[QStringLiteral("t0_s")] = session.view->t0S;
         view[QStringLiteral("t1_s")] = session.view->t1S;
     }
-    const QJsonObject root{
-        {QStringLiteral("format"), QStringLiteral("vgyro-session")},
-        {QStringLiteral("version"), kSessionFormatVersion},
-        {QStringLiteral("source"), originToJson(session.origin, sessionDirectory)},
-        {QStringLiteral("array"), arrayToJson(session.array)},
-        {QStringLiteral("q_omega_deg_per_h"), session.qOmega},
-        {QStringLiteral("reference"), reference},
-        {QStringLiteral("view"), view}};
+    QJsonObject root{{QStringLiteral("format"), QStringLiteral("vgyro-session")},
+                     {QStringLiteral("version"), kSessionFormatVersion},
+                     {QStringLiteral("source"), originToJson(session.origin, sessionDirectory)},
+                     {QStringLiteral("array"), arrayToJson(session.array)},
+                     {QStringLiteral("q_omega_deg_per_h"), session.qOmega},
+                     {QStringLiteral("reference"), reference},
+                     {QStringLiteral("view"), view}};
+    if (session.live) {
+        root[QStringLiteral("live")] = liveToJson(*session.live);
+    }
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
@@ -251,6 +378,9 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
         if (!(session.view->t0S < session.view->t1S)) {
             view.fail(QStringLiteral("t1_s"), QStringLiteral("a time after t0_s"));
         }
+    }
+    if (root.has(QStringLiteral("live"))) {
+        session.live = liveFromJson(root.object(QStringLiteral("live")));
     }
     return session;
 }

@@ -1,8 +1,9 @@
 #pragma once
-// A session file (JSON): the source, the array model, q_omega, the reference and the view,
-// so that reopening it gives the same picture. Paths are stored absolute and relative to
-// the session file, and the relative one is tried when the absolute one is gone.
+// A session file (JSON): the source, the array model, q_omega, the reference, the view and
+// the live settings, so that reopening it gives the same picture. Paths are stored absolute and
+// relative to the session file, and the relative one is tried when the absolute one is gone.
 
+#include "ui/live/live_source_panel.hpp"
 #include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
 #include "ui/plots/time_plot.hpp"
@@ -15,6 +16,13 @@
 
 namespace vgyro::ui {
 
+// The live panel's fields and the live plots' time window.
+struct LiveSession {
+    LiveSourcePanel::Fields fields;
+    double windowS = 10.0;
+    bool operator==(const LiveSession&) const = default;
+};
+
 struct Session {
     SourceOrigin origin;
     ArrayParameters array;
@@ -23,6 +31,7 @@ struct Session {
     ReferencePanel::Values referenceValues;
     std::optional<TimeRange> view; // the zoomed time range, none for the whole recording
     int comparedGyro = 0;
+    std::optional<LiveSession> live; // none in sessions written before live mode
 };
 
 // A session file that cannot be read: what() names the file and the field.

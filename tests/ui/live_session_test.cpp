@@ -1,0 +1,128 @@
+// The live settings in the session file: the live panel's fields and the plots' window
+// survive a save and reopen (also through the main window), sessions written before live
+// mode still load, and a bad live field is named in the error.
+
+#include "ui/live/live_source_panel.hpp"
+#include "ui/main_window.hpp"
+#include "ui/session/session.hpp"
+
+#include <QDoubleSpinBox>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QStandardPaths>
+#include <QTemporaryDir>
+#include <QtTest>
+
+using namespace vgyro::ui;
+
+namespace {
+
+// Every field away from its default.
+LiveSession someLiveSettings() {
+    LiveSession live;
+    LiveSourcePanel::Fields& f = live.fields;
+    f.mode = LiveSourcePanel::Mode::Replay;
+    f.serial.portName = QStringLiteral("/dev/pts/7");
+    f.serial.baudRateBd = 921600;
+    f.serial.dataBits = QSerialPort::Data7;
+    f.serial.parity = QSerialPort::EvenParity;
+    f.serial.stopBits = QSerialPort::TwoStop;
+    f.serial.flowControl = QSerialPort::HardwareControl;
+    f.serial.nominalFsHz = 1000.0;
+    f.serial.autoReconnect = true;
+    f.serial.recordFolder = QStringLiteral("/tmp/runs");
+    f.record = true;
+    f.frameFormatSpec =
+        QStringLiteral("binary:gyros=16,type=int16,order=le,sync=AA55,counter=16,checksum=crc16");
+    f.replayFile = QStringLiteral("/tmp/board.bin");
+    f.replaySpeed = 2.5;
+    live.windowS = 42.5;
+    return live;
+}
+
+QByteArray withLiveField(const QByteArray& json, const QString& key, const QJsonValue& value) {
+    QJsonObject root = QJsonDocument::fromJson(json).object();
+    QJsonObject live = root.value(QStringLiteral("live")).toObject();
+    live[key] = value;
+    root[QStringLiteral("live")] = live;
+    return QJsonDocument(root).toJson();
+}
+
+} // namespace
+
+class LiveSessionTest : public QObject {
+    Q_OBJECT
+
+private Q_SLOTS:
+    void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void liveSettingsSurviveTheSessionFile() {
+        Session session;
+        session.live = someLiveSettings();
+        const QByteArray json = sessionToJson(session, QStringLiteral("/tmp"));
+        const Session back =
+            sessionFromJson(json, QStringLiteral("s.json"), QStringLiteral("/tmp"));
+        QVERIFY(back.live.has_value());
+        QVERIFY(*back.live == someLiveSettings());
+        QVERIFY(json.contains("\"parity\": \"even\""));
+        QVERIFY(json.contains("\"window_s\": 42.5"));
+    }
+
+    void aSessionWithoutLiveSettingsStillLoads() {
+        QJsonObject root =
+            QJsonDocument::fromJson(sessionToJson(Session{}, QStringLiteral("/tmp"))).object();
+        root.remove(QStringLiteral("live"));
+        const Session back = sessionFromJson(QJsonDocument(root).toJson(),
+                                             QStringLiteral("old.json"), QStringLiteral("/tmp"));
+        QVERIFY(!back.live.has_value());
+    }
+
+    void aBadLiveFieldIsNamed() {
+        Session session;
+        session.live = someLiveSettings();
+        const QByteArray json = sessionToJson(session, QStringLiteral("/tmp"));
+        const std::vector<std::tuple<QString, QJsonValue, QString>> cases = {
+            {QStringLiteral("parity"), QStringLiteral("purple"), QStringLiteral("one of \"none\"")},
+            {QStringLiteral("window_s"), 0.0, QStringLiteral("from 0.1 to 3600")},
+            {QStringLiteral("baud_bd"), 115200.5, QStringLiteral("a whole number of Bd")},
+            {QStringLiteral("record"), QStringLiteral("yes"), QStringLiteral("true or false")}};
+        for (const auto& [key, value, expected] : cases) {
+            try {
+                sessionFromJson(withLiveField(json, key, value), QStringLiteral("s.json"),
+                                QStringLiteral("/tmp"));
+                QFAIL(qPrintable(key + QStringLiteral(" was accepted")));
+            } catch (const SessionError& error) {
+                const QString message = QString::fromUtf8(error.what());
+                QVERIFY2(message.contains(QStringLiteral("s.json: field 'live.") + key + "'"),
+                         qPrintable(message));
+                QVERIFY2(message.contains(expected), qPrintable(message));
+            }
+        }
+    }
+
+    void theWindowRestoresTheLivePanelAndPlotWindow() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("live.vgyro.json"));
+        const LiveSession expected = someLiveSettings();
+        {
+            MainWindow window;
+            window.show();
+            window.simulate(QStringLiteral("static"), 1);
+            QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() && !window.isBusy(), 30000);
+            window.livePanel()->setFields(expected.fields);
+            window.findChild<QDoubleSpinBox*>(QStringLiteral("liveWindow"))
+                ->setValue(expected.windowS);
+            window.saveSession(path);
+        }
+        MainWindow reopened;
+        reopened.show();
+        reopened.openSession(path);
+        QVERIFY(reopened.livePanel()->fields() == expected.fields);
+        QCOMPARE(reopened.findChild<QDoubleSpinBox*>(QStringLiteral("liveWindow"))->value(),
+                 expected.windowS);
+        QTRY_VERIFY_WITH_TIMEOUT(reopened.lastResult() && !reopened.isBusy(), 30000);
+    }
+};
+
+QTEST_MAIN(LiveSessionTest)
+#include "live_session_test.moc"
