@@ -365,6 +365,44 @@ private Q_SLOTS:
                 QStringLiteral("top of curve at row %1, spike at %2").arg(topRow).arg(spikeRow)));
     }
 
+    void newDataForTheSameCurvesKeepTheItemsAndRedrawTheEnvelope() {
+        // 1e6 samples: drawn from the min/max envelope. First flat, then with a spike of 10.
+        constexpr std::size_t n = 1000000;
+        const auto series = [](double spikeDps) {
+            std::vector<double> t(n);
+            std::vector<double> y(n, 0.0);
+            for (std::size_t k = 0; k < n; ++k) {
+                t[k] = static_cast<double>(k) * 1e-3;
+            }
+            y[n / 3] = spikeDps;
+            return SeriesView::owning(std::move(t), std::move(y));
+        };
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        const QColor pen(0, 0, 255);
+        plot.setCurves({{"live", series(-1.0), pen, 1.0, true}});
+        (void)plot.canvas()->grab(); // builds the envelope of the first data
+        const QwtPlotCurve* before = plot.curve("live");
+        plot.setCurves({{"live", series(10.0), pen, 1.0, true}});
+        QCOMPARE(plot.curve("live"), before); // the same item, new data
+        QCOMPARE(plot.curve("live")->data()->boundingRect().top(), 0.0); // 0 .. 10 deg/s
+        const double spikeRow = std::round(plot.canvasMap(QwtAxis::YLeft).transform(10.0));
+        const QImage image = plot.canvas()->grab().toImage();
+        int topRow = image.height();
+        for (int row = 0; row < image.height() && topRow == image.height(); ++row) {
+            for (int col = 0; col < image.width(); ++col) {
+                const QColor c = image.pixelColor(col, row);
+                if (c.blue() > 200 && c.red() < 60 && c.green() < 60) {
+                    topRow = row;
+                    break;
+                }
+            }
+        }
+        QVERIFY2(
+            std::abs(topRow - spikeRow) <= 1.0,
+            qPrintable(QStringLiteral("top at row %1, spike at %2").arg(topRow).arg(spikeRow)));
+    }
+
     void zoomedCurveReachesBothCanvasEdges() {
         // y = t at 1 Hz; the view 40.5..59.5 s starts and ends between samples, so only the
         // samples beyond the view (t = 40 s and 60 s) carry the line to the edges.
