@@ -577,18 +577,6 @@ void MainWindow::showLiveFrame() {
         return; // shown already (frames queued while the GUI was busy)
     }
     lastResult_ = frame.samples;
-    const LiveCounters counters = live_->source()->counters();
-    statusFrames_->setText(QStringLiteral("frames %1, bad %2, checksum %3, dropped %4")
-                               .arg(counters.frames)
-                               .arg(counters.badFrames)
-                               .arg(counters.checksumFailures)
-                               .arg(counters.droppedSamples));
-    const Recording& recording = *frame.samples->request.recording;
-    statusSource_->setText(QStringLiteral("live: %1, %2 gyros at %3 Hz, %4 samples")
-                               .arg(live_->source()->description())
-                               .arg(recording.gyroCount())
-                               .arg(recording.fsHz, 0, 'g', 6)
-                               .arg(live_->samplesReceived()));
     // Two points per pixel column of the whole window, every sample once the user zoomed in.
     const QWidget* canvas = timeView_->rawPlot()->canvas();
     live_->setPlotColumns(static_cast<int>(canvas->width() * canvas->devicePixelRatioF()));
@@ -608,6 +596,19 @@ void MainWindow::showLiveStatistics(const FusionResultPtr& result) {
             .arg(result->request.recording->sampleCount()));
     filterPanel_->showResponse(result->bandwidth.hz, result->bandwidth.converged, result->dcGain,
                                result->request.recording->fsHz);
+    // The status line with the statistics: a once-a-second figure needs no 30 relayouts/s.
+    const LiveCounters counters = live_->source()->counters();
+    statusFrames_->setText(QStringLiteral("frames %1, bad %2, checksum %3, dropped %4")
+                               .arg(counters.frames)
+                               .arg(counters.badFrames)
+                               .arg(counters.checksumFailures)
+                               .arg(counters.droppedSamples));
+    const Recording& recording = *result->request.recording;
+    statusSource_->setText(QStringLiteral("live: %1, %2 gyros at %3 Hz, %4 samples")
+                               .arg(live_->source()->description())
+                               .arg(recording.gyroCount())
+                               .arg(recording.fsHz, 0, 'g', 6)
+                               .arg(live_->samplesReceived()));
     emit liveStatisticsShown();
 }
 
