@@ -384,7 +384,7 @@ private Q_SLOTS:
         (void)plot.canvas()->grab(); // builds the envelope of the first data
         const QwtPlotCurve* before = plot.curve("live");
         plot.setCurves({{"live", series(10.0), pen, 1.0, true}});
-        QCOMPARE(plot.curve("live"), before); // the same item, new data
+        QCOMPARE(plot.curve("live"), before);                            // the same item, new data
         QCOMPARE(plot.curve("live")->data()->boundingRect().top(), 0.0); // 0 .. 10 deg/s
         const double spikeRow = std::round(plot.canvasMap(QwtAxis::YLeft).transform(10.0));
         const QImage image = plot.canvas()->grab().toImage();

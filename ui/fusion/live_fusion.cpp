@@ -299,6 +299,8 @@ void LiveFusion::publishFrame(bool refit) {
     request.recording = frame->request.recording;
     request.qOmega = directQOmega_; // of the newest estimates
     frame->request = std::move(request);
+    // A new reference choice or window is fitted at once, not at the next statistics.
+    refit = refit || !framed_ || framed_->second != revision;
     try {
         const ReferenceChoice& choice = frame->request.reference;
         attachReference(*frame, referenceFor(choice, *frame->request.recording, refit));
