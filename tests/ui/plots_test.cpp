@@ -6,6 +6,7 @@
 #include "ui/export/plot_export.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
+#include "ui/plots/canvas_aligner.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/series_data.hpp"
 #include "ui/plots/time_axis_group.hpp"
@@ -15,6 +16,7 @@
 #include <QPen>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 #include <QtTest>
 #include <cmath>
@@ -57,7 +59,7 @@ SeriesView ramp(double slope, double fsHz, double durationS) {
 }
 
 TimeCurve curveOf(const QString& title, SeriesView series, bool visible = true) {
-    return {title, std::move(series), vgyro::ui::PlotStyle::channelColor(0), 1.0, visible};
+    return {title, std::move(series), vgyro::ui::PlotStyle::channelColor(0), 1.0, visible, nullptr};
 }
 
 bool legendChecked(const vgyro::ui::InteractivePlot& plot, const QwtPlotItem* item) {
@@ -155,6 +157,50 @@ private Q_SLOTS:
         QVERIFY(vgyro::ui::SeriesData(allNan).boundingRect().width() < 0.0);
         QVERIFY(vgyro::ui::SeriesData(SeriesView{}).boundingRect().width() < 0.0);
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, SeriesView::owning({1.0, 2.0}, {1.0}));
+    }
+
+    void summaryHasBoundsAndPerBinExtremesInTimeOrder() {
+        // Row 1 of a 2 x K matrix (stride 2): y = sin(k / 7) with a NaN, a spike of 50 and a
+        // dip of -40; the expected figures are found here by a plain scan of the same values.
+        constexpr qsizetype bin = vgyro::ui::SeriesSummary::kEnvelopeBin;
+        constexpr qsizetype count = 5 * bin + 17; // a last, partial bin
+        auto values = std::make_shared<std::vector<double>>(2 * count, 99.0);
+        auto time = std::make_shared<std::vector<double>>(count);
+        for (qsizetype k = 0; k < count; ++k) {
+            (*time)[static_cast<std::size_t>(k)] = 0.01 * static_cast<double>(k);
+            (*values)[static_cast<std::size_t>(2 * k + 1)] = std::sin(static_cast<double>(k) / 7.0);
+        }
+        (*values)[2 * 3 + 1] = std::numeric_limits<double>::quiet_NaN();
+        (*values)[2 * (2 * bin + 5) + 1] = 50.0;
+        (*values)[2 * (count - 2) + 1] = -40.0;
+        const SeriesView view{values, time->data(), values->data() + 1, count, 2};
+        const vgyro::ui::SeriesSummaryPtr summary = vgyro::ui::summarize(view);
+
+        QCOMPARE(summary->bounds, QRectF(QPointF(0.0, -40.0), QPointF(time->back(), 50.0)));
+        QCOMPARE(static_cast<qsizetype>(summary->envelope.size()), 2 * 6);
+        for (qsizetype b = 0; b < 6; ++b) {
+            double low = std::numeric_limits<double>::infinity();
+            double high = -low;
+            for (qsizetype k = b * bin; k < std::min(count, (b + 1) * bin); ++k) {
+                const double y = view.yAt(k);
+                if (!std::isnan(y)) {
+                    low = std::min(low, y);
+                    high = std::max(high, y);
+                }
+            }
+            const QPointF& a = summary->envelope[static_cast<std::size_t>(2 * b)];
+            const QPointF& c = summary->envelope[static_cast<std::size_t>(2 * b + 1)];
+            QVERIFY(a.x() <= c.x()); // in time order within the bin
+            QCOMPARE(std::min(a.y(), c.y()), low);
+            QCOMPARE(std::max(a.y(), c.y()), high);
+        }
+        // A given summary supplies the adapter's bounds; none leaves a series without any.
+        QCOMPARE(vgyro::ui::SeriesData(view, summary).boundingRect(), summary->bounds);
+        const double nan = std::numeric_limits<double>::quiet_NaN();
+        const vgyro::ui::SeriesSummaryPtr none =
+            vgyro::ui::summarize(SeriesView::owning({0.0, 1.0}, {nan, nan}));
+        QVERIFY(none->bounds.width() < 0.0);
+        QVERIFY(none->envelope.empty());
     }
 
     void nearestSampleIsFoundByBinarySearch() {
@@ -279,6 +325,34 @@ private Q_SLOTS:
         QCOMPARE(ranges.last().at(1).toDouble(), 10.0);
     }
 
+    void stackedCanvasesLineUp() {
+        // Tick labels of very different widths (-6 .. 6 and -80000 .. 80000), titles of
+        // different lengths and legends with short and long names.
+        QWidget column;
+        auto* layout = new QVBoxLayout(&column);
+        TimePlot narrow(QStringLiteral("error"), QStringLiteral("deg/s"));
+        TimePlot wide(QStringLiteral("a much longer quantity name"), QStringLiteral("deg/h"));
+        layout->addWidget(&narrow);
+        layout->addWidget(&wide);
+        narrow.setCurves({curveOf(QStringLiteral("e"), ramp(0.06, 10, 100))});
+        wide.setCurves(
+            {curveOf(QStringLiteral("direct q_omega=1e+04 and more"), ramp(800.0, 10, 100))});
+        vgyro::ui::CanvasAligner aligner;
+        aligner.addPlot(&narrow);
+        aligner.addPlot(&wide);
+        column.resize(900, 700);
+        showAndWait(column);
+        QTRY_COMPARE(narrow.canvas()->mapTo(&column, QPoint(0, 0)).x(),
+                     wide.canvas()->mapTo(&column, QPoint(0, 0)).x());
+        QCOMPARE(narrow.canvas()->width(), wide.canvas()->width());
+        // And again after the data change the labels' widths.
+        narrow.setCurves({curveOf(QStringLiteral("e"), ramp(5000.0, 10, 100))});
+        wide.setCurves({curveOf(QStringLiteral("d"), ramp(0.001, 10, 100))});
+        QTRY_COMPARE(narrow.canvas()->mapTo(&column, QPoint(0, 0)).x(),
+                     wide.canvas()->mapTo(&column, QPoint(0, 0)).x());
+        QCOMPARE(narrow.canvas()->width(), wide.canvas()->width());
+    }
+
     void setTimeRangeDoesNotEcho() {
         TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
         plot.setCurves({curveOf("ramp", ramp(1, 100, 10))});
@@ -323,7 +397,8 @@ private Q_SLOTS:
         TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
         showAndWait(plot);
         const QColor pen(0, 0, 255);
-        plot.setCurves({{"spiky", SeriesView::owning(std::move(t), std::move(y)), pen, 1.0, true}});
+        plot.setCurves(
+            {{"spiky", SeriesView::owning(std::move(t), std::move(y)), pen, 1.0, true, nullptr}});
         const QwtPlotCurve* curve = plot.curve("spiky");
         QVERIFY(curve->testPaintAttribute(QwtPlotCurve::FilterPointsAggressive));
 
@@ -380,10 +455,10 @@ private Q_SLOTS:
         TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
         showAndWait(plot);
         const QColor pen(0, 0, 255);
-        plot.setCurves({{"live", series(-1.0), pen, 1.0, true}});
+        plot.setCurves({{"live", series(-1.0), pen, 1.0, true, nullptr}});
         (void)plot.canvas()->grab(); // builds the envelope of the first data
         const QwtPlotCurve* before = plot.curve("live");
-        plot.setCurves({{"live", series(10.0), pen, 1.0, true}});
+        plot.setCurves({{"live", series(10.0), pen, 1.0, true, nullptr}});
         QCOMPARE(plot.curve("live"), before);                            // the same item, new data
         QCOMPARE(plot.curve("live")->data()->boundingRect().top(), 0.0); // 0 .. 10 deg/s
         const double spikeRow = std::round(plot.canvasMap(QwtAxis::YLeft).transform(10.0));
@@ -408,7 +483,7 @@ private Q_SLOTS:
         // samples beyond the view (t = 40 s and 60 s) carry the line to the edges.
         TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
         showAndWait(plot);
-        plot.setCurves({{"ramp", ramp(1.0, 1.0, 100.0), QColor(0, 0, 255), 1.0, true}});
+        plot.setCurves({{"ramp", ramp(1.0, 1.0, 100.0), QColor(0, 0, 255), 1.0, true, nullptr}});
         plot.setTimeRange(40.5, 59.5);
         const QImage image = plot.canvas()->grab().toImage();
         const auto blueInColumns = [&image](int first, int last) {

@@ -5,6 +5,7 @@
 
 #include <QElapsedTimer>
 #include <cmath>
+#include <future>
 
 namespace vgyro::ui {
 
@@ -72,6 +73,13 @@ void FusionComputation::resetFor(const FusionRequest& request) {
         return;
     }
     valid_ = false;
+    const Recording& recording = *request.recording;
+    recording.validate(); // once per revision: it reads every sample
+    if (recording.gyroCount() != request.array->gyroCount()) {
+        throw std::invalid_argument("the recording has " + std::to_string(recording.gyroCount()) +
+                                    " gyros, the array model " +
+                                    std::to_string(request.array->gyroCount()));
+    }
     recording_ = request.recording;
     reference_.reset();
     statistics_.reset();
@@ -97,6 +105,7 @@ FusionComputation::directEstimate(const FusionRequest& request, const Superseded
         directDps_ = std::make_shared<const Eigen::VectorXd>(
             runFilterInBlocks(direct, *request.recording, superseded));
         directQOmega_ = request.qOmega;
+        directSummary_ = summarize(request.recording->timeS, *directDps_);
     }
     return directDps_;
 }
@@ -104,13 +113,23 @@ FusionComputation::directEstimate(const FusionRequest& request, const Superseded
 const FusionComputation::ReferenceSeries&
 FusionComputation::referenceSeries(const FusionRequest& request) {
     if (!reference_ || !(reference_->choice == request.reference)) {
-        ReferenceSeries series{request.reference, resolveReference(request.reference, *recording_),
-                               nullptr, nullptr, nullptr};
+        ReferenceSeries series{request.reference,
+                               resolveReference(request.reference, *recording_),
+                               nullptr,
+                               nullptr,
+                               nullptr,
+                               nullptr,
+                               {},
+                               nullptr};
         if (auto values = referenceValues(series.resolved, *recording_)) {
             series.valuesDps = std::make_shared<const Eigen::VectorXd>(std::move(*values));
             series.gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
                 recording_->ratesDps.rowwise() - series.valuesDps->transpose());
             series.differencingErrorDps = errorOf(*differencingDps_, *series.valuesDps);
+            series.valuesSummary = summarize(recording_->timeS, *series.valuesDps);
+            series.gyroErrorSummaries = summarizeRows(recording_->timeS, *series.gyroErrorsDps);
+            series.differencingErrorSummary =
+                summarize(recording_->timeS, *series.differencingErrorDps);
         }
         reference_ = std::move(series);
     }
@@ -156,12 +175,6 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         throw std::invalid_argument("no recording or no array model");
     }
     const Recording& recording = *request.recording;
-    recording.validate();
-    if (recording.gyroCount() != request.array->gyroCount()) {
-        throw std::invalid_argument("the recording has " + std::to_string(recording.gyroCount()) +
-                                    " gyros, the array model " +
-                                    std::to_string(request.array->gyroCount()));
-    }
     validateQOmega(request.qOmega);
     validate(request.options);
     resetFor(request);
@@ -169,13 +182,24 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     auto result = std::make_shared<FusionResult>();
     result->request = request;
     result->generation = generation;
+    // A new revision needs both models: the differencing one runs on a thread of its own
+    // meanwhile (the future's destructor waits for it if the direct model throws).
+    std::future<std::shared_ptr<const Eigen::VectorXd>> differencing;
     if (!differencingDps_) {
-        DifferencingFilter differencing(*request.array, request.options);
-        differencingDps_ = std::make_shared<const Eigen::VectorXd>(
-            runFilterInBlocks(differencing, recording, superseded));
+        differencing = std::async(std::launch::async, [&request, &superseded] {
+            DifferencingFilter filter(*request.array, request.options);
+            return std::make_shared<const Eigen::VectorXd>(
+                runFilterInBlocks(filter, *request.recording, superseded));
+        });
+    }
+    result->directDps = directEstimate(request, superseded);
+    if (differencing.valid()) {
+        differencingDps_ = differencing.get();
+        differencingSummary_ = summarize(recording.timeS, *differencingDps_);
     }
     result->differencingDps = differencingDps_;
-    result->directDps = directEstimate(request, superseded);
+    result->summaries.differencingDps = differencingSummary_;
+    result->summaries.directDps = directSummary_;
 
     const ReferenceSeries& reference = referenceSeries(request);
     result->resolvedReference = reference.resolved;
@@ -184,6 +208,10 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         result->gyroErrorsDps = reference.gyroErrorsDps;
         result->differencingErrorDps = reference.differencingErrorDps;
         result->directErrorDps = errorOf(*result->directDps, *reference.valuesDps);
+        result->summaries.referenceDps = reference.valuesSummary;
+        result->summaries.gyroErrorsDps = reference.gyroErrorSummaries;
+        result->summaries.differencingErrorDps = reference.differencingErrorSummary;
+        result->summaries.directErrorDps = summarize(recording.timeS, *result->directErrorDps);
     }
 
     const DirectResponse& current = directResponse(request, request.qOmega);
