@@ -9,6 +9,7 @@
 //   stats_per_s      statistics tables shown per second of wall time
 //   max_late_ms      worst lateness of a 5 ms timer on the GUI thread (event-loop latency)
 //   p99_late_ms      99th percentile of that lateness
+//   canvas_w_px, canvas_h_px  size of the fused plot's canvas (the drawing cost grows with it)
 // Wall time is the replay's (UseManualTime): about the stream's duration.
 #include "sim/array_simulator.hpp"
 #include "sim/rate_profile.hpp"
@@ -180,6 +181,9 @@ void BM_LiveWindow16Gyros1kHz(benchmark::State& state) {
         state.counters["stats_per_s"] = statistics / wallS;
         state.counters["max_late_ms"] = lateness.quantileMs(1.0);
         state.counters["p99_late_ms"] = lateness.quantileMs(0.99);
+        const QWidget* canvas = window.timeView()->fusedPlot()->canvas();
+        state.counters["canvas_w_px"] = canvas->width();
+        state.counters["canvas_h_px"] = canvas->height();
         window.stopLive();
         source->stop();
     }
