@@ -16,7 +16,6 @@
 
 class QAction;
 class QDoubleSpinBox;
-class QTimer;
 class QLabel;
 class QMenu;
 class QTabWidget;
@@ -68,6 +67,8 @@ public:
     bool isBusy() const; // loading or filtering
     // True while a live source (serial port or replay) feeds the window.
     bool isLive() const { return live_ != nullptr; }
+    // The live filters while live, else null.
+    const LiveFusion* liveFusion() const { return live_.get(); }
     LiveSourcePanel* livePanel() const { return livePanel_; }
     // Starts live mode on a source (what the live panel's Connect does).
     void startLive(std::shared_ptr<LiveSource> source);
@@ -97,6 +98,8 @@ signals:
     void loadFailed(const QString& message);
     // A fusion result is on screen.
     void resultShown();
+    // A live statistics table is on screen (about once a second while live).
+    void liveStatisticsShown();
 
 protected:
     void showEvent(QShowEvent* event) override;
@@ -130,8 +133,8 @@ private:
     void showSweepDialog();
     void onLiveShape(const LiveShape& shape);
     void configureLive();
-    void showLiveTick();
-    void showLiveStatistics();
+    void showLiveFrame();
+    void showLiveStatistics(const FusionResultPtr& result);
     void applyNoise(const std::vector<double>& arwDegPerSqrtHour,
                     const std::vector<std::optional<double>>& rrwDegPerHourPerSqrtHour,
                     const std::optional<Eigen::MatrixXd>& correlation);
@@ -155,8 +158,6 @@ private:
     LiveSourcePanel* livePanel_;
     QDoubleSpinBox* liveWindow_;
     std::unique_ptr<LiveFusion> live_;
-    QTimer* liveTick_;
-    QTimer* liveStatistics_;
 
     std::optional<LoadedSource> source_;
     QString mappingFile_; // the last file opened or tried, for File > Column mapping

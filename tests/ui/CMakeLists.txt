@@ -36,3 +36,5 @@ vgyro_add_qt_test(live_window_test.cpp vgyro::ui util)
 vgyro_add_qt_test(column_mapping_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_column_mapping_test PRIVATE
   VGYRO_COLUMN_MAPPING_PNG_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+vgyro_add_qt_test(live_fusion_test.cpp vgyro::ui vgyro::sim)
+vgyro_add_qt_test(live_session_test.cpp vgyro::ui)

@@ -112,29 +112,64 @@ TimePlot::TimePlot(const QString& yQuantity, const QString& yUnit, QWidget* pare
     setHasData(false);
 }
 
-void TimePlot::setCurves(std::vector<TimeCurve> curves) {
-    QHash<QString, bool> shownBefore;
-    for (const QwtPlotCurve* curve : curves_) {
-        shownBefore.insert(curve->title().text(), curve->isVisible());
+namespace {
+
+// A curve's data: the series with its summary (made here when the caller has none).
+SeriesData* seriesDataOf(TimeCurve& spec) {
+    SeriesSummaryPtr summary = spec.summary ? spec.summary : summarize(spec.series);
+    return new SeriesData(std::move(spec.series), std::move(summary));
+}
+
+} // namespace
+
+bool TimePlot::sameCurvesAs(const std::vector<TimeCurve>& curves) const {
+    if (curves.size() != curves_.size()) {
+        return false;
     }
-    clearEntries();
-    curves_.clear();
-    bool hasData = false;
-    for (TimeCurve& spec : curves) {
-        hasData = hasData || !spec.series.empty();
-        auto* curve = new TimeSeriesCurve(spec.title);
-        curve->setPen(spec.color, spec.widthPx);
-        curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
-        SeriesSummaryPtr summary = spec.summary ? spec.summary : summarize(spec.series);
-        curve->setData(new SeriesData(std::move(spec.series), std::move(summary))); // owned
-        addEntry(curve, {}, shownBefore.value(spec.title, spec.visible));
-        curves_.push_back(curve);
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        const QwtPlotCurve& shown = *curves_[i];
+        if (shown.title().text() != curves[i].title || shown.pen().color() != curves[i].color ||
+            shown.pen().widthF() != curves[i].widthPx) {
+            return false;
+        }
+    }
+    return true;
+}
+
+void TimePlot::setCurves(std::vector<TimeCurve> curves) {
+    const bool hasData = std::any_of(curves.begin(), curves.end(),
+                                     [](const TimeCurve& c) { return !c.series.empty(); });
+    if (!curves.empty() && sameCurvesAs(curves)) {
+        // The same curves over new data (a live frame, a re-filter): only the data change, and
+        // the plot items and their legend entries stay.
+        for (std::size_t i = 0; i < curves.size(); ++i) {
+            curves_[i]->setData(seriesDataOf(curves[i])); // the curve owns its data
+        }
+    } else {
+        replaceCurves(std::move(curves));
     }
     setHasData(hasData);
     if (isZoomed()) {
         replot();
     } else {
         fitToData();
+    }
+}
+
+void TimePlot::replaceCurves(std::vector<TimeCurve> curves) {
+    QHash<QString, bool> shownBefore;
+    for (const QwtPlotCurve* curve : curves_) {
+        shownBefore.insert(curve->title().text(), curve->isVisible());
+    }
+    clearEntries();
+    curves_.clear();
+    for (TimeCurve& spec : curves) {
+        auto* curve = new TimeSeriesCurve(spec.title);
+        curve->setPen(spec.color, spec.widthPx);
+        curve->setPaintAttribute(QwtPlotCurve::FilterPointsAggressive, true);
+        curve->setData(seriesDataOf(spec)); // the curve owns its data
+        addEntry(curve, {}, shownBefore.value(spec.title, spec.visible));
+        curves_.push_back(curve);
     }
 }
 

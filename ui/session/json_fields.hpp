@@ -10,6 +10,7 @@
 #include <QString>
 #include <QStringList>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace vgyro::ui {
@@ -40,6 +41,27 @@ public:
             fail(key, QStringLiteral("a finite number"));
         }
         return v.toDouble();
+    }
+    // A finite number in minimum..maximum.
+    double numberIn(const QString& key, double minimum, double maximum) const {
+        const double v = number(key);
+        if (v < minimum || v > maximum) {
+            fail(key, QStringLiteral("a number from %1 to %2").arg(minimum).arg(maximum));
+        }
+        return v;
+    }
+    // The value of the (name, value) pair of `choices` whose name the field holds.
+    template <typename Value>
+    Value choice(const QString& key, const std::vector<std::pair<QString, Value>>& choices) const {
+        const QString name = text(key);
+        QStringList names;
+        for (const auto& [choiceName, value] : choices) {
+            if (choiceName == name) {
+                return value;
+            }
+            names << QLatin1Char('"') + choiceName + QLatin1Char('"');
+        }
+        fail(key, QStringLiteral("one of ") + names.join(QStringLiteral(", ")));
     }
     bool boolean(const QString& key) const {
         if (!object_.value(key).isBool()) {
