@@ -3,6 +3,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <qwt_abstract_legend.h>
+#include <qwt_legend.h>
 #include <qwt_plot.h>
 #include <qwt_scale_draw.h>
 #include <qwt_scale_widget.h>
@@ -35,49 +36,87 @@ void CanvasAligner::scheduleAlign() {
     }
 }
 
+namespace {
+
+// What a member needs on its own: measured with the alignment taken off for a moment (plain
+// member writes, no layout), so that aligning again with nothing changed costs no relayout.
+struct NaturalSizes {
+    double labelExtent = 0.0; // the left axis' tick labels
+    int axisWidth = 0;        // the whole left axis, title included
+    int timeStart = 0;        // the time axis' end margins
+    int timeEnd = 0;
+    int legendWidth = 0;
+};
+
+NaturalSizes naturalSizes(QwtPlot& plot) {
+    NaturalSizes sizes;
+    QwtScaleWidget* axis = plot.axisWidget(QwtAxis::YLeft);
+    QwtScaleDraw* draw = axis->scaleDraw();
+    const double minimumExtent = draw->minimumExtent();
+    draw->setMinimumExtent(0.0);
+    sizes.labelExtent = draw->extent(axis->font());
+    sizes.axisWidth = axis->dimForLength(axis->height(), axis->font());
+    draw->setMinimumExtent(minimumExtent);
+
+    QwtScaleWidget* time = plot.axisWidget(QwtAxis::XBottom);
+    int minStart = 0;
+    int minEnd = 0;
+    time->getMinBorderDist(minStart, minEnd);
+    time->setMinBorderDist(0, 0);
+    time->getBorderDistHint(sizes.timeStart, sizes.timeEnd);
+    time->setMinBorderDist(minStart, minEnd);
+
+    if (const auto* legend = qobject_cast<const QwtLegend*>(plot.legend())) {
+        sizes.legendWidth = legend->QwtLegend::sizeHint().width(); // without the widening
+    }
+    return sizes;
+}
+
+} // namespace
+
 void CanvasAligner::align() {
     scheduled_ = false;
     std::vector<QwtPlot*> plots;
+    std::vector<NaturalSizes> sizes;
     for (const QPointer<QwtPlot>& plot : plots_) {
         if (plot) {
             plots.push_back(plot);
+            sizes.push_back(naturalSizes(*plot));
         }
     }
-    // Left axes: the room each needs besides its tick labels (title, spacing) differs with
-    // the title, so the labels' extents are padded to make the whole axes equally wide.
-    std::vector<int> widths;
-    std::vector<double> extents;
-    for (QwtPlot* plot : plots) {
-        QwtScaleWidget* axis = plot->axisWidget(QwtAxis::YLeft);
-        axis->scaleDraw()->setMinimumExtent(0.0);
-        extents.push_back(axis->scaleDraw()->extent(axis->font()));
-        widths.push_back(axis->dimForLength(axis->height(), axis->font()));
+    NaturalSizes widest;
+    for (const NaturalSizes& s : sizes) {
+        widest.axisWidth = std::max(widest.axisWidth, s.axisWidth);
+        widest.timeStart = std::max(widest.timeStart, s.timeStart);
+        widest.timeEnd = std::max(widest.timeEnd, s.timeEnd);
+        widest.legendWidth = std::max(widest.legendWidth, s.legendWidth);
     }
-    const int widest = widths.empty() ? 0 : *std::max_element(widths.begin(), widths.end());
-    int startDist = 0;
-    int endDist = 0;
-    int legendWidth = 0;
     for (std::size_t i = 0; i < plots.size(); ++i) {
-        QwtScaleWidget* axis = plots[i]->axisWidget(QwtAxis::YLeft);
-        axis->scaleDraw()->setMinimumExtent(extents[i] + (widest - widths[i]));
+        bool changed = false;
+        // The room a left axis needs besides its labels (title, spacing) differs with the
+        // title, so the labels' extent is padded to make the whole axes equally wide.
+        QwtScaleDraw* draw = plots[i]->axisWidget(QwtAxis::YLeft)->scaleDraw();
+        const double extent = sizes[i].labelExtent + (widest.axisWidth - sizes[i].axisWidth);
+        if (draw->minimumExtent() != extent) {
+            draw->setMinimumExtent(extent);
+            changed = true;
+        }
+        QwtScaleWidget* time = plots[i]->axisWidget(QwtAxis::XBottom);
         int start = 0;
         int end = 0;
-        QwtScaleWidget* time = plots[i]->axisWidget(QwtAxis::XBottom);
-        time->setMinBorderDist(0, 0);
-        time->getBorderDistHint(start, end);
-        startDist = std::max(startDist, start);
-        endDist = std::max(endDist, end);
-        if (QwtAbstractLegend* legend = plots[i]->legend()) {
-            legend->setMinimumWidth(0);
-            legendWidth = std::max(legendWidth, legend->sizeHint().width());
+        time->getMinBorderDist(start, end);
+        if (start != widest.timeStart || end != widest.timeEnd) {
+            time->setMinBorderDist(widest.timeStart, widest.timeEnd);
+            changed = true;
         }
-    }
-    for (QwtPlot* plot : plots) {
-        plot->axisWidget(QwtAxis::XBottom)->setMinBorderDist(startDist, endDist);
-        if (QwtAbstractLegend* legend = plot->legend()) {
-            legend->setMinimumWidth(legendWidth);
+        QwtAbstractLegend* legend = plots[i]->legend();
+        if (legend != nullptr && legend->minimumWidth() != widest.legendWidth) {
+            legend->setMinimumWidth(widest.legendWidth);
+            changed = true;
         }
-        plot->updateLayout();
+        if (changed) {
+            plots[i]->updateLayout();
+        }
     }
 }
 

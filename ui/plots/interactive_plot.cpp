@@ -72,6 +72,11 @@ InteractivePlot::InteractivePlot(QWidget* parent)
     : QwtPlot(parent) {
     grid_ = PlotStyle::apply(*this);
     scalePalette_ = axisWidget(QwtAxis::XBottom)->palette();
+    // A replot schedules one repaint instead of painting at once: new data, the axes that
+    // follow it and linked plots replot several times per frame, and paint once.
+    if (auto* plotCanvas = qobject_cast<QwtPlotCanvas*>(canvas())) {
+        plotCanvas->setPaintAttribute(QwtPlotCanvas::ImmediatePaint, false);
+    }
 
     legend_ = new WidenableLegend();
     legend_->setDefaultItemMode(QwtLegendData::Checkable);

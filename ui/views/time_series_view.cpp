@@ -106,6 +106,7 @@ SeriesSummaryPtr TimeSeriesView::channelSummary(int gyro) const {
 void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording,
                                    std::vector<SeriesSummaryPtr> channelSummaries) {
     comparedGyro_->clear(); // a new source: its own channel names
+    estimateWidthPx_ = kEstimateWidthPx;
     setRecording(std::move(recording), std::move(channelSummaries));
     result_.reset();
     fused_->setCurves({});
@@ -114,6 +115,9 @@ void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording,
 }
 
 void TimeSeriesView::showLive(const FusionResultPtr& result) {
+    // Hairlines while streaming: a wider pen goes through Qt's stroker, which at 30 frames/s
+    // costs the GUI thread a tenth of a core more.
+    estimateWidthPx_ = 1.0;
     setRecording(result->request.recording, {});
     showResult(result);
 }
@@ -142,14 +146,15 @@ void TimeSeriesView::showFused() {
          gyroColor, 1.0, true, channelSummary(gyro)});
     if (r.referenceDps) {
         fused.push_back({QStringLiteral("reference"), vectorOver(recording, r.referenceDps),
-                         PlotStyle::roleColor(SeriesRole::Reference), 1.5, true,
+                         PlotStyle::roleColor(SeriesRole::Reference), estimateWidthPx_, true,
                          r.summaries.referenceDps});
     }
     fused.push_back({QStringLiteral("differencing"), vectorOver(recording, r.differencingDps),
-                     PlotStyle::roleColor(SeriesRole::Differencing), 1.5, true,
+                     PlotStyle::roleColor(SeriesRole::Differencing), estimateWidthPx_, true,
                      r.summaries.differencingDps});
     fused.push_back({QStringLiteral("direct"), vectorOver(recording, r.directDps),
-                     PlotStyle::roleColor(SeriesRole::Direct), 1.5, true, r.summaries.directDps});
+                     PlotStyle::roleColor(SeriesRole::Direct), estimateWidthPx_, true,
+                     r.summaries.directDps});
     fused_->setTitle(QStringLiteral("Fused rates - %1").arg(directTitle));
     fused_->setCurves(std::move(fused));
 
@@ -165,10 +170,10 @@ void TimeSeriesView::showFused() {
                           gyroColor, 1.0, true, gyroErrorSummary});
         errors.push_back({QStringLiteral("differencing"),
                           vectorOver(recording, r.differencingErrorDps),
-                          PlotStyle::roleColor(SeriesRole::Differencing), 1.5, true,
+                          PlotStyle::roleColor(SeriesRole::Differencing), estimateWidthPx_, true,
                           r.summaries.differencingErrorDps});
         errors.push_back({QStringLiteral("direct"), vectorOver(recording, r.directErrorDps),
-                          PlotStyle::roleColor(SeriesRole::Direct), 1.5, true,
+                          PlotStyle::roleColor(SeriesRole::Direct), estimateWidthPx_, true,
                           r.summaries.directErrorDps});
     }
     errors_->setCurves(std::move(errors));

@@ -60,6 +60,9 @@ private:
     std::shared_ptr<const Recording> recording_;
     std::vector<SeriesSummaryPtr> channelSummaries_; // of recording_, or empty
     FusionResultPtr result_;
+    // The pen of the reference and the estimates, a little heavier than the raw gyros'.
+    static constexpr double kEstimateWidthPx = 1.5;
+    double estimateWidthPx_ = kEstimateWidthPx;
 };
 
 } // namespace vgyro::ui
