@@ -1,6 +1,7 @@
 #include "analysis/allan.hpp"
 
 #include "analysis/statistics.hpp"
+#include "widest_simd.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -110,16 +111,8 @@ struct ChannelSpread {
     double meanDps() const { return sumDps / static_cast<double>(count); }
 };
 
-// The overlapping kernel below is compiled for AVX-512, AVX2 and baseline x86-64, and the
-// loader picks the widest the processor has. Every version adds the same numbers in the same
-// order (no fused multiply-add: the build has -ffp-contract=off), so all give the same bits.
-// Not under ThreadSanitizer: the loader runs the clones' resolver before the sanitizer's
-// runtime is up, and the instrumented resolver crashes.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__)
-#define VGYRO_WIDEST_SIMD __attribute__((target_clones("avx512f", "avx2", "default")))
-#else
-#define VGYRO_WIDEST_SIMD
-#endif
+// The overlapping kernel below is compiled for the widest vectors the processor has
+// (widest_simd.hpp).
 
 // sum_{j<count} (theta_{j+2m} - 2 theta_{j+m} + theta_j)^2 in 16 independent partial sums,
 // two vectors of 8 lanes (GCC vector types: one zmm register each with AVX-512, two ymm with

@@ -154,8 +154,14 @@ private:
 
     // P += k u^T + u k^T, column by column (vectorised, no temporary matrices).
     void addSymmetricRank2(const StateVector& k, const StateVector& u) {
-        for (Eigen::Index c = 0; c < stateCount(); ++c) {
-            p_.col(c) += u(c) * k + k(c) * u;
+        const Eigen::Index n = stateCount();
+        double* p = p_.data();
+        const double* kd = k.data();
+        const double* ud = u.data();
+        for (Eigen::Index c = 0; c < n; ++c) {
+            for (Eigen::Index r = 0; r < n; ++r) {
+                p[c * n + r] += ud[c] * kd[r] + kd[c] * ud[r];
+            }
         }
     }
 

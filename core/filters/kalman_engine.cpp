@@ -1,6 +1,7 @@
 #include "filters/kalman_engine.hpp"
 
 #include "filters/array_kalman_engine.hpp"
+#include "widest_simd.hpp"
 
 #include <stdexcept>
 #include <utility>
@@ -32,6 +33,16 @@ ScalarMeasurementModel padded(const ScalarMeasurementModel& model, int stateCoun
     return p;
 }
 
+// The per-sample loop with everything it calls inlined (flatten), in one version per vector
+// width: the covariance updates are plain loops that the compiler widens, and every version
+// gives the same bits.
+template <int S, int N, int M>
+VGYRO_WIDEST_SIMD __attribute__((flatten)) void
+processBlock(ArrayKalmanEngine<S, N, M>& engine, const Eigen::Ref<const Eigen::MatrixXd>& readings,
+             Eigen::Ref<Eigen::VectorXd> estimate) {
+    engine.process(readings, estimate);
+}
+
 template <int S, int N, int M> class SizedEngine final : public KalmanEngine {
 public:
     SizedEngine(const ScalarMeasurementModel& model, bool fast)
@@ -39,7 +50,7 @@ public:
         , modelStates_(model.stateCount()) {}
     void process(const Eigen::Ref<const Eigen::MatrixXd>& readings,
                  Eigen::Ref<Eigen::VectorXd> estimate) override {
-        engine_.process(readings, estimate);
+        processBlock(engine_, readings, estimate);
     }
     void reset() override { engine_.reset(); }
     void setInitialState(const Eigen::VectorXd& x0) override {

@@ -1,0 +1,14 @@
+#pragma once
+// VGYRO_WIDEST_SIMD before a hot function: it is compiled for AVX-512, AVX2 and baseline
+// x86-64, and the loader picks the widest the processor has. The build has
+// -ffp-contract=off and no -ffast-math, so no version fuses a multiply-add or reorders a
+// sum, and all give the same bits. Sanitizer builds compile the baseline only: under
+// ThreadSanitizer the loader runs the clones' resolver before the sanitizer's runtime is up
+// (and the instrumented resolver crashes), and the checks need one version, not three.
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__) &&                   \
+    !defined(__SANITIZE_ADDRESS__)
+#define VGYRO_WIDEST_SIMD __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define VGYRO_WIDEST_SIMD
+#endif
