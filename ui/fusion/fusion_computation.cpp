@@ -2,6 +2,7 @@
 
 #include "filters/differencing_filter.hpp"
 #include "filters/direct_filter.hpp"
+#include "ui/fusion/background_priority.hpp"
 
 #include <QElapsedTimer>
 #include <cmath>
@@ -187,6 +188,7 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     std::future<std::shared_ptr<const Eigen::VectorXd>> differencing;
     if (!differencingDps_) {
         differencing = std::async(std::launch::async, [&request, &superseded] {
+            runBehindTheGuiThread();
             DifferencingFilter filter(*request.array, request.options);
             return std::make_shared<const Eigen::VectorXd>(
                 runFilterInBlocks(filter, *request.recording, superseded));

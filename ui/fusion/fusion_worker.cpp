@@ -1,5 +1,7 @@
 #include "ui/fusion/fusion_worker.hpp"
 
+#include "ui/fusion/background_priority.hpp"
+
 #include <QMetaObject>
 
 namespace vgyro::ui {
@@ -49,6 +51,7 @@ FusionController::FusionController(QObject* parent)
             emit runFailed(text);
         }
     });
+    connect(&thread_, &QThread::started, worker_, &runBehindTheGuiThread);
     thread_.setObjectName(QStringLiteral("fusion worker"));
     thread_.start();
 }

@@ -1,5 +1,6 @@
 #include "ui/fusion/live_fusion.hpp"
 
+#include "ui/fusion/background_priority.hpp"
 #include "ui/fusion/fusion_computation.hpp"
 
 #include <QMetaObject>
@@ -110,6 +111,7 @@ LiveFusion::LiveFusion(std::shared_ptr<LiveSource> source, QObject* parent)
     connect(source_.get(), &LiveSource::blocksReady, worker_, [this] { pull(); });
     // The timers belong to the worker thread: made there once it runs.
     connect(&thread_, &QThread::started, worker_, [this] {
+        runBehindTheGuiThread();
         auto* frames = new QTimer(worker_);
         connect(frames, &QTimer::timeout, worker_, [this] { publishFrame(false); });
         frames->start(kFrameInterval);
