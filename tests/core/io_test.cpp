@@ -1048,7 +1048,6 @@ TEST(Table, RejectsMalformedInput) {
     EXPECT_THROW(table.addComment("a\nb"), std::invalid_argument);
 }
 
-
 TEST(CsvLayoutDetection, HeaderNamesDelimiterAndFirstDataLine) {
     const CsvLayout layout =
         detectCsvLayout("# fs_hz=100\n\ntime_s;g1;g2\n0;1;2\n0.01;1;2\n", "a.csv", {});
