@@ -61,6 +61,10 @@ const QString kLastDirectoryKey = QStringLiteral("lastDirectory");
 const QString kGeometryKey = QStringLiteral("window/geometry");
 const QString kStateKey = QStringLiteral("window/state");
 const QString kQOmegaKey = QStringLiteral("filter/qOmega");
+// The filter options of the last run: initial state ("zero" or "first") and P0 [(deg/s)^2].
+const QString kInitialStateKey = QStringLiteral("filter/initialState");
+const QString kP0BiasKey = QStringLiteral("filter/p0BiasDps2");
+const QString kP0RateKey = QStringLiteral("filter/p0RateDps2");
 
 const char* const kDataFileFilter =
     "Recordings (*.csv *.tsv *.txt *.dat *.mat);;CSV/TSV/text (*.csv *.tsv *.txt *.dat);;"
@@ -181,6 +185,20 @@ MainWindow::MainWindow(QWidget* parent)
         defaultDockSizes_ = nullptr; // the user's own layout
     }
     filterPanel_->setQOmega(settings.value(kQOmegaKey, 1e4).toDouble());
+    FilterOptions options;
+    if (settings.value(kInitialStateKey).toString() == QLatin1String("zero")) {
+        options.initialState = InitialStateMode::Zero;
+    }
+    options.initialBiasVarianceDps2 =
+        settings.value(kP0BiasKey, options.initialBiasVarianceDps2).toDouble();
+    options.initialRateVarianceDps2 =
+        settings.value(kP0RateKey, options.initialRateVarianceDps2).toDouble();
+    try {
+        validate(options);
+        arrayPanel_->setFilterOptions(options);
+    } catch (const std::invalid_argument&) {
+        // A settings file edited by hand: keep the defaults.
+    }
 
     connect(fusion_, &FusionController::resultReady, this, &MainWindow::showResult);
     connect(fusion_, &FusionController::runFailed, this, [this](const QString& message) {
@@ -1018,6 +1036,12 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     settings.setValue(kGeometryKey, saveGeometry());
     settings.setValue(kStateKey, saveState());
     settings.setValue(kQOmegaKey, filterPanel_->qOmega());
+    const FilterOptions options = arrayPanel_->filterOptions();
+    settings.setValue(kInitialStateKey, options.initialState == InitialStateMode::Zero
+                                            ? QStringLiteral("zero")
+                                            : QStringLiteral("first"));
+    settings.setValue(kP0BiasKey, options.initialBiasVarianceDps2);
+    settings.setValue(kP0RateKey, options.initialRateVarianceDps2);
     if (loadProgress_) {
         loadProgress_->cancel = true;
     }

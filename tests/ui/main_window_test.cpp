@@ -18,6 +18,7 @@
 #include <QImage>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
@@ -297,6 +298,27 @@ private slots:
         QCOMPARE(window.source()->recording->gyroCount(), 6);
         QVERIFY(window.source()->recording->referenceDps.has_value());
         QCOMPARE(window.source()->origin.kind, SourceOrigin::Kind::Simulation);
+    }
+
+    void theLastFilterOptionsAndQOmegaComeBack() {
+        FilterOptions options;
+        options.initialState = InitialStateMode::Zero;
+        options.initialBiasVarianceDps2 = 0.25;
+        options.initialRateVarianceDps2 = 400.0;
+        {
+            MainWindow window;
+            window.show();
+            window.arrayPanel()->setFilterOptions(options);
+            window.filterPanel()->setQOmega(3e5);
+            window.close(); // closing writes the settings
+        }
+        const MainWindow reopened;
+        const FilterOptions back = reopened.arrayPanel()->filterOptions();
+        QCOMPARE(back.initialState, InitialStateMode::Zero);
+        QCOMPARE(back.initialBiasVarianceDps2, 0.25);
+        QCOMPARE(back.initialRateVarianceDps2, 400.0);
+        QCOMPARE(reopened.filterPanel()->qOmega(), 3e5);
+        QSettings().clear(); // the other tests start from the defaults
     }
 };
 

@@ -223,16 +223,17 @@ void ArrayModelPanel::setNoise(const std::vector<double>& arwDegPerSqrtHour,
     emit changed();
 }
 
+void ArrayModelPanel::setFilterOptions(const FilterOptions& options) {
+    const QSignalBlocker blockState(initialState_);
+    const QSignalBlocker blockBias(p0Bias_);
+    const QSignalBlocker blockRate(p0Rate_);
+    initialState_->setCurrentIndex(initialState_->findData(static_cast<int>(options.initialState)));
+    p0Bias_->setValue(options.initialBiasVarianceDps2);
+    p0Rate_->setValue(options.initialRateVarianceDps2);
+}
+
 void ArrayModelPanel::setParameters(const ArrayParameters& parameters) {
-    {
-        const QSignalBlocker blockState(initialState_);
-        const QSignalBlocker blockBias(p0Bias_);
-        const QSignalBlocker blockRate(p0Rate_);
-        initialState_->setCurrentIndex(
-            initialState_->findData(static_cast<int>(parameters.options.initialState)));
-        p0Bias_->setValue(parameters.options.initialBiasVarianceDps2);
-        p0Rate_->setValue(parameters.options.initialRateVarianceDps2);
-    }
+    setFilterOptions(parameters.options);
     setNoise(parameters.arwDegPerSqrtHour, parameters.rrwDegPerHourPerSqrtHour,
              parameters.correlationMatrix);
     if (parameters.equalCorrelation) {

@@ -51,6 +51,8 @@ public:
     // Throws std::invalid_argument with the reason when the parameters are not a valid model.
     GyroArrayModel arrayModel() const;
     FilterOptions filterOptions() const;
+    // Without emitting changed (like setParameters).
+    void setFilterOptions(const FilterOptions& options);
 
     // Shows why the current values are not a valid model, or nothing.
     void showProblem(const QString& text);
