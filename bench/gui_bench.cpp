@@ -2,6 +2,7 @@
 // 200 Hz (720,000 samples): opening the file to a first full picture, and moving the q_omega
 // slider to an updated plot and table, while a 1 ms timer measures how long the GUI thread's
 // event loop was blocked (counter gui_max_block_ms). Wall time (UseManualTime).
+#include "bench/qt_benchmark_main.hpp"
 #include "io/csv_writer.hpp"
 #include "io/noise_header.hpp"
 #include "sim/array_simulator.hpp"
@@ -9,12 +10,10 @@
 #include "ui/main_window.hpp"
 #include "ui/panels/filter_panel.hpp"
 
-#include <QApplication>
 #include <QDir>
 #include <QElapsedTimer>
 #include <QEventLoop>
 #include <QSlider>
-#include <QStandardPaths>
 #include <QTest>
 #include <QTimer>
 #include <algorithm>
@@ -128,17 +127,5 @@ BENCHMARK(BM_SliderStepToUpdatedPicture)
 } // namespace
 
 int main(int argc, char** argv) {
-    // The window needs an application that outlives every benchmark (and its worker threads).
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    }
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-        return 1;
-    }
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return vgyro::bench::runWindowBenchmarks(argc, argv);
 }

@@ -4,6 +4,7 @@
 // one per millisecond: latency from the write of a frame to its sample being available from
 // takeBlocks(), p50/p99/max [ms], and the samples lost.
 
+#include "bench/qt_benchmark_main.hpp"
 #include "stream/frame_encoder.hpp"
 #include "tests/ui/pty_pair.hpp"
 #include "ui/live/replay_live_source.hpp"
@@ -195,13 +196,6 @@ BENCHMARK(BM_SerialPtyLatency)
 } // namespace
 
 int main(int argc, char** argv) {
-    // The sources' threads run Qt event loops; a QCoreApplication must exist.
-    QCoreApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-        return 1;
-    }
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    // The sources' threads run Qt event loops: they need an application.
+    return vgyro::bench::runBenchmarksIn<QCoreApplication>(argc, argv);
 }

@@ -11,6 +11,7 @@
 //   p99_late_ms      99th percentile of that lateness
 //   canvas_w_px, canvas_h_px  size of the fused plot's canvas (the drawing cost grows with it)
 // Wall time is the replay's (UseManualTime): about the stream's duration.
+#include "bench/qt_benchmark_main.hpp"
 #include "sim/array_simulator.hpp"
 #include "sim/rate_profile.hpp"
 #include "stream/frame_encoder.hpp"
@@ -23,7 +24,6 @@
 #include <QElapsedTimer>
 #include <QEvent>
 #include <QEventLoop>
-#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <algorithm>
@@ -197,17 +197,5 @@ BENCHMARK(BM_LiveWindow16Gyros1kHz)
 } // namespace
 
 int main(int argc, char** argv) {
-    // The window needs an application that outlives the benchmark (and its worker threads).
-    if (qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
-        qputenv("QT_QPA_PLATFORM", "offscreen");
-    }
-    QStandardPaths::setTestModeEnabled(true);
-    QApplication app(argc, argv);
-    benchmark::Initialize(&argc, argv);
-    if (benchmark::ReportUnrecognizedArguments(argc, argv)) {
-        return 1;
-    }
-    benchmark::RunSpecifiedBenchmarks();
-    benchmark::Shutdown();
-    return 0;
+    return vgyro::bench::runWindowBenchmarks(argc, argv);
 }
