@@ -131,16 +131,9 @@ private slots:
     }
 
     void aRunSupersededFromAnotherThreadLeavesTheComputationUsable() {
-        // An hour of the static preset with the time-varying filters throughout: long enough
-        // for a flag set from another thread to land while both models run (the differencing
-        // one on a thread of its own).
-        Scenario hour = vgyro::scenario("static", 3);
-        hour.spec.durationS = 3600.0;
-        FusionRequest request;
-        request.recording = std::make_shared<const Recording>(simulateArray(hour.spec));
-        request.array = std::make_shared<const GyroArrayModel>(hour.spec.array);
-        request.options.steadyStateFastPath = false;
-        request.dataRevision = 1;
+        // Long enough for a flag set from another thread to land while both models run (the
+        // differencing one on a thread of its own).
+        const FusionRequest request = vgyro::ui::testing::longStaticRequest();
 
         std::atomic<int> checks{0};
         std::atomic<bool> newer{false};

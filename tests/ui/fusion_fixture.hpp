@@ -38,4 +38,17 @@ inline const EstimateRow& rowLabelled(const FusionReport& report, const std::str
     throw std::runtime_error("no row " + label);
 }
 
+// An hour of the static preset (six gyros at 200 Hz) with the time-varying filters
+// throughout: a run that takes long enough to be interrupted.
+inline FusionRequest longStaticRequest() {
+    Scenario hour = vgyro::scenario("static", 3);
+    hour.spec.durationS = 3600.0;
+    FusionRequest request;
+    request.recording = std::make_shared<const Recording>(simulateArray(hour.spec));
+    request.array = std::make_shared<const GyroArrayModel>(hour.spec.array);
+    request.options.steadyStateFastPath = false;
+    request.dataRevision = 1;
+    return request;
+}
+
 } // namespace vgyro::ui::testing

@@ -43,14 +43,8 @@ private slots:
     }
 
     void destroyingTheControllerMidRunReturns() {
-        // An hour of six gyros: the run is still going when the controller goes.
-        Scenario hour = vgyro::scenario("static", 3);
-        hour.spec.durationS = 3600.0;
-        FusionRequest request;
-        request.recording = std::make_shared<const Recording>(simulateArray(hour.spec));
-        request.array = std::make_shared<const GyroArrayModel>(hour.spec.array);
-        request.options.steadyStateFastPath = false;
-        request.dataRevision = 1;
+        // The run is still going when the controller goes.
+        const FusionRequest request = vgyro::ui::testing::longStaticRequest();
         QElapsedTimer clock;
         {
             FusionController controller;
