@@ -9,6 +9,11 @@
 #if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__) &&                   \
     !defined(__SANITIZE_ADDRESS__)
 #define VGYRO_WIDEST_SIMD __attribute__((target_clones("avx512f", "avx2", "default")))
+// With everything the function calls inlined into each version (else the callees would be
+// baseline code).
+#define VGYRO_WIDEST_SIMD_FLATTENED                                                                \
+    __attribute__((target_clones("avx512f", "avx2", "default"), flatten))
 #else
 #define VGYRO_WIDEST_SIMD
+#define VGYRO_WIDEST_SIMD_FLATTENED
 #endif

@@ -33,13 +33,13 @@ ScalarMeasurementModel padded(const ScalarMeasurementModel& model, int stateCoun
     return p;
 }
 
-// The per-sample loop with everything it calls inlined (flatten), in one version per vector
-// width: the covariance updates are plain loops that the compiler widens, and every version
-// gives the same bits.
+// The per-sample loop with everything it calls inlined, in one version per vector width: the
+// covariance updates are plain loops that the compiler widens, and every version gives the
+// same bits.
 template <int S, int N, int M>
-VGYRO_WIDEST_SIMD __attribute__((flatten)) void
-processBlock(ArrayKalmanEngine<S, N, M>& engine, const Eigen::Ref<const Eigen::MatrixXd>& readings,
-             Eigen::Ref<Eigen::VectorXd> estimate) {
+VGYRO_WIDEST_SIMD_FLATTENED void processBlock(ArrayKalmanEngine<S, N, M>& engine,
+                                              const Eigen::Ref<const Eigen::MatrixXd>& readings,
+                                              Eigen::Ref<Eigen::VectorXd> estimate) {
     engine.process(readings, estimate);
 }
 
