@@ -119,6 +119,19 @@ vgyro::NoiseFit syntheticFit(const vgyro::AllanCurve& curve, double arwDps, doub
     return fit;
 }
 
+// The first row of the image with a blue (0, 0, 255)-like pixel, or its height if none.
+int topBlueRow(const QImage& image) {
+    for (int row = 0; row < image.height(); ++row) {
+        for (int col = 0; col < image.width(); ++col) {
+            const QColor c = image.pixelColor(col, row);
+            if (c.blue() > 200 && c.red() < 60 && c.green() < 60) {
+                return row;
+            }
+        }
+    }
+    return image.height();
+}
+
 void showAndWait(QWidget& widget) {
     widget.resize(800, 450);
     widget.show();
@@ -424,16 +437,7 @@ private Q_SLOTS:
 
         // The rendered canvas: the blue curve reaches the spike's row.
         const QImage image = plot.canvas()->grab().toImage();
-        int topRow = image.height();
-        for (int row = 0; row < image.height() && topRow == image.height(); ++row) {
-            for (int col = 0; col < image.width(); ++col) {
-                const QColor c = image.pixelColor(col, row);
-                if (c.blue() > 200 && c.red() < 60 && c.green() < 60) {
-                    topRow = row;
-                    break;
-                }
-            }
-        }
+        const int topRow = topBlueRow(image);
         QVERIFY2(
             std::abs(topRow - spikeRow) <= 1.0,
             qPrintable(
@@ -463,16 +467,7 @@ private Q_SLOTS:
         QCOMPARE(plot.curve("live")->data()->boundingRect().top(), 0.0); // 0 .. 10 deg/s
         const double spikeRow = std::round(plot.canvasMap(QwtAxis::YLeft).transform(10.0));
         const QImage image = plot.canvas()->grab().toImage();
-        int topRow = image.height();
-        for (int row = 0; row < image.height() && topRow == image.height(); ++row) {
-            for (int col = 0; col < image.width(); ++col) {
-                const QColor c = image.pixelColor(col, row);
-                if (c.blue() > 200 && c.red() < 60 && c.green() < 60) {
-                    topRow = row;
-                    break;
-                }
-            }
-        }
+        const int topRow = topBlueRow(image);
         QVERIFY2(
             std::abs(topRow - spikeRow) <= 1.0,
             qPrintable(QStringLiteral("top at row %1, spike at %2").arg(topRow).arg(spikeRow)));
