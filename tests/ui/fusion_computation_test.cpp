@@ -112,6 +112,7 @@ private slots:
         const FusionResultPtr part = computation.run(zoomed, 2, {});
         QVERIFY(part->directDps == whole->directDps);
         QVERIFY(part->differencingDps == whole->differencingDps);
+        QVERIFY(part->directErrorDps == whole->directErrorDps);
         QCOMPARE(rowLabelled(part->report, "direct").error->sampleCount, std::size_t{2000});
         // A new data revision runs both again.
         FusionRequest changed = swing.request(1e4);

@@ -86,6 +86,7 @@ void FusionComputation::resetFor(const FusionRequest& request) {
     statistics_.reset();
     directDps_.reset();
     directResponses_.clear();
+    directError_.reset();
     differencingDps_.reset();
     dataRevision_ = request.dataRevision;
     bodeFrequenciesHz_ =
@@ -209,11 +210,18 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         result->referenceDps = reference.valuesDps;
         result->gyroErrorsDps = reference.gyroErrorsDps;
         result->differencingErrorDps = reference.differencingErrorDps;
-        result->directErrorDps = errorOf(*result->directDps, *reference.valuesDps);
+        if (!directError_ || directError_->estimateDps != result->directDps ||
+            directError_->referenceDps != reference.valuesDps) {
+            auto errorDps = errorOf(*result->directDps, *reference.valuesDps);
+            SeriesSummaryPtr summary = summarize(recording.timeS, *errorDps);
+            directError_ = DirectError{result->directDps, reference.valuesDps, std::move(errorDps),
+                                       std::move(summary)};
+        }
+        result->directErrorDps = directError_->errorDps;
         result->summaries.referenceDps = reference.valuesSummary;
         result->summaries.gyroErrorsDps = reference.gyroErrorSummaries;
         result->summaries.differencingErrorDps = reference.differencingErrorSummary;
-        result->summaries.directErrorDps = summarize(recording.timeS, *result->directErrorDps);
+        result->summaries.directErrorDps = directError_->summary;
     }
 
     const DirectResponse& current = directResponse(request, request.qOmega);

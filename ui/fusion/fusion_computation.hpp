@@ -78,6 +78,15 @@ private:
     std::shared_ptr<const Eigen::VectorXd> directDps_;
     SeriesSummaryPtr directSummary_;
     std::map<double, DirectResponse> directResponses_; // by q_omega, this revision only
+    // estimate - reference [deg/s] of the current direct estimate and reference values (a
+    // span change reuses it).
+    struct DirectError {
+        std::shared_ptr<const Eigen::VectorXd> estimateDps;
+        std::shared_ptr<const Eigen::VectorXd> referenceDps;
+        std::shared_ptr<const Eigen::VectorXd> errorDps;
+        SeriesSummaryPtr summary;
+    };
+    std::optional<DirectError> directError_;
 };
 
 // The reference as a signal: a FittedSine choice fitted to the recording now. Throws
