@@ -1,9 +1,9 @@
 // Allan deviation throughput: 10 million samples of 6 gyros (about 14 h at 200 Hz) to all
 // curves (per gyro and the mean of the gyros, 10 points per decade; issue 5's budget is 2 s
 // on one core), and, apart from that budget, the curves of both fused outputs as well.
-#include "analysis/allan.hpp"
-#include "analysis/fused_allan.hpp"
-#include "sim/array_simulator.hpp"
+#include "core/analysis/allan.hpp"
+#include "core/analysis/fused_allan.hpp"
+#include "core/sim/array_simulator.hpp"
 
 #include <benchmark/benchmark.h>
 

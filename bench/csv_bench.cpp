@@ -1,8 +1,8 @@
 // CSV throughput: parsing (from memory and from a file) and writing a 720,000-row file (one
 // hour at 200 Hz, time + 6 gyros).
 
-#include "io/csv_reader.hpp"
-#include "io/csv_writer.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/csv_writer.hpp"
 
 #include <benchmark/benchmark.h>
 #include <cstdio>
@@ -43,7 +43,7 @@ const std::string& csvText() {
 void BM_ParseCsv(benchmark::State& state) {
     const std::string& text = csvText();
     for (auto _ : state) {
-        auto result = vgyro::io::parseCsv(text, "bench", {});
+        auto result = vgyro::parseCsv(text, "bench", {});
         benchmark::DoNotOptimize(result.recording.ratesDps.data());
     }
     state.SetBytesProcessed(state.iterations() * static_cast<std::int64_t>(text.size()));
@@ -57,7 +57,7 @@ void BM_ReadCsvFile(benchmark::State& state) {
         (std::filesystem::temp_directory_path() / "vgyro_csv_read_bench.csv").string();
     std::ofstream(path, std::ios::binary) << csvText();
     for (auto _ : state) {
-        auto result = vgyro::io::readCsvFile(path, {});
+        auto result = vgyro::readCsvFile(path, {});
         benchmark::DoNotOptimize(result.recording.ratesDps.data());
     }
     state.SetBytesProcessed(state.iterations() *
@@ -67,7 +67,7 @@ void BM_ReadCsvFile(benchmark::State& state) {
 BENCHMARK(BM_ReadCsvFile)->Unit(benchmark::kMillisecond);
 
 const vgyro::Recording& recording() {
-    static const vgyro::Recording parsed = vgyro::io::parseCsv(csvText(), "bench", {}).recording;
+    static const vgyro::Recording parsed = vgyro::parseCsv(csvText(), "bench", {}).recording;
     return parsed;
 }
 
@@ -89,7 +89,7 @@ protected:
 
 void BM_FormatCsv(benchmark::State& state) {
     const vgyro::Recording& rec = recording();
-    std::vector<vgyro::io::CsvColumn> columns;
+    std::vector<vgyro::CsvColumn> columns;
     columns.emplace_back("time_s", rec.timeS);
     for (Eigen::Index i = 0; i < rec.ratesDps.rows(); ++i) {
         columns.emplace_back("gyro_dps", rec.ratesDps, i);
@@ -97,7 +97,7 @@ void BM_FormatCsv(benchmark::State& state) {
     CountingBuffer buffer;
     std::ostream out(&buffer);
     for (auto _ : state) {
-        vgyro::io::writeColumnsCsv(out, {}, columns);
+        vgyro::writeColumnsCsv(out, {}, columns);
     }
     state.SetBytesProcessed(buffer.bytes);
 }
@@ -108,7 +108,7 @@ void BM_WriteCsvFile(benchmark::State& state) {
     const std::string path =
         (std::filesystem::temp_directory_path() / "vgyro_csv_bench.csv").string();
     for (auto _ : state) {
-        vgyro::io::writeRecordingCsv(path, rec, {});
+        vgyro::writeRecordingCsv(path, rec, {});
     }
     state.SetBytesProcessed(state.iterations() *
                             static_cast<std::int64_t>(std::filesystem::file_size(path)));

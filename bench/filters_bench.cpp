@@ -1,10 +1,10 @@
 // Throughput of the fusion filters: N = 6 gyros, one hour at 200 Hz (720,000 samples), and
 // the cost of the discrete bandwidth and DC gain of one q_omega (what the GUI's q_omega
 // slider asks for on every move).
-#include "analysis/frequency_response.hpp"
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
-#include "sim/array_simulator.hpp"
+#include "core/analysis/frequency_response.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/sim/array_simulator.hpp"
 
 #include <benchmark/benchmark.h>
 #include <cmath>

@@ -3,10 +3,10 @@
 // slider to an updated plot and table, while a 1 ms timer measures how long the GUI thread's
 // event loop was blocked (counter gui_max_block_ms). Wall time (UseManualTime).
 #include "bench/qt_benchmark_main.hpp"
-#include "io/csv_writer.hpp"
-#include "io/noise_header.hpp"
-#include "sim/array_simulator.hpp"
-#include "sim/rate_profile.hpp"
+#include "core/io/csv_writer.hpp"
+#include "core/io/noise_header.hpp"
+#include "core/sim/array_simulator.hpp"
+#include "core/sim/rate_profile.hpp"
 #include "ui/main_window.hpp"
 #include "ui/panels/filter_panel.hpp"
 
@@ -34,7 +34,7 @@ const QString& hourFile() {
         SimulationSpec spec{array, RateProfile::sine(40.0, 0.25), kDurationS, 11, {}};
         const Recording recording = simulateArray(spec);
         const QString file = QDir::temp().filePath(QStringLiteral("vgyro_gui_bench_hour.csv"));
-        io::writeRecordingCsv(file.toStdString(), recording, io::noiseHeaderLines(array));
+        writeRecordingCsv(file.toStdString(), recording, noiseHeaderLines(array));
         return file;
     }();
     return path;

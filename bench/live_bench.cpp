@@ -5,7 +5,7 @@
 // takeBlocks(), p50/p99/max [ms], and the samples lost.
 
 #include "bench/qt_benchmark_main.hpp"
-#include "stream/frame_encoder.hpp"
+#include "core/stream/frame_encoder.hpp"
 #include "tests/ui/pty_pair.hpp"
 #include "ui/live/replay_live_source.hpp"
 #include "ui/live/serial_live_source.hpp"
@@ -33,19 +33,19 @@ constexpr std::uint64_t kReplaySamples = 600000; // 10 min at 1 kHz
 const char* const kSpec =
     "binary:gyros=16,type=int16,order=le,sync=AA55,counter=16,checksum=crc16,scale=0.01";
 
-vgyro::stream::FrameFormat benchFormat() {
-    return vgyro::stream::FrameFormat::parse(kSpec);
+vgyro::FrameFormat benchFormat() {
+    return vgyro::FrameFormat::parse(kSpec);
 }
 
 // Frame k: gyro i reads a slow sine plus a per-gyro offset, in whole counts.
-void appendFrame(const vgyro::stream::FrameEncoder& encoder, std::uint64_t k,
+void appendFrame(const vgyro::FrameEncoder& encoder, std::uint64_t k,
                  std::vector<std::uint8_t>& out) {
     std::array<double, kGyros> rates{};
     for (int i = 0; i < kGyros; ++i) {
         const double dps = 50.0 * std::sin(static_cast<double>(k) * 1e-3) + i;
         rates[static_cast<std::size_t>(i)] = std::round(dps * 100.0) / 100.0;
     }
-    vgyro::stream::StreamSample sample;
+    vgyro::StreamSample sample;
     sample.ratesDps = rates;
     sample.counter = k;
     encoder.append(sample, out);
@@ -56,7 +56,7 @@ const QString& captureFile() {
     static QTemporaryDir dir;
     static const QString path = [] {
         const QString file = dir.filePath(QStringLiteral("ten-minutes.bin"));
-        const vgyro::stream::FrameEncoder encoder(benchFormat());
+        const vgyro::FrameEncoder encoder(benchFormat());
         std::vector<std::uint8_t> bytes;
         for (std::uint64_t k = 0; k < kReplaySamples; ++k) {
             appendFrame(encoder, k, bytes);
@@ -140,7 +140,7 @@ void BM_SerialPtyLatency(benchmark::State& state) {
         // between the board thread and this one is the pty itself.
         std::vector<std::atomic<std::int64_t>> writtenAtNs(frames);
         std::thread board([&] {
-            const vgyro::stream::FrameEncoder encoder(benchFormat());
+            const vgyro::FrameEncoder encoder(benchFormat());
             std::vector<std::uint8_t> frame;
             const Clock::time_point start = Clock::now();
             for (std::uint64_t k = 0; k < frames; ++k) {

@@ -12,9 +12,9 @@
 //   canvas_w_px, canvas_h_px  size of the fused plot's canvas (the drawing cost grows with it)
 // Wall time is the replay's (UseManualTime): about the stream's duration.
 #include "bench/qt_benchmark_main.hpp"
-#include "sim/array_simulator.hpp"
-#include "sim/rate_profile.hpp"
-#include "stream/frame_encoder.hpp"
+#include "core/sim/array_simulator.hpp"
+#include "core/sim/rate_profile.hpp"
+#include "core/stream/frame_encoder.hpp"
 #include "ui/fusion/live_fusion.hpp"
 #include "ui/live/replay_live_source.hpp"
 #include "ui/main_window.hpp"
@@ -49,7 +49,7 @@ QString captureFile(const QTemporaryDir& dir, double durationS) {
     const GyroArrayModel array = GyroArrayModel::identical(kGyros, kFsHz, 6.2, 100.0);
     const Recording recording =
         simulateArray({array, RateProfile::sine(40.0, 0.5), durationS, 7, {}});
-    const stream::FrameEncoder encoder(stream::FrameFormat::parse(kSpec));
+    const FrameEncoder encoder(FrameFormat::parse(kSpec));
     std::vector<std::uint8_t> bytes;
     std::vector<double> rates(kGyros);
     for (Eigen::Index k = 0; k < recording.sampleCount(); ++k) {
@@ -128,7 +128,7 @@ void BM_LiveWindow16Gyros1kHz(benchmark::State& state) {
     ui::ReplaySettings settings;
     settings.filePath = captureFile(dir, durationS);
     settings.kind = ui::ReplaySettings::FileKind::RawCapture;
-    settings.frameFormat = stream::FrameFormat::parse(kSpec);
+    settings.frameFormat = FrameFormat::parse(kSpec);
     settings.nominalFsHz = kFsHz;
     settings.speed = 1.0;
     const auto sentSamples = static_cast<std::uint64_t>(std::llround(durationS * kFsHz));

@@ -2,7 +2,7 @@
 // drawn through the SeriesView adapter with per-pixel min/max decimation, on a 1200 x 500
 // plot, whole hour or zoomed to 10 s; and, for comparison, the same curve in a plain QwtPlotCurve
 // without decimation.
-#include "sim/array_simulator.hpp"
+#include "core/sim/array_simulator.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/time_plot.hpp"
 

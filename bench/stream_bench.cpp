@@ -2,8 +2,8 @@
 // binary int16 with CRC-16 and ASCII lines, fed in the chunk sizes a serial port delivers
 // (argument: bytes per feed) into a block that the consumer empties after every feed.
 
-#include "stream/frame_encoder.hpp"
-#include "stream/frame_parser.hpp"
+#include "core/stream/frame_encoder.hpp"
+#include "core/stream/frame_parser.hpp"
 
 #include <benchmark/benchmark.h>
 #include <random>
@@ -25,9 +25,9 @@ const std::string kAsciiSpec = "ascii:gyros=16,sep=comma,counter,time,scale=1";
 std::vector<std::uint8_t> encodeStream(const std::string& spec) {
     std::mt19937_64 random(42);
     std::normal_distribution<double> noise(0.0, 1.5);
-    vgyro::stream::FrameEncoderOptions options;
+    vgyro::FrameEncoderOptions options;
     options.significantDigits = 6;
-    const vgyro::stream::FrameEncoder encoder(vgyro::stream::FrameFormat::parse(spec), options);
+    const vgyro::FrameEncoder encoder(vgyro::FrameFormat::parse(spec), options);
     std::vector<std::uint8_t> bytes;
     std::vector<double> ratesDps(kGyros);
     for (int k = 0; k < kFrames; ++k) {
@@ -42,9 +42,9 @@ std::vector<std::uint8_t> encodeStream(const std::string& spec) {
 void parseStream(benchmark::State& state, const std::string& spec) {
     const std::vector<std::uint8_t> bytes = encodeStream(spec);
     const auto chunkBytes = static_cast<std::size_t>(state.range(0));
-    vgyro::stream::SampleBlock block;
+    vgyro::SampleBlock block;
     for (auto _ : state) {
-        vgyro::stream::FrameParser parser(vgyro::stream::FrameFormat::parse(spec));
+        vgyro::FrameParser parser(vgyro::FrameFormat::parse(spec));
         std::uint64_t samples = 0;
         for (std::size_t offset = 0; offset < bytes.size(); offset += chunkBytes) {
             const std::size_t size = std::min(chunkBytes, bytes.size() - offset);
@@ -54,7 +54,7 @@ void parseStream(benchmark::State& state, const std::string& spec) {
             block.clear();
         }
         parser.finish(block);
-        const vgyro::stream::FrameParserStats& stats = parser.stats();
+        const vgyro::FrameParserStats& stats = parser.stats();
         if (samples != kFrames || stats.framesOk != kFrames || stats.droppedSamples != 0 ||
             stats.badFrames != 0 || stats.checksumFailures != 0) {
             state.SkipWithError("samples lost or frames rejected");

@@ -5,7 +5,7 @@ function(vgyro_core_library name folder)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp")
   add_library(vgyro_${name} STATIC ${sources})
   add_library(vgyro::${name} ALIAS vgyro_${name})
-  target_include_directories(vgyro_${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_include_directories(vgyro_${name} PUBLIC "${PROJECT_SOURCE_DIR}")
   target_link_libraries(vgyro_${name} PUBLIC Eigen3::Eigen ${ARGN} PRIVATE vgyro_build_options)
 endfunction()
 

@@ -1,8 +1,8 @@
 #include "ui/main_window.hpp"
 
-#include "analysis/statistics.hpp"
-#include "io/atomic_file.hpp"
-#include "sim/scenarios.hpp"
+#include "core/analysis/statistics.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/sim/scenarios.hpp"
 #include "ui/export/export_settings_dialog.hpp"
 #include "ui/export/plot_export.hpp"
 #include "ui/export/result_export.hpp"
@@ -812,7 +812,7 @@ void MainWindow::writeReport(const QString& folder) const {
             QStringLiteral("cannot create the folder %1").arg(folder).toStdString());
     }
     const std::string sourceTitle = source_->title.toStdString();
-    const io::Table table = statisticsTable(*lastResult_, sourceTitle);
+    const Table table = statisticsTable(*lastResult_, sourceTitle);
     std::ostringstream index;
     index << "# vgyro report: " << sourceTitle << "\n\n";
     for (const std::string& line : resultProvenance(*lastResult_, sourceTitle)) {
@@ -833,7 +833,7 @@ void MainWindow::writeReport(const QString& folder) const {
     writeTableMarkdown(dir.filePath(QStringLiteral("statistics.md")).toStdString(), table);
     writeFusedCsv(dir.filePath(QStringLiteral("fused.csv")).toStdString(), *lastResult_,
                   sourceTitle);
-    io::AtomicFileWriter indexFile(dir.filePath(QStringLiteral("index.md")).toStdString());
+    AtomicFileWriter indexFile(dir.filePath(QStringLiteral("index.md")).toStdString());
     indexFile.stream() << index.str();
     indexFile.commit();
 }
@@ -941,7 +941,7 @@ void MainWindow::exportStatistics() {
         return;
     }
     try {
-        const io::Table table = statisticsTable(*lastResult_, source_->title.toStdString());
+        const Table table = statisticsTable(*lastResult_, source_->title.toStdString());
         if (path.endsWith(QStringLiteral(".md"), Qt::CaseInsensitive)) {
             writeTableMarkdown(path.toStdString(), table);
         } else {

@@ -1,12 +1,12 @@
 // allan: noise identification from a static recording (MODEL.md, "Noise identification").
-#include "analysis/allan.hpp"
-#include "analysis/fused_allan.hpp"
-#include "analysis/noise_fit.hpp"
-#include "cli_inputs.hpp"
-#include "commands.hpp"
-#include "io/csv_writer.hpp"
-#include "io/table.hpp"
-#include "model/units.hpp"
+#include "core/analysis/allan.hpp"
+#include "core/analysis/fused_allan.hpp"
+#include "core/analysis/noise_fit.hpp"
+#include "app/cli/cli_inputs.hpp"
+#include "app/cli/commands.hpp"
+#include "core/io/csv_writer.hpp"
+#include "core/io/table.hpp"
+#include "core/model/units.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -131,9 +131,9 @@ std::string regionText(const TauRegion& region) {
     return text.str();
 }
 
-io::Table fitTable(const std::string& title, const std::vector<ChannelAllanCurve>& curves,
+Table fitTable(const std::string& title, const std::vector<ChannelAllanCurve>& curves,
                    const NoiseFitOptions& options) {
-    io::Table table(title, {{"channel"},
+    Table table(title, {{"channel"},
                             {"ARW [deg/sqrt(h)]", 4},
                             {"RRW [deg/h/sqrt(h)]", 4},
                             {"bias instability [deg/h]", 4},
@@ -161,18 +161,18 @@ io::Table fitTable(const std::string& title, const std::vector<ChannelAllanCurve
     return table;
 }
 
-io::Table correlationTable(const Recording& recording) {
+Table correlationTable(const Recording& recording) {
     const std::vector<std::string> names =
         recording.channelNames.empty() ? Recording::defaultChannelNames(recording.gyroCount())
                                        : recording.channelNames;
-    std::vector<io::Table::Column> columns = {{"channel"}};
+    std::vector<Table::Column> columns = {{"channel"}};
     for (const std::string& name : names) {
         columns.push_back({name, 4});
     }
-    io::Table table("ARW correlation (first differences of the rates)", columns);
+    Table table("ARW correlation (first differences of the rates)", columns);
     const Eigen::MatrixXd correlation = arwCorrelation(recording);
     for (Eigen::Index i = 0; i < correlation.rows(); ++i) {
-        std::vector<io::Table::Cell> row = {names[static_cast<std::size_t>(i)]};
+        std::vector<Table::Cell> row = {names[static_cast<std::size_t>(i)]};
         for (Eigen::Index j = 0; j < correlation.cols(); ++j) {
             row.emplace_back(correlation(i, j));
         }
@@ -203,7 +203,7 @@ void writeCurves(const std::string& path, const std::vector<ChannelAllanCurve>& 
         series.push_back(asVector(channel.curve.upperDps));
         names.push_back(stem + "_upper_dps");
     }
-    std::vector<io::CsvColumn> columns;
+    std::vector<CsvColumn> columns;
     for (std::size_t i = 0; i < series.size(); ++i) {
         columns.emplace_back(names[i], series[i]);
     }
@@ -211,10 +211,10 @@ void writeCurves(const std::string& path, const std::vector<ChannelAllanCurve>& 
         "vgyro overlapping Allan deviation of " + source,
         "bounds: 1-sigma (68.3 %) chi-square, white-FM EDF (NIST SP 1065)"};
     header.insert(header.end(), notes.begin(), notes.end());
-    io::writeColumnsCsv(path, header, columns);
+    writeColumnsCsv(path, header, columns);
 }
 
-void writeTable(const io::Table& table, const Arguments& args, std::ostream& out) {
+void writeTable(const Table& table, const Arguments& args, std::ostream& out) {
     if (args.has("csv")) {
         table.writeCsv(out);
     } else {
@@ -302,7 +302,7 @@ int allanCommand(const std::vector<std::string>& argv, std::ostream& out) {
     if (args.has("fused")) {
         fusedNotes = appendFused(curves, array, args);
     }
-    io::Table fits = fitTable("Noise identification (overlapping Allan deviation): " + path, curves,
+    Table fits = fitTable("Noise identification (overlapping Allan deviation): " + path, curves,
                               fitOptions(args));
     fits.addComment(source);
     for (const std::string& note : fusedNotes) {

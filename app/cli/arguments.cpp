@@ -1,4 +1,4 @@
-#include "arguments.hpp"
+#include "app/cli/arguments.hpp"
 
 #include <charconv>
 #include <cmath>

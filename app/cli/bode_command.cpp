@@ -1,9 +1,9 @@
 // bode: frequency response of both models from a rate common to all gyros.
-#include "analysis/frequency_response.hpp"
-#include "cli_inputs.hpp"
-#include "commands.hpp"
-#include "io/csv_writer.hpp"
-#include "io/table.hpp"
+#include "core/analysis/frequency_response.hpp"
+#include "app/cli/cli_inputs.hpp"
+#include "app/cli/commands.hpp"
+#include "core/io/csv_writer.hpp"
+#include "core/io/table.hpp"
 
 #include <limits>
 #include <ostream>
@@ -71,7 +71,7 @@ int bodeCommand(const std::vector<std::string>& argv, std::ostream& out) {
         parseInteger(args.value("points-per-decade").value_or("50"), "--points-per-decade"));
     const std::vector<double> frequencies = logSpacedFrequencies(fmin, fmax, perDecade);
 
-    io::Table table("Frequency response, common rate -> fused estimate", {{"model"},
+    Table table("Frequency response, common rate -> fused estimate", {{"model"},
                                                                           {"q_omega [deg/h]", 3},
                                                                           {"DC gain theory", 6},
                                                                           {"DC gain discrete", 6},
@@ -121,11 +121,11 @@ int bodeCommand(const std::vector<std::string>& argv, std::ostream& out) {
         const Eigen::Map<const Eigen::VectorXd> f(frequencies.data(),
                                                   static_cast<Eigen::Index>(frequencies.size()));
         const Eigen::VectorXd fVec = f;
-        std::vector<io::CsvColumn> columns = {io::CsvColumn("frequency_hz", fVec)};
+        std::vector<CsvColumn> columns = {CsvColumn("frequency_hz", fVec)};
         for (std::size_t i = 0; i < curves.size(); ++i) {
             columns.emplace_back(names[i], curves[i]);
         }
-        io::writeColumnsCsv(*output, {"vgyro bode curves; magnitude in dB, phase in deg"}, columns);
+        writeColumnsCsv(*output, {"vgyro bode curves; magnitude in dB, phase in deg"}, columns);
     }
     return 0;
 }

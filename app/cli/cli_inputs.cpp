@@ -1,10 +1,10 @@
-#include "cli_inputs.hpp"
+#include "app/cli/cli_inputs.hpp"
 
-#include "io/csv_reader.hpp"
-#include "io/mat_file.hpp"
-#include "io/noise_header.hpp"
-#include "io/text_format.hpp"
-#include "model/units.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/mat_file.hpp"
+#include "core/io/noise_header.hpp"
+#include "core/io/text_format.hpp"
+#include "core/model/units.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -36,31 +36,31 @@ std::vector<double> perGyro(const std::vector<double>& values, int gyroCount,
 }
 
 // "--time-column 0" and the like: the core's reason, with the option named.
-io::ColumnRef columnRef(const std::string& text, const std::string& option) {
+ColumnRef columnRef(const std::string& text, const std::string& option) {
     try {
         if (!text.empty() && std::all_of(text.begin(), text.end(), ::isdigit)) {
-            return io::ColumnRef::byIndex(static_cast<std::size_t>(parseInteger(text, option)));
+            return ColumnRef::byIndex(static_cast<std::size_t>(parseInteger(text, option)));
         }
-        return io::ColumnRef::byName(text);
+        return ColumnRef::byName(text);
     } catch (const std::invalid_argument& error) {
         throw std::invalid_argument(option + ": " + error.what());
     }
 }
 
 // NAME|INDEX|none; unset: detected.
-io::ColumnChoice columnChoice(const Arguments& args, const std::string& name) {
+ColumnChoice columnChoice(const Arguments& args, const std::string& name) {
     const auto text = args.value(name);
     if (!text) {
-        return io::DetectColumn{};
+        return DetectColumn{};
     }
     if (*text == "none") {
-        return io::NoColumn{};
+        return NoColumn{};
     }
     return columnRef(*text, "--" + name);
 }
 
-void readColumnOptions(const Arguments& args, io::ColumnChoice& time,
-                       std::vector<io::ColumnRef>& gyros, io::ColumnChoice& reference) {
+void readColumnOptions(const Arguments& args, ColumnChoice& time,
+                       std::vector<ColumnRef>& gyros, ColumnChoice& reference) {
     time = columnChoice(args, "time-column");
     reference = columnChoice(args, "reference-column");
     if (const auto list = args.value("gyro-columns")) {
@@ -95,12 +95,12 @@ void rejectOptions(const Arguments& args, std::initializer_list<const char*> nam
     }
 }
 
-std::optional<io::Delimiter> delimiterOption(const Arguments& args) {
+std::optional<Delimiter> delimiterOption(const Arguments& args) {
     const auto text = args.value("delimiter");
     if (!text) {
         return std::nullopt;
     }
-    const auto delimiter = io::delimiterFromName(*text);
+    const auto delimiter = delimiterFromName(*text);
     if (!delimiter) {
         throw std::invalid_argument(
             "--delimiter: expected comma, semicolon, tab or whitespace, got '" + *text + "'");
@@ -164,8 +164,8 @@ bool showsProgress(const std::string& path) {
     return !error && bytes > kProgressMinBytes && ::isatty(STDERR_FILENO) == 1;
 }
 
-io::CsvReadOptions csvOptions(const Arguments& args) {
-    io::CsvReadOptions options;
+CsvReadOptions csvOptions(const Arguments& args) {
+    CsvReadOptions options;
     options.delimiter = delimiterOption(args);
     options.hasHeader = yesNoOption(args, "header");
     options.commentPrefix = args.value("comment").value_or(options.commentPrefix);
@@ -174,13 +174,13 @@ io::CsvReadOptions csvOptions(const Arguments& args) {
     options.scale = numberListOption(args, "scale");
     options.offset = numberListOption(args, "offset");
     if (args.has("skip-bad-lines")) {
-        options.badLines = io::CsvReadOptions::BadLinePolicy::Skip;
+        options.badLines = CsvReadOptions::BadLinePolicy::Skip;
     }
     return options;
 }
 
 // What --skip-bad-lines dropped and how regular the kept time stamps are.
-void addSkipNotes(const io::CsvReport& report, std::vector<std::string>& notes) {
+void addSkipNotes(const CsvReport& report, std::vector<std::string>& notes) {
     std::string lines;
     for (const std::size_t l : report.firstSkippedLineNumbers) {
         lines += (lines.empty() ? "" : ", ") + std::to_string(l);
@@ -192,26 +192,26 @@ void addSkipNotes(const io::CsvReport& report, std::vector<std::string>& notes) 
                         " gaps (steps > 1.5 sample periods), " +
                         std::to_string(report.nonMonotonicSteps) +
                         " steps not increasing, max jitter " +
-                        io::shortestNumberText(report.maxTimeJitterS) + " s");
+                        shortestNumberText(report.maxTimeJitterS) + " s");
     }
 }
 
 LoadedRecording loadCsv(const std::string& path, const Arguments& args) {
     rejectOptions(args, {"mat-var", "samples-in", "simulink"}, ".mat");
-    io::CsvReadOptions options = csvOptions(args);
+    CsvReadOptions options = csvOptions(args);
     TerminalProgress progress(path);
     if (showsProgress(path)) {
         options.progress = std::ref(progress);
     }
-    io::CsvReadResult result = [&] {
+    CsvReadResult result = [&] {
         try {
-            return io::readCsvFile(path, options);
+            return readCsvFile(path, options);
         } catch (...) {
             progress.interrupted();
             throw;
         }
     }();
-    LoadedRecording loaded{std::move(result.recording), io::readHeaderParameters(path), {}, {}};
+    LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}, {}};
     if (args.has("skip-bad-lines")) {
         addSkipNotes(result.report, loaded.notes);
     } else {
@@ -220,21 +220,21 @@ LoadedRecording loadCsv(const std::string& path, const Arguments& args) {
     return loaded;
 }
 
-io::MatOrientation orientationOption(const Arguments& args) {
+MatOrientation orientationOption(const Arguments& args) {
     const auto samplesIn = args.value("samples-in");
     if (!samplesIn) {
-        return io::MatOrientation::Auto;
+        return MatOrientation::Auto;
     }
     if (*samplesIn == "rows" || *samplesIn == "columns") {
-        return *samplesIn == "rows" ? io::MatOrientation::SamplesInRows
-                                    : io::MatOrientation::SamplesInColumns;
+        return *samplesIn == "rows" ? MatOrientation::SamplesInRows
+                                    : MatOrientation::SamplesInColumns;
     }
     throw std::invalid_argument("--samples-in: expected rows or columns, got '" + *samplesIn + "'");
 }
 
 LoadedRecording loadMat(const std::string& path, const Arguments& args) {
     rejectOptions(args, {"delimiter", "header", "comment", "skip-bad-lines"}, "CSV");
-    io::MatReadOptions options;
+    MatReadOptions options;
     options.variable = args.value("mat-var");
     options.orientation = orientationOption(args);
     options.simulinkLayout = yesNoOption(args, "simulink");
@@ -242,7 +242,7 @@ LoadedRecording loadMat(const std::string& path, const Arguments& args) {
     readColumnOptions(args, options.timeColumn, options.gyroColumns, options.referenceColumn);
     options.scale = numberListOption(args, "scale");
     options.offset = numberListOption(args, "offset");
-    io::MatReadResult result = io::readMatFile(path, options);
+    MatReadResult result = readMatFile(path, options);
     LoadedRecording loaded{std::move(result.recording), {}, {}, {}};
     addGapWarning(result.report.timeGaps, loaded.warnings);
     return loaded;
@@ -259,7 +259,7 @@ bool hasMatExtension(const std::string& path) {
 }
 
 std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array) {
-    return io::noiseHeaderLines(array);
+    return noiseHeaderLines(array);
 }
 
 std::vector<OptionSpec> inputOptionSpecs() {
@@ -338,9 +338,9 @@ GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,
                                     " (the file's header has no " + key + ")");
     };
     const std::vector<double> arw =
-        perGyro(parseNumberList(source("arw", io::kArwHeaderKey), "--arw"), gyroCount, "--arw");
+        perGyro(parseNumberList(source("arw", kArwHeaderKey), "--arw"), gyroCount, "--arw");
     const std::vector<double> rrw =
-        perGyro(parseNumberList(source("rrw", io::kRrwHeaderKey), "--rrw"), gyroCount, "--rrw");
+        perGyro(parseNumberList(source("rrw", kRrwHeaderKey), "--rrw"), gyroCount, "--rrw");
     std::vector<GyroNoise> gyros;
     for (int i = 0; i < gyroCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
@@ -356,9 +356,9 @@ GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,
         const double r = parseNumber(*rho, "--corr");
         correlation = Eigen::MatrixXd::Constant(gyroCount, gyroCount, r);
         correlation->diagonal().setOnes();
-    } else if (const auto it = header.find(io::kCorrelationHeaderKey); it != header.end()) {
-        correlation = io::correlationFromUpperTriangle(
-            parseNumberList(it->second, io::kCorrelationHeaderKey), gyroCount);
+    } else if (const auto it = header.find(kCorrelationHeaderKey); it != header.end()) {
+        correlation = correlationFromUpperTriangle(
+            parseNumberList(it->second, kCorrelationHeaderKey), gyroCount);
     }
     return GyroArrayModel(std::move(gyros), fsHz, correlation);
 }

@@ -2,12 +2,12 @@
 // Turning command-line options into the core's inputs: recordings, array models, filter
 // options, reference signals and spans.
 
-#include "analysis/statistics.hpp"
-#include "arguments.hpp"
-#include "filters/filter_options.hpp"
-#include "io/noise_header.hpp"
-#include "model/gyro_array.hpp"
-#include "model/recording.hpp"
+#include "core/analysis/statistics.hpp"
+#include "app/cli/arguments.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/io/noise_header.hpp"
+#include "core/model/gyro_array.hpp"
+#include "core/model/recording.hpp"
 
 #include <map>
 #include <optional>
@@ -18,7 +18,7 @@ namespace vgyro::cli {
 
 // "# key=value" lines at the top of a recording file (vgyro writes its noise parameters
 // there), keyed by name.
-using HeaderParameters = io::HeaderParameters;
+using HeaderParameters = HeaderParameters;
 
 // Header comment lines that store an array's noise parameters, read back by arrayModel.
 std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array);

@@ -1,8 +1,8 @@
 // vgyro-cli convert: a recording from CSV to MAT or back, chosen by the file extensions.
-#include "cli_inputs.hpp"
-#include "commands.hpp"
-#include "io/csv_writer.hpp"
-#include "io/mat_file.hpp"
+#include "app/cli/cli_inputs.hpp"
+#include "app/cli/commands.hpp"
+#include "core/io/csv_writer.hpp"
+#include "core/io/mat_file.hpp"
 
 #include <iostream>
 #include <stdexcept>
@@ -18,14 +18,14 @@ std::vector<OptionSpec> convertOptions() {
                  inputOptionSpecs()});
 }
 
-io::MatWriteOptions matWriteOptions(const Arguments& args) {
-    io::MatWriteOptions options;
+MatWriteOptions matWriteOptions(const Arguments& args) {
+    MatWriteOptions options;
     options.variable = args.value("out-var").value_or(options.variable);
     const std::string version = args.value("mat-version").value_or("7");
     if (version != "5" && version != "7") {
         throw std::invalid_argument("--mat-version: expected 5 or 7, got '" + version + "'");
     }
-    options.version = version == "5" ? io::MatVersion::V5 : io::MatVersion::V7Compressed;
+    options.version = version == "5" ? MatVersion::V5 : MatVersion::V7Compressed;
     return options;
 }
 
@@ -52,9 +52,9 @@ int convertCommand(const std::vector<std::string>& argv, std::ostream& out) {
     printLoadMessages(input, loaded);
     const Recording& recording = loaded.recording;
     if (hasMatExtension(output)) {
-        io::writeMatFile(output, recording, matWriteOptions(args));
+        writeMatFile(output, recording, matWriteOptions(args));
     } else {
-        io::writeRecordingCsv(output, recording, {});
+        writeRecordingCsv(output, recording, {});
     }
     out << "wrote " << output << ": " << recording.gyroCount() << " gyros, "
         << recording.sampleCount() << " samples at " << recording.fsHz << " Hz\n";

@@ -1,5 +1,5 @@
 // vgyro-cli: the command-line twin of the virtual gyroscope application.
-#include "commands.hpp"
+#include "app/cli/commands.hpp"
 
 #include <exception>
 #include <functional>

@@ -1,10 +1,10 @@
 // fuse and sweep: both models over a recording, tabulated like the paper's Tables 2-5.
-#include "analysis/fusion_report.hpp"
-#include "cli_inputs.hpp"
-#include "commands.hpp"
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
-#include "io/csv_writer.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "app/cli/cli_inputs.hpp"
+#include "app/cli/commands.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/io/csv_writer.hpp"
 
 #include <iostream>
 #include <sstream>
@@ -53,14 +53,14 @@ void writeFusedSeries(const std::string& path, const Recording& recording,
     series.push_back(recording.ratesDps.colwise().mean().transpose());
     names.push_back("mean_of_gyros_dps");
 
-    std::vector<io::CsvColumn> columns = {io::CsvColumn("time_s", recording.timeS)};
+    std::vector<CsvColumn> columns = {CsvColumn("time_s", recording.timeS)};
     for (std::size_t i = 0; i < series.size(); ++i) {
         columns.emplace_back(names[i], series[i]);
     }
     if (recording.referenceDps) {
         columns.emplace_back("reference_dps", *recording.referenceDps);
     }
-    io::writeColumnsCsv(path, header, columns);
+    writeColumnsCsv(path, header, columns);
 }
 
 int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool fuse) {
@@ -108,7 +108,7 @@ int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool 
         (options.initialState == InitialStateMode::Zero ? "zero" : "first sample") + ", P0 bias " +
         qLabel(options.initialBiasVarianceDps2) + " (deg/s)^2, P0 rate " +
         qLabel(options.initialRateVarianceDps2) + " (deg/s)^2");
-    const io::Table table = fusionTable(report, "Virtual gyroscope: " + path, provenance);
+    const Table table = fusionTable(report, "Virtual gyroscope: " + path, provenance);
     if (args.has("csv")) {
         table.writeCsv(out);
     } else if (args.has("markdown")) {

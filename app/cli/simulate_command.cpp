@@ -1,7 +1,7 @@
-#include "cli_inputs.hpp"
-#include "commands.hpp"
-#include "io/csv_writer.hpp"
-#include "simulation_inputs.hpp"
+#include "app/cli/cli_inputs.hpp"
+#include "app/cli/commands.hpp"
+#include "core/io/csv_writer.hpp"
+#include "app/cli/simulation_inputs.hpp"
 
 #include <ostream>
 #include <stdexcept>
@@ -40,7 +40,7 @@ int simulateCommand(const std::vector<std::string>& argv, std::ostream& out) {
     for (const std::string& line : arrayHeaderLines(spec.array)) {
         header.push_back(line);
     }
-    io::writeRecordingCsv(*output, recording, header);
+    writeRecordingCsv(*output, recording, header);
     out << "wrote " << *output << ": " << recording.gyroCount() << " gyros, "
         << recording.sampleCount() << " samples at " << recording.fsHz << " Hz ("
         << recording.durationS() << " s)\n";

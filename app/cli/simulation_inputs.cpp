@@ -1,7 +1,7 @@
-#include "simulation_inputs.hpp"
+#include "app/cli/simulation_inputs.hpp"
 
-#include "cli_inputs.hpp"
-#include "sim/scenarios.hpp"
+#include "app/cli/cli_inputs.hpp"
+#include "core/sim/scenarios.hpp"
 
 #include <algorithm>
 #include <cctype>

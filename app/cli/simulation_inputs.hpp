@@ -2,8 +2,8 @@
 // The simulated array a command's options describe (a paper preset, adjusted or replaced by
 // custom options): shared by `simulate` (to a CSV file) and `stream` (as live frames).
 
-#include "arguments.hpp"
-#include "sim/array_simulator.hpp"
+#include "app/cli/arguments.hpp"
+#include "core/sim/array_simulator.hpp"
 
 #include <string>
 #include <vector>

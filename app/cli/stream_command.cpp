@@ -2,13 +2,13 @@
 // paced to real time (or faster), to standard output, a serial device, a pseudo-terminal,
 // a FIFO or a file.
 
-#include "cli_inputs.hpp"
-#include "commands.hpp"
-#include "io/atomic_file.hpp"
-#include "io/text_format.hpp"
-#include "simulation_inputs.hpp"
-#include "stream/frame_encoder.hpp"
-#include "stream/frame_format.hpp"
+#include "app/cli/cli_inputs.hpp"
+#include "app/cli/commands.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/text_format.hpp"
+#include "app/cli/simulation_inputs.hpp"
+#include "core/stream/frame_encoder.hpp"
+#include "core/stream/frame_format.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -107,7 +107,7 @@ public:
         }
         struct stat status {};
         if (::stat(path.c_str(), &status) != 0 || S_ISREG(status.st_mode)) {
-            file_ = std::make_unique<io::AtomicFileWriter>(path);
+            file_ = std::make_unique<AtomicFileWriter>(path);
             return;
         }
         fd_ = ::open(path.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
@@ -186,12 +186,12 @@ private:
     int fd_ = -1;
     bool ownsFd_ = false;
     bool readerGone_ = false;
-    std::unique_ptr<io::AtomicFileWriter> file_;
+    std::unique_ptr<AtomicFileWriter> file_;
 };
 
-stream::FrameFormat frameFormat(const Arguments& args, int gyroCount) {
+FrameFormat frameFormat(const Arguments& args, int gyroCount) {
     if (const auto spec = args.value("format")) {
-        stream::FrameFormat format = stream::FrameFormat::parse(*spec);
+        FrameFormat format = FrameFormat::parse(*spec);
         if (format.gyroCount != gyroCount) {
             throw std::invalid_argument(
                 "stream: --format has gyros=" + std::to_string(format.gyroCount) +
@@ -200,8 +200,8 @@ stream::FrameFormat frameFormat(const Arguments& args, int gyroCount) {
         }
         return format;
     }
-    stream::FrameFormat format;
-    format.encoding = stream::FrameEncoding::Ascii;
+    FrameFormat format;
+    format.encoding = FrameEncoding::Ascii;
     format.gyroCount = gyroCount;
     format.hasCounter = true;
     format.hasTime = true;
@@ -267,14 +267,14 @@ int streamCommand(const std::vector<std::string>& argv, std::ostream& out) {
         totalSamples = std::max<std::int64_t>(1, std::llround(spec.durationS * fsHz));
     }
     const std::optional<double> speed = parseSpeed(args.value("speed").value_or("1"));
-    stream::FrameEncoderOptions encoderOptions;
+    FrameEncoderOptions encoderOptions;
     if (const auto digits = args.value("digits")) {
         encoderOptions.significantDigits = static_cast<int>(parseInteger(*digits, "--digits"));
         if (encoderOptions.significantDigits < 1) {
             throw std::invalid_argument("--digits: expected 1 to 17, got '" + *digits + "'");
         }
     }
-    const stream::FrameEncoder encoder(frameFormat(args, spec.array.gyroCount()), encoderOptions);
+    const FrameEncoder encoder(frameFormat(args, spec.array.gyroCount()), encoderOptions);
     std::optional<long long> baud;
     if (const auto text = args.value("baud")) {
         baud = parseInteger(*text, "--baud");
@@ -335,8 +335,8 @@ int streamCommand(const std::vector<std::string>& argv, std::ostream& out) {
     }
     sink.finish();
     const std::string what = std::to_string(sent) + " samples (" +
-                             io::shortestNumberText(static_cast<double>(sent) / fsHz) + " s at " +
-                             io::shortestNumberText(fsHz) + " Hz), " + std::to_string(bytesSent) +
+                             shortestNumberText(static_cast<double>(sent) / fsHz) + " s at " +
+                             shortestNumberText(fsHz) + " Hz), " + std::to_string(bytesSent) +
                              " bytes";
     if (sink.readerGone()) {
         report << "vgyro-cli stream: the reader closed " << sink.path() << " after " << what

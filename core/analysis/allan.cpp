@@ -1,7 +1,7 @@
-#include "analysis/allan.hpp"
+#include "core/analysis/allan.hpp"
 
-#include "analysis/statistics.hpp"
-#include "widest_simd.hpp"
+#include "core/analysis/statistics.hpp"
+#include "core/widest_simd.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 // oadev/adev with data_type="freq"), with chi-square confidence bounds. Rates in deg/s,
 // cluster times in s.
 
-#include "model/recording.hpp"
+#include "core/model/recording.hpp"
 
 #include <Eigen/Core>
 #include <string>

@@ -1,9 +1,9 @@
-#include "analysis/frequency_response.hpp"
+#include "core/analysis/frequency_response.hpp"
 
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
-#include "filters/steady_state.hpp"
-#include "model/units.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/filters/steady_state.hpp"
+#include "core/model/units.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

@@ -3,9 +3,9 @@
 // estimate (paper eqs. 20-22): the continuous steady-state filter in closed form, and the
 // discrete filter the data really sees (z = exp(j 2 pi f T)).
 
-#include "filters/filter_options.hpp"
-#include "filters/scalar_measurement_model.hpp"
-#include "model/gyro_array.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/filters/scalar_measurement_model.hpp"
+#include "core/model/gyro_array.hpp"
 
 #include <complex>
 #include <optional>

@@ -1,8 +1,8 @@
-#include "analysis/fused_allan.hpp"
+#include "core/analysis/fused_allan.hpp"
 
-#include "analysis/fusion_report.hpp"
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
 
 #include <stdexcept>
 #include <string>

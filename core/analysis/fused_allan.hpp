@@ -2,11 +2,11 @@
 // Allan deviation of what the fusion produces (issue 5): per gyro, for the plain mean of the
 // gyros, and for both models' fused outputs, from one static recording.
 
-#include "analysis/allan.hpp"
-#include "analysis/noise_fit.hpp"
-#include "filters/filter_options.hpp"
-#include "model/gyro_array.hpp"
-#include "model/recording.hpp"
+#include "core/analysis/allan.hpp"
+#include "core/analysis/noise_fit.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/model/gyro_array.hpp"
+#include "core/model/recording.hpp"
 
 #include <string_view>
 #include <vector>

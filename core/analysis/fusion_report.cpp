@@ -1,8 +1,8 @@
-#include "analysis/fusion_report.hpp"
+#include "core/analysis/fusion_report.hpp"
 
-#include "analysis/frequency_response.hpp"
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
+#include "core/analysis/frequency_response.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
 
 #include <cmath>
 #include <limits>
@@ -15,8 +15,8 @@ namespace {
 
 constexpr double kNoValue = std::numeric_limits<double>::quiet_NaN();
 
-io::Table::Cell optionalCell(const std::optional<double>& value) {
-    return value ? io::Table::Cell(*value) : io::Table::Cell(kNoValue);
+Table::Cell optionalCell(const std::optional<double>& value) {
+    return value ? Table::Cell(*value) : Table::Cell(kNoValue);
 }
 
 } // namespace
@@ -153,10 +153,10 @@ FusionReport fusionReport(const Recording& recording, const FusionReportSpec& sp
     return builder.finish(spec.array);
 }
 
-io::Table fusionTable(const FusionReport& report, const std::string& title,
+Table fusionTable(const FusionReport& report, const std::string& title,
                       const std::vector<std::string>& provenance) {
     const bool sine = !report.rows.empty() && report.rows.front().sine.has_value();
-    std::vector<io::Table::Column> columns = {
+    std::vector<Table::Column> columns = {
         {"model"}, {"q_omega [deg/h]", 3}, {"mean [deg/s]", 6}};
     if (sine) {
         columns.push_back({"sine amplitude [deg/s]", 6});
@@ -171,7 +171,7 @@ io::Table fusionTable(const FusionReport& report, const std::string& title,
     }
     columns.push_back({"bandwidth [Hz]", 4});
 
-    io::Table table(title, columns);
+    Table table(title, columns);
     for (const std::string& line : provenance) {
         table.addComment(line);
     }
@@ -180,7 +180,7 @@ io::Table fusionTable(const FusionReport& report, const std::string& title,
     }
     for (std::size_t i = 0; i < report.rows.size(); ++i) {
         const EstimateRow& row = report.rows[i];
-        std::vector<io::Table::Cell> cells = {row.label, optionalCell(row.qOmega), row.meanDps};
+        std::vector<Table::Cell> cells = {row.label, optionalCell(row.qOmega), row.meanDps};
         if (sine) {
             cells.emplace_back(row.sine ? row.sine->amplitudeDps : kNoValue);
             cells.emplace_back(row.sine ? row.sine->phaseRad * 180.0 / std::numbers::pi : kNoValue);

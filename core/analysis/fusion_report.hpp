@@ -3,12 +3,12 @@
 // 2-5: one row per q_omega of the direct model, the differencing model, every gyro, their
 // average and the plain mean of the gyros (the baseline every fused result must beat).
 
-#include "analysis/statistics.hpp"
-#include "filters/filter_options.hpp"
-#include "filters/fusion_filter.hpp"
-#include "io/table.hpp"
-#include "model/gyro_array.hpp"
-#include "model/recording.hpp"
+#include "core/analysis/statistics.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/filters/fusion_filter.hpp"
+#include "core/io/table.hpp"
+#include "core/model/gyro_array.hpp"
+#include "core/model/recording.hpp"
 
 #include <memory>
 #include <optional>
@@ -86,7 +86,7 @@ private:
 };
 
 // The report as a table; provenance lines go in its comments.
-io::Table fusionTable(const FusionReport& report, const std::string& title,
+Table fusionTable(const FusionReport& report, const std::string& title,
                       const std::vector<std::string>& provenance);
 
 } // namespace vgyro

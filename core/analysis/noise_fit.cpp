@@ -1,7 +1,7 @@
-#include "analysis/noise_fit.hpp"
+#include "core/analysis/noise_fit.hpp"
 
-#include "model/gyro_array.hpp"
-#include "model/units.hpp"
+#include "core/model/gyro_array.hpp"
+#include "core/model/units.hpp"
 
 #include <algorithm>
 #include <cmath>

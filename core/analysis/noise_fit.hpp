@@ -3,8 +3,8 @@
 // walk from the -1/2 slope line at tau = 1 s, rate random walk from the +1/2 slope line at
 // tau = 3 s, bias instability from the flat minimum; and the ARW correlation of an array.
 
-#include "analysis/allan.hpp"
-#include "model/recording.hpp"
+#include "core/analysis/allan.hpp"
+#include "core/model/recording.hpp"
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -1,4 +1,4 @@
-#include "analysis/sine_fit.hpp"
+#include "core/analysis/sine_fit.hpp"
 
 #include <Eigen/QR>
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "analysis/statistics.hpp"
+#include "core/analysis/statistics.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -3,8 +3,8 @@
 // mean, error statistics against the true rate, a sine fit for sinusoidal inputs, and
 // reduction factors against the individual gyros and against their plain mean.
 
-#include "analysis/sine_fit.hpp"
-#include "model/recording.hpp"
+#include "core/analysis/sine_fit.hpp"
+#include "core/model/recording.hpp"
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -14,8 +14,8 @@
 // W = H^T R^-1 H), so it is diagonalised with an orthogonal eigensolver (Bayard and
 // Ploen's modal form) and each sample costs one N-vector product per mode.
 
-#include "filters/modal_decomposition.hpp"
-#include "filters/scalar_measurement_model.hpp"
+#include "core/filters/modal_decomposition.hpp"
+#include "core/filters/scalar_measurement_model.hpp"
 
 #include <cmath>
 #include <limits>

@@ -1,7 +1,7 @@
-#include "filters/differencing_filter.hpp"
+#include "core/filters/differencing_filter.hpp"
 
-#include "filters/kalman_engine.hpp"
-#include "filters/measurement_split.hpp"
+#include "core/filters/kalman_engine.hpp"
+#include "core/filters/measurement_split.hpp"
 
 #include <Eigen/LU>
 #include <stdexcept>

@@ -3,10 +3,10 @@
 // through the N-1 differences D y (the rate cancels, R2 = D R D^T); then
 // omega_hat = mean(y - b_hat) (paper eq. 19). It has no q_omega.
 
-#include "filters/filter_options.hpp"
-#include "filters/kalman_fusion_filter.hpp"
-#include "filters/scalar_measurement_model.hpp"
-#include "model/gyro_array.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/filters/kalman_fusion_filter.hpp"
+#include "core/filters/scalar_measurement_model.hpp"
+#include "core/model/gyro_array.hpp"
 
 namespace vgyro {
 

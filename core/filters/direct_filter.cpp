@@ -1,8 +1,8 @@
-#include "filters/direct_filter.hpp"
+#include "core/filters/direct_filter.hpp"
 
-#include "filters/kalman_engine.hpp"
-#include "filters/measurement_split.hpp"
-#include "model/units.hpp"
+#include "core/filters/kalman_engine.hpp"
+#include "core/filters/measurement_split.hpp"
+#include "core/model/units.hpp"
 
 #include <Eigen/LU>
 #include <cmath>

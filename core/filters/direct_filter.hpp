@@ -2,10 +2,10 @@
 // Model 1 of the paper: the direct estimated model. States [b_1 .. b_N, omega], all random
 // walks; omega's density sigma_omega = q_omega / 3600 is the tuning parameter.
 
-#include "filters/filter_options.hpp"
-#include "filters/kalman_fusion_filter.hpp"
-#include "filters/scalar_measurement_model.hpp"
-#include "model/gyro_array.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/filters/kalman_fusion_filter.hpp"
+#include "core/filters/scalar_measurement_model.hpp"
+#include "core/model/gyro_array.hpp"
 
 namespace vgyro {
 

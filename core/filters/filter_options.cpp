@@ -1,4 +1,4 @@
-#include "filters/filter_options.hpp"
+#include "core/filters/filter_options.hpp"
 
 #include <cmath>
 #include <stdexcept>

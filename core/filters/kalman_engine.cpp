@@ -1,7 +1,7 @@
-#include "filters/kalman_engine.hpp"
+#include "core/filters/kalman_engine.hpp"
 
-#include "filters/array_kalman_engine.hpp"
-#include "widest_simd.hpp"
+#include "core/filters/array_kalman_engine.hpp"
+#include "core/widest_simd.hpp"
 
 #include <stdexcept>
 #include <utility>

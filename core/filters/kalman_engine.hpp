@@ -1,7 +1,7 @@
 #pragma once
 // Type-erased handle on an ArrayKalmanEngine of the right fixed size.
 
-#include "filters/scalar_measurement_model.hpp"
+#include "core/filters/scalar_measurement_model.hpp"
 
 #include <Eigen/Core>
 #include <memory>

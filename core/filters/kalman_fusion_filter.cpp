@@ -1,6 +1,6 @@
-#include "filters/kalman_fusion_filter.hpp"
+#include "core/filters/kalman_fusion_filter.hpp"
 
-#include "filters/kalman_engine.hpp"
+#include "core/filters/kalman_engine.hpp"
 
 #include <stdexcept>
 

@@ -2,8 +2,8 @@
 // What the two fusion models share: a Kalman engine of the right size behind the
 // FusionFilter interface, with the block checks.
 
-#include "filters/fusion_filter.hpp"
-#include "filters/scalar_measurement_model.hpp"
+#include "core/filters/fusion_filter.hpp"
+#include "core/filters/scalar_measurement_model.hpp"
 
 #include <memory>
 #include <string>

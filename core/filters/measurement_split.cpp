@@ -1,4 +1,4 @@
-#include "filters/measurement_split.hpp"
+#include "core/filters/measurement_split.hpp"
 
 #include <Eigen/Cholesky>
 #include <stdexcept>

@@ -1,4 +1,4 @@
-#include "filters/modal_decomposition.hpp"
+#include "core/filters/modal_decomposition.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>

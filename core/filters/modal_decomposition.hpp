@@ -3,7 +3,7 @@
 // eq. 9), built from a converged posterior covariance. Shared by the engine's switch to its
 // fast path and by the doubling solver, so both give the same realisation.
 
-#include "filters/scalar_measurement_model.hpp"
+#include "core/filters/scalar_measurement_model.hpp"
 
 #include <Eigen/Core>
 #include <optional>

@@ -1,7 +1,7 @@
-#include "filters/steady_state.hpp"
+#include "core/filters/steady_state.hpp"
 
-#include "filters/kalman_engine.hpp"
-#include "filters/modal_decomposition.hpp"
+#include "core/filters/kalman_engine.hpp"
+#include "core/filters/modal_decomposition.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>

@@ -2,7 +2,7 @@
 // The converged (steady-state) filter of a ScalarMeasurementModel, computed without data:
 // the gain does not depend on the readings. Used for frequency responses and bandwidths.
 
-#include "filters/scalar_measurement_model.hpp"
+#include "core/filters/scalar_measurement_model.hpp"
 
 #include <optional>
 

@@ -1,4 +1,4 @@
-#include "io/atomic_file.hpp"
+#include "core/io/atomic_file.hpp"
 
 #include <cerrno>
 #include <fcntl.h>
@@ -7,7 +7,7 @@
 #include <system_error>
 #include <unistd.h>
 
-namespace vgyro::io {
+namespace vgyro {
 namespace {
 
 constexpr std::size_t kStreamBufferBytes = 64 * 1024;
@@ -175,4 +175,4 @@ void writeFileAtomically(const std::string& path, const std::function<void(std::
     writer.commit();
 }
 
-} // namespace vgyro::io
+} // namespace vgyro

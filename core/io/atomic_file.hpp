@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace vgyro::io {
+namespace vgyro {
 
 // std::streambuf over a POSIX file descriptor that remembers the first write error, so
 // the owner can report it with its errno instead of a bare "stream failed".
@@ -67,4 +67,4 @@ private:
 // exception propagates and the target keeps its previous content.
 void writeFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write);
 
-} // namespace vgyro::io
+} // namespace vgyro

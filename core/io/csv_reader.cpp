@@ -1,16 +1,16 @@
-#include "io/csv_reader.hpp"
+#include "core/io/csv_reader.hpp"
 
-#include "io/csv_scan.hpp"
-#include "io/recording_columns.hpp"
-#include "io/text_file.hpp"
-#include "io/text_format.hpp"
+#include "core/io/csv_scan.hpp"
+#include "core/io/recording_columns.hpp"
+#include "core/io/text_file.hpp"
+#include "core/io/text_format.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
 
-namespace vgyro::io {
+namespace vgyro {
 namespace {
 
 using scan::LineKind;
@@ -633,4 +633,4 @@ CsvReadResult readCsvFile(const std::string& path, const CsvReadOptions& options
     return assembleResult(plan, parser.finish(), path, options);
 }
 
-} // namespace vgyro::io
+} // namespace vgyro

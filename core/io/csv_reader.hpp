@@ -2,7 +2,7 @@
 // Reading gyro-array recordings from delimited text (CSV, semicolon, tab or whitespace
 // separated), with the layout detected from the file unless the caller pins it down.
 
-#include "model/recording.hpp"
+#include "core/model/recording.hpp"
 
 #include <cstddef>
 #include <functional>
@@ -13,7 +13,7 @@
 #include <variant>
 #include <vector>
 
-namespace vgyro::io {
+namespace vgyro {
 
 // A column by header name or by 1-based position.
 class ColumnRef {
@@ -163,4 +163,4 @@ CsvReadResult readCsvFile(const std::string& path, const CsvReadOptions& options
 CsvReadResult parseCsv(std::string_view text, const std::string& sourceName,
                        const CsvReadOptions& options);
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -1,10 +1,10 @@
-#include "io/csv_scan.hpp"
+#include "core/io/csv_scan.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 
-namespace vgyro::io::scan {
+namespace vgyro::scan {
 namespace {
 
 char delimiterChar(Delimiter delimiter) {
@@ -241,4 +241,4 @@ LineProblem DataLineParser::parseWhitespaceSeparated(std::string_view line, doub
     return problem;
 }
 
-} // namespace vgyro::io::scan
+} // namespace vgyro::scan

@@ -2,7 +2,7 @@
 // The CSV reader's text scanning: lines, field splitting, delimiter detection and the
 // allocation-free data line parser (std::from_chars straight from the buffer).
 
-#include "io/csv_reader.hpp"
+#include "core/io/csv_reader.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace vgyro::io::scan {
+namespace vgyro::scan {
 
 inline bool isBlank(char c) {
     return c == ' ' || c == '\t';
@@ -133,4 +133,4 @@ private:
     std::vector<std::size_t> slots_;
 };
 
-} // namespace vgyro::io::scan
+} // namespace vgyro::scan

@@ -1,13 +1,13 @@
-#include "io/csv_writer.hpp"
+#include "core/io/csv_writer.hpp"
 
-#include "io/atomic_file.hpp"
-#include "io/recording_columns.hpp"
-#include "io/text_format.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/recording_columns.hpp"
+#include "core/io/text_format.hpp"
 
 #include <charconv>
 #include <stdexcept>
 
-namespace vgyro::io {
+namespace vgyro {
 namespace {
 
 // Rows are formatted into a block this large before it goes to the stream.
@@ -114,4 +114,4 @@ void writeRecordingCsv(const std::string& path, const Recording& recording,
     writeColumnsCsv(path, comments, columns);
 }
 
-} // namespace vgyro::io
+} // namespace vgyro

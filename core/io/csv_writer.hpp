@@ -2,14 +2,14 @@
 // Writing sample data as CSV that readCsvFile reads back bit-exactly: shortest round-trip
 // numbers, "# " comment lines, one header row, written atomically.
 
-#include "model/recording.hpp"
+#include "core/model/recording.hpp"
 
 #include <Eigen/Core>
 #include <ostream>
 #include <string>
 #include <vector>
 
-namespace vgyro::io {
+namespace vgyro {
 
 // A view of one output column: a vector, or one row of a matrix (a gyro channel of
 // Recording::ratesDps). The data must outlive the column.
@@ -45,4 +45,4 @@ void writeColumnsCsv(const std::string& path, const std::vector<std::string>& co
 void writeRecordingCsv(const std::string& path, const Recording& recording,
                        const std::vector<std::string>& commentLines);
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -1,8 +1,8 @@
-#include "io/mat_file.hpp"
+#include "core/io/mat_file.hpp"
 
-#include "io/atomic_file.hpp"
-#include "io/recording_columns.hpp"
-#include "io/text_format.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/recording_columns.hpp"
+#include "core/io/text_format.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -15,7 +15,7 @@
 #include <mutex>
 #include <sstream>
 
-namespace vgyro::io {
+namespace vgyro {
 namespace {
 
 constexpr std::string_view kColumnsSuffix = "_columns"; // "<variable>_columns" names
@@ -745,4 +745,4 @@ void writeMatFile(const std::string& path, const Recording& recording,
     file.commit();
 }
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -8,8 +8,8 @@
 // CsvReadOptions), which is row c of a matrix stored with samples in columns (Simulink's
 // "To File" layout, row 1 = time).
 
-#include "io/csv_reader.hpp"
-#include "model/recording.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/model/recording.hpp"
 
 #include <cstddef>
 #include <optional>
@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-namespace vgyro::io {
+namespace vgyro {
 
 struct MatVariableInfo {
     std::string name;                    // "x", or "s.field" for a field of struct s
@@ -109,4 +109,4 @@ struct MatWriteOptions {
 void writeMatFile(const std::string& path, const Recording& recording,
                   const MatWriteOptions& options = {});
 
-} // namespace vgyro::io
+} // namespace vgyro

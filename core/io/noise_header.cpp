@@ -1,12 +1,12 @@
-#include "io/noise_header.hpp"
+#include "core/io/noise_header.hpp"
 
-#include "model/units.hpp"
+#include "core/model/units.hpp"
 
 #include <charconv>
 #include <fstream>
 #include <stdexcept>
 
-namespace vgyro::io {
+namespace vgyro {
 
 namespace {
 
@@ -135,4 +135,4 @@ std::optional<NoiseParameters> noiseFromHeader(const HeaderParameters& header, i
     return noise;
 }
 
-} // namespace vgyro::io
+} // namespace vgyro

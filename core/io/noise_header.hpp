@@ -3,7 +3,7 @@
 // lines at the top of the files it simulates, and reads them back so a file carries the
 // parameters it was made with.
 
-#include "model/gyro_array.hpp"
+#include "core/model/gyro_array.hpp"
 
 #include <Eigen/Core>
 #include <map>
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace vgyro::io {
+namespace vgyro {
 
 // "# key=value" lines at the top of a text file, keyed by name (blanks around the key
 // trimmed). Reading stops at the first line that is not a comment; a file that cannot be
@@ -45,4 +45,4 @@ std::optional<NoiseParameters> noiseFromHeader(const HeaderParameters& header, i
 // Throws std::invalid_argument for a wrong count.
 Eigen::MatrixXd correlationFromUpperTriangle(const std::vector<double>& upper, int gyroCount);
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -1,7 +1,7 @@
-#include "io/recording_columns.hpp"
+#include "core/io/recording_columns.hpp"
 
-#include "io/csv_reader.hpp"
-#include "io/text_format.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/text_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <utility>
 #include <variant>
 
-namespace vgyro::io {
+namespace vgyro {
 namespace {
 
 constexpr double kFsRelativeTolerance = 0.01; // given fs vs. median time step
@@ -206,4 +206,4 @@ TimingFindings analyseTiming(const Eigen::VectorXd& timeS, std::optional<double>
     return findings;
 }
 
-} // namespace vgyro::io
+} // namespace vgyro

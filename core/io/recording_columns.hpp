@@ -3,8 +3,8 @@
 // writes, the channel names read back from them, which column plays which role, and the
 // sample rate and timing checks of a time column.
 
-#include "io/csv_reader.hpp"
-#include "model/recording.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/model/recording.hpp"
 
 #include <Eigen/Core>
 #include <cstddef>
@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-namespace vgyro::io {
+namespace vgyro {
 
 // "time_s", "<channel>_dps" per gyro, then "reference_dps" when there is a reference.
 // Throws std::invalid_argument for a channel name that would read back as the time or
@@ -96,4 +96,4 @@ public:
 // givenFsHz more than 1 % away from the median step's rate.
 TimingFindings analyseTiming(const Eigen::VectorXd& timeS, std::optional<double> givenFsHz);
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -1,12 +1,12 @@
-#include "io/table.hpp"
+#include "core/io/table.hpp"
 
-#include "io/text_format.hpp"
+#include "core/io/text_format.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-namespace vgyro::io {
+namespace vgyro {
 namespace {
 
 // Width on a terminal: UTF-8 continuation bytes take no column, so units such as "°/s"
@@ -211,4 +211,4 @@ void Table::writeMarkdown(std::ostream& out) const {
     }
 }
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -7,7 +7,7 @@
 #include <variant>
 #include <vector>
 
-namespace vgyro::io {
+namespace vgyro {
 
 class Table {
 public:
@@ -58,4 +58,4 @@ private:
     std::vector<std::string> comments_;
 };
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -1,6 +1,6 @@
-#include "io/text_file.hpp"
+#include "core/io/text_file.hpp"
 
-#include "io/csv_reader.hpp"
+#include "core/io/csv_reader.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -9,7 +9,7 @@
 #include <system_error>
 #include <unistd.h>
 
-namespace vgyro::io {
+namespace vgyro {
 namespace {
 
 std::string systemErrorText(int errorNumber) {
@@ -123,4 +123,4 @@ bool LineBlocks::next(std::string_view& lines) {
     }
 }
 
-} // namespace vgyro::io
+} // namespace vgyro

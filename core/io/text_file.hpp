@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-namespace vgyro::io {
+namespace vgyro {
 
 // An open file for reading; errors are CsvErrors naming the path.
 class TextFile {
@@ -56,4 +56,4 @@ private:
     bool atEnd_ = false;
 };
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -1,10 +1,10 @@
-#include "io/text_format.hpp"
+#include "core/io/text_format.hpp"
 
 #include <array>
 #include <charconv>
 #include <stdexcept>
 
-namespace vgyro::io {
+namespace vgyro {
 
 std::string shortestNumberText(double value) {
     std::array<char, kMaxShortestNumberChars> buffer{};
@@ -48,4 +48,4 @@ void requireSingleLine(std::string_view text, std::string_view what) {
     }
 }
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace vgyro::io {
+namespace vgyro {
 
 // Longest text std::to_chars produces for a double in shortest round-trip form.
 inline constexpr std::size_t kMaxShortestNumberChars = 32;
@@ -25,4 +25,4 @@ std::string csvField(std::string_view text);
 // output here is line based, and an embedded break would corrupt it.
 void requireSingleLine(std::string_view text, std::string_view what);
 
-} // namespace vgyro::io
+} // namespace vgyro

@@ -1,6 +1,6 @@
-#include "model/gyro_array.hpp"
+#include "core/model/gyro_array.hpp"
 
-#include "model/units.hpp"
+#include "core/model/units.hpp"
 
 #include <Eigen/Cholesky>
 #include <cmath>

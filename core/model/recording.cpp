@@ -1,4 +1,4 @@
-#include "model/recording.hpp"
+#include "core/model/recording.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,6 +1,6 @@
-#include "sim/array_simulator.hpp"
+#include "core/sim/array_simulator.hpp"
 
-#include "model/units.hpp"
+#include "core/model/units.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -4,10 +4,10 @@
 // with n = L z, L the Cholesky factor of the per-sample ARW covariance (sigma_n^2 fs,
 // correlated by the array's correlation matrix) and t_k = k / fs.
 
-#include "model/gyro_array.hpp"
-#include "model/recording.hpp"
-#include "sim/normal_generator.hpp"
-#include "sim/rate_profile.hpp"
+#include "core/model/gyro_array.hpp"
+#include "core/model/recording.hpp"
+#include "core/sim/normal_generator.hpp"
+#include "core/sim/rate_profile.hpp"
 
 #include <Eigen/Core>
 #include <cstdint>

@@ -1,4 +1,4 @@
-#include "sim/normal_generator.hpp"
+#include "core/sim/normal_generator.hpp"
 
 #include <cmath>
 

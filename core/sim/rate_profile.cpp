@@ -1,4 +1,4 @@
-#include "sim/rate_profile.hpp"
+#include "core/sim/rate_profile.hpp"
 
 #include <algorithm>
 #include <cmath>

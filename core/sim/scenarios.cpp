@@ -1,4 +1,4 @@
-#include "sim/scenarios.hpp"
+#include "core/sim/scenarios.hpp"
 
 #include <numbers>
 #include <stdexcept>

@@ -1,7 +1,7 @@
 #pragma once
 // Simulator presets for the paper's scenarios (Tables 2-5) and a static recording.
 
-#include "sim/array_simulator.hpp"
+#include "core/sim/array_simulator.hpp"
 
 #include <cstdint>
 #include <string>

@@ -1,12 +1,12 @@
 #pragma once
 // Loading and storing unsigned integers of a chosen byte order, independent of the host's.
 
-#include "stream/frame_format.hpp"
+#include "core/stream/frame_format.hpp"
 
 #include <cstddef>
 #include <cstdint>
 
-namespace vgyro::stream::bytes {
+namespace vgyro::bytes {
 
 template <typename Unsigned> Unsigned load(const std::uint8_t* data, ByteOrder order) {
     Unsigned value = 0;
@@ -24,4 +24,4 @@ template <typename Unsigned> void store(Unsigned value, std::uint8_t* data, Byte
     }
 }
 
-} // namespace vgyro::stream::bytes
+} // namespace vgyro::bytes

@@ -1,8 +1,8 @@
-#include "stream/checksum.hpp"
+#include "core/stream/checksum.hpp"
 
 #include <array>
 
-namespace vgyro::stream {
+namespace vgyro {
 
 namespace {
 
@@ -61,4 +61,4 @@ std::uint32_t computeChecksum(Checksum kind, std::span<const std::uint8_t> bytes
     return 0;
 }
 
-} // namespace vgyro::stream
+} // namespace vgyro

@@ -1,12 +1,12 @@
 #pragma once
 // The frame checksums of FrameFormat: 8-bit sum, 8-bit XOR and CRC-16/CCITT-FALSE.
 
-#include "stream/frame_format.hpp"
+#include "core/stream/frame_format.hpp"
 
 #include <cstdint>
 #include <span>
 
-namespace vgyro::stream {
+namespace vgyro {
 
 std::uint8_t sum8(std::span<const std::uint8_t> bytes);
 std::uint8_t xor8(std::span<const std::uint8_t> bytes);
@@ -16,4 +16,4 @@ std::uint16_t crc16CcittFalse(std::span<const std::uint8_t> bytes);
 // The checksum of the given kind; 0 for Checksum::None.
 std::uint32_t computeChecksum(Checksum kind, std::span<const std::uint8_t> bytes);
 
-} // namespace vgyro::stream
+} // namespace vgyro

@@ -1,7 +1,7 @@
-#include "stream/frame_encoder.hpp"
+#include "core/stream/frame_encoder.hpp"
 
-#include "stream/byte_order.hpp"
-#include "stream/checksum.hpp"
+#include "core/stream/byte_order.hpp"
+#include "core/stream/checksum.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace vgyro::stream {
+namespace vgyro {
 
 namespace {
 
@@ -185,4 +185,4 @@ void FrameEncoder::appendBinary(const StreamSample& sample, std::vector<std::uin
     }
 }
 
-} // namespace vgyro::stream
+} // namespace vgyro

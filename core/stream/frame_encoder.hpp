@@ -2,13 +2,13 @@
 // Samples -> bytes in a FrameFormat: the simulated array board of `vgyro-cli stream` and
 // the counterpart of FrameParser.
 
-#include "stream/frame_format.hpp"
+#include "core/stream/frame_format.hpp"
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
-namespace vgyro::stream {
+namespace vgyro {
 
 struct StreamSample {
     std::span<const double> ratesDps; // N gyro rates [deg/s]
@@ -47,4 +47,4 @@ private:
     FrameEncoderOptions options_;
 };
 
-} // namespace vgyro::stream
+} // namespace vgyro

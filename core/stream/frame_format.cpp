@@ -1,4 +1,4 @@
-#include "stream/frame_format.hpp"
+#include "core/stream/frame_format.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <system_error>
 #include <vector>
 
-namespace vgyro::stream {
+namespace vgyro {
 
 namespace {
 
@@ -417,4 +417,4 @@ char separatorCharacter(FieldSeparator separator) {
     return ',';
 }
 
-} // namespace vgyro::stream
+} // namespace vgyro

@@ -18,7 +18,7 @@
 #include <string>
 #include <string_view>
 
-namespace vgyro::stream {
+namespace vgyro {
 
 enum class FrameEncoding { Ascii, Binary };
 // Space means any run of blanks (spaces or tabs); the other separators are single
@@ -94,4 +94,4 @@ std::string_view specName(SampleType type);
 std::string_view specName(ByteOrder order);
 std::string_view specName(Checksum checksum);
 
-} // namespace vgyro::stream
+} // namespace vgyro

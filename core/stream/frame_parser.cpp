@@ -1,7 +1,7 @@
-#include "stream/frame_parser.hpp"
+#include "core/stream/frame_parser.hpp"
 
-#include "stream/byte_order.hpp"
-#include "stream/checksum.hpp"
+#include "core/stream/byte_order.hpp"
+#include "core/stream/checksum.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -12,7 +12,7 @@
 #include <stdexcept>
 #include <system_error>
 
-namespace vgyro::stream {
+namespace vgyro {
 
 namespace {
 
@@ -441,4 +441,4 @@ void FrameParser::acceptSample(const double* ratesDps, std::uint32_t counter, do
     }
 }
 
-} // namespace vgyro::stream
+} // namespace vgyro

@@ -5,8 +5,8 @@
 // (ASCII). Nothing here allocates per frame once the internal buffer and the output block
 // have grown to their working size.
 
-#include "stream/frame_format.hpp"
-#include "stream/sample_block.hpp"
+#include "core/stream/frame_format.hpp"
+#include "core/stream/sample_block.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -15,7 +15,7 @@
 #include <string_view>
 #include <vector>
 
-namespace vgyro::stream {
+namespace vgyro {
 
 // Counters over the whole stream since construction or reset(). The frame counters are
 // disjoint: every frame the parser recognised is counted in exactly one of framesOk,
@@ -93,4 +93,4 @@ private:
     std::uint64_t nextSampleIndex_ = 0;
 };
 
-} // namespace vgyro::stream
+} // namespace vgyro

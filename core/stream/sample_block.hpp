@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <vector>
 
-namespace vgyro::stream {
+namespace vgyro {
 
 struct SampleBlock {
     int gyroCount = 0;
@@ -36,4 +36,4 @@ struct SampleBlock {
     }
 };
 
-} // namespace vgyro::stream
+} // namespace vgyro

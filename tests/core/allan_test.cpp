@@ -1,9 +1,9 @@
-#include "analysis/allan.hpp"
-#include "analysis/fused_allan.hpp"
-#include "analysis/noise_fit.hpp"
-#include "model/units.hpp"
-#include "sim/array_simulator.hpp"
-#include "sim/normal_generator.hpp"
+#include "core/analysis/allan.hpp"
+#include "core/analysis/fused_allan.hpp"
+#include "core/analysis/noise_fit.hpp"
+#include "core/model/units.hpp"
+#include "core/sim/array_simulator.hpp"
+#include "core/sim/normal_generator.hpp"
 
 #include <cmath>
 #include <gtest/gtest.h>

@@ -2,7 +2,7 @@
 // A gyro array in data-sheet units for the tests, with MODEL.md's unit conversions
 // written out here rather than taken from model/units.hpp (the tests stay independent).
 
-#include "model/gyro_array.hpp"
+#include "core/model/gyro_array.hpp"
 
 #include <Eigen/Core>
 #include <cstddef>

@@ -3,14 +3,14 @@
 // the steady-state path, streaming, parameter changes and errors, and the paper's
 // qualitative results on its simulated scenarios.
 
-#include "array_spec.hpp"
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
-#include "filters/filter_options.hpp"
-#include "model/gyro_array.hpp"
-#include "sim/array_simulator.hpp"
-#include "sim/rate_profile.hpp"
-#include "sim/scenarios.hpp"
+#include "tests/core/array_spec.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/model/gyro_array.hpp"
+#include "core/sim/array_simulator.hpp"
+#include "core/sim/rate_profile.hpp"
+#include "core/sim/scenarios.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>

@@ -3,15 +3,15 @@
 // recursion and a complex solve written here, bandwidths, the flat differencing response,
 // the doubling steady state against the sample-by-sample recursion, and the Bode helpers.
 
-#include "analysis/frequency_response.hpp"
-#include "array_spec.hpp"
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
-#include "filters/filter_options.hpp"
-#include "filters/kalman_engine.hpp"
-#include "filters/modal_decomposition.hpp"
-#include "filters/steady_state.hpp"
-#include "model/gyro_array.hpp"
+#include "core/analysis/frequency_response.hpp"
+#include "tests/core/array_spec.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/filters/kalman_engine.hpp"
+#include "core/filters/modal_decomposition.hpp"
+#include "core/filters/steady_state.hpp"
+#include "core/model/gyro_array.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>

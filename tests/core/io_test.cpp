@@ -1,10 +1,10 @@
 // Tests of core/io: atomic files, report tables, the CSV reader and writer.
 
-#include "io/atomic_file.hpp"
-#include "io/csv_reader.hpp"
-#include "io/csv_writer.hpp"
-#include "io/noise_header.hpp"
-#include "io/table.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/csv_writer.hpp"
+#include "core/io/noise_header.hpp"
+#include "core/io/table.hpp"
 
 #include <bit>
 #include <cerrno>
@@ -21,7 +21,7 @@
 #include <thread>
 #include <unistd.h>
 
-namespace vgyro::io {
+namespace vgyro {
 namespace {
 
 namespace fs = std::filesystem;
@@ -918,14 +918,14 @@ TEST(NoiseHeader, WrittenLinesReadBackToTheSameArray) {
     {
         std::ofstream out(path);
         out << "# title line without a value\n";
-        for (const std::string& line : io::noiseHeaderLines(array)) {
+        for (const std::string& line : noiseHeaderLines(array)) {
             out << "# " << line << "\r\n";
         }
         out << "time_s,g1,g2,g3\n# arw_deg_per_sqrt_h=99\n";
     }
-    const io::HeaderParameters header = io::readHeaderParameters(path);
+    const HeaderParameters header = readHeaderParameters(path);
     EXPECT_EQ(header.count("title line without a value"), 0u);
-    const auto noise = io::noiseFromHeader(header, 3);
+    const auto noise = noiseFromHeader(header, 3);
     ASSERT_TRUE(noise);
     // 0.1 (deg/s)/sqrt(Hz) is 6 deg/sqrt(h); 0.01 (deg/s)/sqrt(s) is 36*60 = 2160 deg/h/sqrt(h).
     EXPECT_DOUBLE_EQ(noise->arwDegPerSqrtHour[0], 6.0);
@@ -937,29 +937,29 @@ TEST(NoiseHeader, WrittenLinesReadBackToTheSameArray) {
 }
 
 TEST(NoiseHeader, OneValueForAllAndClearErrors) {
-    io::HeaderParameters header = {{io::kArwHeaderKey, "6.2"}, {io::kRrwHeaderKey, "100"}};
-    const auto noise = io::noiseFromHeader(header, 4);
+    HeaderParameters header = {{kArwHeaderKey, "6.2"}, {kRrwHeaderKey, "100"}};
+    const auto noise = noiseFromHeader(header, 4);
     ASSERT_TRUE(noise);
     EXPECT_EQ(noise->arwDegPerSqrtHour, std::vector<double>(4, 6.2));
     EXPECT_FALSE(noise->arwCorrelation);
-    EXPECT_FALSE(io::noiseFromHeader({}, 4));
+    EXPECT_FALSE(noiseFromHeader({}, 4));
 
-    const auto message = [](const io::HeaderParameters& h, int n) {
+    const auto message = [](const HeaderParameters& h, int n) {
         try {
-            io::noiseFromHeader(h, n);
+            noiseFromHeader(h, n);
         } catch (const std::invalid_argument& e) {
             return std::string(e.what());
         }
         return std::string("no error");
     };
-    EXPECT_NE(message({{io::kArwHeaderKey, "6.2"}}, 4).find("no rrw_deg_per_h_per_sqrt_h"),
+    EXPECT_NE(message({{kArwHeaderKey, "6.2"}}, 4).find("no rrw_deg_per_h_per_sqrt_h"),
               std::string::npos);
-    EXPECT_NE(message({{io::kArwHeaderKey, "6.2,x"}, {io::kRrwHeaderKey, "1"}}, 2).find("'x'"),
+    EXPECT_NE(message({{kArwHeaderKey, "6.2,x"}, {kRrwHeaderKey, "1"}}, 2).find("'x'"),
               std::string::npos);
-    EXPECT_NE(message({{io::kArwHeaderKey, "1,2,3"}, {io::kRrwHeaderKey, "1"}}, 2)
+    EXPECT_NE(message({{kArwHeaderKey, "1,2,3"}, {kRrwHeaderKey, "1"}}, 2)
                   .find("expected 1 or 2"),
               std::string::npos);
-    header[io::kCorrelationHeaderKey] = "0.1,0.2";
+    header[kCorrelationHeaderKey] = "0.1,0.2";
     EXPECT_NE(message(header, 3).find("expected 3"), std::string::npos);
 }
 
@@ -1091,4 +1091,4 @@ TEST(CsvDelimiterNames, RoundTripAndUnknownNames) {
 }
 
 } // namespace
-} // namespace vgyro::io
+} // namespace vgyro

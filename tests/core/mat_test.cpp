@@ -1,7 +1,7 @@
 // Tests of core/io/mat_file: fixtures are written with matio's own API, not through
 // writeMatFile, so reader and writer are checked independently.
 
-#include "io/mat_file.hpp"
+#include "core/io/mat_file.hpp"
 
 #include <bit>
 #include <cstdint>
@@ -12,7 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-namespace vgyro::io {
+namespace vgyro {
 namespace {
 
 namespace fs = std::filesystem;
@@ -514,4 +514,4 @@ TEST(MatWriter, ReadOnlyDirectoryLeavesNoTemporaryFile) {
 }
 
 } // namespace
-} // namespace vgyro::io
+} // namespace vgyro

@@ -1,10 +1,10 @@
 // Tests of the array simulator: the normal generator, the input rate profiles, the
 // simulated noise statistics against theory, and the paper's presets.
 
-#include "sim/array_simulator.hpp"
-#include "sim/normal_generator.hpp"
-#include "sim/rate_profile.hpp"
-#include "sim/scenarios.hpp"
+#include "core/sim/array_simulator.hpp"
+#include "core/sim/normal_generator.hpp"
+#include "core/sim/rate_profile.hpp"
+#include "core/sim/scenarios.hpp"
 
 #include <Eigen/Cholesky>
 #include <algorithm>

@@ -1,6 +1,6 @@
-#include "analysis/fusion_report.hpp"
-#include "analysis/sine_fit.hpp"
-#include "analysis/statistics.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "core/analysis/sine_fit.hpp"
+#include "core/analysis/statistics.hpp"
 
 #include <cmath>
 #include <cstdint>

@@ -2,10 +2,10 @@
 // streams with checksums computed by hand or by the bitwise reference below) and the
 // encoder.
 
-#include "stream/checksum.hpp"
-#include "stream/frame_encoder.hpp"
-#include "stream/frame_format.hpp"
-#include "stream/frame_parser.hpp"
+#include "core/stream/checksum.hpp"
+#include "core/stream/frame_encoder.hpp"
+#include "core/stream/frame_format.hpp"
+#include "core/stream/frame_parser.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -16,7 +16,7 @@
 #include <tuple>
 #include <vector>
 
-namespace vgyro::stream {
+namespace vgyro {
 namespace {
 
 using Bytes = std::vector<std::uint8_t>;
@@ -712,4 +712,4 @@ TEST(FrameEncoder, RoundTripsThroughTheParser) {
 }
 
 } // namespace
-} // namespace vgyro::stream
+} // namespace vgyro

@@ -3,7 +3,7 @@
 // second file with the same header, a bad mapping's line:column error, sessions that keep
 // the mapping, and .mat variables.
 
-#include "io/mat_file.hpp"
+#include "core/io/mat_file.hpp"
 #include "ui/main_window.hpp"
 #include "ui/session/mapping_json.hpp"
 #include "ui/session/session.hpp"
@@ -137,7 +137,7 @@ private slots:
         QCOMPARE(model.data(model.index(1 + last, 5)).toString(), QStringLiteral("ok"));
         // Detection: semicolons, a header, no time- or reference-like name: all gyros.
         const ColumnMapping mapping = dialog.mapping();
-        QCOMPARE(mapping.delimiter, io::Delimiter::Semicolon);
+        QCOMPARE(mapping.delimiter, Delimiter::Semicolon);
         QVERIFY(mapping.hasHeader);
         QCOMPARE(mapping.roles, std::vector<ColumnRole>(6, ColumnRole::Gyro));
         // ... which the reader refuses without a sample rate.
@@ -156,9 +156,9 @@ private slots:
         QVERIFY(dialog);
         mapCountsFile(*dialog);
         QVERIFY2(dialog->problem().isEmpty(), qPrintable(dialog->problem()));
-        const io::CsvReadOptions options = csvReadOptions(dialog->mapping());
-        QVERIFY(std::holds_alternative<io::NoColumn>(options.timeColumn));
-        QCOMPARE(std::get<io::ColumnRef>(options.referenceColumn).index(), 5U);
+        const CsvReadOptions options = csvReadOptions(dialog->mapping());
+        QVERIFY(std::holds_alternative<NoColumn>(options.timeColumn));
+        QCOMPARE(std::get<ColumnRef>(options.referenceColumn).index(), 5U);
         QCOMPARE(options.gyroColumns.size(), 3U);
         for (std::size_t g = 0; g < 3; ++g) {
             QCOMPARE(options.gyroColumns[g].index(), g + 2);
@@ -282,7 +282,7 @@ private slots:
         Session session;
         session.origin.filePath = QStringLiteral("/data/a.csv");
         ColumnMapping csv;
-        csv.delimiter = io::Delimiter::Tab;
+        csv.delimiter = Delimiter::Tab;
         csv.hasHeader = false;
         csv.commentPrefix = "%";
         csv.roles = {ColumnRole::Time, ColumnRole::Gyro, ColumnRole::Ignore, ColumnRole::Gyro,
@@ -298,7 +298,7 @@ private slots:
         ColumnMapping mat;
         mat.format = ColumnMapping::Format::Mat;
         mat.matVariable = "logsout.gyro";
-        mat.orientation = io::MatOrientation::SamplesInColumns;
+        mat.orientation = MatOrientation::SamplesInColumns;
         mat.fsHz = 200.0;
         QCOMPARE(columnMappingFromJson(columnMappingToJson(mat), QStringLiteral("x")), mat);
     }
@@ -330,10 +330,10 @@ private slots:
         recording.timeS = Eigen::VectorXd::LinSpaced(50, 0.0, 0.49);
         const QString shortFile = dir.filePath(QStringLiteral("a.mat"));
         const QString longFile = dir.filePath(QStringLiteral("b.mat"));
-        io::writeMatFile(shortFile.toStdString(), recording);
+        writeMatFile(shortFile.toStdString(), recording);
         recording.ratesDps = Eigen::MatrixXd::Random(3, 80);
         recording.timeS = Eigen::VectorXd::LinSpaced(80, 0.0, 0.79);
-        io::writeMatFile(longFile.toStdString(), recording);
+        writeMatFile(longFile.toStdString(), recording);
         // The same variables, another length: the same layout.
         QCOMPARE(fileLayoutKey(shortFile), fileLayoutKey(longFile));
 
@@ -357,7 +357,7 @@ private slots:
         QVERIFY(dialog.problem().isEmpty());
         const ColumnMapping mapping = dialog.mapping();
         QCOMPARE(mapping.matVariable, std::optional<std::string>("vgyro"));
-        QCOMPARE(mapping.orientation, io::MatOrientation::SamplesInRows);
+        QCOMPARE(mapping.orientation, MatOrientation::SamplesInRows);
         const LoadOutcome loaded = loadRecordingFile(longFile, nullptr, mapping);
         QVERIFY2(loaded.source, qPrintable(loaded.error));
         QVERIFY(loaded.source->recording->ratesDps.isApprox(recording.ratesDps));
@@ -398,7 +398,7 @@ private slots:
         recording.channelNames = {"a", "b", "c", "d"};
         recording.timeS = Eigen::VectorXd::LinSpaced(30, 0.0, 0.29);
         const QString mat = dir.filePath(QStringLiteral("array.mat"));
-        io::writeMatFile(mat.toStdString(), recording);
+        writeMatFile(mat.toStdString(), recording);
         ColumnMappingDialog matDialog(mat, detectedMapping(mat));
         save(matDialog, QStringLiteral("column-mapping-dialog-mat.png"));
     }

@@ -3,8 +3,8 @@
 // another thread while the differencing model runs on a thread of its own. Free of Qt's
 // event loop, so it also runs under ThreadSanitizer.
 
-#include "analysis/fusion_report.hpp"
-#include "fusion_fixture.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "tests/ui/fusion_fixture.hpp"
 #include "ui/fusion/fusion_computation.hpp"
 
 #include <QtTest>

@@ -1,8 +1,8 @@
 #pragma once
 // The turntable swing preset as fusion requests, shared by the fusion tests.
 
-#include "analysis/fusion_report.hpp"
-#include "sim/scenarios.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "core/sim/scenarios.hpp"
 #include "ui/fusion/fusion_request.hpp"
 
 #include <memory>

@@ -1,7 +1,7 @@
 // The fusion worker: both models off the GUI thread, only the newest request's result
 // delivered, failures as text and a clean shutdown mid-run.
 
-#include "fusion_fixture.hpp"
+#include "tests/ui/fusion_fixture.hpp"
 #include "ui/fusion/fusion_worker.hpp"
 
 #include <QElapsedTimer>

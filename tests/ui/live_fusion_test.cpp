@@ -3,11 +3,11 @@
 // re-filtering the history applies it to all), and the frames' decimation to pixel columns
 // keeps every column's extremes.
 
-#include "analysis/fusion_report.hpp"
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
-#include "sim/array_simulator.hpp"
-#include "sim/rate_profile.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/sim/array_simulator.hpp"
+#include "core/sim/rate_profile.hpp"
 #include "ui/fusion/live_frame.hpp"
 #include "ui/fusion/live_fusion.hpp"
 

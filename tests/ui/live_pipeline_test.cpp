@@ -1,8 +1,8 @@
 // The pieces behind every live source: the queue of LiveSource (coalesced blocksReady,
 // bounded size), the StreamDecoder's time axes and counters, and LiveRecorder's files.
 
-#include "io/csv_reader.hpp"
-#include "stream/frame_encoder.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/stream/frame_encoder.hpp"
 #include "ui/live/live_recorder.hpp"
 #include "ui/live/stream_decoder.hpp"
 
@@ -38,14 +38,14 @@ LiveBlock blockOf(Eigen::Index samples, double firstRateDps) {
     return block;
 }
 
-std::vector<std::uint8_t> asciiFrames(const vgyro::stream::FrameFormat& format, int first,
+std::vector<std::uint8_t> asciiFrames(const vgyro::FrameFormat& format, int first,
                                       int count) {
-    const vgyro::stream::FrameEncoder encoder(format);
+    const vgyro::FrameEncoder encoder(format);
     std::vector<std::uint8_t> bytes;
     std::vector<double> rates(static_cast<std::size_t>(format.gyroCount));
     for (int k = first; k < first + count; ++k) {
         std::fill(rates.begin(), rates.end(), 0.5 * k);
-        vgyro::stream::StreamSample sample;
+        vgyro::StreamSample sample;
         sample.ratesDps = rates;
         sample.counter = static_cast<std::uint64_t>(k);
         sample.timeS = 100.0 + 0.25 * k;
@@ -92,7 +92,7 @@ private Q_SLOTS:
 
     void timeAxisFollowsWhatTheStreamOffers() {
         const auto t0 = StreamDecoder::Clock::now();
-        const auto withTime = vgyro::stream::FrameFormat::parse("ascii:gyros=2,counter,time");
+        const auto withTime = vgyro::FrameFormat::parse("ascii:gyros=2,counter,time");
         StreamDecoder device(withTime, 1000.0, t0);
         QCOMPARE(device.timeBase(), TimeBase::DeviceTime);
         device.feed(asciiFrames(withTime, 0, 3), t0 + 1ms);
@@ -101,7 +101,7 @@ private Q_SLOTS:
         QCOMPARE(block.ratesDps(1, 2), 1.0);
 
         // Sample index / fs, with a gap where the counter skips samples 3 and 4.
-        const auto withCounter = vgyro::stream::FrameFormat::parse("ascii:gyros=2,counter");
+        const auto withCounter = vgyro::FrameFormat::parse("ascii:gyros=2,counter");
         StreamDecoder indexed(withCounter, 200.0, t0);
         QCOMPARE(indexed.timeBase(), TimeBase::SampleIndex);
         std::vector<std::uint8_t> bytes = asciiFrames(withCounter, 0, 3);
@@ -115,7 +115,7 @@ private Q_SLOTS:
 
         // Arrival: the 2 samples completed by a read at 10 ms after one at 4 ms are spread
         // over (4, 10] ms: 7 and 10 ms.
-        const auto plain = vgyro::stream::FrameFormat::parse("ascii:gyros=2");
+        const auto plain = vgyro::FrameFormat::parse("ascii:gyros=2");
         StreamDecoder arrival(plain, 0.0, t0);
         QCOMPARE(arrival.timeBase(), TimeBase::Arrival);
         const std::vector<std::uint8_t> two = asciiFrames(plain, 0, 2);
@@ -133,10 +133,10 @@ private Q_SLOTS:
 
     void countersGrowByWhatEachCallSaw() {
         const auto format =
-            vgyro::stream::FrameFormat::parse("binary:gyros=2,type=int16,counter=8,checksum=xor");
+            vgyro::FrameFormat::parse("binary:gyros=2,type=int16,counter=8,checksum=xor");
         StreamDecoder decoder(format, 100.0, StreamDecoder::Clock::now());
         std::vector<std::uint8_t> bytes;
-        const vgyro::stream::FrameEncoder encoder(format);
+        const vgyro::FrameEncoder encoder(format);
         const std::vector<double> rates = {1.0, 2.0};
         for (std::uint64_t k = 0; k < 4; ++k) {
             encoder.append({rates, k, 0.0, 0.0}, bytes);
@@ -173,8 +173,8 @@ private Q_SLOTS:
         first.flush();
         QCOMPARE(first.samplesWritten(), 5U);
         QCOMPARE(QFileInfo(first.rawPath()).size(), 3);
-        const vgyro::io::CsvReadResult read =
-            vgyro::io::readCsvFile(first.csvPath().toStdString(), {});
+        const vgyro::CsvReadResult read =
+            vgyro::readCsvFile(first.csvPath().toStdString(), {});
         QCOMPARE(read.recording.sampleCount(), 5);
         QCOMPARE(read.recording.fsHz, 10.0);
         QCOMPARE(read.recording.ratesDps(1, 4), 0.125);

@@ -1,7 +1,7 @@
 // LiveSourcePanel: the fields produce the settings they show, bad fields are named, and
 // Connect hands over a started source whose state and counters the panel then shows.
 
-#include "io/csv_writer.hpp"
+#include "core/io/csv_writer.hpp"
 #include "ui/live/live_source_panel.hpp"
 
 #include <QApplication>
@@ -89,7 +89,7 @@ private Q_SLOTS:
         expected.parity = QSerialPort::EvenParity;
         expected.stopBits = QSerialPort::TwoStop;
         expected.flowControl = QSerialPort::HardwareControl;
-        expected.frameFormat = vgyro::stream::FrameFormat::parse(
+        expected.frameFormat = vgyro::FrameFormat::parse(
             "binary:gyros=6,type=int16,order=le,sync=AA55,counter=16,checksum=crc16,scale=0.01");
         expected.nominalFsHz = 1000.0;
         expected.autoReconnect = true;
@@ -115,7 +115,7 @@ private Q_SLOTS:
         QCOMPARE(panel.mode(), LiveSourcePanel::Mode::Replay);
         ReplaySettings expected;
         expected.filePath = QStringLiteral("/data/run7.bin");
-        expected.frameFormat = vgyro::stream::FrameFormat::parse("ascii:gyros=3,sep=tab");
+        expected.frameFormat = vgyro::FrameFormat::parse("ascii:gyros=3,sep=tab");
         expected.nominalFsHz = 250.0;
         expected.speed = 8.0;
         QVERIFY(panel.replaySettings() == expected);
@@ -143,14 +143,14 @@ private Q_SLOTS:
         try {
             (void)panel.serialSettings();
             QFAIL("a bad spec was accepted");
-        } catch (const vgyro::stream::FrameFormatError& error) {
+        } catch (const vgyro::FrameFormatError& error) {
             QVERIFY(
                 QString::fromStdString(error.what()).startsWith(QStringLiteral("frame format:")));
         }
         // The check line under the spec says what is wrong while typing.
         try {
-            (void)vgyro::stream::FrameFormat::parse("binary:gyros=0");
-        } catch (const vgyro::stream::FrameFormatError& error) {
+            (void)vgyro::FrameFormat::parse("binary:gyros=0");
+        } catch (const vgyro::FrameFormatError& error) {
             QCOMPARE(field<QLabel>(panel, "formatCheck")->text(),
                      QString::fromStdString(error.what()));
         }
@@ -162,7 +162,7 @@ private Q_SLOTS:
 
     void everyPresetParses() {
         for (const LiveSourcePanel::FormatPreset& preset : LiveSourcePanel::formatPresets()) {
-            const auto format = vgyro::stream::FrameFormat::parse(preset.spec.toStdString());
+            const auto format = vgyro::FrameFormat::parse(preset.spec.toStdString());
             QVERIFY(preset.label.contains(QString::number(format.gyroCount)));
         }
     }
@@ -188,7 +188,7 @@ private Q_SLOTS:
         recording.fsHz = 100.0;
         recording.timeS = vgyro::Recording::uniformTimeS(100, 100.0);
         recording.ratesDps = Eigen::MatrixXd::Constant(2, 100, 1.5);
-        vgyro::io::writeRecordingCsv(path.toStdString(), recording, {});
+        vgyro::writeRecordingCsv(path.toStdString(), recording, {});
 
         LiveSourcePanel panel;
         panel.setReplaySettings(ReplaySettings{path, ReplaySettings::FileKind::Auto, {}, 0.0, 0.0});

@@ -1,9 +1,9 @@
 // Live mode of the main window: a pseudo-terminal plays an array board, the serial source
 // reads its slave side, and the samples show up in the live plots and the statistics.
 
-#include "pty_pair.hpp"
-#include "stream/frame_encoder.hpp"
-#include "stream/frame_format.hpp"
+#include "tests/ui/pty_pair.hpp"
+#include "core/stream/frame_encoder.hpp"
+#include "core/stream/frame_format.hpp"
 #include "ui/fusion/live_fusion.hpp"
 #include "ui/live/serial_live_source.hpp"
 #include "ui/main_window.hpp"
@@ -31,8 +31,8 @@ private slots:
         constexpr int kSamples = 2000;
         constexpr int kGyros = 4;
         constexpr double kFsHz = 200.0;
-        const stream::FrameFormat format =
-            stream::FrameFormat::parse("ascii:gyros=4,sep=comma,counter,time,reference,scale=1");
+        const FrameFormat format =
+            FrameFormat::parse("ascii:gyros=4,sep=comma,counter,time,reference,scale=1");
         test::PtyPair pty;
         SerialSettings settings;
         settings.portName = QString::fromStdString(pty.slavePath());
@@ -47,7 +47,7 @@ private slots:
 
         // The board: a 1 Hz swing of 30 deg/s, each gyro off by its own constant bias.
         const auto play = [&](int first, int count) {
-            const stream::FrameEncoder encoder(format);
+            const FrameEncoder encoder(format);
             std::vector<std::uint8_t> bytes;
             for (int k = first; k < first + count; ++k) {
                 const double t = k / kFsHz;

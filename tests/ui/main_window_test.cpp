@@ -1,10 +1,10 @@
 // The main window driven offscreen as a user would: open a sample file, move the q_omega
 // slider, open a bad file, export, save and reopen a session.
 
-#include "analysis/fusion_report.hpp"
-#include "io/csv_reader.hpp"
-#include "io/noise_header.hpp"
-#include "model/units.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/noise_header.hpp"
+#include "core/model/units.hpp"
 #include "ui/main_window.hpp"
 #include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/filter_panel.hpp"
@@ -68,9 +68,9 @@ private slots:
         waitForPicture(window);
 
         // The core's own report for the same file, parameters from its header.
-        const io::CsvReadResult csv = io::readCsvFile(kSwingFile.toStdString(), {});
+        const CsvReadResult csv = readCsvFile(kSwingFile.toStdString(), {});
         const auto noise =
-            io::noiseFromHeader(io::readHeaderParameters(kSwingFile.toStdString()), 6).value();
+            noiseFromHeader(readHeaderParameters(kSwingFile.toStdString()), 6).value();
         std::vector<GyroNoise> gyros;
         for (std::size_t i = 0; i < 6; ++i) {
             gyros.push_back({units::arwToDpsPerSqrtHz(noise.arwDegPerSqrtHour[i]),
@@ -82,7 +82,7 @@ private slots:
                                          ReferenceSignal::recordingColumn(),
                                          {window.filterPanel()->qOmega()},
                                          {}});
-        const io::Table expected = fusionTable(core, "", {});
+        const Table expected = fusionTable(core, "", {});
         const TableModel& model = *window.statisticsModel();
         QCOMPARE(model.rowCount(), static_cast<int>(expected.rows().size()));
         QCOMPARE(model.columnCount(), static_cast<int>(expected.columns().size()));

@@ -3,14 +3,14 @@
 // rates, errors), the Bode plot of both models, and the Allan deviation of a static
 // recording with its noise fit.
 
-#include "analysis/allan.hpp"
-#include "analysis/frequency_response.hpp"
-#include "analysis/fusion_report.hpp"
-#include "analysis/noise_fit.hpp"
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
-#include "model/units.hpp"
-#include "sim/scenarios.hpp"
+#include "core/analysis/allan.hpp"
+#include "core/analysis/frequency_response.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "core/analysis/noise_fit.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/model/units.hpp"
+#include "core/sim/scenarios.hpp"
 #include "ui/export/plot_export.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"

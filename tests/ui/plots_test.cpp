@@ -1,8 +1,8 @@
 // The plot widgets of ui/plots: the series adapter, the time plots and their linked axes, the
 // cursor readouts, per-pixel decimation, the Bode and Allan plots; headless (offscreen).
 
-#include "analysis/frequency_response.hpp"
-#include "model/gyro_array.hpp"
+#include "core/analysis/frequency_response.hpp"
+#include "core/model/gyro_array.hpp"
 #include "ui/export/plot_export.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"

@@ -1,9 +1,9 @@
 // ReplayLiveSource: a recording (CSV, .mat) or a raw byte capture replayed through the live
 // pipeline delivers exactly its samples, in order, paced by their time stamps.
 
-#include "io/csv_writer.hpp"
-#include "io/mat_file.hpp"
-#include "stream/frame_encoder.hpp"
+#include "core/io/csv_writer.hpp"
+#include "core/io/mat_file.hpp"
+#include "core/stream/frame_encoder.hpp"
 #include "ui/live/replay_live_source.hpp"
 
 #include <QFile>
@@ -89,7 +89,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("run.csv"));
         const vgyro::Recording recording = makeRecording(3, 50000, 1000.0);
-        vgyro::io::writeRecordingCsv(path.toStdString(), recording, {});
+        vgyro::writeRecordingCsv(path.toStdString(), recording, {});
         ReplaySettings settings;
         settings.filePath = path;
         settings.speed = 0.0;
@@ -119,7 +119,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("run.mat"));
         const vgyro::Recording recording = makeRecording(2, 3000, 200.0);
-        vgyro::io::writeMatFile(path.toStdString(), recording);
+        vgyro::writeMatFile(path.toStdString(), recording);
         ReplaySettings settings;
         settings.filePath = path;
         settings.speed = 0.0;
@@ -132,9 +132,9 @@ private Q_SLOTS:
     void rawCaptureGoesThroughTheFrameParser() {
         // Frames of 3 gyros and a reference with a sample counter; the bytes between the
         // frames hold garbage and one frame has a broken checksum.
-        const auto format = vgyro::stream::FrameFormat::parse(
+        const auto format = vgyro::FrameFormat::parse(
             "binary:gyros=3,type=float32,order=be,sync=A55A,counter=8,reference,checksum=sum8");
-        const vgyro::stream::FrameEncoder encoder(format);
+        const vgyro::FrameEncoder encoder(format);
         constexpr double kFsHz = 500.0;
         const vgyro::Recording expected = makeRecording(3, 1000, kFsHz);
         std::vector<std::uint8_t> bytes = {0x01, 0x02, 0xA5}; // garbage before the first frame
@@ -145,7 +145,7 @@ private Q_SLOTS:
                 rates[static_cast<std::size_t>(i)] =
                     static_cast<double>(static_cast<float>(expected.ratesDps(i, k)));
             }
-            vgyro::stream::StreamSample sample;
+            vgyro::StreamSample sample;
             sample.ratesDps = rates;
             sample.counter = static_cast<std::uint64_t>(k);
             sample.referenceDps =
@@ -189,7 +189,7 @@ private Q_SLOTS:
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("second.csv"));
         const vgyro::Recording recording = makeRecording(2, 1000, 1000.0);
-        vgyro::io::writeRecordingCsv(path.toStdString(), recording, {});
+        vgyro::writeRecordingCsv(path.toStdString(), recording, {});
         ReplaySettings settings;
         settings.filePath = path;
         settings.speed = 4.0;
@@ -234,7 +234,7 @@ private Q_SLOTS:
         // A raw capture without time field or sample rate has nothing to pace by.
         ReplaySettings raw;
         raw.filePath = QStringLiteral("capture.bin");
-        raw.frameFormat = vgyro::stream::FrameFormat::parse("binary:gyros=2,type=int16");
+        raw.frameFormat = vgyro::FrameFormat::parse("binary:gyros=2,type=int16");
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, ReplayLiveSource{raw});
         raw.nominalFsHz = 100.0;
         raw.speed = -1.0;
@@ -244,7 +244,7 @@ private Q_SLOTS:
     void stopDuringAReplayEndsIt() {
         QTemporaryDir dir;
         const QString path = dir.filePath(QStringLiteral("long.csv"));
-        vgyro::io::writeRecordingCsv(path.toStdString(), makeRecording(2, 20000, 100.0), {});
+        vgyro::writeRecordingCsv(path.toStdString(), makeRecording(2, 20000, 100.0), {});
         ReplaySettings settings;
         settings.filePath = path;
         ReplayLiveSource source(settings); // 200 s at 1x

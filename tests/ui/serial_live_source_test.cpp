@@ -2,8 +2,8 @@
 // unplug is reported in words, the recording holds exactly what arrived, reconnecting finds
 // the port again, and open errors say what is wrong.
 
-#include "io/csv_reader.hpp"
-#include "stream/frame_encoder.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/stream/frame_encoder.hpp"
 #include "tests/ui/pty_pair.hpp"
 #include "ui/live/serial_live_source.hpp"
 
@@ -36,16 +36,16 @@ double expectedRateDps(std::uint64_t k, int i) {
     return static_cast<double>(count) * kScaleDps;
 }
 
-std::vector<std::uint8_t> encodeFrames(const vgyro::stream::FrameFormat& format,
+std::vector<std::uint8_t> encodeFrames(const vgyro::FrameFormat& format,
                                        std::uint64_t first, std::uint64_t count) {
-    const vgyro::stream::FrameEncoder encoder(format);
+    const vgyro::FrameEncoder encoder(format);
     std::vector<std::uint8_t> bytes;
     std::array<double, kGyros> rates{};
     for (std::uint64_t k = first; k < first + count; ++k) {
         for (int i = 0; i < kGyros; ++i) {
             rates[static_cast<std::size_t>(i)] = expectedRateDps(k, i);
         }
-        vgyro::stream::StreamSample sample;
+        vgyro::StreamSample sample;
         sample.ratesDps = rates;
         sample.counter = k;
         sample.timeS = static_cast<double>(k) / kFsHz;
@@ -94,7 +94,7 @@ SerialSettings settingsFor(const std::string& portPath, const std::string& spec)
     SerialSettings settings;
     settings.portName = QString::fromStdString(portPath);
     settings.baudRateBd = 115200;
-    settings.frameFormat = vgyro::stream::FrameFormat::parse(spec);
+    settings.frameFormat = vgyro::FrameFormat::parse(spec);
     settings.nominalFsHz = kFsHz;
     return settings;
 }
@@ -202,7 +202,7 @@ private Q_SLOTS:
         QVERIFY(csv.contains(QByteArray("# frame format: ") +
                              QByteArray::fromStdString(settings.frameFormat.spec())));
         QVERIFY(csv.contains("time_s,gyro1_dps,gyro2_dps,gyro3_dps,gyro4_dps\n"));
-        const vgyro::io::CsvReadResult read = vgyro::io::readCsvFile(files[1].toStdString(), {});
+        const vgyro::CsvReadResult read = vgyro::readCsvFile(files[1].toStdString(), {});
         QCOMPARE(read.recording.sampleCount(), static_cast<Eigen::Index>(kSamples));
         QCOMPARE(read.recording.gyroCount(), kGyros);
         QCOMPARE(read.report.fsHz, kFsHz);

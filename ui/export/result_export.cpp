@@ -1,8 +1,8 @@
 #include "ui/export/result_export.hpp"
 
-#include "io/atomic_file.hpp"
-#include "io/csv_writer.hpp"
-#include "io/noise_header.hpp"
+#include "core/io/atomic_file.hpp"
+#include "core/io/csv_writer.hpp"
+#include "core/io/noise_header.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -40,7 +40,7 @@ std::string describe(const ReferenceSignal& reference) {
 }
 
 void writeAtomically(const std::string& path, const auto& write) {
-    io::AtomicFileWriter file(path);
+    AtomicFileWriter file(path);
     write(file.stream());
     file.commit();
 }
@@ -55,7 +55,7 @@ std::vector<std::string> resultProvenance(const FusionResult& result, const std:
                                           std::to_string(recording.sampleCount()) + " samples at " +
                                           number(recording.fsHz) + " Hz)",
                                       "provenance: " + recording.provenance};
-    for (const std::string& line : io::noiseHeaderLines(*request.array)) {
+    for (const std::string& line : noiseHeaderLines(*request.array)) {
         lines.push_back(line);
     }
     const FilterOptions& options = request.options;
@@ -76,15 +76,15 @@ std::vector<std::string> resultProvenance(const FusionResult& result, const std:
     return lines;
 }
 
-io::Table statisticsTable(const FusionResult& result, const std::string& source) {
+Table statisticsTable(const FusionResult& result, const std::string& source) {
     return fusionTable(result.report, "Fusion statistics", resultProvenance(result, source));
 }
 
-void writeTableCsv(const std::string& path, const io::Table& table) {
+void writeTableCsv(const std::string& path, const Table& table) {
     writeAtomically(path, [&](std::ostream& out) { table.writeCsv(out); });
 }
 
-void writeTableMarkdown(const std::string& path, const io::Table& table) {
+void writeTableMarkdown(const std::string& path, const Table& table) {
     writeAtomically(path, [&](std::ostream& out) { table.writeMarkdown(out); });
 }
 
@@ -112,13 +112,13 @@ void writeFusedCsv(const std::string& path, const FusionResult& result, const st
         data.push_back(segment(*result.differencingErrorDps));
         headers.push_back("differencing_error_dps");
     }
-    std::vector<io::CsvColumn> columns;
+    std::vector<CsvColumn> columns;
     for (std::size_t i = 0; i < data.size(); ++i) {
         columns.emplace_back(headers[i], data[i]);
     }
     std::vector<std::string> comments = resultProvenance(result, source);
     comments.insert(comments.begin(), "vgyro fused rates [deg/s]");
-    io::writeColumnsCsv(path, comments, columns);
+    writeColumnsCsv(path, comments, columns);
 }
 
 } // namespace vgyro::ui

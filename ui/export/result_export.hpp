@@ -3,7 +3,7 @@
 // each with the parameters and the data's provenance in its header. Every file goes through
 // a temporary file and a rename, so a failed export leaves no half-written file.
 
-#include "io/table.hpp"
+#include "core/io/table.hpp"
 #include "ui/fusion/fusion_request.hpp"
 
 #include <string>
@@ -16,11 +16,11 @@ namespace vgyro::ui {
 std::vector<std::string> resultProvenance(const FusionResult& result, const std::string& source);
 
 // The statistics table of the result (rows like the paper's Tables 2-5).
-io::Table statisticsTable(const FusionResult& result, const std::string& source);
+Table statisticsTable(const FusionResult& result, const std::string& source);
 
 // Throws std::runtime_error naming the file when it cannot be written.
-void writeTableCsv(const std::string& path, const io::Table& table);
-void writeTableMarkdown(const std::string& path, const io::Table& table);
+void writeTableCsv(const std::string& path, const Table& table);
+void writeTableMarkdown(const std::string& path, const Table& table);
 // time_s, reference_dps (when there is one), direct_dps, differencing_dps, then the errors
 // of both against the reference; only the samples of `span` when given.
 void writeFusedCsv(const std::string& path, const FusionResult& result, const std::string& source,

@@ -1,7 +1,7 @@
 #include "ui/fusion/fusion_computation.hpp"
 
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
 #include "ui/fusion/background_priority.hpp"
 
 #include <QElapsedTimer>

@@ -3,12 +3,12 @@
 // once published: the GUI holds them through shared pointers to const data and never sees
 // a buffer the worker is still writing.
 
-#include "analysis/frequency_response.hpp"
-#include "analysis/fusion_report.hpp"
-#include "analysis/statistics.hpp"
-#include "filters/filter_options.hpp"
-#include "model/gyro_array.hpp"
-#include "model/recording.hpp"
+#include "core/analysis/frequency_response.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "core/analysis/statistics.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/model/gyro_array.hpp"
+#include "core/model/recording.hpp"
 #include "ui/plots/series_summary.hpp"
 
 #include <QMetaType>

@@ -8,8 +8,8 @@
 // change takes effect from the next block; configure() (a new array model) and
 // refilterHistory() re-run both filters over the buffered history.
 
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
 #include "ui/fusion/fusion_request.hpp"
 #include "ui/fusion/live_frame.hpp"
 #include "ui/live/live_source.hpp"

@@ -1,8 +1,8 @@
 #include "ui/live/live_recorder.hpp"
 
-#include "io/recording_columns.hpp"
-#include "io/text_format.hpp"
-#include "model/recording.hpp"
+#include "core/io/recording_columns.hpp"
+#include "core/io/text_format.hpp"
+#include "core/model/recording.hpp"
 
 #include <QDateTime>
 #include <QDir>
@@ -27,17 +27,17 @@ std::string csvHeaderText(const RecordingHeader& header) {
             "\n";
     text += "# units: time_s [s], *_dps [deg/s]\n";
     if (header.nominalFsHz > 0.0) {
-        text += "# fs_hz=" + io::shortestNumberText(header.nominalFsHz) + "\n";
+        text += "# fs_hz=" + shortestNumberText(header.nominalFsHz) + "\n";
     }
-    // The column names io::writeRecordingCsv gives the same recording.
+    // The column names writeRecordingCsv gives the same recording.
     Recording layout;
     layout.ratesDps.resize(header.gyroCount, 0);
     if (header.hasReference) {
         layout.referenceDps = Eigen::VectorXd();
     }
-    const std::vector<std::string> names = io::recordingColumnNames(layout);
+    const std::vector<std::string> names = recordingColumnNames(layout);
     for (std::size_t c = 0; c < names.size(); ++c) {
-        text += (c == 0 ? "" : ",") + io::csvField(names[c]);
+        text += (c == 0 ? "" : ",") + csvField(names[c]);
     }
     return text + "\n";
 }
@@ -110,13 +110,13 @@ void LiveRecorder::appendSamples(const LiveBlock& block) {
                                     std::to_string(gyroCount_));
     }
     const std::size_t columns = static_cast<std::size_t>(gyroCount_) + (hasReference_ ? 2U : 1U);
-    const std::size_t rowBytesMax = columns * (io::kMaxShortestNumberChars + 1);
+    const std::size_t rowBytesMax = columns * (kMaxShortestNumberChars + 1);
     for (Eigen::Index k = 0; k < block.sampleCount(); ++k) {
         const std::size_t used = csvBuffer_.size();
         csvBuffer_.resize(used + rowBytesMax);
         char* p = csvBuffer_.data() + used;
         const auto put = [&p](double value) {
-            p = std::to_chars(p, p + io::kMaxShortestNumberChars, value).ptr;
+            p = std::to_chars(p, p + kMaxShortestNumberChars, value).ptr;
             *p++ = ',';
         };
         put(block.timeS[k]);

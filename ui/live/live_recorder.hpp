@@ -1,7 +1,7 @@
 #pragma once
 // Recording a live stream to disk while it runs: the raw bytes as read (<stem>.bin, which
 // replays through the same frame format) and the decoded samples as CSV (<stem>.csv, which
-// io::readCsvFile reads back). Data is held in memory and appended in whole lines at
+// readCsvFile reads back). Data is held in memory and appended in whole lines at
 // every flush(); the owner flushes at least once a second, so a crash or an unplugged
 // device loses at most that second and the files never end in a partial line.
 

@@ -326,9 +326,9 @@ SerialSettings LiveSourcePanel::serialSettings() const {
     settings.stopBits = currentData<QSerialPort::StopBits>(stopBits_);
     settings.flowControl = currentData<QSerialPort::FlowControl>(flowControl_);
     try {
-        settings.frameFormat = stream::FrameFormat::parse(formatSpec_->text().toStdString());
-    } catch (const stream::FrameFormatError& error) {
-        throw stream::FrameFormatError(std::string("frame format: ") + error.what());
+        settings.frameFormat = FrameFormat::parse(formatSpec_->text().toStdString());
+    } catch (const FrameFormatError& error) {
+        throw FrameFormatError(std::string("frame format: ") + error.what());
     }
     settings.nominalFsHz = nominalFs_->value();
     settings.autoReconnect = reconnect_->isChecked();
@@ -348,11 +348,11 @@ ReplaySettings LiveSourcePanel::replaySettings() const {
         throw std::invalid_argument("replay: choose a file to replay");
     }
     try {
-        settings.frameFormat = stream::FrameFormat::parse(formatSpec_->text().toStdString());
-    } catch (const stream::FrameFormatError& error) {
+        settings.frameFormat = FrameFormat::parse(formatSpec_->text().toStdString());
+    } catch (const FrameFormatError& error) {
         // Only raw captures need the format; a recording replays whatever the field says.
         if (!looksLikeRecordingFile(settings.filePath)) {
-            throw stream::FrameFormatError(std::string("frame format: ") + error.what());
+            throw FrameFormatError(std::string("frame format: ") + error.what());
         }
     }
     settings.nominalFsHz = nominalFs_->value();
@@ -446,15 +446,15 @@ void LiveSourcePanel::refreshPorts() {
 
 void LiveSourcePanel::checkFormatField() {
     try {
-        const stream::FrameFormat format =
-            stream::FrameFormat::parse(formatSpec_->text().toStdString());
+        const FrameFormat format =
+            FrameFormat::parse(formatSpec_->text().toStdString());
         QString text = QStringLiteral("%1 gyros").arg(format.gyroCount);
-        if (format.encoding == stream::FrameEncoding::Binary) {
+        if (format.encoding == FrameEncoding::Binary) {
             text += QStringLiteral(", %1 bytes per frame").arg(format.binaryFrameBytes());
         }
         formatCheck_->setText(text);
         formatCheck_->setStyleSheet(QString());
-    } catch (const stream::FrameFormatError& error) {
+    } catch (const FrameFormatError& error) {
         formatCheck_->setText(QString::fromStdString(error.what()));
         formatCheck_->setStyleSheet(QStringLiteral("color: #c62828"));
     }

@@ -5,7 +5,7 @@
 // Samples are released by their time stamps, paced by a timer in the source's thread, at
 // real time times a speed factor, or as fast as the consumer takes them.
 
-#include "stream/frame_format.hpp"
+#include "core/stream/frame_format.hpp"
 #include "ui/live/live_source.hpp"
 #include "ui/live/worker_thread.hpp"
 
@@ -22,7 +22,7 @@ struct ReplaySettings {
     };
     QString filePath;
     FileKind kind = FileKind::Auto;
-    stream::FrameFormat frameFormat; // raw captures only
+    FrameFormat frameFormat; // raw captures only
     // Raw captures whose frames carry no time field are paced at this rate [Hz].
     double nominalFsHz = 0.0;
     // Playback speed relative to the recorded time: 1 = real time, 10 = ten times faster;
@@ -45,7 +45,7 @@ public:
     static constexpr Eigen::Index kMaxBlockSamples = 8192;
 
     // Throws std::invalid_argument for an empty path or a negative or non-finite speed, and
-    // for a raw capture: stream::FrameFormatError for an invalid format, std::invalid_argument
+    // for a raw capture: FrameFormatError for an invalid format, std::invalid_argument
     // when the frames carry no time and nominalFsHz is not positive (nothing to pace by).
     explicit ReplayLiveSource(ReplaySettings settings, QObject* parent = nullptr);
     ~ReplayLiveSource() override;

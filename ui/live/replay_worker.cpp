@@ -1,7 +1,7 @@
 #include "ui/live/replay_worker.hpp"
 
-#include "io/csv_reader.hpp"
-#include "io/mat_file.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/mat_file.hpp"
 #include "ui/live/stream_decoder.hpp"
 
 #include <QFile>
@@ -21,7 +21,7 @@ constexpr qint64 kRawChunkBytes = 64 * 1024;
 // A raw byte capture, decoded chunk by chunk.
 class RawCaptureFeed : public ReplayFeed {
 public:
-    RawCaptureFeed(const QString& path, const stream::FrameFormat& format, double nominalFsHz)
+    RawCaptureFeed(const QString& path, const FrameFormat& format, double nominalFsHz)
         : file_(path)
         , decoder_(format, nominalFsHz, StreamDecoder::Clock::now())
         , chunk_(static_cast<std::size_t>(kRawChunkBytes)) {
@@ -67,8 +67,8 @@ public:
     explicit RecordingFeed(const QString& path) {
         const std::string file = path.toStdString();
         Recording recording = QFileInfo(path).suffix().toLower() == QLatin1String("mat")
-                                  ? io::readMatFile(file, {}).recording
-                                  : io::readCsvFile(file, {}).recording;
+                                  ? readMatFile(file, {}).recording
+                                  : readCsvFile(file, {}).recording;
         block_.emplace();
         block_->sampleIndex.resize(static_cast<std::size_t>(recording.sampleCount()));
         for (std::size_t k = 0; k < block_->sampleIndex.size(); ++k) {

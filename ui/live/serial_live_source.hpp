@@ -25,7 +25,7 @@ public:
     // While the device is gone, look for it again this often.
     static constexpr std::chrono::milliseconds kReconnectInterval{500};
 
-    // Throws stream::FrameFormatError for an invalid frame format and std::invalid_argument
+    // Throws FrameFormatError for an invalid frame format and std::invalid_argument
     // for an empty port name or a bad nominal sample rate, so the panel can say so at once.
     explicit SerialLiveSource(SerialSettings settings, QObject* parent = nullptr);
     ~SerialLiveSource() override;

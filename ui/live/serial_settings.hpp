@@ -2,7 +2,7 @@
 // What a serial live source needs to know: the port and its framing, the frame format of
 // the stream, and what to do on an unplug; plus the port list and plain-word error texts.
 
-#include "stream/frame_format.hpp"
+#include "core/stream/frame_format.hpp"
 
 #include <QList>
 #include <QSerialPort>
@@ -17,7 +17,7 @@ struct SerialSettings {
     QSerialPort::Parity parity = QSerialPort::NoParity;
     QSerialPort::StopBits stopBits = QSerialPort::OneStop;
     QSerialPort::FlowControl flowControl = QSerialPort::NoFlowControl;
-    stream::FrameFormat frameFormat;
+    FrameFormat frameFormat;
     // Samples per second the board sends; > 0 makes sample index / fs the time axis when
     // the frames carry no time field; 0 = unknown (arrival time is used).
     double nominalFsHz = 0.0;

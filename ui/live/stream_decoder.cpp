@@ -1,6 +1,6 @@
 #include "ui/live/stream_decoder.hpp"
 
-#include "io/text_format.hpp"
+#include "core/io/text_format.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,11 +9,11 @@
 namespace vgyro::ui {
 namespace {
 
-TimeBase chooseTimeBase(const stream::FrameFormat& format, double nominalFsHz) {
+TimeBase chooseTimeBase(const FrameFormat& format, double nominalFsHz) {
     if (!std::isfinite(nominalFsHz) || nominalFsHz < 0.0) {
         throw std::invalid_argument("the nominal sample rate must be 0 (unknown) or a positive "
                                     "number of Hz, not " +
-                                    io::shortestNumberText(nominalFsHz));
+                                    shortestNumberText(nominalFsHz));
     }
     if (format.hasTime) {
         return TimeBase::DeviceTime;
@@ -23,7 +23,7 @@ TimeBase chooseTimeBase(const stream::FrameFormat& format, double nominalFsHz) {
 
 } // namespace
 
-StreamDecoder::StreamDecoder(const stream::FrameFormat& format, double nominalFsHz,
+StreamDecoder::StreamDecoder(const FrameFormat& format, double nominalFsHz,
                              Clock::time_point start)
     : parser_(format)
     , nominalFsHz_(nominalFsHz)
@@ -36,7 +36,7 @@ std::string StreamDecoder::timeBaseDescription() const {
     case TimeBase::DeviceTime:
         return "device time stamps [s]";
     case TimeBase::SampleIndex:
-        return "sample index / " + io::shortestNumberText(nominalFsHz_) + " Hz";
+        return "sample index / " + shortestNumberText(nominalFsHz_) + " Hz";
     case TimeBase::Arrival:
         return "arrival time [s since connecting], spread evenly over each read";
     }
@@ -100,7 +100,7 @@ LiveBlock StreamDecoder::takeBlock() {
 }
 
 LiveCounters StreamDecoder::takeCountIncrements() {
-    const stream::FrameParserStats& now = parser_.stats();
+    const FrameParserStats& now = parser_.stats();
     LiveCounters increment;
     increment.bytes = now.bytesIn - countedStats_.bytesIn;
     increment.frames = now.framesOk - countedStats_.framesOk;

@@ -1,11 +1,11 @@
 #pragma once
 // The byte-to-block stage shared by the serial port and the raw-capture replay: a
-// stream::FrameParser plus the time axis of the samples. Bytes go in as they arrive; the
+// FrameParser plus the time axis of the samples. Bytes go in as they arrive; the
 // samples they complete wait here until the owner takes them as one LiveBlock.
 
-#include "stream/frame_format.hpp"
-#include "stream/frame_parser.hpp"
-#include "stream/sample_block.hpp"
+#include "core/stream/frame_format.hpp"
+#include "core/stream/frame_parser.hpp"
+#include "core/stream/sample_block.hpp"
 #include "ui/live/live_source.hpp"
 
 #include <chrono>
@@ -28,15 +28,15 @@ public:
     using Clock = std::chrono::steady_clock;
 
     // DeviceTime when the format has a time field, else SampleIndex when nominalFsHz > 0,
-    // else Arrival (counted from start). Throws stream::FrameFormatError for an invalid
+    // else Arrival (counted from start). Throws FrameFormatError for an invalid
     // format and std::invalid_argument for a negative or non-finite nominalFsHz.
-    StreamDecoder(const stream::FrameFormat& format, double nominalFsHz, Clock::time_point start);
+    StreamDecoder(const FrameFormat& format, double nominalFsHz, Clock::time_point start);
 
     TimeBase timeBase() const { return timeBase_; }
     // One line for file headers, e.g. "sample index / 1000 Hz".
     std::string timeBaseDescription() const;
-    const stream::FrameFormat& format() const { return parser_.format(); }
-    const stream::FrameParser& parser() const { return parser_; }
+    const FrameFormat& format() const { return parser_.format(); }
+    const FrameParser& parser() const { return parser_; }
 
     // Parses bytes read at `arrival` (later than the previous call's).
     void feed(std::span<const std::uint8_t> bytes, Clock::time_point arrival);
@@ -52,16 +52,16 @@ public:
 private:
     void stampNewSamples(Eigen::Index firstNew, Clock::time_point arrival);
 
-    stream::FrameParser parser_;
+    FrameParser parser_;
     double nominalFsHz_;
     TimeBase timeBase_;
     Clock::time_point start_;
     double previousArrivalS_ = 0.0; // of the previous feed, seconds since start_
     double lastTimeS_ = 0.0;        // of the newest sample, for the Arrival base
     Clock::time_point newestArrival_;
-    stream::SampleBlock pending_;
+    SampleBlock pending_;
     std::vector<double> pendingTimeS_;
-    stream::FrameParserStats countedStats_; // the stats at the last takeCountIncrements()
+    FrameParserStats countedStats_; // the stats at the last takeCountIncrements()
 };
 
 } // namespace vgyro::ui

@@ -1,6 +1,6 @@
 #include "ui/panels/array_model_panel.hpp"
 
-#include "model/units.hpp"
+#include "core/model/units.hpp"
 #include "ui/panels/log_spin_box.hpp"
 
 #include <QCheckBox>

@@ -2,8 +2,8 @@
 // The array model the filters use: per-gyro ARW and RRW (one value for all gyros or a table),
 // the ARW correlation, and the filters' initial state. N and fs come from the data.
 
-#include "filters/filter_options.hpp"
-#include "model/gyro_array.hpp"
+#include "core/filters/filter_options.hpp"
+#include "core/model/gyro_array.hpp"
 
 #include <Eigen/Core>
 #include <QWidget>

@@ -1,6 +1,6 @@
 #include "ui/panels/source_panel.hpp"
 
-#include "sim/scenarios.hpp"
+#include "core/sim/scenarios.hpp"
 
 #include <QComboBox>
 #include <QFormLayout>

@@ -1,6 +1,6 @@
 #include "ui/plots/allan_plot.hpp"
 
-#include "model/units.hpp"
+#include "core/model/units.hpp"
 #include "ui/plots/band_edge_dragger.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/series_data.hpp"

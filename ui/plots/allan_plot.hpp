@@ -5,8 +5,8 @@
 // user drags to refit. The data arrive in deg/s (core AllanCurve, NoiseFit) and are shown in
 // deg/h, as the axis says. A click near a curve makes its channel the active one.
 
-#include "analysis/allan.hpp"
-#include "analysis/noise_fit.hpp"
+#include "core/analysis/allan.hpp"
+#include "core/analysis/noise_fit.hpp"
 #include "ui/plots/interactive_plot.hpp"
 
 #include <QColor>

@@ -10,10 +10,10 @@ namespace vgyro::ui {
 
 namespace {
 
-const std::array<std::pair<io::MatOrientation, const char*>, 3> kOrientations = {
-    {{io::MatOrientation::Auto, "auto"},
-     {io::MatOrientation::SamplesInRows, "rows"},
-     {io::MatOrientation::SamplesInColumns, "columns"}}};
+const std::array<std::pair<MatOrientation, const char*>, 3> kOrientations = {
+    {{MatOrientation::Auto, "auto"},
+     {MatOrientation::SamplesInRows, "rows"},
+     {MatOrientation::SamplesInColumns, "columns"}}};
 
 QJsonArray numbers(const std::vector<double>& values) {
     QJsonArray array;
@@ -25,7 +25,7 @@ QJsonArray numbers(const std::vector<double>& values) {
 
 void readCsvFields(const JsonFields& json, ColumnMapping& mapping) {
     const auto delimiter =
-        io::delimiterFromName(json.text(QStringLiteral("delimiter")).toStdString());
+        delimiterFromName(json.text(QStringLiteral("delimiter")).toStdString());
     if (!delimiter) {
         json.fail(QStringLiteral("delimiter"),
                   QStringLiteral("\"comma\", \"semicolon\", \"tab\" or \"whitespace\""));
@@ -67,7 +67,7 @@ QJsonObject columnMappingToJsonObject(const ColumnMapping& mapping) {
     if (mapping.format == ColumnMapping::Format::Csv) {
         json[QStringLiteral("format")] = QStringLiteral("csv");
         json[QStringLiteral("delimiter")] =
-            QString::fromLatin1(io::delimiterName(mapping.delimiter));
+            QString::fromLatin1(delimiterName(mapping.delimiter));
         json[QStringLiteral("header")] = mapping.hasHeader;
         json[QStringLiteral("comment")] = QString::fromStdString(mapping.commentPrefix);
         QJsonArray roles;

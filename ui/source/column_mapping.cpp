@@ -12,31 +12,31 @@ constexpr std::array kRoles = {ColumnRole::Ignore, ColumnRole::Time, ColumnRole:
                                ColumnRole::Gyro};
 
 // The one column with the role, 1-based, or NoColumn.
-io::ColumnChoice singleColumn(const std::vector<ColumnRole>& roles, ColumnRole role,
+ColumnChoice singleColumn(const std::vector<ColumnRole>& roles, ColumnRole role,
                               const char* what) {
-    io::ColumnChoice choice = io::NoColumn{};
+    ColumnChoice choice = NoColumn{};
     for (std::size_t c = 0; c < roles.size(); ++c) {
         if (roles[c] != role) {
             continue;
         }
-        if (std::holds_alternative<io::ColumnRef>(choice)) {
+        if (std::holds_alternative<ColumnRef>(choice)) {
             throw std::invalid_argument(std::string("only one column can be the ") + what +
                                         " (columns " +
-                                        std::to_string(std::get<io::ColumnRef>(choice).index()) +
+                                        std::to_string(std::get<ColumnRef>(choice).index()) +
                                         " and " + std::to_string(c + 1) + ")");
         }
-        choice = io::ColumnRef::byIndex(c + 1);
+        choice = ColumnRef::byIndex(c + 1);
     }
     return choice;
 }
 
 } // namespace
 
-io::CsvReadOptions csvReadOptions(const ColumnMapping& mapping) {
+CsvReadOptions csvReadOptions(const ColumnMapping& mapping) {
     if (mapping.format != ColumnMapping::Format::Csv) {
         throw std::invalid_argument("the column mapping is for a .mat file, not for text");
     }
-    io::CsvReadOptions options;
+    CsvReadOptions options;
     options.delimiter = mapping.delimiter;
     options.hasHeader = mapping.hasHeader;
     options.commentPrefix = mapping.commentPrefix;
@@ -44,7 +44,7 @@ io::CsvReadOptions csvReadOptions(const ColumnMapping& mapping) {
     options.referenceColumn = singleColumn(mapping.roles, ColumnRole::Reference, "reference");
     for (std::size_t c = 0; c < mapping.roles.size(); ++c) {
         if (mapping.roles[c] == ColumnRole::Gyro) {
-            options.gyroColumns.push_back(io::ColumnRef::byIndex(c + 1));
+            options.gyroColumns.push_back(ColumnRef::byIndex(c + 1));
         }
     }
     if (options.gyroColumns.empty()) {
@@ -54,16 +54,16 @@ io::CsvReadOptions csvReadOptions(const ColumnMapping& mapping) {
     options.fsHz = mapping.fsHz;
     options.scale = mapping.scale;
     options.offset = mapping.offset;
-    options.badLines = mapping.skipBadLines ? io::CsvReadOptions::BadLinePolicy::Skip
-                                            : io::CsvReadOptions::BadLinePolicy::Fail;
+    options.badLines = mapping.skipBadLines ? CsvReadOptions::BadLinePolicy::Skip
+                                            : CsvReadOptions::BadLinePolicy::Fail;
     return options;
 }
 
-io::MatReadOptions matReadOptions(const ColumnMapping& mapping) {
+MatReadOptions matReadOptions(const ColumnMapping& mapping) {
     if (mapping.format != ColumnMapping::Format::Mat) {
         throw std::invalid_argument("the column mapping is for a text file, not for .mat");
     }
-    io::MatReadOptions options;
+    MatReadOptions options;
     options.variable = mapping.matVariable;
     options.orientation = mapping.orientation;
     options.fsHz = mapping.fsHz;
@@ -72,7 +72,7 @@ io::MatReadOptions matReadOptions(const ColumnMapping& mapping) {
     return options;
 }
 
-std::vector<ColumnRole> detectedRoles(const io::CsvLayout& layout) {
+std::vector<ColumnRole> detectedRoles(const CsvLayout& layout) {
     std::vector<ColumnRole> roles(layout.columnCount, ColumnRole::Gyro);
     const auto claimFirst = [&](bool (*matches)(std::string_view), ColumnRole role) {
         for (std::size_t c = 0; c < layout.columnNames.size() && c < roles.size(); ++c) {
@@ -82,12 +82,12 @@ std::vector<ColumnRole> detectedRoles(const io::CsvLayout& layout) {
             }
         }
     };
-    claimFirst(io::looksLikeTimeColumn, ColumnRole::Time);
-    claimFirst(io::looksLikeReferenceColumn, ColumnRole::Reference);
+    claimFirst(looksLikeTimeColumn, ColumnRole::Time);
+    claimFirst(looksLikeReferenceColumn, ColumnRole::Reference);
     return roles;
 }
 
-ColumnMapping detectedCsvMapping(const io::CsvLayout& layout, const std::string& commentPrefix) {
+ColumnMapping detectedCsvMapping(const CsvLayout& layout, const std::string& commentPrefix) {
     ColumnMapping mapping;
     mapping.delimiter = layout.delimiter;
     mapping.hasHeader = layout.hasHeader;

@@ -4,8 +4,8 @@
 // the sample rate and the calibration for both. It maps onto the core readers' options,
 // so the GUI parses nothing itself.
 
-#include "io/csv_reader.hpp"
-#include "io/mat_file.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/mat_file.hpp"
 
 #include <optional>
 #include <string>
@@ -20,7 +20,7 @@ struct ColumnMapping {
     Format format = Format::Csv;
 
     // Format::Csv
-    io::Delimiter delimiter = io::Delimiter::Comma;
+    Delimiter delimiter = Delimiter::Comma;
     bool hasHeader = true;
     std::string commentPrefix = "#";
     std::vector<ColumnRole> roles; // one per column, in file order
@@ -28,7 +28,7 @@ struct ColumnMapping {
 
     // Format::Mat
     std::optional<std::string> matVariable; // nullopt: the reader's detection
-    io::MatOrientation orientation = io::MatOrientation::Auto;
+    MatOrientation orientation = MatOrientation::Auto;
 
     // Both. nullopt: from the time stamps, or the file's "fs_hz" comment or variable.
     std::optional<double> fsHz;
@@ -41,15 +41,15 @@ struct ColumnMapping {
 
 // The roles as the CSV reader's column choices (1-based positions; gyros in file order).
 // Throws std::invalid_argument for a Mat mapping or more than one time or reference column.
-io::CsvReadOptions csvReadOptions(const ColumnMapping& mapping);
+CsvReadOptions csvReadOptions(const ColumnMapping& mapping);
 // Throws std::invalid_argument for a Csv mapping.
-io::MatReadOptions matReadOptions(const ColumnMapping& mapping);
+MatReadOptions matReadOptions(const ColumnMapping& mapping);
 
 // The roles the reader's detection gives a layout's columns: the first time-like name is
 // time, the first reference-like name the reference, the rest gyros.
-std::vector<ColumnRole> detectedRoles(const io::CsvLayout& layout);
+std::vector<ColumnRole> detectedRoles(const CsvLayout& layout);
 // A Csv mapping of a layout with its detected roles.
-ColumnMapping detectedCsvMapping(const io::CsvLayout& layout, const std::string& commentPrefix);
+ColumnMapping detectedCsvMapping(const CsvLayout& layout, const std::string& commentPrefix);
 
 // "Time [s]", "Reference [deg/s]", "Gyro [deg/s]", "Ignore": what the dialog shows.
 const char* columnRoleLabel(ColumnRole role);

@@ -1,6 +1,6 @@
 #include "ui/source/column_mapping_dialog.hpp"
 
-#include "io/csv_scan.hpp"
+#include "core/io/csv_scan.hpp"
 #include "ui/source/file_layout.hpp"
 
 #include <QCheckBox>
@@ -31,20 +31,20 @@ namespace {
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr std::array kRoleChoices = {ColumnRole::Time, ColumnRole::Reference, ColumnRole::Gyro,
                                      ColumnRole::Ignore};
-constexpr std::array kDelimiters = {io::Delimiter::Comma, io::Delimiter::Semicolon,
-                                    io::Delimiter::Tab, io::Delimiter::Whitespace};
-constexpr std::array kOrientations = {io::MatOrientation::Auto, io::MatOrientation::SamplesInRows,
-                                      io::MatOrientation::SamplesInColumns};
+constexpr std::array kDelimiters = {Delimiter::Comma, Delimiter::Semicolon,
+                                    Delimiter::Tab, Delimiter::Whitespace};
+constexpr std::array kOrientations = {MatOrientation::Auto, MatOrientation::SamplesInRows,
+                                      MatOrientation::SamplesInColumns};
 
-QString delimiterLabel(io::Delimiter delimiter) {
+QString delimiterLabel(Delimiter delimiter) {
     switch (delimiter) {
-    case io::Delimiter::Comma:
+    case Delimiter::Comma:
         return QStringLiteral("comma  ,");
-    case io::Delimiter::Semicolon:
+    case Delimiter::Semicolon:
         return QStringLiteral("semicolon  ;");
-    case io::Delimiter::Tab:
+    case Delimiter::Tab:
         return QStringLiteral("tab");
-    case io::Delimiter::Whitespace:
+    case Delimiter::Whitespace:
         break;
     }
     return QStringLiteral("spaces and tabs");
@@ -100,7 +100,7 @@ ColumnMappingDialog::ColumnMappingDialog(const QString& path, const ColumnMappin
         head_ = readFileHead(path).text;
         layout->addWidget(createTextSection(initial), 1);
     } else {
-        variables_ = io::listMatVariables(path.toStdString());
+        variables_ = listMatVariables(path.toStdString());
         layout->addWidget(createMatSection(initial), 1);
     }
     layout->addWidget(createRateSection(initial));
@@ -127,7 +127,7 @@ ColumnMappingDialog::ColumnMappingDialog(const QString& path, const ColumnMappin
 QWidget* ColumnMappingDialog::createTextSection(const ColumnMapping& initial) {
     delimiter_ = new QComboBox;
     delimiter_->setObjectName(QStringLiteral("delimiter"));
-    for (const io::Delimiter d : kDelimiters) {
+    for (const Delimiter d : kDelimiters) {
         delimiter_->addItem(delimiterLabel(d), static_cast<int>(d));
     }
     delimiter_->setCurrentIndex(delimiter_->findData(static_cast<int>(initial.delimiter)));
@@ -187,7 +187,7 @@ QWidget* ColumnMappingDialog::createMatSection(const ColumnMapping& initial) {
         new QTableWidgetItem(QStringLiteral("the only numeric matrix or time/values struct")));
     int selected = 0;
     for (std::size_t i = 0; i < variables_.size(); ++i) {
-        const io::MatVariableInfo& v = variables_[i];
+        const MatVariableInfo& v = variables_[i];
         const int row = static_cast<int>(i) + 1;
         variableTable_->setItem(row, 0, new QTableWidgetItem(QString::fromStdString(v.name)));
         variableTable_->setItem(row, 1, new QTableWidgetItem(QString::fromStdString(v.className)));
@@ -258,7 +258,7 @@ ColumnMapping ColumnMappingDialog::mapping() const {
     ColumnMapping mapping;
     mapping.format = format_;
     if (format_ == ColumnMapping::Format::Csv) {
-        mapping.delimiter = static_cast<io::Delimiter>(delimiter_->currentData().toInt());
+        mapping.delimiter = static_cast<Delimiter>(delimiter_->currentData().toInt());
         mapping.hasHeader = header_->isChecked();
         mapping.commentPrefix = comment_->text().trimmed().toStdString();
         mapping.skipBadLines = skipBadLines_->isChecked();
@@ -298,16 +298,16 @@ void ColumnMappingDialog::rebuildPreview() {
     // A UTF-8 byte order mark is no part of the first column's name (the reader skips it).
     const std::size_t textBegin =
         std::string_view(head_).starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
-    io::scan::LineCursor lines(head_, textBegin, 1);
-    io::scan::TextLine line;
+    scan::LineCursor lines(head_, textBegin, 1);
+    scan::TextLine line;
     previewText_.clear();
     previewLines_.clear();
     while (static_cast<int>(rows.size()) < kPreviewRows && lines.next(line)) {
         previewText_ = head_.substr(0, line.endOffset);
-        if (io::scan::classify(line.text, current.commentPrefix) != io::scan::LineKind::Content) {
+        if (scan::classify(line.text, current.commentPrefix) != scan::LineKind::Content) {
             continue;
         }
-        std::vector<std::string> fields = io::scan::splitFields(line.text, delimiter);
+        std::vector<std::string> fields = scan::splitFields(line.text, delimiter);
         if (current.hasHeader && names.empty() && rows.empty()) {
             names = std::move(fields);
             continue;
@@ -345,7 +345,7 @@ void ColumnMappingDialog::rebuildPreview() {
     // The same columns keep their roles; another column count starts from detection.
     std::vector<ColumnRole> roles = current.roles;
     if (roles.size() != columns) {
-        const io::CsvLayout layout{delimiter, current.hasHeader, names, columns, 0};
+        const CsvLayout layout{delimiter, current.hasHeader, names, columns, 0};
         roles = detectedRoles(layout);
     }
     setRoleBoxes(roles);
@@ -401,7 +401,7 @@ void ColumnMappingDialog::check() {
         status_->setStyleSheet({});
         status_->setText(summary);
         buttons_->button(QDialogButtonBox::Ok)->setEnabled(true);
-    } catch (const io::CsvError& error) {
+    } catch (const CsvError& error) {
         showProblem(QString::fromUtf8(error.what()));
         showField(error.line(), error.column());
     } catch (const std::exception& error) {
@@ -421,9 +421,9 @@ void ColumnMappingDialog::showField(std::size_t line, std::size_t column) {
 }
 
 QString ColumnMappingDialog::checkText() {
-    const io::CsvReadResult result =
-        io::parseCsv(previewText_, path_.toStdString(), csvReadOptions(mapping()));
-    const io::CsvReport& report = result.report;
+    const CsvReadResult result =
+        parseCsv(previewText_, path_.toStdString(), csvReadOptions(mapping()));
+    const CsvReport& report = result.report;
     QString summary = QStringLiteral("The first %1 data rows read: %2 gyros")
                           .arg(report.dataLines)
                           .arg(result.recording.gyroCount());
@@ -446,18 +446,18 @@ QString ColumnMappingDialog::checkMat() {
     if (!current.matVariable) {
         return QStringLiteral("The reader picks the variable.");
     }
-    for (const io::MatVariableInfo& v : variables_) {
+    for (const MatVariableInfo& v : variables_) {
         if (v.name != *current.matVariable) {
             continue;
         }
         if (!v.isRealNumeric && v.className != "struct") {
-            throw io::MatError(path_.toStdString(), v.name,
+            throw MatError(path_.toStdString(), v.name,
                                v.className +
                                    " is not a real numeric matrix or a time/values struct");
         }
         if (v.isRealNumeric &&
             (v.dimensions.size() != 2 || v.dimensions[0] < 2 || v.dimensions[1] < 2)) {
-            throw io::MatError(path_.toStdString(), v.name,
+            throw MatError(path_.toStdString(), v.name,
                                "size " + sizeText(v.dimensions).toStdString() +
                                    ": expected a 2-D matrix with at least 2 rows and 2 columns");
         }

@@ -5,7 +5,7 @@
 // and the calibration. The choice is checked live by the core reader on the preview
 // lines, and OK stays disabled while it fails. Only the head of the file is read.
 
-#include "io/mat_file.hpp"
+#include "core/io/mat_file.hpp"
 #include "ui/source/column_mapping.hpp"
 
 #include <QDialog>
@@ -32,7 +32,7 @@ public:
     static constexpr int kPreviewRows = 20;
 
     // Reads the head of the file (text) or its variable list (.mat). Throws
-    // std::runtime_error, io::CsvError or io::MatError when the file cannot be read.
+    // std::runtime_error, CsvError or MatError when the file cannot be read.
     ColumnMappingDialog(const QString& path, const ColumnMapping& initial,
                         QWidget* parent = nullptr);
 
@@ -69,7 +69,7 @@ private:
     std::string head_;                      // the file's first lines (text files)
     std::string previewText_;               // head_ up to the last preview row: what check() parses
     std::vector<std::size_t> previewLines_; // the file line of each preview row
-    std::vector<io::MatVariableInfo> variables_;
+    std::vector<MatVariableInfo> variables_;
 
     QComboBox* delimiter_ = nullptr;
     QCheckBox* header_ = nullptr;

@@ -26,13 +26,13 @@ QString groupOf(const QString& layoutKey) {
                QCryptographicHash::hash(layoutKey.toUtf8(), QCryptographicHash::Sha1).toHex());
 }
 
-io::CsvLayout csvLayoutOf(const QString& path) {
-    return io::detectCsvLayout(readFileHead(path).text, path.toStdString(), {});
+CsvLayout csvLayoutOf(const QString& path) {
+    return detectCsvLayout(readFileHead(path).text, path.toStdString(), {});
 }
 
 QString matLayoutKey(const QString& path) {
     QStringList parts{QStringLiteral("mat")};
-    for (const io::MatVariableInfo& variable : io::listMatVariables(path.toStdString())) {
+    for (const MatVariableInfo& variable : listMatVariables(path.toStdString())) {
         const auto& dims = variable.dimensions;
         const std::size_t signalCount =
             dims.empty() ? 0 : *std::min_element(dims.begin(), dims.end());
@@ -87,8 +87,8 @@ QString fileLayoutKey(const QString& path) {
     if (isMatFile(path)) {
         return matLayoutKey(path);
     }
-    const io::CsvLayout layout = csvLayoutOf(path);
-    const QString delimiter = QString::fromLatin1(io::delimiterName(layout.delimiter));
+    const CsvLayout layout = csvLayoutOf(path);
+    const QString delimiter = QString::fromLatin1(delimiterName(layout.delimiter));
     if (!layout.hasHeader) {
         return QStringLiteral("csv;%1;%2 columns, no header")
             .arg(delimiter)
@@ -103,12 +103,12 @@ QString fileLayoutKey(const QString& path) {
 
 ColumnMapping detectedMapping(const QString& path) {
     if (isMatFile(path)) {
-        io::listMatVariables(path.toStdString()); // a readable MAT file, or MatError
+        listMatVariables(path.toStdString()); // a readable MAT file, or MatError
         ColumnMapping mapping;
         mapping.format = ColumnMapping::Format::Mat;
         return mapping;
     }
-    return detectedCsvMapping(csvLayoutOf(path), io::CsvReadOptions{}.commentPrefix);
+    return detectedCsvMapping(csvLayoutOf(path), CsvReadOptions{}.commentPrefix);
 }
 
 std::optional<ColumnMapping> MappingMemory::recall(const QString& layoutKey) {

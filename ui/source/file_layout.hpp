@@ -30,7 +30,7 @@ bool isMatFile(const QString& path);
 // The layout of a file in words, the same for files with the same columns: for text, the
 // detected delimiter and the header's names (or the column count without a header); for
 // .mat, each variable's name, class and signal count (the shorter side of a matrix, not
-// the recording's length). Throws io::CsvError or io::MatError for a file without data.
+// the recording's length). Throws CsvError or MatError for a file without data.
 QString fileLayoutKey(const QString& path);
 
 // The mapping detection gives a file: the reader's delimiter, header and roles for text,

@@ -1,9 +1,9 @@
 #include "ui/source/loaded_source.hpp"
 
-#include "io/csv_reader.hpp"
-#include "io/mat_file.hpp"
-#include "model/units.hpp"
-#include "sim/scenarios.hpp"
+#include "core/io/csv_reader.hpp"
+#include "core/io/mat_file.hpp"
+#include "core/model/units.hpp"
+#include "core/sim/scenarios.hpp"
 #include "ui/source/file_layout.hpp"
 
 #include <QFileInfo>
@@ -12,8 +12,8 @@ namespace vgyro::ui {
 
 namespace {
 
-io::NoiseParameters noiseOf(const GyroArrayModel& array) {
-    io::NoiseParameters noise;
+NoiseParameters noiseOf(const GyroArrayModel& array) {
+    NoiseParameters noise;
     for (const GyroNoise& gyro : array.gyros()) {
         noise.arwDegPerSqrtHour.push_back(units::arwToDegPerSqrtHour(gyro.arwDpsPerSqrtHz));
         noise.rrwDegPerHourPerSqrtHour.push_back(
@@ -27,7 +27,7 @@ io::NoiseParameters noiseOf(const GyroArrayModel& array) {
 
 LoadedSource fromCsv(const QString& path, LoadProgress* progress,
                      const std::optional<ColumnMapping>& mapping) {
-    io::CsvReadOptions options = mapping ? csvReadOptions(*mapping) : io::CsvReadOptions{};
+    CsvReadOptions options = mapping ? csvReadOptions(*mapping) : CsvReadOptions{};
     if (progress) {
         options.progress = [progress](std::size_t done, std::size_t total) {
             progress->fraction =
@@ -35,9 +35,9 @@ LoadedSource fromCsv(const QString& path, LoadProgress* progress,
             return !progress->cancel.load();
         };
     }
-    io::CsvReadResult result = io::readCsvFile(path.toStdString(), options);
+    CsvReadResult result = readCsvFile(path.toStdString(), options);
     LoadedSource source;
-    const io::CsvReport& report = result.report;
+    const CsvReport& report = result.report;
     if (report.skippedLines > 0) {
         source.warnings << QStringLiteral("%1 bad lines skipped").arg(report.skippedLines);
     }
@@ -63,18 +63,18 @@ LoadOutcome loadRecordingFile(const QString& path, LoadProgress* progress,
         LoadedSource source;
         if (isMatFile(path)) {
             source.recording = std::make_shared<const Recording>(
-                io::readMatFile(path.toStdString(),
-                                mapping ? matReadOptions(*mapping) : io::MatReadOptions{})
+                readMatFile(path.toStdString(),
+                                mapping ? matReadOptions(*mapping) : MatReadOptions{})
                     .recording);
         } else {
             source = fromCsv(path, progress, mapping);
-            source.noise = io::noiseFromHeader(io::readHeaderParameters(path.toStdString()),
+            source.noise = noiseFromHeader(readHeaderParameters(path.toStdString()),
                                                source.recording->gyroCount());
         }
         source.origin = {SourceOrigin::Kind::File, path, mapping, {}, 0};
         source.title = QFileInfo(path).fileName();
         return loaded(std::move(source));
-    } catch (const io::CsvCancelled&) {
+    } catch (const CsvCancelled&) {
         return {std::nullopt, QStringLiteral("loading %1 was cancelled").arg(path)};
     } catch (const std::exception& error) {
         return {std::nullopt, QString::fromStdString(error.what())};

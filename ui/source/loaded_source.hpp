@@ -3,8 +3,8 @@
 // Loading runs off the GUI thread; errors come back as text, and a failed load leaves the
 // previous source in place.
 
-#include "io/noise_header.hpp"
-#include "model/recording.hpp"
+#include "core/io/noise_header.hpp"
+#include "core/model/recording.hpp"
 #include "ui/plots/series_summary.hpp"
 #include "ui/source/column_mapping.hpp"
 
@@ -35,7 +35,7 @@ struct LoadedSource {
     std::vector<SeriesSummaryPtr> channelSummaries;
     QString title; // file name or "simulation <preset> (seed N)"
     // The array's noise as the file's header or the simulation states it.
-    std::optional<io::NoiseParameters> noise;
+    std::optional<NoiseParameters> noise;
     QStringList warnings; // skipped lines, time-stamp gaps
 };
 

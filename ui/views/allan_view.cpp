@@ -1,6 +1,6 @@
 #include "ui/views/allan_view.hpp"
 
-#include "analysis/fused_allan.hpp"
+#include "core/analysis/fused_allan.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/plot_style.hpp"
 

@@ -4,8 +4,8 @@
 // edges to refit), a table of ARW, RRW and bias instability per channel, and "Apply to array
 // model" to feed the fitted noise to the filters. Computed in the background.
 
-#include "analysis/allan.hpp"
-#include "analysis/noise_fit.hpp"
+#include "core/analysis/allan.hpp"
+#include "core/analysis/noise_fit.hpp"
 #include "ui/fusion/fusion_request.hpp"
 
 #include <QFutureWatcher>

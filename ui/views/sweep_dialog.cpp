@@ -1,7 +1,7 @@
 #include "ui/views/sweep_dialog.hpp"
 
-#include "filters/differencing_filter.hpp"
-#include "filters/direct_filter.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
 #include "ui/export/result_export.hpp"
 #include "ui/fusion/fusion_computation.hpp"
 #include "ui/views/table_model.hpp"
@@ -34,7 +34,7 @@ SweepDialog::SweepDialog(FusionRequest request, QString sourceTitle, QWidget* pa
     , view_(new QTableView)
     , model_(new TableModel(this))
     , status_(new QLabel)
-    , watcher_(new QFutureWatcher<std::optional<io::Table>>(this)) {
+    , watcher_(new QFutureWatcher<std::optional<Table>>(this)) {
     setWindowTitle(QStringLiteral("q_omega sweep - %1").arg(sourceTitle_));
     qList_->setToolTip(QStringLiteral("q_omega values [deg/h], separated by commas or blanks"));
     view_->setModel(model_);
@@ -69,7 +69,7 @@ SweepDialog::SweepDialog(FusionRequest request, QString sourceTitle, QWidget* pa
     });
     connect(exportCsv, &QPushButton::clicked, this, [this] { exportTable(false); });
     connect(exportMarkdown, &QPushButton::clicked, this, [this] { exportTable(true); });
-    connect(watcher_, &QFutureWatcher<std::optional<io::Table>>::finished, this,
+    connect(watcher_, &QFutureWatcher<std::optional<Table>>::finished, this,
             &SweepDialog::onFinished);
     auto* ticker = new QTimer(this);
     connect(ticker, &QTimer::timeout, this, [this] {
@@ -139,7 +139,7 @@ void SweepDialog::start() {
     const std::string title = sourceTitle_.toStdString();
     const auto progress = progress_;
     watcher_->setFuture(
-        QtConcurrent::run([request, qOmegas, title, progress]() -> std::optional<io::Table> {
+        QtConcurrent::run([request, qOmegas, title, progress]() -> std::optional<Table> {
             const Recording& recording = *request.recording;
             const ReferenceSignal reference = resolveReference(request.reference, recording);
             const auto cancelled = [&progress] { return progress->cancel.load(); };
@@ -168,7 +168,7 @@ void SweepDialog::start() {
 void SweepDialog::onFinished() {
     run_->setEnabled(true);
     cancel_->setEnabled(false);
-    std::optional<io::Table> table;
+    std::optional<Table> table;
     try {
         table = watcher_->result();
     } catch (const std::exception& error) {

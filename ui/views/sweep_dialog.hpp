@@ -60,7 +60,7 @@ private:
     TableModel* model_;
     QLabel* status_;
     std::shared_ptr<Progress> progress_;
-    QFutureWatcher<std::optional<io::Table>>* watcher_;
+    QFutureWatcher<std::optional<Table>>* watcher_;
     int total_ = 0;
 };
 

@@ -5,7 +5,7 @@ namespace vgyro::ui {
 TableModel::TableModel(QObject* parent)
     : QAbstractTableModel(parent) {}
 
-void TableModel::setTable(io::Table table) {
+void TableModel::setTable(Table table) {
     const bool sameShape = table_ && table_->columns().size() == table.columns().size() &&
                            table_->rows().size() == table.rows().size();
     if (sameShape) {

@@ -1,8 +1,8 @@
 #pragma once
-// A read-only Qt model over an io::Table (statistics, sweeps): the same columns, digits and
+// A read-only Qt model over an Table (statistics, sweeps): the same columns, digits and
 // units as the CLI and the CSV exports, numbers right-aligned.
 
-#include "io/table.hpp"
+#include "core/io/table.hpp"
 
 #include <QAbstractTableModel>
 #include <optional>
@@ -14,10 +14,10 @@ class TableModel : public QAbstractTableModel {
 public:
     explicit TableModel(QObject* parent = nullptr);
 
-    void setTable(io::Table table);
+    void setTable(Table table);
     void clear();
     // The table shown, if any (for exports).
-    const std::optional<io::Table>& table() const { return table_; }
+    const std::optional<Table>& table() const { return table_; }
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
@@ -26,7 +26,7 @@ public:
                         int role = Qt::DisplayRole) const override;
 
 private:
-    std::optional<io::Table> table_;
+    std::optional<Table> table_;
 };
 
 } // namespace vgyro::ui
