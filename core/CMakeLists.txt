@@ -15,7 +15,9 @@ vgyro_core_library(io io vgyro::model)
 # GLOBAL: the MAT file tests write their fixtures with matio directly.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
-target_link_libraries(vgyro_io PRIVATE PkgConfig::MATIO)
+# zlib: the MAT structure check inflates compressed variables before matio reads them.
+find_package(ZLIB REQUIRED)
+target_link_libraries(vgyro_io PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
 vgyro_core_library(filters filters vgyro::model)
 vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io)
 vgyro_core_library(stream stream vgyro::model)

@@ -1,6 +1,7 @@
 #include "core/io/mat_file.hpp"
 
 #include "core/io/atomic_file.hpp"
+#include "core/io/mat_structure.hpp"
 #include "core/io/recording_columns.hpp"
 #include "core/io/text_format.hpp"
 
@@ -62,6 +63,7 @@ MatFile openMatFile(const std::string& path) {
     if (!std::filesystem::is_regular_file(path, error)) {
         throw MatError(path, "", "no such file");
     }
+    checkMatStructure(path); // matio trusts the file's sizes; check them first
     routeMatioLog();
     MatFile mat(Mat_Open(path.c_str(), MAT_ACC_RDONLY));
     if (!mat) {
@@ -74,11 +76,15 @@ MatFile openMatFile(const std::string& path) {
     return mat;
 }
 
-// Every top-level variable's header (no data), in file order.
+// Every named top-level variable's header (no data), in file order. Unnamed ones (MATLAB's
+// subsystem data) cannot be asked for by name, so they are left out.
 std::vector<MatVar> readVariableInfos(mat_t* mat) {
     std::vector<MatVar> infos;
     while (matvar_t* info = Mat_VarReadNextInfo(mat)) {
-        infos.emplace_back(info);
+        MatVar owned(info);
+        if (info->name && info->name[0] != '\0') {
+            infos.push_back(std::move(owned));
+        }
     }
     return infos;
 }
@@ -185,7 +191,9 @@ void appendInfo(const matvar_t& var, const std::string& name, std::vector<MatVar
     matvar_t* structVar = const_cast<matvar_t*>(&var); // matio's getters take non-const
     char* const* fields = Mat_VarGetStructFieldnames(structVar);
     for (unsigned f = 0; f < Mat_VarGetNumberOfFields(structVar); ++f) {
-        if (const matvar_t* field = Mat_VarGetStructFieldByName(structVar, fields[f], 0)) {
+        const matvar_t* field =
+            fields && fields[f] ? Mat_VarGetStructFieldByName(structVar, fields[f], 0) : nullptr;
+        if (field) {
             appendInfo(*field, name + "." + fields[f], out);
         }
     }
@@ -322,6 +330,10 @@ std::optional<std::string> charText(const matvar_t& var) {
         return std::nullopt;
     }
     const std::size_t count = elementCount(var);
+    if ((var.data_size != 1 && var.data_size != 2) ||
+        var.nbytes < count * static_cast<std::size_t>(var.data_size)) {
+        return std::nullopt;
+    }
     std::string text(count, '?');
     for (std::size_t i = 0; i < count; ++i) {
         const unsigned code = var.data_size == 2 ? static_cast<const std::uint16_t*>(var.data)[i]
