@@ -32,11 +32,32 @@ std::string lowercase(std::string_view text) {
     return lower;
 }
 
+// The field in quotes, shortened, with control bytes (a NUL...) shown as \xNN.
 std::string quotedForMessage(std::string_view text) {
-    if (text.size() > kMaxQuotedFieldChars) {
-        return "'" + std::string(text.substr(0, kMaxQuotedFieldChars)) + "...'";
+    const bool shortened = text.size() > kMaxQuotedFieldChars;
+    std::string quoted = "'";
+    for (const char c : text.substr(0, kMaxQuotedFieldChars)) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte < 0x20 || byte == 0x7F) {
+            static constexpr char kHex[] = "0123456789ABCDEF";
+            quoted += {'\\', 'x', kHex[byte >> 4U], kHex[byte & 0xFU]};
+        } else {
+            quoted += c;
+        }
     }
-    return "'" + std::string(text) + "'";
+    return quoted + (shortened ? "...'" : "'");
+}
+
+void checkLineLength(const TextLine& line, const std::string& source) {
+    if (line.text.size() > kMaxLineBytes) {
+        throw CsvError(source, line.number, 0, overlongLineMessage());
+    }
+}
+
+void checkEncoding(std::string_view head, const std::string& source) {
+    if (const std::optional<EncodingProblem> problem = encodingProblem(head)) {
+        throw CsvError(source, problem->line, problem->column, problem->message);
+    }
 }
 
 CsvError lineError(const std::string& source, std::size_t lineNumber, std::size_t fieldCount,
@@ -54,7 +75,8 @@ CsvError lineError(const std::string& source, std::size_t lineNumber, std::size_
                 "expected a finite number, found " + quotedForMessage(problem.text)};
     case Kind::OutOfRange:
         return {source, lineNumber, column,
-                "number out of range, found " + quotedForMessage(problem.text)};
+                "number out of range (beyond +-1e100 the statistics overflow), found " +
+                    quotedForMessage(problem.text)};
     case Kind::TooFewFields:
     case Kind::TooManyFields:
     case Kind::None:
@@ -98,6 +120,7 @@ Prelude scanPrelude(std::string_view text, std::size_t offset, const std::string
     scan::LineCursor cursor(text, offset, 1);
     TextLine line;
     while (prelude.sample.size() < kDetectionLines && cursor.next(line)) {
+        checkLineLength(line, source);
         const LineKind kind = scan::classify(line.text, options.commentPrefix);
         if (kind == LineKind::Content) {
             prelude.sample.push_back(line);
@@ -192,6 +215,9 @@ public:
             roles_.fail("at least 2 gyro columns needed, found " +
                         std::to_string(selection.gyros.size()));
         }
+        if (const auto problem = gyroCountProblem(selection.gyros.size())) {
+            roles_.fail(*problem); // before the data are read
+        }
         return selection;
     }
 
@@ -253,6 +279,7 @@ ReadPlan planRead(std::string_view head, const std::string& source, const CsvRea
         throw CsvError(source, 0, 0,
                        "sample rate must be > 0 Hz, got " + shortestNumberText(*options.fsHz));
     }
+    checkEncoding(head, source);
     const std::size_t bodyOffset = head.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
     const Prelude prelude = scanPrelude(head, bodyOffset, source, options);
     ReadPlan plan{detectLayout(prelude, source, options), {}, {}};
@@ -363,6 +390,7 @@ public:
         TextLine line;
         while (cursor.next(line)) {
             progress_.at(blockOffset + line.beginOffset);
+            checkLineLength(line, source_);
             if (scan::classify(line.text, options_.commentPrefix) == LineKind::Content) {
                 parseLine(line);
             }
@@ -497,10 +525,19 @@ std::string readHead(const TextFile& file, const CsvReadOptions& options) {
     for (std::size_t bytes = options.fileBlockBytes;; bytes *= 2) {
         std::string head(bytes, '\0');
         head.resize(file.readAt(0, head.data(), bytes));
+        const std::size_t wholeLines = head.rfind('\n') + 1; // npos + 1 = 0: no whole line yet
+        if (head.size() - wholeLines > kMaxLineBytes) {
+            throw CsvError(
+                file.path(),
+                static_cast<std::size_t>(std::count(
+                    head.begin(), head.begin() + static_cast<std::ptrdiff_t>(wholeLines), '\n')) +
+                    1,
+                0, overlongLineMessage());
+        }
         if (head.size() < bytes) {
             return head;
         }
-        head.resize(head.rfind('\n') + 1); // npos + 1 = 0: no whole line yet
+        head.resize(wholeLines);
         if (scan::countContentLines(head, options.commentPrefix) >= kDetectionLines) {
             return head;
         }
@@ -587,6 +624,12 @@ std::optional<Delimiter> delimiterFromName(std::string_view name) {
 
 CsvLayout detectCsvLayout(std::string_view head, const std::string& sourceName,
                           const CsvReadOptions& options) {
+    if (hasCrLineEnds(head)) {
+        std::string lfHead(head);
+        crToLf(lfHead.data(), lfHead.size());
+        return detectCsvLayout(lfHead, sourceName, options);
+    }
+    checkEncoding(head, sourceName);
     const std::size_t bodyOffset = head.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
     const FileLayout layout =
         detectLayout(scanPrelude(head, bodyOffset, sourceName, options), sourceName, options);
@@ -596,6 +639,11 @@ CsvLayout detectCsvLayout(std::string_view head, const std::string& sourceName,
 
 CsvReadResult parseCsv(std::string_view text, const std::string& sourceName,
                        const CsvReadOptions& options) {
+    if (hasCrLineEnds(text)) {
+        std::string lfText(text);
+        crToLf(lfText.data(), lfText.size());
+        return parseCsv(lfText, sourceName, options);
+    }
     const ReadPlan plan = planRead(text, sourceName, options);
     const std::string_view data = text.substr(plan.layout.dataOffset);
     ProgressReporter progress(options, text.size(), sourceName);
@@ -620,13 +668,15 @@ CsvReadResult readCsvFile(const std::string& path, const CsvReadOptions& options
     // buffer would need its old and its new copy at once.
     std::size_t contentLines = 0;
     std::string_view lines;
-    for (LineBlocks blocks(file, plan.layout.dataOffset, options.fileBlockBytes);
+    for (LineBlocks blocks(file, plan.layout.dataOffset, options.fileBlockBytes,
+                           plan.layout.dataLineNumber);
          blocks.next(lines);) {
         progress.counting();
         contentLines += scan::countContentLines(lines, options.commentPrefix);
     }
     SampleParser parser(plan, static_cast<Eigen::Index>(contentLines), progress, path, options);
-    for (LineBlocks blocks(file, plan.layout.dataOffset, options.fileBlockBytes);
+    for (LineBlocks blocks(file, plan.layout.dataOffset, options.fileBlockBytes,
+                           plan.layout.dataLineNumber);
          blocks.next(lines);) {
         parser.parseBlock(lines, blocks.offset());
     }

@@ -177,9 +177,10 @@ const char* DataLineParser::parseNumber(const char* p, const char* end, std::siz
         problem = {Kind::NotANumber, field, 0, fieldText(p, end)};
         return nullptr;
     }
-    if (ec == std::errc::result_out_of_range || !std::isfinite(value)) {
-        problem = {ec == std::errc{} ? Kind::NotFinite : Kind::OutOfRange, field, 0,
-                   fieldText(p, end)};
+    if (ec == std::errc::result_out_of_range || !std::isfinite(value) ||
+        std::abs(value) > kMaxValueMagnitude) {
+        problem = {ec == std::errc{} && !std::isfinite(value) ? Kind::NotFinite : Kind::OutOfRange,
+                   field, 0, fieldText(p, end)};
         return nullptr;
     }
     row[slots_[field]] = value;

@@ -5,10 +5,20 @@
 
 namespace vgyro {
 
+std::optional<std::string> gyroCountProblem(std::size_t gyroCount) {
+    if (gyroCount < 2) {
+        return "a recording needs at least 2 gyro channels, got " + std::to_string(gyroCount);
+    }
+    if (gyroCount > static_cast<std::size_t>(kMaxGyroChannels)) {
+        return "at most " + std::to_string(kMaxGyroChannels) + " gyro channels, got " +
+               std::to_string(gyroCount);
+    }
+    return std::nullopt;
+}
+
 void Recording::validate() const {
-    if (gyroCount() < 2) {
-        throw std::invalid_argument("a recording needs at least 2 gyro channels, got " +
-                                    std::to_string(gyroCount()));
+    if (const auto problem = gyroCountProblem(static_cast<std::size_t>(ratesDps.rows()))) {
+        throw std::invalid_argument(*problem);
     }
     if (!(fsHz > 0.0) || !std::isfinite(fsHz)) {
         throw std::invalid_argument("sample rate fs must be > 0 Hz");
@@ -31,12 +41,18 @@ void Recording::validate() const {
         (referenceDps && !referenceDps->allFinite())) {
         throw std::invalid_argument("recording contains NaN or infinite values");
     }
+    const auto tooLarge = [](const auto& values) {
+        return values.size() > 0 && values.cwiseAbs().maxCoeff() > kMaxValueMagnitude;
+    };
+    if (tooLarge(ratesDps) || tooLarge(timeS) || (referenceDps && tooLarge(*referenceDps))) {
+        throw std::invalid_argument("recording has a value beyond +-1e100 (its statistics "
+                                    "would overflow)");
+    }
 }
 
 Eigen::VectorXd Recording::uniformTimeS(Eigen::Index sampleCount, double fsHz) {
-    return Eigen::VectorXd::NullaryExpr(sampleCount, [fsHz](Eigen::Index k) {
-               return static_cast<double>(k) / fsHz;
-           });
+    return Eigen::VectorXd::NullaryExpr(
+        sampleCount, [fsHz](Eigen::Index k) { return static_cast<double>(k) / fsHz; });
 }
 
 std::vector<std::string> Recording::defaultChannelNames(int gyroCount) {

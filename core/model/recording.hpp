@@ -10,20 +10,31 @@
 
 namespace vgyro {
 
+// The most gyro channels any recording, stream or command takes: beyond it the filters'
+// N x N solves (the direct filter's bandwidth, the Allan fits) take minutes.
+inline constexpr int kMaxGyroChannels = 256;
+// The largest magnitude of a rate, reference or time stamp: the statistics square and sum
+// the values over up to 10^10 samples, which must not overflow a double (1e308).
+inline constexpr double kMaxValueMagnitude = 1e100;
+
+// nullopt, or why a recording cannot have gyroCount channels (under 2 or over
+// kMaxGyroChannels): the one place the limit is checked.
+std::optional<std::string> gyroCountProblem(std::size_t gyroCount);
+
 struct Recording {
     double fsHz = 0.0;
-    Eigen::VectorXd timeS;                      // K time stamps [s]
-    Eigen::MatrixXd ratesDps;                   // N x K gyro rates [deg/s]
+    Eigen::VectorXd timeS;                       // K time stamps [s]
+    Eigen::MatrixXd ratesDps;                    // N x K gyro rates [deg/s]
     std::optional<Eigen::VectorXd> referenceDps; // K reference rates [deg/s]
-    std::vector<std::string> channelNames;      // N names, e.g. "gyro1"
-    std::string provenance;                     // how the data came to be (file, command)
+    std::vector<std::string> channelNames;       // N names, e.g. "gyro1"
+    std::string provenance;                      // how the data came to be (file, command)
 
     int gyroCount() const { return static_cast<int>(ratesDps.rows()); }
     Eigen::Index sampleCount() const { return ratesDps.cols(); }
     double durationS() const { return static_cast<double>(sampleCount()) / fsHz; }
 
-    // Throws std::invalid_argument when sizes disagree, N < 2, fs <= 0 or a value is
-    // not finite.
+    // Throws std::invalid_argument when sizes disagree, gyroCountProblem(N), fs <= 0 or a
+    // value is not finite or over kMaxValueMagnitude.
     void validate() const;
     // Evenly spaced time stamps t_k = k / fs.
     static Eigen::VectorXd uniformTimeS(Eigen::Index sampleCount, double fsHz);

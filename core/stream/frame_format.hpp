@@ -11,6 +11,8 @@
 // the checksum covers the bytes after the sync and before the checksum, and a CRC-16 is
 // stored in the frame's byte order.
 
+#include "core/model/recording.hpp"
+
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -37,7 +39,7 @@ public:
     using std::invalid_argument::invalid_argument;
 };
 
-inline constexpr int kMaxStreamGyros = 256;
+inline constexpr int kMaxStreamGyros = kMaxGyroChannels;
 inline constexpr int kMaxSyncBytes = 4;
 
 struct FrameFormat {

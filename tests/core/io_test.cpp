@@ -100,8 +100,8 @@ double stressValue(std::mt19937_64& random, std::size_t k) {
         return 40.0 + normal(random);
     case 1:
         return normal(random) * 1e-300;
-    case 2:
-        return normal(random) * 1e300;
+    case 2: // recordings stop at kMaxValueMagnitude = 1e100
+        return normal(random) * 1e99;
     case 3:
         return -std::exp(20.0 * normal(random));
     case 4:
@@ -520,7 +520,9 @@ TEST(CsvReader, BadFieldsCarryLineAndColumn) {
     expectCsvError(parse("0.1,nan,2,3"), 4, 2, "f.csv:4:2: expected a finite number, found 'nan'");
     expectCsvError(parse("0.1,1,-inf,3"), 4, 3,
                    "f.csv:4:3: expected a finite number, found '-inf'");
-    expectCsvError(parse("0.1,1,2,1e999"), 4, 4, "f.csv:4:4: number out of range, found '1e999'");
+    expectCsvError(parse("0.1,1,2,1e999"), 4, 4,
+                   "f.csv:4:4: number out of range (beyond +-1e100 the statistics "
+                   "overflow), found '1e999'");
     expectCsvError(parse("0.1,1,2,+-3"), 4, 4, "f.csv:4:4: expected a number, found '+-3'");
 }
 
@@ -956,8 +958,7 @@ TEST(NoiseHeader, OneValueForAllAndClearErrors) {
               std::string::npos);
     EXPECT_NE(message({{kArwHeaderKey, "6.2,x"}, {kRrwHeaderKey, "1"}}, 2).find("'x'"),
               std::string::npos);
-    EXPECT_NE(message({{kArwHeaderKey, "1,2,3"}, {kRrwHeaderKey, "1"}}, 2)
-                  .find("expected 1 or 2"),
+    EXPECT_NE(message({{kArwHeaderKey, "1,2,3"}, {kRrwHeaderKey, "1"}}, 2).find("expected 1 or 2"),
               std::string::npos);
     header[kCorrelationHeaderKey] = "0.1,0.2";
     EXPECT_NE(message(header, 3).find("expected 3"), std::string::npos);
