@@ -1,9 +1,9 @@
 // allan: noise identification from a static recording (MODEL.md, "Noise identification").
+#include "app/cli/cli_inputs.hpp"
+#include "app/cli/commands.hpp"
 #include "core/analysis/allan.hpp"
 #include "core/analysis/fused_allan.hpp"
 #include "core/analysis/noise_fit.hpp"
-#include "app/cli/cli_inputs.hpp"
-#include "app/cli/commands.hpp"
 #include "core/io/csv_writer.hpp"
 #include "core/io/table.hpp"
 #include "core/model/units.hpp"
@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -132,16 +133,16 @@ std::string regionText(const TauRegion& region) {
 }
 
 Table fitTable(const std::string& title, const std::vector<ChannelAllanCurve>& curves,
-                   const NoiseFitOptions& options) {
+               const NoiseFitOptions& options) {
     Table table(title, {{"channel"},
-                            {"ARW [deg/sqrt(h)]", 4},
-                            {"RRW [deg/h/sqrt(h)]", 4},
-                            {"bias instability [deg/h]", 4},
-                            {"ARW [(deg/s)/sqrt(Hz)]", 4},
-                            {"RRW [(deg/s)/sqrt(s)]", 4},
-                            {"ARW region"},
-                            {"RRW region"},
-                            {"BI at tau [s]", 4}});
+                        {"ARW [deg/sqrt(h)]", 4},
+                        {"RRW [deg/h/sqrt(h)]", 4},
+                        {"bias instability [deg/h]", 4},
+                        {"ARW [(deg/s)/sqrt(Hz)]", 4},
+                        {"RRW [(deg/s)/sqrt(s)]", 4},
+                        {"ARW region"},
+                        {"RRW region"},
+                        {"BI at tau [s]", 4}});
     for (const ChannelAllanCurve& channel : curves) {
         const NoiseFit fit = fitNoise(channel.curve, options);
         table.addRow({channel.label, fit.arw ? fit.arw->arwDegPerSqrtHour : kNone,
@@ -278,6 +279,7 @@ int allanCommand(const std::vector<std::string>& argv, std::ostream& out) {
         throw std::invalid_argument("allan: give exactly one data file (see --help)");
     }
     const std::string path = args.positional().front();
+    const std::optional<std::string> curvesPath = outputPath(args, "curves", {path});
     const AllanOptions options = curveOptions(args);
     std::vector<ChannelAllanCurve> curves;
     std::optional<Recording> array;
@@ -303,7 +305,7 @@ int allanCommand(const std::vector<std::string>& argv, std::ostream& out) {
         fusedNotes = appendFused(curves, array, args);
     }
     Table fits = fitTable("Noise identification (overlapping Allan deviation): " + path, curves,
-                              fitOptions(args));
+                          fitOptions(args));
     fits.addComment(source);
     for (const std::string& note : fusedNotes) {
         fits.addComment(note);
@@ -313,7 +315,7 @@ int allanCommand(const std::vector<std::string>& argv, std::ostream& out) {
         out << '\n';
         writeTable(correlationTable(*array), args, out);
     }
-    if (const auto curvesPath = args.value("curves")) {
+    if (curvesPath) {
         writeCurves(*curvesPath, curves, path, fusedNotes);
         std::cerr << "vgyro-cli: wrote Allan deviation curves to " << *curvesPath << '\n';
     }

@@ -1,11 +1,12 @@
 // bode: frequency response of both models from a rate common to all gyros.
-#include "core/analysis/frequency_response.hpp"
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
+#include "core/analysis/frequency_response.hpp"
 #include "core/io/csv_writer.hpp"
 #include "core/io/table.hpp"
 
 #include <limits>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 
@@ -44,7 +45,10 @@ int bodeCommand(const std::vector<std::string>& argv, std::ostream& out) {
     int gyroCount = 6;
     double fsHz = 200.0;
     HeaderParameters header;
-    if (const auto from = args.value("from")) {
+    const std::optional<std::string> from = args.value("from");
+    const std::optional<std::string> output = outputPath(
+        args, "output", from ? std::vector<std::string>{*from} : std::vector<std::string>{});
+    if (from) {
         const Arguments none({}, {});
         LoadedRecording loaded = loadRecording(*from, none);
         gyroCount = loaded.recording.gyroCount();
@@ -72,11 +76,11 @@ int bodeCommand(const std::vector<std::string>& argv, std::ostream& out) {
     const std::vector<double> frequencies = logSpacedFrequencies(fmin, fmax, perDecade);
 
     Table table("Frequency response, common rate -> fused estimate", {{"model"},
-                                                                          {"q_omega [deg/h]", 3},
-                                                                          {"DC gain theory", 6},
-                                                                          {"DC gain discrete", 6},
-                                                                          {"BW continuous [Hz]", 5},
-                                                                          {"BW discrete [Hz]", 5}});
+                                                                      {"q_omega [deg/h]", 3},
+                                                                      {"DC gain theory", 6},
+                                                                      {"DC gain discrete", 6},
+                                                                      {"BW continuous [Hz]", 5},
+                                                                      {"BW discrete [Hz]", 5}});
     table.addComment("array: " + std::to_string(gyroCount) + " gyros at " + std::to_string(fsHz) +
                      " Hz");
     for (const std::string& line : arrayHeaderLines(array)) {
@@ -117,7 +121,7 @@ int bodeCommand(const std::vector<std::string>& argv, std::ostream& out) {
     } else {
         table.writeAligned(out);
     }
-    if (const auto output = args.value("output")) {
+    if (output) {
         const Eigen::Map<const Eigen::VectorXd> f(frequencies.data(),
                                                   static_cast<Eigen::Index>(frequencies.size()));
         const Eigen::VectorXd fVec = f;

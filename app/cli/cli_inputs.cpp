@@ -1,6 +1,7 @@
 #include "app/cli/cli_inputs.hpp"
 
 #include "core/io/csv_reader.hpp"
+#include "core/io/file_identity.hpp"
 #include "core/io/mat_file.hpp"
 #include "core/io/noise_header.hpp"
 #include "core/io/text_format.hpp"
@@ -59,8 +60,8 @@ ColumnChoice columnChoice(const Arguments& args, const std::string& name) {
     return columnRef(*text, "--" + name);
 }
 
-void readColumnOptions(const Arguments& args, ColumnChoice& time,
-                       std::vector<ColumnRef>& gyros, ColumnChoice& reference) {
+void readColumnOptions(const Arguments& args, ColumnChoice& time, std::vector<ColumnRef>& gyros,
+                       ColumnChoice& reference) {
     time = columnChoice(args, "time-column");
     reference = columnChoice(args, "reference-column");
     if (const auto list = args.value("gyro-columns")) {
@@ -310,6 +311,25 @@ std::vector<OptionSpec> join(std::initializer_list<std::vector<OptionSpec>> grou
         all.insert(all.end(), g.begin(), g.end());
     }
     return all;
+}
+
+void refuseOverwritingInput(const std::string& output, const std::string& what,
+                            const std::vector<std::string>& inputs) {
+    for (const std::string& input : inputs) {
+        if (isSameFile(output, input)) {
+            throw std::invalid_argument(what + " " + output + ": that is the input '" + input +
+                                        "'; refusing to overwrite it (write to another file)");
+        }
+    }
+}
+
+std::optional<std::string> outputPath(const Arguments& args, const std::string& option,
+                                      const std::vector<std::string>& inputs) {
+    const std::optional<std::string> output = args.value(option);
+    if (output) {
+        refuseOverwritingInput(*output, option == "output" ? "-o" : "--" + option, inputs);
+    }
+    return output;
 }
 
 LoadedRecording loadRecording(const std::string& path, const Arguments& args) {

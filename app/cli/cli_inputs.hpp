@@ -2,8 +2,8 @@
 // Turning command-line options into the core's inputs: recordings, array models, filter
 // options, reference signals and spans.
 
-#include "core/analysis/statistics.hpp"
 #include "app/cli/arguments.hpp"
+#include "core/analysis/statistics.hpp"
 #include "core/filters/filter_options.hpp"
 #include "core/io/noise_header.hpp"
 #include "core/model/gyro_array.hpp"
@@ -51,6 +51,15 @@ GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,
 FilterOptions filterOptions(const Arguments& args);
 ReferenceSignal referenceSignal(const Arguments& args, const Recording& recording);
 std::optional<SampleSpan> sampleSpan(const Arguments& args, const Recording& recording);
+
+// Throws std::invalid_argument when output (what: "-o", "--curves"...) names one of the
+// inputs: writing it would replace the data being read. Every command checks its outputs
+// with this before it reads anything.
+void refuseOverwritingInput(const std::string& output, const std::string& what,
+                            const std::vector<std::string>& inputs);
+// The value of an output option, checked with refuseOverwritingInput.
+std::optional<std::string> outputPath(const Arguments& args, const std::string& option,
+                                      const std::vector<std::string>& inputs);
 
 std::vector<OptionSpec> join(std::initializer_list<std::vector<OptionSpec>> groups);
 

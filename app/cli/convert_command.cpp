@@ -48,6 +48,7 @@ int convertCommand(const std::vector<std::string>& argv, std::ostream& out) {
     }
     const std::string& input = args.positional()[0];
     const std::string& output = args.positional()[1];
+    refuseOverwritingInput(output, "output", {input});
     const LoadedRecording loaded = loadRecording(input, args);
     printLoadMessages(input, loaded);
     const Recording& recording = loaded.recording;

@@ -1,12 +1,13 @@
 // fuse and sweep: both models over a recording, tabulated like the paper's Tables 2-5.
-#include "core/analysis/fusion_report.hpp"
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
+#include "core/analysis/fusion_report.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
 #include "core/io/csv_writer.hpp"
 
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -81,6 +82,7 @@ int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool 
         throw std::invalid_argument(name + ": give exactly one data file (see --help)");
     }
     const std::string path = args.positional().front();
+    const std::optional<std::string> output = outputPath(args, "output", {path});
     const LoadedRecording loaded = loadRecording(path, args);
     const Recording& recording = loaded.recording;
     printLoadMessages(path, loaded);
@@ -116,7 +118,7 @@ int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool 
     } else {
         table.writeAligned(out);
     }
-    if (const auto output = args.value("output")) {
+    if (output) {
         writeFusedSeries(*output, recording, array, options, qOmegas, provenance);
         std::cerr << "vgyro-cli: wrote fused rates to " << *output << '\n';
     }

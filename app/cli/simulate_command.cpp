@@ -1,7 +1,7 @@
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
-#include "core/io/csv_writer.hpp"
 #include "app/cli/simulation_inputs.hpp"
+#include "core/io/csv_writer.hpp"
 
 #include <ostream>
 #include <stdexcept>

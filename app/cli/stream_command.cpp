@@ -4,9 +4,9 @@
 
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/simulation_inputs.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/text_format.hpp"
-#include "app/cli/simulation_inputs.hpp"
 #include "core/stream/frame_encoder.hpp"
 #include "core/stream/frame_format.hpp"
 
@@ -18,6 +18,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -106,7 +107,11 @@ public:
             return;
         }
         struct stat status {};
-        if (::stat(path.c_str(), &status) != 0 || S_ISREG(status.st_mode)) {
+        const bool exists = ::stat(path.c_str(), &status) == 0;
+        if (!exists && isUnderDev(path)) { // a capture file under /dev is a missing device
+            throw std::invalid_argument(path + ": no such device (is the board plugged in?)");
+        }
+        if (!exists || S_ISREG(status.st_mode)) {
             file_ = std::make_unique<AtomicFileWriter>(path);
             return;
         }
@@ -167,6 +172,14 @@ public:
     const std::string& path() const { return path_; }
 
 private:
+    static bool isUnderDev(const std::string& path) {
+        std::error_code error;
+        const std::filesystem::path parent =
+            std::filesystem::weakly_canonical(std::filesystem::absolute(path), error).parent_path();
+        const std::string text = parent.string();
+        return text == "/dev" || text.starts_with("/dev/");
+    }
+
     void makeRaw(std::optional<long long> baud) {
         termios settings{};
         if (::tcgetattr(fd_, &settings) != 0) {
@@ -264,7 +277,14 @@ int streamCommand(const std::vector<std::string>& argv, std::ostream& out) {
         if (!(spec.durationS > 0.0)) {
             throw std::invalid_argument("stream: --duration must be > 0 s");
         }
-        totalSamples = std::max<std::int64_t>(1, std::llround(spec.durationS * fsHz));
+        // Beyond 2^62 samples (at 1 kHz, 1.5e8 years) llround would overflow.
+        const double samples = spec.durationS * fsHz;
+        if (!(samples < 0x1p62)) {
+            throw std::invalid_argument("stream: --duration " + shortestNumberText(spec.durationS) +
+                                        " s at " + shortestNumberText(fsHz) +
+                                        " Hz is more than 2^62 samples");
+        }
+        totalSamples = std::max<std::int64_t>(1, std::llround(samples));
     }
     const std::optional<double> speed = parseSpeed(args.value("speed").value_or("1"));
     FrameEncoderOptions encoderOptions;
@@ -334,10 +354,9 @@ int streamCommand(const std::vector<std::string>& argv, std::ostream& out) {
         }
     }
     sink.finish();
-    const std::string what = std::to_string(sent) + " samples (" +
-                             shortestNumberText(static_cast<double>(sent) / fsHz) + " s at " +
-                             shortestNumberText(fsHz) + " Hz), " + std::to_string(bytesSent) +
-                             " bytes";
+    const std::string what =
+        std::to_string(sent) + " samples (" + shortestNumberText(static_cast<double>(sent) / fsHz) +
+        " s at " + shortestNumberText(fsHz) + " Hz), " + std::to_string(bytesSent) + " bytes";
     if (sink.readerGone()) {
         report << "vgyro-cli stream: the reader closed " << sink.path() << " after " << what
                << "\n";

@@ -174,3 +174,4 @@ vgyro_cli_error_test(stream_value_does_not_fit "does not fit 16-bit counts at 0.
 vgyro_cli_error_test(stream_unwritable "no-such-dir/x.txt" stream static --duration 1 -o no-such-dir/x.txt)
 vgyro_cli_error_test(stream_bad_baud "--baud: 12345 is not a standard rate"
                      stream static --duration 1 --baud 12345)
+include(hostile_input.cmake)

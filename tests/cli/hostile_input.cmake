@@ -1,0 +1,53 @@
+# Hostile input and faults from the command line (included by CMakeLists.txt): every case
+# must exit non-zero with a one-line reason, and no input is ever replaced.
+
+# -o onto an input is refused for every command that reads a file, also through a link.
+# sim_copy keeps sim.csv's bytes; after all refusals the two must still be equal.
+add_test(NAME cli.keep_sim_copy COMMAND ${CMAKE_COMMAND} -E copy sim.csv sim_copy.csv
+         WORKING_DIRECTORY "${work}")
+set_tests_properties(cli.keep_sim_copy PROPERTIES FIXTURES_REQUIRED sim_csv FIXTURES_SETUP sim_copy)
+file(CREATE_LINK sim.csv "${work}/sim_link.csv" SYMBOLIC)
+set(refused "that is the input 'sim.csv'; refusing to overwrite it")
+vgyro_cli_error_test(fuse_onto_input "-o sim.csv: ${refused}" fuse sim.csv -o sim.csv)
+vgyro_cli_error_test(sweep_onto_input "-o sim_link.csv: ${refused}" sweep sim.csv -o sim_link.csv)
+vgyro_cli_error_test(allan_onto_input "--curves sim.csv: ${refused}" allan sim.csv --curves sim.csv)
+vgyro_cli_error_test(bode_onto_input "-o ./sim.csv: ${refused}" bode --from sim.csv -o ./sim.csv)
+vgyro_cli_error_test(convert_onto_input "output sim_link.csv: ${refused}" convert sim.csv sim_link.csv)
+set(refusals cli.fuse_onto_input cli.sweep_onto_input cli.allan_onto_input cli.bode_onto_input
+    cli.convert_onto_input)
+foreach(test IN LISTS refusals)
+  set_tests_properties(${test} ${test}.exit_code PROPERTIES FIXTURES_REQUIRED sim_copy
+                       FIXTURES_SETUP refusals_done)
+endforeach()
+add_test(NAME cli.refused_input_unchanged COMMAND ${CMAKE_COMMAND} -E compare_files sim.csv sim_copy.csv
+         WORKING_DIRECTORY "${work}")
+set_tests_properties(cli.refused_input_unchanged PROPERTIES FIXTURES_REQUIRED refusals_done)
+
+# The simulated board: a missing device is not created as a file under /dev, and a duration
+# beyond 2^62 samples does not wrap around to one sample.
+vgyro_cli_error_test(stream_missing_device "/dev/ttyVGYRO_MISSING: no such device"
+                     stream static --duration 1 --speed max -o /dev/ttyVGYRO_MISSING)
+vgyro_cli_error_test(stream_duration_overflow "--duration 1e\\+300 s at 100 Hz is more than 2\\^62 samples"
+                     stream static --duration 1e300 --speed max -o x.bin)
+
+# A stream without line breaks ends at the 1 MiB line limit, quickly.
+vgyro_cli_error_test(fuse_dev_zero "/dev/zero:1: line longer than 1 MiB" fuse /dev/zero --arw 1 --rrw 1)
+set_tests_properties(cli.fuse_dev_zero cli.fuse_dev_zero.exit_code PROPERTIES TIMEOUT 10)
+
+# More gyro columns than the limit stop before the data are read.
+set(header "t")
+set(row "0")
+foreach(i RANGE 1 1000)
+  string(APPEND header ",g${i}")
+  string(APPEND row ",1")
+endforeach()
+file(WRITE "${work}/gyros1000.csv" "${header}\n${row}\n")
+vgyro_cli_error_test(too_many_gyros "gyros1000.csv:1: at most 256 gyro channels, got 1000"
+                     fuse gyros1000.csv --arw 1 --rrw 1)
+
+# A .mat file cut short is an error naming what is missing, not zeros.
+add_test(NAME cli.truncated_mat
+         COMMAND sh -c "head -c 5000 sim.mat > cut.mat && '$<TARGET_FILE:vgyro-cli>' fuse cut.mat --arw 6 --rrw 100"
+         WORKING_DIRECTORY "${work}")
+set_tests_properties(cli.truncated_mat PROPERTIES FIXTURES_REQUIRED sim_mat
+                     PASS_REGULAR_EXPRESSION "cut.mat: truncated: the compressed variable at byte 128 needs [0-9]+ bytes, the file has 5000")
