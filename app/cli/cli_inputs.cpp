@@ -347,28 +347,37 @@ void printLoadMessages(const std::string& path, const LoadedRecording& loaded) {
 
 GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,
                           const HeaderParameters& header) {
-    const auto source = [&](const char* option, const char* key) -> std::string {
+    // Each value from its option, else from the file's header; errors name where it was.
+    struct Values {
+        std::vector<double> perGyro;
+        std::string source; // "--arw" or "header line '# arw_deg_per_sqrt_h=...'"
+    };
+    const auto values = [&](const std::string& option, const char* key) -> Values {
         if (const auto v = args.value(option)) {
-            return *v;
+            return {perGyro(parseNumberList(*v, "--" + option), gyroCount, "--" + option),
+                    "--" + option};
         }
-        if (const auto it = header.find(key); it != header.end()) {
-            return it->second;
+        if (header.count(key) > 0) {
+            return {headerNumbersPerGyro(header, key, gyroCount), headerLineText(header, key)};
         }
-        throw std::invalid_argument(std::string("no noise parameters: give --") + option +
+        throw std::invalid_argument("no noise parameters: give --" + option +
                                     " (the file's header has no " + key + ")");
     };
-    const std::vector<double> arw =
-        perGyro(parseNumberList(source("arw", kArwHeaderKey), "--arw"), gyroCount, "--arw");
-    const std::vector<double> rrw =
-        perGyro(parseNumberList(source("rrw", kRrwHeaderKey), "--rrw"), gyroCount, "--rrw");
+    const Values arw = values("arw", kArwHeaderKey);
+    const Values rrw = values("rrw", kRrwHeaderKey);
     std::vector<GyroNoise> gyros;
     for (int i = 0; i < gyroCount; ++i) {
         const auto k = static_cast<std::size_t>(i);
-        if (!(arw[k] > 0.0) || rrw[k] < 0.0) {
-            throw std::invalid_argument("gyro " + std::to_string(i + 1) +
-                                        ": ARW must be > 0 and RRW >= 0");
+        if (!(arw.perGyro[k] > 0.0)) {
+            throw std::invalid_argument(arw.source + ": gyro " + std::to_string(i + 1) +
+                                        ": ARW must be > 0");
         }
-        gyros.push_back({units::arwToDpsPerSqrtHz(arw[k]), units::rrwToDpsPerSqrtS(rrw[k])});
+        if (!(rrw.perGyro[k] >= 0.0)) {
+            throw std::invalid_argument(rrw.source + ": gyro " + std::to_string(i + 1) +
+                                        ": RRW must be >= 0");
+        }
+        gyros.push_back(
+            {units::arwToDpsPerSqrtHz(arw.perGyro[k]), units::rrwToDpsPerSqrtS(rrw.perGyro[k])});
     }
 
     std::optional<Eigen::MatrixXd> correlation;
@@ -376,9 +385,8 @@ GyroArrayModel arrayModel(const Arguments& args, int gyroCount, double fsHz,
         const double r = parseNumber(*rho, "--corr");
         correlation = Eigen::MatrixXd::Constant(gyroCount, gyroCount, r);
         correlation->diagonal().setOnes();
-    } else if (const auto it = header.find(kCorrelationHeaderKey); it != header.end()) {
-        correlation = correlationFromUpperTriangle(
-            parseNumberList(it->second, kCorrelationHeaderKey), gyroCount);
+    } else if (header.count(kCorrelationHeaderKey) > 0) {
+        correlation = correlationFromHeader(header, gyroCount);
     }
     return GyroArrayModel(std::move(gyros), fsHz, correlation);
 }

@@ -21,7 +21,7 @@ std::string joinNumbers(const std::vector<double>& values) {
     return text;
 }
 
-std::vector<double> numberList(const std::string& text, const std::string& key) {
+std::vector<double> numberList(const std::string& text, const std::string& line) {
     std::vector<double> values;
     std::size_t start = 0;
     while (start <= text.size()) {
@@ -32,7 +32,7 @@ std::vector<double> numberList(const std::string& text, const std::string& key) 
         double value = 0.0;
         const auto [end, error] = std::from_chars(item.data(), item.data() + item.size(), value);
         if (item.empty() || error != std::errc() || end != item.data() + item.size()) {
-            throw std::invalid_argument("header " + key + ": '" + item + "' is not a number");
+            throw std::invalid_argument(line + ": '" + item + "' is not a number");
         }
         values.push_back(value);
         start = comma + 1;
@@ -40,18 +40,33 @@ std::vector<double> numberList(const std::string& text, const std::string& key) 
     return values;
 }
 
-std::vector<double> perGyro(std::vector<double> values, int gyroCount, const std::string& key) {
+std::vector<double> perGyro(std::vector<double> values, int gyroCount, const std::string& line) {
     if (values.size() == 1) {
         return std::vector<double>(static_cast<std::size_t>(gyroCount), values.front());
     }
     if (values.size() != static_cast<std::size_t>(gyroCount)) {
-        throw std::invalid_argument("header " + key + " has " + std::to_string(values.size()) +
+        throw std::invalid_argument(line + " has " + std::to_string(values.size()) +
                                     " values, expected 1 or " + std::to_string(gyroCount));
     }
     return values;
 }
 
 } // namespace
+
+std::string headerLineText(const HeaderParameters& header, const std::string& key) {
+    const auto entry = header.find(key);
+    return "header line '# " + key + "=" + (entry == header.end() ? "" : entry->second) + "'";
+}
+
+std::vector<double> headerNumberList(const HeaderParameters& header, const std::string& key) {
+    const auto entry = header.find(key);
+    return numberList(entry == header.end() ? "" : entry->second, headerLineText(header, key));
+}
+
+std::vector<double> headerNumbersPerGyro(const HeaderParameters& header, const std::string& key,
+                                         int gyroCount) {
+    return perGyro(headerNumberList(header, key), gyroCount, headerLineText(header, key));
+}
 
 HeaderParameters readHeaderParameters(const std::string& path) {
     HeaderParameters header;
@@ -112,6 +127,19 @@ Eigen::MatrixXd correlationFromUpperTriangle(const std::vector<double>& upper, i
     return correlation;
 }
 
+Eigen::MatrixXd correlationFromHeader(const HeaderParameters& header, int gyroCount) {
+    try {
+        return correlationFromUpperTriangle(headerNumberList(header, kCorrelationHeaderKey),
+                                            gyroCount);
+    } catch (const std::invalid_argument& error) {
+        const std::string message = error.what();
+        const std::string key = kCorrelationHeaderKey;
+        throw std::invalid_argument(message.starts_with(key)
+                                        ? headerLineText(header, key) + message.substr(key.size())
+                                        : message);
+    }
+}
+
 std::optional<NoiseParameters> noiseFromHeader(const HeaderParameters& header, int gyroCount) {
     const auto arw = header.find(kArwHeaderKey);
     const auto rrw = header.find(kRrwHeaderKey);
@@ -124,13 +152,10 @@ std::optional<NoiseParameters> noiseFromHeader(const HeaderParameters& header, i
             " but no " + (arw == header.end() ? kArwHeaderKey : kRrwHeaderKey));
     }
     NoiseParameters noise;
-    noise.arwDegPerSqrtHour =
-        perGyro(numberList(arw->second, kArwHeaderKey), gyroCount, kArwHeaderKey);
-    noise.rrwDegPerHourPerSqrtHour =
-        perGyro(numberList(rrw->second, kRrwHeaderKey), gyroCount, kRrwHeaderKey);
-    if (const auto c = header.find(kCorrelationHeaderKey); c != header.end()) {
-        noise.arwCorrelation =
-            correlationFromUpperTriangle(numberList(c->second, kCorrelationHeaderKey), gyroCount);
+    noise.arwDegPerSqrtHour = headerNumbersPerGyro(header, kArwHeaderKey, gyroCount);
+    noise.rrwDegPerHourPerSqrtHour = headerNumbersPerGyro(header, kRrwHeaderKey, gyroCount);
+    if (header.count(kCorrelationHeaderKey) > 0) {
+        noise.arwCorrelation = correlationFromHeader(header, gyroCount);
     }
     return noise;
 }

@@ -31,12 +31,22 @@ struct NoiseParameters {
     std::optional<Eigen::MatrixXd> arwCorrelation;
 };
 
+// "header line '# key=value'", the way errors name a header value.
+std::string headerLineText(const HeaderParameters& header, const std::string& key);
+// The comma-separated numbers of a header value; one per gyro expands to gyroCount. Throws
+// std::invalid_argument naming the header line (headerLineText).
+std::vector<double> headerNumberList(const HeaderParameters& header, const std::string& key);
+std::vector<double> headerNumbersPerGyro(const HeaderParameters& header, const std::string& key,
+                                         int gyroCount);
+// The ARW correlation matrix of the kCorrelationHeaderKey line; errors name the line.
+Eigen::MatrixXd correlationFromHeader(const HeaderParameters& header, int gyroCount);
+
 // The header lines (without "# ") that store the array's noise; numbers in their shortest
 // round-trip form.
 std::vector<std::string> noiseHeaderLines(const GyroArrayModel& array);
 
 // The noise of gyroCount gyros from the header: nullopt when it has neither ARW nor RRW.
-// One value stands for all gyros. Throws std::invalid_argument naming the key when only one
+// One value stands for all gyros. Throws std::invalid_argument naming the line when only one
 // of ARW and RRW is there, a value is not a number, or the count fits neither 1 nor N (nor
 // N (N - 1) / 2 for the correlation).
 std::optional<NoiseParameters> noiseFromHeader(const HeaderParameters& header, int gyroCount);

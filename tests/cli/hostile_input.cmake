@@ -51,3 +51,15 @@ add_test(NAME cli.truncated_mat
          WORKING_DIRECTORY "${work}")
 set_tests_properties(cli.truncated_mat PROPERTIES FIXTURES_REQUIRED sim_mat
                      PASS_REGULAR_EXPRESSION "cut.mat: truncated: the compressed variable at byte 128 needs [0-9]+ bytes, the file has 5000")
+
+# A bad noise value in the file's header is named by its header line, not by an option
+# nobody gave.
+file(WRITE "${work}/bad_noise_header.csv"
+     "# arw_deg_per_sqrt_h=6,abc\n# rrw_deg_per_h_per_sqrt_h=100\nt,g1,g2\n0,1,2\n0.01,1,2\n0.02,1,2\n")
+vgyro_cli_error_test(bad_noise_header "header line '# arw_deg_per_sqrt_h=6,abc': 'abc' is not a number"
+                     fuse bad_noise_header.csv --q 1e4)
+file(WRITE "${work}/negative_noise_header.csv"
+     "# arw_deg_per_sqrt_h=6\n# rrw_deg_per_h_per_sqrt_h=100,-1\nt,g1,g2\n0,1,2\n0.01,1,2\n0.02,1,2\n")
+vgyro_cli_error_test(negative_noise_header
+                     "header line '# rrw_deg_per_h_per_sqrt_h=100,-1': gyro 2: RRW must be >= 0"
+                     fuse negative_noise_header.csv --q 1e4)

@@ -3,6 +3,7 @@
 // must end in a CsvError naming the file, the line and (where there is one) the column.
 
 #include "core/io/csv_reader.hpp"
+#include "core/io/noise_header.hpp"
 #include "core/io/text_file.hpp"
 
 #include <filesystem>
@@ -142,6 +143,25 @@ TEST_F(HostileText, MoreGyroColumnsThanTheLimitStopBeforeTheData) {
                       ? "no error"
                       : path + ":1: at most 256 gyro channels, got " + std::to_string(gyros));
     }
+}
+
+TEST(NoiseHeaderErrors, NameTheHeaderLine) {
+    const HeaderParameters header = {
+        {kArwHeaderKey, "6,abc"}, {kRrwHeaderKey, "1,2,3"}, {kCorrelationHeaderKey, "0.1,0.2"}};
+    const auto message = [&](const auto& read) {
+        try {
+            read();
+        } catch (const std::invalid_argument& error) {
+            return std::string(error.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_EQ(message([&] { headerNumbersPerGyro(header, kArwHeaderKey, 2); }),
+              "header line '# arw_deg_per_sqrt_h=6,abc': 'abc' is not a number");
+    EXPECT_EQ(message([&] { headerNumbersPerGyro(header, kRrwHeaderKey, 2); }),
+              "header line '# rrw_deg_per_h_per_sqrt_h=1,2,3' has 3 values, expected 1 or 2");
+    EXPECT_EQ(message([&] { correlationFromHeader(header, 3); }),
+              "header line '# arw_correlation=0.1,0.2' has 2 values, expected 3 for 3 gyros");
 }
 
 } // namespace
