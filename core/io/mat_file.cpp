@@ -701,6 +701,11 @@ MatReadResult readMatFile(const std::string& path, const MatReadOptions& options
     const std::string name = options.variable ? *options.variable : chooseVariable(path, infos);
     const std::optional<double> fsHz = givenFsHz(mat.get(), path, infos, options);
     const SignalTable table = signalTable(mat.get(), path, infos, name, options.orientation);
+    if (table.samples.rows() == 0 || table.samples.cols() == 0) {
+        throw MatError(path, name,
+                       "has no samples (" + std::to_string(table.samples.rows()) +
+                           " samples of " + std::to_string(table.samples.cols()) + " signals)");
+    }
     const ColumnSelection selection = ColumnPicker(table, path, name).pick(options);
     if (const auto problem =
             calibrationProblem(options.scale, options.offset, selection.gyros.size())) {
