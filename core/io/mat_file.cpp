@@ -182,9 +182,25 @@ matvar_t* fieldAt(matvar_t* var, std::string_view path) {
     return var;
 }
 
+bool isSignalMatrix(const matvar_t& var);
+
+MatRole roleOf(const matvar_t& var, const std::string& name) {
+    const std::string leaf = name.substr(name.rfind('.') + 1);
+    if (isSignalMatrix(var)) {
+        return MatRole::Signals;
+    }
+    if (!isRealNumeric(var) || var.rank != 2 || (var.dims[0] != 1 && var.dims[1] != 1)) {
+        return MatRole::None;
+    }
+    return looksLikeTimeColumn(leaf)        ? MatRole::Time
+           : looksLikeReferenceColumn(leaf) ? MatRole::Reference
+                                            : MatRole::None;
+}
+
 void appendInfo(const matvar_t& var, const std::string& name, std::vector<MatVariableInfo>& out) {
     out.push_back({name, describeClass(var),
-                   std::vector<std::size_t>(var.dims, var.dims + var.rank), isRealNumeric(var)});
+                   std::vector<std::size_t>(var.dims, var.dims + var.rank), isRealNumeric(var),
+                   roleOf(var, name)});
     if (!isScalarStruct(var)) {
         return;
     }
@@ -224,10 +240,33 @@ std::optional<StructLayout> structLayout(matvar_t* var) {
     return std::nullopt;
 }
 
+bool isSignalMatrix(const matvar_t& var) {
+    return isRealNumeric(var) && var.rank == 2 && var.dims[0] >= 2 && var.dims[1] >= 2;
+}
+
+// A struct of separate signals ({t, gyro, ref}): the name of its only signal matrix field.
+std::optional<std::string> signalMatrixField(matvar_t* var) {
+    if (!isScalarStruct(*var)) {
+        return std::nullopt;
+    }
+    char* const* fields = Mat_VarGetStructFieldnames(var);
+    std::optional<std::string> found;
+    for (unsigned f = 0; fields && f < Mat_VarGetNumberOfFields(var); ++f) {
+        const matvar_t* field =
+            fields[f] ? Mat_VarGetStructFieldByName(var, fields[f], 0) : nullptr;
+        if (field && isSignalMatrix(*field)) {
+            if (found) {
+                return std::nullopt;
+            }
+            found = fields[f];
+        }
+    }
+    return found;
+}
+
 bool isCandidate(matvar_t* var) {
-    const bool matrix =
-        isRealNumeric(*var) && var->rank == 2 && var->dims[0] >= 2 && var->dims[1] >= 2;
-    return matrix || structLayout(var).has_value();
+    return isSignalMatrix(*var) || structLayout(var).has_value() ||
+           signalMatrixField(var).has_value();
 }
 
 std::string variableList(const std::vector<MatVariableInfo>& list) {
@@ -583,8 +622,107 @@ Recording assembleRecording(const SignalTable& table, const ColumnSelection& sel
     return recording;
 }
 
+bool namedBy(const ColumnChoice& choice, const std::string& name) {
+    const auto* ref = std::get_if<ColumnRef>(&choice);
+    return ref && ref->isByName() && ref->name() == name;
+}
+
+// A vector beside the recording's matrix that holds its time stamps or reference: named
+// like a CSV header's time or reference column ("t", "time_s", "ref"...), or named by the
+// options' time or reference column.
+enum class SiblingWish { No, Detected, Named };
+
+SiblingWish siblingWish(const std::string& name, const MatReadOptions& options) {
+    if (namedBy(options.timeColumn, name) || namedBy(options.referenceColumn, name)) {
+        return SiblingWish::Named;
+    }
+    return looksLikeTimeColumn(name) || looksLikeReferenceColumn(name) ? SiblingWish::Detected
+                                                                       : SiblingWish::No;
+}
+
+// Separate time and reference vectors next to the signal matrix (top-level variables, or
+// fields of the same struct) become columns named after them, so the column detection and
+// --time-column/--reference-column treat them as a CSV header's columns. The matrix's
+// columns are named "<matrix>_<i>" then, unless the file names them.
+class SiblingColumns {
+public:
+    SiblingColumns(const std::string& path, SignalTable& table, const std::string& matrixName)
+        : path_(path)
+        , table_(table)
+        , matrixName_(matrixName) {}
+
+    // A detected sibling that is no real vector of one value per sample is someone else's
+    // variable ("title", "time_text") and left alone; a named one must be such a vector.
+    bool fits(const matvar_t& var, SiblingWish wish) const {
+        const bool vector =
+            isRealNumeric(var) && var.rank == 2 && (var.dims[0] == 1 || var.dims[1] == 1);
+        return wish == SiblingWish::Named ||
+               (wish == SiblingWish::Detected && vector &&
+                elementCount(var) == static_cast<std::size_t>(table_.samples.rows()));
+    }
+
+    void add(const std::string& name, const std::string& shownName, const matvar_t& var) {
+        const Eigen::MatrixXd values = numericMatrix(path_, shownName, var);
+        if (values.rows() != 1 && values.cols() != 1) {
+            throw MatError(path_, shownName,
+                           "is " + dimensionsText(var) +
+                               ", expected a vector of time stamps or "
+                               "reference rates");
+        }
+        if (values.size() != table_.samples.rows()) {
+            throw MatError(path_, shownName,
+                           "has " + std::to_string(values.size()) + " values, but '" + matrixName_ +
+                               "' has " + std::to_string(table_.samples.rows()) + " samples");
+        }
+        if (table_.names.empty()) {
+            const std::string leaf = matrixName_.substr(matrixName_.rfind('.') + 1);
+            for (Eigen::Index c = 0; c < table_.samples.cols(); ++c) {
+                table_.names.push_back(leaf + "_" + std::to_string(c + 1));
+            }
+        }
+        table_.samples.conservativeResize(Eigen::NoChange, table_.samples.cols() + 1);
+        table_.samples.col(table_.samples.cols() - 1) = values.reshaped();
+        table_.names.push_back(name);
+    }
+
+private:
+    const std::string& path_;
+    SignalTable& table_;
+    const std::string& matrixName_;
+};
+
+void addStructSiblings(const std::string& path, matvar_t* parent, const std::string& parentName,
+                       const std::string& matrixField, const std::string& matrixName,
+                       const MatReadOptions& options, SignalTable& table) {
+    SiblingColumns columns(path, table, matrixName);
+    char* const* fields = Mat_VarGetStructFieldnames(parent);
+    for (unsigned f = 0; fields && f < Mat_VarGetNumberOfFields(parent); ++f) {
+        const std::string field = fields[f] ? fields[f] : "";
+        const matvar_t* var = field.empty() || field == matrixField
+                                  ? nullptr
+                                  : Mat_VarGetStructFieldByName(parent, fields[f], 0);
+        if (var && columns.fits(*var, siblingWish(field, options))) {
+            columns.add(field, parentName + "." + field, *var);
+        }
+    }
+}
+
+void addTopLevelSiblings(mat_t* mat, const std::string& path, const std::vector<MatVar>& infos,
+                         const std::string& matrixName, const MatReadOptions& options,
+                         SignalTable& table) {
+    SiblingColumns columns(path, table, matrixName);
+    for (const MatVar& info : infos) {
+        const std::string name = info->name;
+        if (name != matrixName && name != matrixName + std::string(kColumnsSuffix) &&
+            columns.fits(*info, siblingWish(name, options))) { // the header has the dimensions
+            columns.add(name, name, *readVariable(mat, path, name));
+        }
+    }
+}
+
 SignalTable signalTable(mat_t* mat, const std::string& path, const std::vector<MatVar>& infos,
-                        const std::string& name, MatOrientation orientation) {
+                        const std::string& name, const MatReadOptions& options) {
+    const MatOrientation orientation = options.orientation;
     const std::string root = name.substr(0, name.find('.'));
     if (!findInfo(infos, root)) {
         throw MatError(path, name,
@@ -599,8 +737,27 @@ SignalTable signalTable(mat_t* mat, const std::string& path, const std::vector<M
     if (const std::optional<StructLayout> layout = structLayout(var)) {
         return structTable(path, name, var, *layout, orientation);
     }
+    if (const std::optional<std::string> field = signalMatrixField(var)) { // {t, gyro, ref}
+        const std::string matrixName = name + "." + *field;
+        matvar_t* matrix = Mat_VarGetStructFieldByName(var, field->c_str(), 0);
+        SignalTable table =
+            matrixTable(path, matrixName, numericMatrix(path, matrixName, *matrix), orientation);
+        addStructSiblings(path, var, name, *field, matrixName, options, table);
+        return table;
+    }
     SignalTable table = matrixTable(path, name, numericMatrix(path, name, *var), orientation);
     table.names = columnNames(mat, path, infos, name, table.samples.cols());
+    const std::size_t dot = name.rfind('.');
+    if (dot == std::string::npos) {
+        addTopLevelSiblings(mat, path, infos, name, options, table);
+    } else if (matvar_t* parent =
+                   root == name.substr(0, dot)
+                       ? rootVar.get()
+                       : fieldAt(rootVar.get(),
+                                 name.substr(root.size() + 1, dot - root.size() - 1))) {
+        addStructSiblings(path, parent, name.substr(0, dot), name.substr(dot + 1), name, options,
+                          table);
+    }
     return table;
 }
 
@@ -700,11 +857,11 @@ MatReadResult readMatFile(const std::string& path, const MatReadOptions& options
     const std::vector<MatVar> infos = readVariableInfos(mat.get());
     const std::string name = options.variable ? *options.variable : chooseVariable(path, infos);
     const std::optional<double> fsHz = givenFsHz(mat.get(), path, infos, options);
-    const SignalTable table = signalTable(mat.get(), path, infos, name, options.orientation);
+    const SignalTable table = signalTable(mat.get(), path, infos, name, options);
     if (table.samples.rows() == 0 || table.samples.cols() == 0) {
         throw MatError(path, name,
-                       "has no samples (" + std::to_string(table.samples.rows()) +
-                           " samples of " + std::to_string(table.samples.cols()) + " signals)");
+                       "has no samples (" + std::to_string(table.samples.rows()) + " samples of " +
+                           std::to_string(table.samples.cols()) + " signals)");
     }
     const ColumnSelection selection = ColumnPicker(table, path, name).pick(options);
     if (const auto problem =

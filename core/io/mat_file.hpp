@@ -19,11 +19,17 @@
 
 namespace vgyro {
 
+// What a variable can be in a recording, by its shape and name as readMatFile detects it:
+// a signal matrix (at least 2 x 2), or a vector named like a time or reference column
+// ("t", "time_s", "ref", "true_rate"...). A column-mapping dialog can offer these.
+enum class MatRole { None, Signals, Time, Reference };
+
 struct MatVariableInfo {
     std::string name;                    // "x", or "s.field" for a field of struct s
     std::string className;               // "double", "int16", "char", "struct", ...
     std::vector<std::size_t> dimensions; // MATLAB's size()
     bool isRealNumeric = false;          // real, non-sparse, non-logical numbers
+    MatRole role = MatRole::None;
 };
 
 // A problem with a MAT file or with the options against it. what() is
@@ -51,8 +57,12 @@ enum class MatOrientation {
 
 struct MatReadOptions {
     // A variable or struct field ("s.signals.values"). nullopt: the only real numeric 2-D
-    // variable with at least 2 rows and 2 columns, or the only struct with time and values
-    // fields (time + signals.values, or Time + Data).
+    // variable with at least 2 rows and 2 columns, the only struct with time and values
+    // fields (time + signals.values, or Time + Data), or the only struct with one such
+    // matrix field. Vectors beside the matrix (top-level variables, or fields of the same
+    // struct) named like time or reference columns, or named by timeColumn and
+    // referenceColumn, join it as columns named after them: {t, gyro, ref} reads as one
+    // recording with its time and reference.
     std::optional<std::string> variable;
     MatOrientation orientation = MatOrientation::Auto;
     // Used when timeColumn is DetectColumn. true: column 1 is time (Simulink layout);
@@ -60,7 +70,8 @@ struct MatReadOptions {
     // them ("<variable>_columns", as writeMatFile writes), else column 1 is time when it
     // is strictly increasing and no other column is.
     std::optional<bool> simulinkLayout;
-    // As in CsvReadOptions; names need a "<variable>_columns" variable in the file.
+    // As in CsvReadOptions; a name is a column of "<variable>_columns" or a vector beside
+    // the matrix.
     ColumnChoice timeColumn = DetectColumn{};
     ColumnChoice referenceColumn = DetectColumn{};
     std::vector<ColumnRef> gyroColumns; // empty: every column not used as time or reference
