@@ -20,7 +20,8 @@ find_package(ZLIB REQUIRED)
 target_link_libraries(vgyro_io PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
 vgyro_core_library(filters filters vgyro::model)
 vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io)
-vgyro_core_library(stream stream vgyro::model)
+# stream reads captures into recordings with the io library's timing analysis.
+vgyro_core_library(stream stream vgyro::model vgyro::io)
 
 add_library(vgyro_core INTERFACE)
 add_library(vgyro::core ALIAS vgyro_core)

@@ -4,8 +4,10 @@
 #include "core/io/file_identity.hpp"
 #include "core/io/mat_file.hpp"
 #include "core/io/noise_header.hpp"
+#include "core/io/recording_columns.hpp"
 #include "core/io/text_format.hpp"
 #include "core/model/units.hpp"
+#include "core/stream/capture_reader.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -249,6 +251,35 @@ LoadedRecording loadMat(const std::string& path, const Arguments& args) {
     return loaded;
 }
 
+// A raw capture of live frames (--format SPEC), read through the live frame parser.
+LoadedRecording loadCapture(const std::string& path, const std::string& spec,
+                            const Arguments& args) {
+    rejectOptions(args, {"delimiter", "header", "comment", "skip-bad-lines"}, "CSV");
+    rejectOptions(args, {"mat-var", "samples-in", "simulink"}, ".mat");
+    for (const char* name : {"time-column", "reference-column", "gyro-columns"}) {
+        if (args.has(name)) {
+            throw std::invalid_argument(std::string("--") + name +
+                                        " does not apply to a raw capture: --format says "
+                                        "which field is which");
+        }
+    }
+    CaptureReadResult result = readCapture(path, FrameFormat::parse(spec), fsOption(args));
+    const std::vector<double> scale = numberListOption(args, "scale");
+    const std::vector<double> offset = numberListOption(args, "offset");
+    if (const auto problem = calibrationProblem(
+            scale, offset, static_cast<std::size_t>(result.recording.gyroCount()))) {
+        throw std::invalid_argument(path + ": " + *problem);
+    }
+    applyCalibration(result.recording.ratesDps, scale, offset);
+    result.recording.validate();
+    LoadedRecording loaded{std::move(result.recording), {}, {}, {}};
+    loaded.notes.push_back("capture: " + describeParserStats(result.stats));
+    if (!result.lastProblem.empty()) {
+        loaded.notes.push_back("capture: last problem at " + result.lastProblem);
+    }
+    return loaded;
+}
+
 } // namespace
 
 bool hasMatExtension(const std::string& path) {
@@ -264,7 +295,10 @@ std::vector<std::string> arrayHeaderLines(const GyroArrayModel& array) {
 }
 
 std::vector<OptionSpec> inputOptionSpecs() {
-    return {{"delimiter", "comma|semicolon|tab|whitespace",
+    return {{"format", "SPEC",
+             "read FILE as a raw capture of live frames in this frame format (see stream "
+             "--help); prints the frame counts"},
+            {"delimiter", "comma|semicolon|tab|whitespace",
              "CSV: field separator (default: detected from the first lines)"},
             {"header", "yes|no", "CSV: the first line names the columns (default: detected)"},
             {"comment", "PREFIX", "CSV: lines starting with PREFIX are comments (default #)"},
@@ -333,6 +367,9 @@ std::optional<std::string> outputPath(const Arguments& args, const std::string& 
 }
 
 LoadedRecording loadRecording(const std::string& path, const Arguments& args) {
+    if (const auto spec = args.value("format")) {
+        return loadCapture(path, *spec, args);
+    }
     return hasMatExtension(path) ? loadMat(path, args) : loadCsv(path, args);
 }
 

@@ -63,3 +63,15 @@ file(WRITE "${work}/negative_noise_header.csv"
 vgyro_cli_error_test(negative_noise_header
                      "header line '# rrw_deg_per_h_per_sqrt_h=100,-1': gyro 2: RRW must be >= 0"
                      fuse negative_noise_header.csv --q 1e4)
+
+# A raw capture read through the live frame parser: fuse prints the frame counts.
+set(capture_format "binary:gyros=6,type=int16,order=le,sync=AA55,counter=16,checksum=crc16,scale=0.01")
+vgyro_cli_test(stream_capture_for_fuse "streamed 400 samples" stream static --speed max --duration 4
+               --format ${capture_format} -o capture.bin)
+set_tests_properties(cli.stream_capture_for_fuse PROPERTIES FIXTURES_SETUP capture_bin)
+vgyro_cli_test(fuse_capture "capture.bin: capture: 400 frames ok, 0 bad, 0 checksum failures.*\n# source: capture.bin \\(6 gyros, 400 samples at 100 Hz\\)"
+               fuse capture.bin --format ${capture_format} --fs 100 --arw 6 --rrw 100 --q 1e4)
+vgyro_cli_error_test(fuse_capture_column_option "--time-column does not apply to a raw capture"
+                     fuse capture.bin --format ${capture_format} --fs 100 --time-column 1)
+set_tests_properties(cli.fuse_capture cli.fuse_capture_column_option
+                     cli.fuse_capture_column_option.exit_code PROPERTIES FIXTURES_REQUIRED capture_bin)

@@ -13,3 +13,4 @@ vgyro_add_test(fuzz_regression_test.cpp vgyro::io)
 target_compile_definitions(vgyro_fuzz_regression_test
                            PRIVATE VGYRO_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/fuzz/corpus")
 vgyro_add_test(mat_layout_test.cpp vgyro::io PkgConfig::MATIO)
+vgyro_add_test(capture_test.cpp vgyro::stream)

@@ -1,0 +1,96 @@
+// Raw captures read through the live frame parser into a recording. The frames are made
+// with FrameEncoder from known rates; the expected samples, gaps and counts follow from
+// which bytes the test damages.
+
+#include "core/stream/capture_reader.hpp"
+#include "core/stream/frame_encoder.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+namespace vgyro {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kSamples = 100;
+constexpr double kFsHz = 50.0;
+
+// Gyro i of sample k: k + 0.25 i deg/s (exact in int16 counts of 0.25 deg/s).
+std::vector<std::uint8_t> captureBytes(const FrameFormat& format, std::vector<std::size_t>& ends) {
+    const FrameEncoder encoder(format);
+    std::vector<std::uint8_t> bytes;
+    for (int k = 0; k < kSamples; ++k) {
+        const std::array<double, 2> rates{k + 0.25, k + 0.5};
+        encoder.append({rates, static_cast<std::uint64_t>(k), k / kFsHz, 7.0}, bytes);
+        ends.push_back(bytes.size());
+    }
+    return bytes;
+}
+
+class Capture : public testing::Test {
+protected:
+    ~Capture() override { fs::remove(path_); }
+    void write(const std::vector<std::uint8_t>& bytes) {
+        std::ofstream(path_, std::ios::binary)
+            .write(reinterpret_cast<const char*>(bytes.data()),
+                   static_cast<std::streamsize>(bytes.size()));
+    }
+    std::string path_ =
+        (fs::temp_directory_path() / ("vgyro_capture_" + std::to_string(::getpid()) + ".bin"))
+            .string();
+};
+
+TEST_F(Capture, ADamagedFrameIsCountedAndLeavesAGap) {
+    const FrameFormat format = FrameFormat::parse(
+        "binary:gyros=2,type=int16,order=le,sync=AA55,counter=16,checksum=crc16,scale=0.25");
+    std::vector<std::size_t> ends;
+    std::vector<std::uint8_t> bytes = captureBytes(format, ends);
+    bytes[ends[49] + 4] ^= 0xFF; // a gyro byte of frame 51 (sample 50): its CRC fails
+    write(bytes);
+    const CaptureReadResult result = readCapture(path_, format, kFsHz);
+    EXPECT_EQ(result.stats.framesOk, 99u);
+    EXPECT_EQ(result.stats.checksumFailures, 1u);
+    EXPECT_EQ(result.stats.droppedSamples, 1u);
+    const Recording& recording = result.recording;
+    ASSERT_EQ(recording.sampleCount(), 99);
+    EXPECT_EQ(recording.ratesDps(0, 49), 49.25);
+    EXPECT_EQ(recording.ratesDps(1, 50), 51.5); // sample 51 follows sample 49
+    EXPECT_EQ(recording.timeS[50], 51 / kFsHz); // the gap stays in the time axis
+    EXPECT_EQ(recording.fsHz, kFsHz);
+    EXPECT_FALSE(recording.referenceDps);
+}
+
+TEST_F(Capture, AsciiFramesWithTimeAndReference) {
+    const FrameFormat format = FrameFormat::parse("ascii:gyros=2,counter,time,reference");
+    std::vector<std::size_t> ends;
+    write(captureBytes(format, ends));
+    const CaptureReadResult result = readCapture(path_, format, std::nullopt);
+    ASSERT_EQ(result.recording.sampleCount(), kSamples);
+    EXPECT_NEAR(result.recording.fsHz, kFsHz, 1e-9);
+    EXPECT_EQ(result.recording.timeS[10], 10 / kFsHz);
+    EXPECT_EQ((*result.recording.referenceDps)[3], 7.0);
+    EXPECT_EQ(describeParserStats(result.stats),
+              "100 frames ok, 0 bad, 0 checksum failures, 0 overlong lines, 0 bytes skipped, 0 "
+              "dropped samples, 0 counter restarts");
+}
+
+TEST_F(Capture, NoGoodFrameOrNoTimeAxisIsAnError) {
+    const FrameFormat format = FrameFormat::parse("binary:gyros=2,counter=16,checksum=crc16");
+    write(std::vector<std::uint8_t>(300, 0xAA));
+    EXPECT_THROW(readCapture(path_, format, kFsHz), CaptureError);
+    std::vector<std::size_t> ends;
+    write(captureBytes(format, ends));
+    try {
+        readCapture(path_, format, std::nullopt);
+        FAIL() << "no error";
+    } catch (const CaptureError& error) {
+        EXPECT_EQ(std::string(error.what()),
+                  path_ + ": the frames carry no time stamps: give the sample rate (fs)");
+    }
+}
+
+} // namespace
+} // namespace vgyro
