@@ -617,6 +617,9 @@ void checkV4(const std::string& path, std::ifstream& in, std::uint64_t fileBytes
                                " bytes, the file has " + std::to_string(fileBytes));
         }
         const std::uint64_t end = headerEnd + *dataBytes;
+        if (kind == 2) { // matio sizes a v4 sparse matrix by its row count, not its data
+            throw MatError(path, name, "is a v4 sparse matrix, which vgyro cannot read");
+        }
         previous = name;
         offset = end;
     }

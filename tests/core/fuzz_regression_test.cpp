@@ -13,10 +13,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::vector<std::string> regressionInputs(const std::string& target) {
+// fuzz/corpus/<target>/regression-<kind>*, sorted.
+std::vector<std::string> regressionInputs(const std::string& target, const std::string& kind) {
     std::vector<std::string> paths;
     for (const auto& entry : fs::directory_iterator(fs::path(VGYRO_FUZZ_CORPUS) / target)) {
-        if (entry.path().filename().string().starts_with("regression-")) {
+        if (entry.path().filename().string().starts_with("regression-" + kind)) {
             paths.push_back(entry.path().string());
         }
     }
@@ -24,8 +25,9 @@ std::vector<std::string> regressionInputs(const std::string& target) {
     return paths;
 }
 
-TEST(FuzzRegression, MatInputsEndInAMatError) {
-    const std::vector<std::string> inputs = regressionInputs("mat_reader");
+// regression-empty-signals*: a variable with no samples reached a column read.
+TEST(FuzzRegression, MatInputsWithEmptySignalsEndInAMatError) {
+    const std::vector<std::string> inputs = regressionInputs("mat_reader", "empty-signals");
     ASSERT_FALSE(inputs.empty());
     for (const std::string& path : inputs) {
         SCOPED_TRACE(path);
@@ -60,6 +62,21 @@ TEST(FuzzRegression, MatInputsEndInAMatError) {
         }
         EXPECT_GE(emptyVariables, 1u);
     }
+}
+
+// regression-v4-sparse-rows: a 26-byte v4 sparse matrix claiming 536871424 rows made
+// matio allocate gigabytes.
+TEST(FuzzRegression, AV4SparseMatrixIsAMatError) {
+    const std::vector<std::string> inputs = regressionInputs("mat_reader", "v4-sparse");
+    ASSERT_EQ(inputs.size(), 1u);
+    try {
+        listMatVariables(inputs.front());
+        FAIL() << "no error";
+    } catch (const MatError& error) {
+        EXPECT_NE(std::string(error.what()).find("is a v4 sparse matrix"), std::string::npos)
+            << error.what();
+    }
+    EXPECT_THROW(readMatFile(inputs.front(), {}), MatError);
 }
 
 } // namespace
