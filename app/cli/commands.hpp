@@ -15,5 +15,6 @@ int bodeCommand(const std::vector<std::string>& args, std::ostream& out);
 int allanCommand(const std::vector<std::string>& args, std::ostream& out);
 int convertCommand(const std::vector<std::string>& args, std::ostream& out);
 int streamCommand(const std::vector<std::string>& args, std::ostream& out);
+int recordCommand(const std::vector<std::string>& args, std::ostream& out);
 
 } // namespace vgyro::cli

@@ -23,6 +23,7 @@ const char* const kUsage =
     "  allan      Allan deviation of a static recording -> ARW, RRW, bias instability\n"
     "  convert    a recording from CSV to .mat or back (by the file extensions)\n"
     "  stream     a simulated array board: live ASCII or binary frames, real-time paced\n"
+    "  record     a live stream (serial device or replayed capture) -> raw bytes + CSV\n"
     "\n"
     "'vgyro-cli COMMAND --help' describes each command.\n";
 
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
         {"simulate", vgyro::cli::simulateCommand}, {"fuse", vgyro::cli::fuseCommand},
         {"sweep", vgyro::cli::sweepCommand},       {"bode", vgyro::cli::bodeCommand},
         {"allan", vgyro::cli::allanCommand},       {"convert", vgyro::cli::convertCommand},
-        {"stream", vgyro::cli::streamCommand}};
+        {"stream", vgyro::cli::streamCommand},     {"record", vgyro::cli::recordCommand}};
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args.front() == "--help" || args.front() == "-h") {
         std::cout << kUsage;

@@ -4,6 +4,7 @@
 
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
+#include "app/cli/serial_device.hpp"
 #include "app/cli/simulation_inputs.hpp"
 #include "core/io/atomic_file.hpp"
 #include "core/io/text_format.hpp"
@@ -36,14 +37,6 @@ namespace vgyro::cli {
 
 namespace {
 
-// Set by SIGINT/SIGTERM: the stream stops after the current block and ends cleanly.
-std::atomic<bool> stopRequested{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-
-extern "C" void requestStop(int /*signal*/) {
-    stopRequested.store(true);
-}
-
 std::vector<OptionSpec> streamOptions() {
     return join(
         {{{"output", "PATH",
@@ -73,27 +66,6 @@ std::optional<double> parseSpeed(const std::string& text) {
     return speed;
 }
 
-speed_t baudConstant(long long baud) {
-    static const std::pair<long long, speed_t> kRates[] = {
-        {9600, B9600},       {19200, B19200},     {38400, B38400},     {57600, B57600},
-        {115200, B115200},   {230400, B230400},   {460800, B460800},   {500000, B500000},
-        {921600, B921600},   {1000000, B1000000}, {1500000, B1500000}, {2000000, B2000000},
-        {3000000, B3000000}, {4000000, B4000000}};
-    for (const auto& [rate, constant] : kRates) {
-        if (rate == baud) {
-            return constant;
-        }
-    }
-    throw std::invalid_argument(
-        "--baud: " + std::to_string(baud) +
-        " is not a standard rate; expected 9600, 19200, 38400, 57600, 115200, 230400, 460800, "
-        "500000, 921600, 1000000, 1500000, 2000000, 3000000 or 4000000");
-}
-
-std::system_error systemError(const std::string& what) {
-    return {errno, std::generic_category(), what};
-}
-
 // Where the bytes go. A regular file is written through a temporary file and renamed when
 // the stream ends (readers never see a half-written capture); devices, FIFOs and standard
 // output get the bytes as they come.
@@ -121,7 +93,7 @@ public:
         }
         ownsFd_ = true;
         if (::isatty(fd_) == 1) {
-            makeRaw(baud);
+            makeRawTerminal(fd_, path_, baud);
         } else if (baud) {
             throw std::invalid_argument("--baud: " + path + " is not a serial device");
         }
@@ -180,21 +152,6 @@ private:
         return text == "/dev" || text.starts_with("/dev/");
     }
 
-    void makeRaw(std::optional<long long> baud) {
-        termios settings{};
-        if (::tcgetattr(fd_, &settings) != 0) {
-            throw systemError(path_ + ": cannot read the terminal settings");
-        }
-        ::cfmakeraw(&settings);
-        settings.c_cflag |= CLOCAL | CREAD;
-        if (baud && ::cfsetspeed(&settings, baudConstant(*baud)) != 0) {
-            throw systemError(path_ + ": cannot set " + std::to_string(*baud) + " baud");
-        }
-        if (::tcsetattr(fd_, TCSANOW, &settings) != 0) {
-            throw systemError(path_ + ": cannot set raw mode");
-        }
-    }
-
     std::string path_;
     int fd_ = -1;
     bool ownsFd_ = false;
@@ -221,35 +178,6 @@ FrameFormat frameFormat(const Arguments& args, int gyroCount) {
     format.hasReference = true;
     return format;
 }
-
-// Restores the previous signal dispositions when the command ends.
-class SignalGuard {
-public:
-    SignalGuard() {
-        struct sigaction stop {};
-        stop.sa_handler = requestStop; // no SA_RESTART: a blocked write returns to check
-        ::sigemptyset(&stop.sa_mask);
-        ::sigaction(SIGINT, &stop, &previousInt_);
-        ::sigaction(SIGTERM, &stop, &previousTerm_);
-        struct sigaction ignore {};
-        ignore.sa_handler = SIG_IGN; // a closed reader shows up as EPIPE from write()
-        ::sigemptyset(&ignore.sa_mask);
-        ::sigaction(SIGPIPE, &ignore, &previousPipe_);
-        stopRequested.store(false);
-    }
-    ~SignalGuard() {
-        ::sigaction(SIGINT, &previousInt_, nullptr);
-        ::sigaction(SIGTERM, &previousTerm_, nullptr);
-        ::sigaction(SIGPIPE, &previousPipe_, nullptr);
-    }
-    SignalGuard(const SignalGuard&) = delete;
-    SignalGuard& operator=(const SignalGuard&) = delete;
-
-private:
-    struct sigaction previousInt_ {};
-    struct sigaction previousTerm_ {};
-    struct sigaction previousPipe_ {};
-};
 
 } // namespace
 
@@ -301,7 +229,7 @@ int streamCommand(const std::vector<std::string>& argv, std::ostream& out) {
         baudConstant(*baud); // reject a non-standard rate before opening anything
     }
 
-    const SignalGuard signals;
+    const StopSignals signals;
     FrameSink sink(args.value("output").value_or(""), baud);
     // The data may be on standard output: the summary goes to stderr then.
     std::ostream& report = args.has("output") ? out : std::cerr;

@@ -75,3 +75,13 @@ vgyro_cli_error_test(fuse_capture_column_option "--time-column does not apply to
                      fuse capture.bin --format ${capture_format} --fs 100 --time-column 1)
 set_tests_properties(cli.fuse_capture cli.fuse_capture_column_option
                      cli.fuse_capture_column_option.exit_code PROPERTIES FIXTURES_REQUIRED capture_bin)
+
+# Headless recording: a replayed capture through the frame parser into raw bytes + CSV.
+file(MAKE_DIRECTORY "${work}/recordings")
+vgyro_cli_test(record_replay "the source ended: recorded 400 samples to recordings/vgyro-record-[0-9-]+\\.csv and the raw bytes to recordings/vgyro-record-[0-9-]+\\.bin\nframes: 400 frames ok, 0 bad"
+               record --replay capture.bin --format ${capture_format} --fs 100 -o recordings)
+set_tests_properties(cli.record_replay PROPERTIES FIXTURES_REQUIRED capture_bin)
+vgyro_cli_error_test(record_missing_port "/dev/ttyVGYRO_MISSING: cannot open: No such file or directory"
+                     record --port /dev/ttyVGYRO_MISSING --format ${capture_format} -o recordings)
+vgyro_cli_error_test(record_needs_format "record: give --format SPEC and -o DIR"
+                     record --replay capture.bin -o recordings)

@@ -1,0 +1,60 @@
+#pragma once
+// Recording a live stream without the GUI: the raw bytes as read (<stem>.bin, which replays
+// through the same frame format) and the decoded samples as CSV (<stem>.csv, read by every
+// vgyro command). Data are buffered and appended in whole lines at every flush(); the
+// caller flushes at least once a second, so a crash or kill loses at most that second and
+// the CSV never ends in a partial line. Both files are created new: nothing is overwritten.
+
+#include "core/stream/sample_block.hpp"
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace vgyro {
+
+struct StreamRecordingHeader {
+    std::string source;       // "serial /dev/ttyUSB0 at 115200 Bd", "replay capture.bin"
+    std::string formatSpec;   // the frame format
+    std::string timeBase;     // how time_s was made
+    double nominalFsHz = 0.0; // written as "# fs_hz=" when > 0
+    int gyroCount = 0;
+    bool hasReference = false;
+};
+
+class StreamRecorder {
+public:
+    // Creates <folder>/<stem>.bin and .csv (O_EXCL), stem "vgyro-record-<UTC date-time>"
+    // with "-2", "-3"... when those exist, and writes the CSV header. Throws
+    // std::system_error naming the file.
+    StreamRecorder(const std::string& folder, const StreamRecordingHeader& header);
+    ~StreamRecorder();
+    StreamRecorder(const StreamRecorder&) = delete;
+    StreamRecorder& operator=(const StreamRecorder&) = delete;
+
+    void appendRaw(std::span<const std::uint8_t> bytes);
+    // timeS: one time stamp [s] per sample of the block.
+    void appendSamples(const SampleBlock& block, const std::vector<double>& timeS);
+    // Appends what is buffered and syncs both files. Throws std::system_error.
+    void flush();
+
+    const std::string& rawPath() const { return rawPath_; }
+    const std::string& csvPath() const { return csvPath_; }
+    std::uint64_t samplesWritten() const { return samplesWritten_; }
+
+private:
+    void writeAll(int fd, const std::string& path, std::vector<char>& buffer);
+
+    std::string rawPath_;
+    std::string csvPath_;
+    int rawFd_ = -1;
+    int csvFd_ = -1;
+    bool hasReference_ = false;
+    std::vector<char> rawBuffer_;
+    std::vector<char> csvBuffer_; // whole lines only
+    std::uint64_t samplesBuffered_ = 0;
+    std::uint64_t samplesWritten_ = 0;
+};
+
+} // namespace vgyro
