@@ -1,5 +1,6 @@
 #include "core/model/gyro_array.hpp"
 
+#include "core/model/recording.hpp"
 #include "core/model/units.hpp"
 
 #include <Eigen/Cholesky>
@@ -19,8 +20,8 @@ void validateCorrelationMatrix(const Eigen::MatrixXd& correlation, int gyroCount
     for (int i = 0; i < gyroCount; ++i) {
         if (std::abs(correlation(i, i) - 1.0) > 1e-12) {
             std::ostringstream msg;
-            msg << "ARW correlation matrix: diagonal element (" << i + 1 << "," << i + 1
-                << ") is " << correlation(i, i) << ", expected 1";
+            msg << "ARW correlation matrix: diagonal element (" << i + 1 << "," << i + 1 << ") is "
+                << correlation(i, i) << ", expected 1";
             throw std::invalid_argument(msg.str());
         }
         for (int j = 0; j < gyroCount; ++j) {
@@ -50,6 +51,9 @@ GyroArrayModel::GyroArrayModel(std::vector<GyroNoise> gyros, double fsHz,
         throw std::invalid_argument("a gyro array needs at least 2 gyros, got " +
                                     std::to_string(gyros_.size()));
     }
+    if (const auto problem = gyroCountProblem(gyros_.size())) { // the upper limit
+        throw std::invalid_argument(*problem);
+    }
     if (!(fsHz_ > 0.0) || !std::isfinite(fsHz_)) {
         throw std::invalid_argument("sample rate fs must be > 0 Hz");
     }
@@ -76,8 +80,7 @@ GyroArrayModel GyroArrayModel::identical(int gyroCount, double fsHz, double arwD
     }
     const GyroNoise noise{units::arwToDpsPerSqrtHz(arwDegPerSqrtHour),
                           units::rrwToDpsPerSqrtS(rrwDegPerHourPerSqrtHour)};
-    return GyroArrayModel(std::vector<GyroNoise>(static_cast<std::size_t>(gyroCount), noise),
-                          fsHz);
+    return GyroArrayModel(std::vector<GyroNoise>(static_cast<std::size_t>(gyroCount), noise), fsHz);
 }
 
 Eigen::MatrixXd GyroArrayModel::arwCorrelation() const {

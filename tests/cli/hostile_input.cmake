@@ -85,3 +85,7 @@ vgyro_cli_error_test(record_missing_port "/dev/ttyVGYRO_MISSING: cannot open: No
                      record --port /dev/ttyVGYRO_MISSING --format ${capture_format} -o recordings)
 vgyro_cli_error_test(record_needs_format "record: give --format SPEC and -o DIR"
                      record --replay capture.bin -o recordings)
+vgyro_cli_error_test(bode_too_many_gyros "at most 256 gyro channels, got 1000"
+                     bode --gyros 1000 --arw 1 --rrw 1 --q 1e3)
+vgyro_cli_error_test(simulate_too_many_gyros "at most 256 gyro channels, got 257"
+                     simulate --gyros 257 --arw 1 --rrw 1 --fs 100 --duration 1 --input constant:1 -o x.csv)

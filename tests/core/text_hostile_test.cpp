@@ -5,6 +5,7 @@
 #include "core/io/csv_reader.hpp"
 #include "core/io/noise_header.hpp"
 #include "core/io/text_file.hpp"
+#include "core/model/gyro_array.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -143,6 +144,15 @@ TEST_F(HostileText, MoreGyroColumnsThanTheLimitStopBeforeTheData) {
                       ? "no error"
                       : path + ":1: at most 256 gyro channels, got " + std::to_string(gyros));
     }
+}
+
+TEST(GyroLimit, ArraysAndRecordingsStopAt256Gyros) {
+    EXPECT_FALSE(gyroCountProblem(256));
+    EXPECT_EQ(gyroCountProblem(257).value_or(""), "at most 256 gyro channels, got 257");
+    EXPECT_TRUE(gyroCountProblem(1));
+    const GyroNoise noise{1e-3, 0.0};
+    EXPECT_NO_THROW(GyroArrayModel(std::vector<GyroNoise>(256, noise), 100.0));
+    EXPECT_THROW(GyroArrayModel(std::vector<GyroNoise>(257, noise), 100.0), std::invalid_argument);
 }
 
 TEST(NoiseHeaderErrors, NameTheHeaderLine) {
