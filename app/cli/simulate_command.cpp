@@ -30,7 +30,7 @@ int simulateCommand(const std::vector<std::string>& argv, std::ostream& out) {
                           specs);
         return 0;
     }
-    const auto output = args.value("output");
+    const auto output = outputPath(args, "output", simulationInputFiles(args));
     if (!output) {
         throw std::invalid_argument("simulate: give the output file with -o FILE");
     }

@@ -53,6 +53,8 @@ RateProfile readProfile(const std::string& path) {
     }
 }
 
+constexpr std::string_view kProfilePrefix = "profile:";
+
 RateProfile parseInput(const std::string& spec) {
     const auto colon = spec.find(':');
     const std::string kind = spec.substr(0, colon);
@@ -169,6 +171,14 @@ SimulationSpec simulationSpec(const Arguments& args, const std::string& command)
         spec->durationS = parseNumber(*duration, "--duration");
     }
     return *spec;
+}
+
+std::vector<std::string> simulationInputFiles(const Arguments& args) {
+    const std::optional<std::string> input = args.value("input");
+    if (input && input->starts_with(kProfilePrefix) && input->size() > kProfilePrefix.size()) {
+        return {input->substr(kProfilePrefix.size())};
+    }
+    return {};
 }
 
 } // namespace vgyro::cli

@@ -17,6 +17,9 @@ std::vector<OptionSpec> simulationOptionSpecs(const std::string& durationHelp);
 // "Presets:" and one line per preset with its description, for --help.
 std::string presetHelp();
 
+// The files the simulation reads (a --input profile:FILE), which no output may replace.
+std::vector<std::string> simulationInputFiles(const Arguments& args);
+
 // The simulation of the arguments: the positional preset (at most one) with the options
 // applied, or a custom array (--input required). Errors start with the command's name.
 SimulationSpec simulationSpec(const Arguments& args, const std::string& command);

@@ -230,7 +230,7 @@ int streamCommand(const std::vector<std::string>& argv, std::ostream& out) {
     }
 
     const StopSignals signals;
-    FrameSink sink(args.value("output").value_or(""), baud);
+    FrameSink sink(outputPath(args, "output", simulationInputFiles(args)).value_or(""), baud);
     // The data may be on standard output: the summary goes to stderr then.
     std::ostream& report = args.has("output") ? out : std::cerr;
 

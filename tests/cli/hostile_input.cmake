@@ -89,3 +89,10 @@ vgyro_cli_error_test(bode_too_many_gyros "at most 256 gyro channels, got 1000"
                      bode --gyros 1000 --arw 1 --rrw 1 --q 1e3)
 vgyro_cli_error_test(simulate_too_many_gyros "at most 256 gyro channels, got 257"
                      simulate --gyros 257 --arw 1 --rrw 1 --fs 100 --duration 1 --input constant:1 -o x.csv)
+# The simulation's rate profile is an input too.
+vgyro_cli_error_test(simulate_onto_profile "-o profile.csv: that is the input 'profile.csv'; refusing"
+                     simulate --gyros 2 --fs 100 --duration 3 --input profile:profile.csv --arw 1
+                     --rrw 10 -o profile.csv)
+vgyro_cli_error_test(stream_onto_profile "-o profile.csv: that is the input 'profile.csv'; refusing"
+                     stream --gyros 2 --fs 100 --duration 1 --input profile:profile.csv --arw 1
+                     --rrw 10 --speed max -o profile.csv)
