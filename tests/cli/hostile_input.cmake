@@ -96,3 +96,12 @@ vgyro_cli_error_test(simulate_onto_profile "-o profile.csv: that is the input 'p
 vgyro_cli_error_test(stream_onto_profile "-o profile.csv: that is the input 'profile.csv'; refusing"
                      stream --gyros 2 --fs 100 --duration 1 --input profile:profile.csv --arw 1
                      --rrw 10 --speed max -o profile.csv)
+
+# kill -9 during a recording leaves a CSV that reads back whole: all 400 samples of the
+# capture, which arrived more than a second before the kill.
+add_test(NAME cli.record_killed
+         COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/record_killed.sh" "$<TARGET_FILE:vgyro-cli>"
+                 stream.txt "ascii:gyros=6,sep=comma,counter,time,reference,scale=1"
+         WORKING_DIRECTORY "${work}")
+set_tests_properties(cli.record_killed PROPERTIES FIXTURES_REQUIRED stream_txt TIMEOUT 30
+                     PASS_REGULAR_EXPRESSION "wrote killed/back.csv: 6 gyros, 400 samples")
