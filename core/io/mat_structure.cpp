@@ -499,6 +499,12 @@ void checkV5(const std::string& path, std::ifstream& in, std::uint64_t fileBytes
         const std::uint32_t type = swap ? swapped(tag[0]) : tag[0];
         const std::uint64_t bytes = swap ? swapped(tag[1]) : tag[1];
         const std::uint64_t end = offset + kTagBytes + bytes;
+        if (bytes == 0 && (type == miMATRIX || type == miCOMPRESSED)) {
+            // matio would read the next element's bytes as this variable's header
+            throw MatError(path, "",
+                           "damaged at " + offsetText(offset) + after +
+                               ": an empty variable element");
+        }
         if (type == miMATRIX) {
             MatrixChecker checker(path, file, swap);
             try {
@@ -535,6 +541,9 @@ void checkV5(const std::string& path, std::ifstream& in, std::uint64_t fileBytes
             if (!inflated.read(inner.data(), kTagBytes) ||
                 (swap ? swapped(inner[0]) : inner[0]) != miMATRIX) {
                 throw compressedProblem("not a compressed matrix");
+            }
+            if (inner[1] == 0) {
+                throw compressedProblem("an empty compressed matrix");
             }
             try {
                 checker.check(swap ? swapped(inner[1]) : inner[1], "", 0);

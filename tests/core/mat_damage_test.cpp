@@ -214,6 +214,12 @@ TEST_F(MatDamage, CellsNestedTooDeeplyAreAnError) {
     EXPECT_NE(message.find("nested deeper than 32 levels"), std::string::npos) << message;
 }
 
+TEST_F(MatDamage, AnEmptyVariableElementIsAnError) {
+    // matio would take the next variable's bytes for this one's header.
+    const std::string path = write(v5Header() + tag(miMATRIX, 0) + recordingMatrix("x"));
+    EXPECT_EQ(errorOf(path), path + ": damaged at byte 128: an empty variable element");
+}
+
 TEST_F(MatDamage, ATruncatedV4FileIsAnError) {
     // Level 4: type 0 (little-endian doubles, full matrix), 2 x 2, real, name "x\0".
     const std::string bytes = raw<std::int32_t>({0, 2, 2, 0, 2}) + std::string("x\0", 2) +
