@@ -1,9 +1,11 @@
 #include "core/io/noise_header.hpp"
 
+#include "core/io/text_file.hpp"
 #include "core/model/units.hpp"
 
 #include <charconv>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace vgyro {
@@ -70,7 +72,16 @@ std::vector<double> headerNumbersPerGyro(const HeaderParameters& header, const s
 
 HeaderParameters readHeaderParameters(const std::string& path) {
     HeaderParameters header;
-    std::ifstream in(path);
+    // The header is at the top: its first MiB (a file of one endless line, or with classic
+    // Mac line ends, is not read whole).
+    std::string head(kMaxLineBytes, '\0');
+    std::ifstream file(path, std::ios::binary);
+    file.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(file.gcount()));
+    if (hasCrLineEnds(head)) {
+        crToLf(head.data(), head.size());
+    }
+    std::istringstream in(head);
     std::string line;
     while (std::getline(in, line) && line.rfind('#', 0) == 0) {
         const auto eq = line.find('=');

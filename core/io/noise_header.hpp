@@ -14,8 +14,8 @@
 namespace vgyro {
 
 // "# key=value" lines at the top of a text file, keyed by name (blanks around the key
-// trimmed). Reading stops at the first line that is not a comment; a file that cannot be
-// opened or is not text has none.
+// trimmed). Reading stops at the first line that is not a comment, and after the first MiB
+// (kMaxLineBytes); a file that cannot be opened or is not text has none.
 using HeaderParameters = std::map<std::string, std::string>;
 HeaderParameters readHeaderParameters(const std::string& path);
 

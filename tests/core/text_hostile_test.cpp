@@ -123,6 +123,14 @@ TEST_F(HostileText, ClassicMacLineEndsAreRead) {
     EXPECT_EQ(errorOf(path), path + ":3:2: expected a number, found 'x'");
 }
 
+TEST_F(HostileText, TheNoiseHeaderOfAClassicMacFileIsRead) {
+    const HeaderParameters header =
+        readHeaderParameters(write("# arw_deg_per_sqrt_h=6\r# rrw_deg_per_h_per_sqrt_h=100\r" +
+                                   std::string("t,g1,g2\r0,1,2\r")));
+    EXPECT_EQ(header.at(kArwHeaderKey), "6");
+    EXPECT_EQ(header.at(kRrwHeaderKey), "100");
+}
+
 TEST_F(HostileText, AValueThatWouldOverflowTheStatisticsIsAnError) {
     const std::string path = write(kHeader + "0,1,2\n0.01,1e308,2\n");
     EXPECT_EQ(errorOf(path), path + ":3:2: number out of range (beyond +-1e100 the statistics "
