@@ -453,8 +453,10 @@ private:
     void fields(std::uint64_t count, std::uint64_t& left, const std::string& where, int depth) {
         const SubElement lengthElement = next(left, where, "field name length");
         std::int32_t nameLength = 0;
-        if (lengthElement.type != miINT32 || lengthElement.bytes != 4) {
-            fail(where, "damaged: its field name length is not one miINT32");
+        // matio reads the length as a small element only (as MATLAB writes it): a long one
+        // would put the field names elsewhere for matio than for this check.
+        if (lengthElement.type != miINT32 || lengthElement.bytes != 4 || !lengthElement.small) {
+            fail(where, "damaged: its field name length is not one small miINT32 element");
         }
         readData(lengthElement, left, &nameLength, where);
         nameLength = static_cast<std::int32_t>(word(static_cast<std::uint32_t>(nameLength)));

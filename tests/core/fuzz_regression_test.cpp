@@ -79,5 +79,21 @@ TEST(FuzzRegression, AV4SparseMatrixIsAMatError) {
     EXPECT_THROW(readMatFile(inputs.front(), {}), MatError);
 }
 
+// regression-struct-long-name-length: a struct whose field name length was a long (not a
+// small) element; matio reads it as small, found its field names elsewhere and allocated
+// 8 GB.
+TEST(FuzzRegression, AStructFieldNameLengthMustBeASmallElement) {
+    const std::vector<std::string> inputs = regressionInputs("mat_reader", "struct-long");
+    ASSERT_EQ(inputs.size(), 1u);
+    try {
+        listMatVariables(inputs.front());
+        FAIL() << "no error";
+    } catch (const MatError& error) {
+        EXPECT_EQ(std::string(error.what()),
+                  inputs.front() + ": variable 'rec' damaged: its field name length is not one "
+                                   "small miINT32 element");
+    }
+}
+
 } // namespace
 } // namespace vgyro
