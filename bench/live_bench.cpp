@@ -24,7 +24,7 @@
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using vgyro::ui::LiveBlock;
+using vgyro::LiveBlock;
 using vgyro::ui::LiveSource;
 
 constexpr int kGyros = 16;

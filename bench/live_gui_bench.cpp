@@ -18,6 +18,7 @@
 #include "ui/fusion/live_fusion.hpp"
 #include "ui/live/replay_live_source.hpp"
 #include "ui/main_window.hpp"
+#include "ui/plots/time_plot.hpp"
 #include "ui/views/time_series_view.hpp"
 
 #include <QApplication>

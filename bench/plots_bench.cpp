@@ -46,7 +46,7 @@ std::shared_ptr<const Recording> hourOfSixGyros() {
     return recording;
 }
 
-ui::SeriesView gyroView(const std::shared_ptr<const Recording>& recording, int gyro) {
+vgyro::SeriesView gyroView(const std::shared_ptr<const Recording>& recording, int gyro) {
     return {recording, recording->timeS.data(), recording->ratesDps.data() + gyro,
             recording->sampleCount(), recording->ratesDps.rows()};
 }

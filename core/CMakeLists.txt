@@ -19,8 +19,9 @@ target_link_libraries(vgyro_io PRIVATE PkgConfig::MATIO)
 vgyro_core_library(filters filters vgyro::model)
 vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io)
 vgyro_core_library(stream stream vgyro::model)
+vgyro_core_library(pipeline pipeline vgyro::model vgyro::filters vgyro::analysis vgyro::io)
 
 add_library(vgyro_core INTERFACE)
 add_library(vgyro::core ALIAS vgyro_core)
 target_link_libraries(vgyro_core INTERFACE vgyro::model vgyro::sim vgyro::io vgyro::filters
-                                           vgyro::analysis vgyro::stream)
+                                           vgyro::analysis vgyro::stream vgyro::pipeline)

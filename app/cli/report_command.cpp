@@ -1,13 +1,13 @@
 // fuse and sweep: both models over a recording, tabulated like the paper's Tables 2-5.
-#include "core/analysis/fusion_report.hpp"
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
-#include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
-#include "core/io/csv_writer.hpp"
+#include "core/pipeline/fusion_computation.hpp"
+#include "core/pipeline/result_files.hpp"
 
+#include <filesystem>
 #include <iostream>
-#include <sstream>
+#include <memory>
 #include <stdexcept>
 
 namespace vgyro::cli {
@@ -31,38 +31,6 @@ std::vector<OptionSpec> reportOptions(bool fuse) {
         {own, inputOptionSpecs(), arrayOptionSpecs(), filterOptionSpecs(), referenceOptionSpecs()});
 }
 
-std::string qLabel(double q) {
-    std::ostringstream label;
-    label << q;
-    return label.str();
-}
-
-void writeFusedSeries(const std::string& path, const Recording& recording,
-                      const GyroArrayModel& array, const FilterOptions& options,
-                      const std::vector<double>& qOmegas, const std::vector<std::string>& header) {
-    std::vector<Eigen::VectorXd> series;
-    std::vector<std::string> names;
-    for (const double q : qOmegas) {
-        DirectFilter direct(array, q, options);
-        series.push_back(runFilter(direct, recording));
-        names.push_back("direct_q" + qLabel(q) + "_dps");
-    }
-    DifferencingFilter differencing(array, options);
-    series.push_back(runFilter(differencing, recording));
-    names.push_back("differencing_dps");
-    series.push_back(recording.ratesDps.colwise().mean().transpose());
-    names.push_back("mean_of_gyros_dps");
-
-    std::vector<CsvColumn> columns = {CsvColumn("time_s", recording.timeS)};
-    for (std::size_t i = 0; i < series.size(); ++i) {
-        columns.emplace_back(names[i], series[i]);
-    }
-    if (recording.referenceDps) {
-        columns.emplace_back("reference_dps", *recording.referenceDps);
-    }
-    writeColumnsCsv(path, header, columns);
-}
-
 int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool fuse) {
     const auto specs = reportOptions(fuse);
     const Arguments args(argv, specs);
@@ -81,7 +49,7 @@ int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool 
         throw std::invalid_argument(name + ": give exactly one data file (see --help)");
     }
     const std::string path = args.positional().front();
-    const LoadedRecording loaded = loadRecording(path, args);
+    LoadedRecording loaded = loadRecording(path, args);
     const Recording& recording = loaded.recording;
     printLoadMessages(path, loaded);
     const GyroArrayModel array =
@@ -93,22 +61,23 @@ int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool 
         validateQOmega(q);
     }
 
-    FusionReportSpec spec{array, options, referenceSignal(args, recording), qOmegas,
-                          sampleSpan(args, recording)};
-    const FusionReport report = fusionReport(recording, spec);
-    std::ostringstream source;
-    source << "source: " << path << " (" << recording.gyroCount() << " gyros, "
-           << recording.sampleCount() << " samples at " << recording.fsHz << " Hz)";
-    std::vector<std::string> provenance = {source.str()};
-    for (const std::string& line : arrayHeaderLines(array)) {
-        provenance.push_back("array: " + line);
+    // The same pipeline as the GUI's: one run per q_omega, the differencing model once.
+    auto shared = std::make_shared<const Recording>(std::move(loaded.recording));
+    FusionRequest request{shared,
+                          std::make_shared<const GyroArrayModel>(array),
+                          options,
+                          {referenceSignal(args, *shared)},
+                          qOmegas.front(),
+                          sampleSpan(args, *shared),
+                          1};
+    FusionComputation computation;
+    std::vector<FusionResultPtr> results;
+    for (const double q : qOmegas) {
+        request.qOmega = q;
+        results.push_back(computation.run(request, results.size() + 1, {}));
     }
-    provenance.push_back(
-        std::string("filter: initial state ") +
-        (options.initialState == InitialStateMode::Zero ? "zero" : "first sample") + ", P0 bias " +
-        qLabel(options.initialBiasVarianceDps2) + " (deg/s)^2, P0 rate " +
-        qLabel(options.initialRateVarianceDps2) + " (deg/s)^2");
-    const Table table = fusionTable(report, "Virtual gyroscope: " + path, provenance);
+    const std::string source = std::filesystem::path(path).filename().string();
+    const Table table = statisticsTable(results, source);
     if (args.has("csv")) {
         table.writeCsv(out);
     } else if (args.has("markdown")) {
@@ -117,7 +86,7 @@ int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool 
         table.writeAligned(out);
     }
     if (const auto output = args.value("output")) {
-        writeFusedSeries(*output, recording, array, options, qOmegas, provenance);
+        writeFusedCsv(*output, results, source);
         std::cerr << "vgyro-cli: wrote fused rates to " << *output << '\n';
     }
     return 0;

@@ -17,12 +17,13 @@ function(vgyro_add_qt_test source)
 endfunction()
 
 vgyro_add_qt_test(plot_export_test.cpp vgyro::ui)
-vgyro_add_qt_test(fusion_computation_test.cpp vgyro::ui vgyro::sim)
 vgyro_add_qt_test(fusion_worker_test.cpp vgyro::ui vgyro::sim)
 vgyro_add_qt_test(plots_test.cpp vgyro::ui)
 vgyro_add_qt_test(main_window_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_main_window_test
-  PRIVATE VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")
+  PRIVATE VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data"
+          VGYRO_CLI_PATH="$<TARGET_FILE:vgyro-cli>")
+add_dependencies(vgyro_main_window_test vgyro-cli)
 # Every plot drawn from real core data; the PNGs stay in the build tree for review.
 vgyro_add_qt_test(plots_gallery_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_plots_gallery_test PRIVATE

@@ -5,7 +5,7 @@
 
 #include "core/io/mat_file.hpp"
 #include "ui/main_window.hpp"
-#include "ui/session/mapping_json.hpp"
+#include "ui/source/mapping_json.hpp"
 #include "ui/session/session.hpp"
 #include "ui/source/column_mapping_dialog.hpp"
 #include "ui/source/file_layout.hpp"
@@ -312,8 +312,8 @@ private slots:
                                        "skip_bad_lines": false, "scale": [], "offset": []}}})";
         try {
             sessionFromJson(json, QStringLiteral("s.json"), QStringLiteral("/data"));
-            QFAIL("no SessionError");
-        } catch (const SessionError& error) {
+            QFAIL("no JsonFieldError");
+        } catch (const JsonFieldError& error) {
             const QString what = QString::fromUtf8(error.what());
             QVERIFY2(what.startsWith(QStringLiteral("s.json: field 'source.mapping.roles'")),
                      qPrintable(what));

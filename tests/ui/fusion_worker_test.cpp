@@ -1,7 +1,7 @@
 // The fusion worker: both models off the GUI thread, only the newest request's result
 // delivered, failures as text and a clean shutdown mid-run.
 
-#include "tests/ui/fusion_fixture.hpp"
+#include "tests/core/fusion_fixture.hpp"
 #include "ui/fusion/fusion_worker.hpp"
 
 #include <QElapsedTimer>
@@ -11,7 +11,7 @@
 
 using namespace vgyro;
 using namespace vgyro::ui;
-using vgyro::ui::testing::Swing;
+using vgyro::test::Swing;
 
 class FusionWorkerTest : public QObject {
     Q_OBJECT
@@ -44,7 +44,7 @@ private slots:
 
     void destroyingTheControllerMidRunReturns() {
         // The run is still going when the controller goes.
-        const FusionRequest request = vgyro::ui::testing::longStaticRequest();
+        const FusionRequest request = vgyro::test::longStaticRequest();
         QElapsedTimer clock;
         {
             FusionController controller;

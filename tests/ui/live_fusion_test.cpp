@@ -6,9 +6,9 @@
 #include "core/analysis/fusion_report.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
+#include "core/pipeline/live_frame.hpp"
 #include "core/sim/array_simulator.hpp"
 #include "core/sim/rate_profile.hpp"
-#include "ui/fusion/live_frame.hpp"
 #include "ui/fusion/live_fusion.hpp"
 
 #include <QElapsedTimer>

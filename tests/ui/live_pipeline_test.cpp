@@ -13,7 +13,7 @@
 #include <QtTest>
 #include <chrono>
 
-using vgyro::ui::LiveBlock;
+using vgyro::LiveBlock;
 using vgyro::ui::LiveSource;
 using vgyro::ui::StreamDecoder;
 using vgyro::ui::TimeBase;

@@ -91,7 +91,7 @@ private Q_SLOTS:
                 sessionFromJson(withLiveField(json, key, value), QStringLiteral("s.json"),
                                 QStringLiteral("/tmp"));
                 QFAIL(qPrintable(key + QStringLiteral(" was accepted")));
-            } catch (const SessionError& error) {
+            } catch (const JsonFieldError& error) {
                 const QString message = QString::fromUtf8(error.what());
                 QVERIFY2(message.contains(QStringLiteral("s.json: field 'live.") + key + "'"),
                          qPrintable(message));

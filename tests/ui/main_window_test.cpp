@@ -17,6 +17,7 @@
 #include <QFile>
 #include <QImage>
 #include <QMessageBox>
+#include <QProcess>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
@@ -207,7 +208,7 @@ private slots:
             header.isEmpty() ? void(header = line.trimmed()) : void(++dataLines);
         }
         QCOMPARE(header, QByteArray("time_s,reference_dps,direct_dps,differencing_dps,"
-                                    "direct_error_dps,differencing_error_dps"));
+                                    "mean_of_gyros_dps,direct_error_dps,differencing_error_dps"));
         QCOMPARE(dataLines, static_cast<int>(window.source()->recording->sampleCount()));
         QFile index(dir.filePath(QStringLiteral("index.md")));
         QVERIFY(index.open(QIODevice::ReadOnly));
@@ -217,6 +218,44 @@ private slots:
         QFile statistics(dir.filePath(QStringLiteral("statistics.csv")));
         QVERIFY(statistics.open(QIODevice::ReadOnly));
         QVERIFY(statistics.readAll().contains("model,q_omega [deg/h],mean [deg/s]"));
+    }
+
+    void theFusedCsvIsTheCommandLinesByteForByte() {
+        // One pipeline: the GUI's export and `vgyro-cli fuse -o` of the same file and options
+        // differ in the line that says when they were written, nothing else.
+        QTemporaryDir dir;
+        MainWindow window;
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        window.filterPanel()->stepDecades(-1.0); // not the default q_omega
+        const double qOmega = window.filterPanel()->qOmega();
+        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult()->request.qOmega == qOmega && !window.isBusy(),
+                                 kTimeoutMs);
+        window.writeReport(dir.path());
+        QProcess cli;
+        cli.start(QStringLiteral(VGYRO_CLI_PATH),
+                  {QStringLiteral("fuse"), kSwingFile, QStringLiteral("--q"),
+                   QString::number(qOmega, 'g', 17), QStringLiteral("-o"),
+                   dir.filePath(QStringLiteral("cli.csv"))});
+        QVERIFY(cli.waitForFinished(kTimeoutMs));
+        QCOMPARE(cli.exitCode(), 0);
+        const auto lines = [](const QString& path) {
+            QFile file(path);
+            return file.open(QIODevice::ReadOnly) ? file.readAll().split('\n')
+                                                  : QList<QByteArray>();
+        };
+        QList<QByteArray> gui = lines(dir.filePath(QStringLiteral("fused.csv")));
+        QList<QByteArray> command = lines(dir.filePath(QStringLiteral("cli.csv")));
+        QVERIFY(gui.size() > 1000);
+        QVERIFY(gui.front().startsWith("# vgyro fused rates [deg/s], written "));
+        QVERIFY(command.front().startsWith("# vgyro fused rates [deg/s], written "));
+        gui.removeFirst();
+        command.removeFirst();
+        QCOMPARE(gui.size(), command.size());
+        for (qsizetype i = 0; i < gui.size(); ++i) {
+            QCOMPARE(gui[i], command[i]);
+        }
     }
 
     void aSessionReopensWithTheSameParameters() {

@@ -29,7 +29,7 @@
 
 using vgyro::ui::PlotStyle;
 using vgyro::ui::SeriesRole;
-using vgyro::ui::SeriesView;
+using vgyro::SeriesView;
 using vgyro::ui::TimeCurve;
 
 namespace {

@@ -40,7 +40,7 @@
 Q_DECLARE_METATYPE(vgyro::ui::NoiseTerm)
 Q_DECLARE_METATYPE(vgyro::TauBounds)
 
-using vgyro::ui::SeriesView;
+using vgyro::SeriesView;
 using vgyro::ui::TimeCurve;
 using vgyro::ui::TimePlot;
 
@@ -175,7 +175,7 @@ private Q_SLOTS:
     void summaryHasBoundsAndPerBinExtremesInTimeOrder() {
         // Row 1 of a 2 x K matrix (stride 2): y = sin(k / 7) with a NaN, a spike of 50 and a
         // dip of -40; the expected figures are found here by a plain scan of the same values.
-        constexpr qsizetype bin = vgyro::ui::SeriesSummary::kEnvelopeBin;
+        constexpr qsizetype bin = vgyro::SeriesSummary::kEnvelopeBin;
         constexpr qsizetype count = 5 * bin + 17; // a last, partial bin
         auto values = std::make_shared<std::vector<double>>(2 * count, 99.0);
         auto time = std::make_shared<std::vector<double>>(count);
@@ -187,9 +187,10 @@ private Q_SLOTS:
         (*values)[2 * (2 * bin + 5) + 1] = 50.0;
         (*values)[2 * (count - 2) + 1] = -40.0;
         const SeriesView view{values, time->data(), values->data() + 1, count, 2};
-        const vgyro::ui::SeriesSummaryPtr summary = vgyro::ui::summarize(view);
+        const vgyro::SeriesSummaryPtr summary = vgyro::summarize(view);
 
-        QCOMPARE(summary->bounds, QRectF(QPointF(0.0, -40.0), QPointF(time->back(), 50.0)));
+        QCOMPARE(vgyro::ui::toRect(summary->bounds),
+                 QRectF(QPointF(0.0, -40.0), QPointF(time->back(), 50.0)));
         QCOMPARE(static_cast<qsizetype>(summary->envelope.size()), 2 * 6);
         for (qsizetype b = 0; b < 6; ++b) {
             double low = std::numeric_limits<double>::infinity();
@@ -201,24 +202,26 @@ private Q_SLOTS:
                     high = std::max(high, y);
                 }
             }
-            const QPointF& a = summary->envelope[static_cast<std::size_t>(2 * b)];
-            const QPointF& c = summary->envelope[static_cast<std::size_t>(2 * b + 1)];
-            QVERIFY(a.x() <= c.x()); // in time order within the bin
-            QCOMPARE(std::min(a.y(), c.y()), low);
-            QCOMPARE(std::max(a.y(), c.y()), high);
+            const vgyro::SeriesPoint& a = summary->envelope[static_cast<std::size_t>(2 * b)];
+            const vgyro::SeriesPoint& c = summary->envelope[static_cast<std::size_t>(2 * b + 1)];
+            QVERIFY(a.x <= c.x); // in time order within the bin
+            QCOMPARE(std::min(a.y, c.y), low);
+            QCOMPARE(std::max(a.y, c.y), high);
         }
         // A given summary supplies the adapter's bounds; none leaves a series without any.
-        QCOMPARE(vgyro::ui::SeriesData(view, summary).boundingRect(), summary->bounds);
+        QCOMPARE(vgyro::ui::SeriesData(view, summary).boundingRect(),
+                 vgyro::ui::toRect(summary->bounds));
         const double nan = std::numeric_limits<double>::quiet_NaN();
-        const vgyro::ui::SeriesSummaryPtr none =
-            vgyro::ui::summarize(SeriesView::owning({0.0, 1.0}, {nan, nan}));
-        QVERIFY(none->bounds.width() < 0.0);
+        const vgyro::SeriesSummaryPtr none =
+            vgyro::summarize(SeriesView::owning({0.0, 1.0}, {nan, nan}));
+        QVERIFY(none->bounds.empty);
+        QVERIFY(vgyro::ui::toRect(none->bounds).width() < 0.0);
         QVERIFY(none->envelope.empty());
     }
 
     void nearestSampleIsFoundByBinarySearch() {
         const std::vector<double> x = {0.0, 1.0, 2.0, 4.0};
-        using vgyro::ui::nearestSampleIndex;
+        using vgyro::nearestSampleIndex;
         QCOMPARE(nearestSampleIndex(x.data(), 4, -5.0), qsizetype{0});
         QCOMPARE(nearestSampleIndex(x.data(), 4, 1.4), qsizetype{1});
         QCOMPARE(nearestSampleIndex(x.data(), 4, 1.6), qsizetype{2});

@@ -13,7 +13,7 @@
 #include <cmath>
 #include <thread>
 
-using vgyro::ui::LiveBlock;
+using vgyro::LiveBlock;
 using vgyro::ui::LiveSource;
 using vgyro::ui::ReplayLiveSource;
 using vgyro::ui::ReplaySettings;

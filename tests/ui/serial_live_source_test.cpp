@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-using vgyro::ui::LiveBlock;
+using vgyro::LiveBlock;
 using vgyro::ui::LiveSource;
 using vgyro::ui::SerialLiveSource;
 using vgyro::ui::SerialSettings;

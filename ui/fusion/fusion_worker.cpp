@@ -1,6 +1,6 @@
 #include "ui/fusion/fusion_worker.hpp"
 
-#include "ui/fusion/background_priority.hpp"
+#include "core/pipeline/background_priority.hpp"
 
 #include <QMetaObject>
 
@@ -40,10 +40,9 @@ void FusionWorker::runLatest() {
 
 FusionController::FusionController(QObject* parent)
     : QObject(parent)
+    , thread_(QStringLiteral("fusion worker"))
     , worker_(new FusionWorker) {
-    qRegisterMetaType<vgyro::ui::FusionResultPtr>();
-    worker_->moveToThread(&thread_);
-    connect(&thread_, &QThread::finished, worker_, &QObject::deleteLater);
+    registerResultMetatypes();
     connect(worker_, &FusionWorker::finished, this, &FusionController::deliver);
     connect(worker_, &FusionWorker::failed, this, [this](quint64 generation, const QString& text) {
         if (generation == generation_) {
@@ -51,15 +50,12 @@ FusionController::FusionController(QObject* parent)
             emit runFailed(text);
         }
     });
-    connect(&thread_, &QThread::started, worker_, &runBehindTheGuiThread);
-    thread_.setObjectName(QStringLiteral("fusion worker"));
-    thread_.start();
+    thread_.start(std::unique_ptr<QObject>(worker_), &runBehindTheGuiThread);
 }
 
 FusionController::~FusionController() {
     worker_->supersedeAll(++generation_);
-    thread_.quit();
-    thread_.wait();
+    thread_.stop();
 }
 
 std::uint64_t FusionController::submit(FusionRequest request) {

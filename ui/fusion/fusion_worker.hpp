@@ -1,15 +1,16 @@
 #pragma once
 // Runs both fusion models off the GUI thread (the pattern of Qt's Mandelbrot example): the
-// controller lives on the GUI thread and owns a QThread with the worker in it. A new request
+// controller lives on the GUI thread and owns a WorkerThread with the worker in it. A new request
 // supersedes a waiting or running one (the slider moves faster than a full re-filter); the
 // worker checks the generation counter between blocks of samples and drops stale work.
 // Results come back as immutable shared data through a queued signal.
 
-#include "ui/fusion/fusion_computation.hpp"
+#include "core/pipeline/fusion_computation.hpp"
+#include "ui/fusion/result_metatypes.hpp"
+#include "ui/threads/worker_thread.hpp"
 
 #include <QMutex>
 #include <QObject>
-#include <QThread>
 #include <atomic>
 #include <optional>
 
@@ -25,7 +26,7 @@ public:
     void supersedeAll(std::uint64_t generation) { latestGeneration_ = generation; }
 
 signals:
-    void finished(vgyro::ui::FusionResultPtr result);
+    void finished(vgyro::FusionResultPtr result);
     void failed(quint64 generation, QString message);
 
 private slots:
@@ -52,14 +53,14 @@ public:
 
 signals:
     // The result of the newest request (never of a superseded one).
-    void resultReady(vgyro::ui::FusionResultPtr result);
+    void resultReady(vgyro::FusionResultPtr result);
     void runFailed(QString message);
 
 private:
     void deliver(const FusionResultPtr& result);
 
-    QThread thread_;
-    FusionWorker* worker_; // owned by thread_ (deleted on its finished signal)
+    WorkerThread thread_;
+    FusionWorker* worker_; // lives in thread_, deleted there when it stops
     std::uint64_t generation_ = 0;
     std::uint64_t deliveredGeneration_ = 0;
 };

@@ -13,7 +13,8 @@
 // start() and stop() belong to the thread that owns the source (the GUI thread); every
 // other public function may be called from any thread (e.g. the fusion worker's).
 
-#include <Eigen/Core>
+#include "core/pipeline/live_block.hpp"
+
 #include <QObject>
 #include <QString>
 #include <chrono>
@@ -24,21 +25,6 @@
 #include <vector>
 
 namespace vgyro::ui {
-
-// Consecutive samples of an array of N gyros, as they arrived.
-struct LiveBlock {
-    Eigen::VectorXd timeS;                       // K time stamps [s], see the source's time base
-    Eigen::MatrixXd ratesDps;                    // N x K gyro rates [deg/s], one column per sample
-    std::optional<Eigen::VectorXd> referenceDps; // K reference rates [deg/s] when frames carry one
-    // K stream positions: consecutive samples differ by 1 plus the samples the frame
-    // counter says were dropped between them (the first sample of a stream is 0).
-    std::vector<std::uint64_t> sampleIndex;
-    // When the newest bytes of this block were read (for latency displays).
-    std::chrono::steady_clock::time_point arrival;
-
-    int gyroCount() const { return static_cast<int>(ratesDps.rows()); }
-    Eigen::Index sampleCount() const { return ratesDps.cols(); }
-};
 
 // Running totals since start(); they only grow.
 struct LiveCounters {

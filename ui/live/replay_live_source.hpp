@@ -7,7 +7,7 @@
 
 #include "core/stream/frame_format.hpp"
 #include "ui/live/live_source.hpp"
-#include "ui/live/worker_thread.hpp"
+#include "ui/threads/worker_thread.hpp"
 
 #include <QString>
 #include <chrono>

@@ -5,7 +5,7 @@
 
 #include "ui/live/live_source.hpp"
 #include "ui/live/serial_settings.hpp"
-#include "ui/live/worker_thread.hpp"
+#include "ui/threads/worker_thread.hpp"
 
 #include <QStringList>
 #include <chrono>

@@ -278,4 +278,18 @@ void ArrayModelPanel::showProblem(const QString& text) {
     problem_->setVisible(!text.isEmpty());
 }
 
+void ArrayModelPanel::applyFit(const std::vector<double>& arwDegPerSqrtHour,
+                               const std::vector<std::optional<double>>& rrwDegPerHourPerSqrtHour,
+                               const std::optional<Eigen::MatrixXd>& correlation) {
+    ArrayParameters current = parameters();
+    for (std::size_t i = 0;
+         i < rrwDegPerHourPerSqrtHour.size() && i < current.rrwDegPerHourPerSqrtHour.size(); ++i) {
+        if (rrwDegPerHourPerSqrtHour[i]) {
+            current.rrwDegPerHourPerSqrtHour[i] = *rrwDegPerHourPerSqrtHour[i];
+        }
+    }
+    setNoise(arwDegPerSqrtHour, current.rrwDegPerHourPerSqrtHour,
+             correlation ? correlation : current.correlationMatrix);
+}
+
 } // namespace vgyro::ui

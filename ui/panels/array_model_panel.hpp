@@ -48,6 +48,12 @@ public:
                   const std::vector<double>& rrwDegPerHourPerSqrtHour,
                   const std::optional<Eigen::MatrixXd>& correlation);
 
+    // An Allan fit: every gyro's ARW, the RRW where the fit found one (the others keep
+    // theirs) and the correlation when given (else the current one stays). Throws as setNoise.
+    void applyFit(const std::vector<double>& arwDegPerSqrtHour,
+                  const std::vector<std::optional<double>>& rrwDegPerHourPerSqrtHour,
+                  const std::optional<Eigen::MatrixXd>& correlation);
+
     // Throws std::invalid_argument with the reason when the parameters are not a valid model.
     GyroArrayModel arrayModel() const;
     FilterOptions filterOptions() const;

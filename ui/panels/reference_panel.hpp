@@ -2,7 +2,7 @@
 // What the true rate is: the data's reference column, a constant, a sinusoid (given or
 // fitted to the data), or none (then there are no error plots and no error statistics).
 
-#include "ui/fusion/fusion_request.hpp"
+#include "core/pipeline/fusion_result.hpp"
 
 #include <QWidget>
 

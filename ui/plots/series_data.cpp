@@ -1,8 +1,5 @@
 #include "ui/plots/series_data.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <limits>
 #include <qwt_plot_curve.h>
 #include <utility>
 
@@ -11,7 +8,7 @@ namespace vgyro::ui {
 SeriesData::SeriesData(SeriesView view, SeriesSummaryPtr summary)
     : view_(std::move(view))
     , summary_(std::move(summary)) {
-    cachedBoundingRect = summary_ ? summary_->bounds : finiteBounds(view_);
+    cachedBoundingRect = toRect(summary_ ? summary_->bounds : finiteBounds(view_));
 }
 
 size_t SeriesData::size() const {
@@ -19,7 +16,7 @@ size_t SeriesData::size() const {
 }
 
 QPointF SeriesData::sample(size_t i) const {
-    const auto index = static_cast<qsizetype>(i);
+    const auto index = static_cast<std::ptrdiff_t>(i);
     return {view_.xAt(index), view_.yAt(index)};
 }
 
@@ -37,27 +34,11 @@ const SeriesSummary* seriesSummaryOf(const QwtPlotCurve& curve) {
     return data == nullptr ? nullptr : data->summary();
 }
 
-QRectF finiteBounds(const SeriesView& view) {
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    double minX = inf;
-    double maxX = -inf;
-    double minY = inf;
-    double maxY = -inf;
-    for (qsizetype i = 0; i < view.count; ++i) {
-        const double x = view.xAt(i);
-        const double y = view.yAt(i);
-        if (!std::isfinite(x) || !std::isfinite(y)) {
-            continue;
-        }
-        minX = std::min(minX, x);
-        maxX = std::max(maxX, x);
-        minY = std::min(minY, y);
-        maxY = std::max(maxY, y);
-    }
-    if (minX > maxX) {
+QRectF toRect(const SeriesBounds& bounds) {
+    if (bounds.empty) {
         return {1.0, 1.0, -2.0, -2.0};
     }
-    return {QPointF(minX, minY), QPointF(maxX, maxY)};
+    return {QPointF(bounds.minX, bounds.minY), QPointF(bounds.maxX, bounds.maxY)};
 }
 
 } // namespace vgyro::ui

@@ -4,8 +4,8 @@
 // finite; it comes from the series' summary when there is one, else it is computed once, when
 // the adapter is made.
 
-#include "ui/plots/series_summary.hpp"
-#include "ui/plots/series_view.hpp"
+#include "core/pipeline/series_summary.hpp"
+#include "core/pipeline/series_view.hpp"
 
 #include <QPointF>
 #include <QRectF>
@@ -38,7 +38,7 @@ const SeriesView* seriesViewOf(const QwtPlotCurve& curve);
 // The summary of a curve's SeriesData, if it was given one.
 const SeriesSummary* seriesSummaryOf(const QwtPlotCurve& curve);
 
-// The bounds of the finite samples of `view`, or QRectF(1, 1, -2, -2) when there is none.
-QRectF finiteBounds(const SeriesView& view);
+// Qwt's rectangle of the bounds: QRectF(1, 1, -2, -2) when there is no finite sample.
+QRectF toRect(const SeriesBounds& bounds);
 
 } // namespace vgyro::ui

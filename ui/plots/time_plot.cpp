@@ -54,8 +54,8 @@ protected:
 
 private:
     void drawEnvelope(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                      const std::vector<QPointF>& envelope, double t0, double t1) const {
-        const auto byTime = [](const QPointF& p, double t) { return p.x() < t; };
+                      const std::vector<SeriesPoint>& envelope, double t0, double t1) const {
+        const auto byTime = [](const SeriesPoint& p, double t) { return p.x < t; };
         auto first = std::lower_bound(envelope.begin(), envelope.end(), t0, byTime);
         auto last = std::lower_bound(first, envelope.end(), t1, byTime);
         first = first == envelope.begin() ? first : first - 1;
@@ -71,7 +71,7 @@ private:
         bool open = false;
         const auto flush = [&] { polyline << (lowFirst ? low : high) << (lowFirst ? high : low); };
         for (auto p = first; p != last; ++p) {
-            const QPointF pixel(xMap.transform(p->x()), yMap.transform(p->y()));
+            const QPointF pixel(xMap.transform(p->x), yMap.transform(p->y));
             const long c = std::lround(std::floor(pixel.x()));
             if (!open || c != column) {
                 if (open) {

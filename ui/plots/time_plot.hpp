@@ -8,9 +8,9 @@
 // re-show what the user hid. Only the samples in the visible time range are mapped (the x values
 // must ascend).
 
+#include "core/pipeline/series_summary.hpp"
+#include "core/pipeline/series_view.hpp"
 #include "ui/plots/interactive_plot.hpp"
-#include "ui/plots/series_summary.hpp"
-#include "ui/plots/series_view.hpp"
 
 #include <QColor>
 #include <QString>

@@ -1,8 +1,8 @@
 #include "ui/session/session.hpp"
 
-#include "ui/fusion/live_fusion.hpp"
-#include "ui/session/json_fields.hpp"
-#include "ui/session/mapping_json.hpp"
+#include "core/pipeline/live_computation.hpp"
+#include "ui/json/json_fields.hpp"
+#include "ui/source/mapping_json.hpp"
 
 #include <QDir>
 #include <QFile>
@@ -217,7 +217,7 @@ LiveSession liveFromJson(const JsonFields& json) {
     f.replaySpeed =
         json.numberIn(QStringLiteral("replay_speed"), 0.0, LiveSourcePanel::kMaxReplaySpeed);
     live.windowS =
-        json.numberIn(QStringLiteral("window_s"), LiveFusion::kMinWindowS, LiveFusion::kMaxWindowS);
+        json.numberIn(QStringLiteral("window_s"), LiveComputation::kMinWindowS, LiveComputation::kMaxWindowS);
     return live;
 }
 
@@ -260,7 +260,7 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
         const QByteArray before = json.left(error.offset);
         const qsizetype line = before.count('\n') + 1;
         const qsizetype column = error.offset - (before.lastIndexOf('\n') + 1) + 1;
-        throw SessionError(QStringLiteral("%1:%2:%3: not valid JSON: %4")
+        throw JsonFieldError(QStringLiteral("%1:%2:%3: not valid JSON: %4")
                                .arg(fileName)
                                .arg(line)
                                .arg(column)
@@ -268,7 +268,7 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
                                .toStdString());
     }
     if (!document.isObject()) {
-        throw SessionError((fileName + QStringLiteral(": expected a JSON object")).toStdString());
+        throw JsonFieldError((fileName + QStringLiteral(": expected a JSON object")).toStdString());
     }
     const JsonFields root(document.object(), fileName, QString());
     if (!root.has(QStringLiteral("format")) ||
@@ -318,7 +318,7 @@ void writeSessionFile(const QString& path, const Session& session) {
     QSaveFile file(path);
     const QByteArray json = sessionToJson(session, QFileInfo(path).absolutePath());
     if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
-        throw SessionError(QStringLiteral("%1: cannot write the session: %2")
+        throw JsonFieldError(QStringLiteral("%1: cannot write the session: %2")
                                .arg(path, file.errorString())
                                .toStdString());
     }
@@ -327,7 +327,7 @@ void writeSessionFile(const QString& path, const Session& session) {
 Session readSessionFile(const QString& path) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
-        throw SessionError(QStringLiteral("%1: cannot read the session: %2")
+        throw JsonFieldError(QStringLiteral("%1: cannot read the session: %2")
                                .arg(path, file.errorString())
                                .toStdString());
     }

@@ -7,7 +7,7 @@
 #include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
 #include "ui/plots/time_plot.hpp"
-#include "ui/session/session_error.hpp"
+#include "ui/json/json_field_error.hpp"
 #include "ui/source/loaded_source.hpp"
 
 #include <QByteArray>
@@ -38,11 +38,11 @@ inline constexpr int kSessionFormatVersion = 1;
 
 // sessionDirectory: where relative paths are taken from.
 QByteArray sessionToJson(const Session& session, const QString& sessionDirectory);
-// Throws SessionError naming fileName and what is wrong.
+// Throws JsonFieldError naming fileName and what is wrong.
 Session sessionFromJson(const QByteArray& json, const QString& fileName,
                         const QString& sessionDirectory);
 
-// Through QSaveFile; throws SessionError when the file cannot be written or read.
+// Through QSaveFile; throws JsonFieldError when the file cannot be written or read.
 void writeSessionFile(const QString& path, const Session& session);
 Session readSessionFile(const QString& path);
 

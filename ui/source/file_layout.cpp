@@ -1,6 +1,6 @@
 #include "ui/source/file_layout.hpp"
 
-#include "ui/session/mapping_json.hpp"
+#include "ui/source/mapping_json.hpp"
 
 #include <QCryptographicHash>
 #include <QFile>

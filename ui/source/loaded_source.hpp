@@ -5,7 +5,7 @@
 
 #include "core/io/noise_header.hpp"
 #include "core/model/recording.hpp"
-#include "ui/plots/series_summary.hpp"
+#include "core/pipeline/series_summary.hpp"
 #include "ui/source/column_mapping.hpp"
 
 #include <QString>

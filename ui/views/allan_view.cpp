@@ -12,7 +12,6 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 
 namespace vgyro::ui {
 
@@ -66,7 +65,7 @@ AllanView::AllanView(QWidget* parent)
     , status_(new QLabel)
     , apply_(new QPushButton(QStringLiteral("Apply to array model")))
     , withCorrelation_(new QCheckBox(QStringLiteral("with the ARW correlation")))
-    , watcher_(new QFutureWatcher<AllanOutcome>(this)) {
+    , tasks_(QStringLiteral("allan")) {
     plot_->setTitle(QStringLiteral("Allan deviation"));
     plot_->setEmptyText(QStringLiteral("no Allan curves yet: they need a static recording"));
     table_->setHorizontalHeaderLabels(
@@ -99,16 +98,6 @@ AllanView::AllanView(QWidget* parent)
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addWidget(splitter);
 
-    connect(watcher_, &QFutureWatcher<AllanOutcome>::finished, this, [this] {
-        outcome_ = watcher_->result();
-        if (pending_) {
-            const FusionRequest next = *pending_;
-            pending_.reset();
-            compute(next);
-            return;
-        }
-        showOutcome();
-    });
     connect(plot_, &AllanPlot::fitRegionChanged, this,
             [this](int channel, NoiseTerm term, TauBounds bounds) {
                 refit(channel, term == NoiseTerm::Arw ? 0 : 1, bounds);
@@ -119,22 +108,28 @@ AllanView::AllanView(QWidget* parent)
     connect(apply_, &QPushButton::clicked, this, &AllanView::apply);
 }
 
-AllanView::~AllanView() {
-    watcher_->waitForFinished();
-}
+AllanView::~AllanView() = default;
 
 void AllanView::compute(const FusionRequest& request) {
-    if (watcher_->isRunning()) {
+    if (tasks_.busy()) {
         pending_ = request; // the newest wins once the running one is done
         return;
     }
     status_->setText(QStringLiteral("computing the Allan deviation of %1 samples ...")
                          .arg(request.recording->sampleCount()));
-    watcher_->setFuture(QtConcurrent::run([request] { return computeAllan(request); }));
+    tasks_.run([request] { return computeAllan(request); },
+               [this](AllanOutcome outcome) {
+                   outcome_ = std::move(outcome);
+                   if (pending_) {
+                       compute(*std::exchange(pending_, std::nullopt));
+                       return;
+                   }
+                   showOutcome();
+               });
 }
 
 bool AllanView::isComputing() const {
-    return watcher_->isRunning() || pending_.has_value();
+    return tasks_.busy() || pending_.has_value();
 }
 
 void AllanView::showOutcome() {

@@ -6,9 +6,9 @@
 
 #include "core/analysis/allan.hpp"
 #include "core/analysis/noise_fit.hpp"
-#include "ui/fusion/fusion_request.hpp"
+#include "core/pipeline/fusion_result.hpp"
+#include "ui/threads/task_thread.hpp"
 
-#include <QFutureWatcher>
 #include <QWidget>
 #include <optional>
 #include <vector>
@@ -64,7 +64,7 @@ private:
     QLabel* status_;
     QPushButton* apply_;
     QCheckBox* withCorrelation_;
-    QFutureWatcher<AllanOutcome>* watcher_;
+    TaskThread tasks_;
     std::optional<FusionRequest> pending_; // asked for while a run was going
     AllanOutcome outcome_;
     std::vector<NoiseFitOptions> fitOptions_; // per channel: dragged regions

@@ -1,9 +1,7 @@
 #include "ui/views/sweep_dialog.hpp"
 
-#include "core/filters/differencing_filter.hpp"
-#include "core/filters/direct_filter.hpp"
-#include "ui/export/result_export.hpp"
-#include "ui/fusion/fusion_computation.hpp"
+#include "core/pipeline/result_files.hpp"
+#include "core/pipeline/sweep.hpp"
 #include "ui/views/table_model.hpp"
 
 #include <QFileDialog>
@@ -18,7 +16,6 @@
 #include <QTableView>
 #include <QTimer>
 #include <QVBoxLayout>
-#include <QtConcurrent>
 #include <cmath>
 
 namespace vgyro::ui {
@@ -34,7 +31,7 @@ SweepDialog::SweepDialog(FusionRequest request, QString sourceTitle, QWidget* pa
     , view_(new QTableView)
     , model_(new TableModel(this))
     , status_(new QLabel)
-    , watcher_(new QFutureWatcher<std::optional<Table>>(this)) {
+    , tasks_(QStringLiteral("sweep")) {
     setWindowTitle(QStringLiteral("q_omega sweep - %1").arg(sourceTitle_));
     qList_->setToolTip(QStringLiteral("q_omega values [deg/h], separated by commas or blanks"));
     view_->setModel(model_);
@@ -69,8 +66,6 @@ SweepDialog::SweepDialog(FusionRequest request, QString sourceTitle, QWidget* pa
     });
     connect(exportCsv, &QPushButton::clicked, this, [this] { exportTable(false); });
     connect(exportMarkdown, &QPushButton::clicked, this, [this] { exportTable(true); });
-    connect(watcher_, &QFutureWatcher<std::optional<Table>>::finished, this,
-            &SweepDialog::onFinished);
     auto* ticker = new QTimer(this);
     connect(ticker, &QTimer::timeout, this, [this] {
         if (progress_) {
@@ -82,9 +77,8 @@ SweepDialog::SweepDialog(FusionRequest request, QString sourceTitle, QWidget* pa
 
 SweepDialog::~SweepDialog() {
     if (progress_) {
-        progress_->cancel = true;
+        progress_->cancel = true; // tasks_ waits for the run to stop
     }
-    watcher_->waitForFinished();
 }
 
 QString SweepDialog::defaultQOmegaList() {
@@ -113,7 +107,7 @@ void SweepDialog::setQOmegaList(const QString& text) {
 }
 
 bool SweepDialog::isRunning() const {
-    return watcher_->isRunning();
+    return tasks_.busy();
 }
 
 void SweepDialog::start() {
@@ -135,53 +129,35 @@ void SweepDialog::start() {
     cancel_->setEnabled(true);
     status_->setText(QStringLiteral("running ..."));
 
-    const FusionRequest request = request_;
-    const std::string title = sourceTitle_.toStdString();
     const auto progress = progress_;
-    watcher_->setFuture(
-        QtConcurrent::run([request, qOmegas, title, progress]() -> std::optional<Table> {
-            const Recording& recording = *request.recording;
-            const ReferenceSignal reference = resolveReference(request.reference, recording);
-            const auto cancelled = [&progress] { return progress->cancel.load(); };
-            FusionReportBuilder builder(recording, reference, request.statisticsSpan);
-            for (const double q : qOmegas) {
-                DirectFilter direct(*request.array, q, request.options);
-                builder.addDirect(q, runFilterInBlocks(direct, recording, cancelled),
-                                  directBandwidth(*request.array, q, request.options));
-                ++progress->done;
+    tasks_.run(
+        [request = request_, qOmegas, title = sourceTitle_.toStdString(), progress]() -> Outcome {
+            try {
+                return {sweepTable(
+                            request, qOmegas, title,
+                            [&progress] { return progress->cancel.load(); },
+                            [&progress] { ++progress->done; }),
+                        {}};
+            } catch (const std::exception& error) {
+                // A cancel arrives as FusionSuperseded, a bad input as invalid_argument.
+                return {std::nullopt, QString::fromUtf8(error.what())};
             }
-            DifferencingFilter differencing(*request.array, request.options);
-            builder.addDifferencing(runFilterInBlocks(differencing, recording, cancelled));
-            ++progress->done;
-            FusionResult forProvenance;
-            forProvenance.request = request;
-            forProvenance.resolvedReference = reference;
-            std::vector<std::string> provenance = resultProvenance(forProvenance, title);
-            // The sweep has many q_omega: drop the single-value line.
-            std::erase_if(provenance, [](const std::string& line) {
-                return line.starts_with("q_omega_deg_per_h=");
-            });
-            return fusionTable(builder.finish(*request.array), "q_omega sweep", provenance);
-        }));
+        },
+        [this](Outcome outcome) { onFinished(std::move(outcome)); });
 }
 
-void SweepDialog::onFinished() {
+void SweepDialog::onFinished(Outcome outcome) {
     run_->setEnabled(true);
     cancel_->setEnabled(false);
-    std::optional<Table> table;
-    try {
-        table = watcher_->result();
-    } catch (const std::exception& error) {
-        // A cancel arrives as FusionSuperseded, a bad input as invalid_argument.
+    if (!outcome.table) {
         const bool cancelled = progress_ && progress_->cancel;
-        status_->setText(cancelled
-                             ? QStringLiteral("cancelled")
-                             : QStringLiteral("failed: %1").arg(QString::fromUtf8(error.what())));
+        status_->setText(cancelled ? QStringLiteral("cancelled")
+                                   : QStringLiteral("failed: %1").arg(outcome.error));
         emit finished(false);
         return;
     }
     progressBar_->setValue(total_);
-    model_->setTable(std::move(*table));
+    model_->setTable(std::move(*outcome.table));
     QStringList notes;
     for (const std::string& comment : model_->table()->comments()) {
         if (comment.starts_with("note: ")) {

@@ -3,10 +3,11 @@
 // default), each with its bandwidth, computed in the background with a progress bar and a
 // cancel button; exported as CSV or Markdown.
 
-#include "ui/fusion/fusion_request.hpp"
+#include "core/io/table.hpp"
+#include "core/pipeline/fusion_result.hpp"
+#include "ui/threads/task_thread.hpp"
 
 #include <QDialog>
-#include <QFutureWatcher>
 #include <atomic>
 #include <memory>
 #include <optional>
@@ -47,7 +48,11 @@ private:
         std::atomic<int> done{0};
         std::atomic<bool> cancel{false};
     };
-    void onFinished();
+    struct Outcome {
+        std::optional<Table> table;
+        QString error; // when there is no table: why (or that it was cancelled)
+    };
+    void onFinished(Outcome outcome);
     void exportTable(bool markdown);
 
     FusionRequest request_;
@@ -60,7 +65,7 @@ private:
     TableModel* model_;
     QLabel* status_;
     std::shared_ptr<Progress> progress_;
-    QFutureWatcher<std::optional<Table>>* watcher_;
+    TaskThread tasks_;
     int total_ = 0;
 };
 

@@ -3,7 +3,7 @@
 // (reference, direct, differencing and one gyro to compare), and errors against the
 // reference. Draws straight from the recording and the published fusion result.
 
-#include "ui/fusion/fusion_request.hpp"
+#include "core/pipeline/fusion_result.hpp"
 
 #include <QWidget>
 #include <memory>

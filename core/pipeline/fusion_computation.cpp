@@ -1,0 +1,262 @@
+#include "core/pipeline/fusion_computation.hpp"
+
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/pipeline/background_priority.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <sstream>
+
+namespace vgyro {
+
+namespace {
+
+// Samples per block between two superseded checks: about a millisecond of filtering.
+constexpr Eigen::Index kBlockSamples = 1 << 14;
+constexpr int kBodePointsPerDecade = 40;
+constexpr double kBodeMinHz = 1e-4;
+
+std::string directLabel(double qOmega) {
+    std::ostringstream label;
+    label.precision(4);
+    label << "direct q_omega=" << qOmega;
+    return label.str();
+}
+
+std::shared_ptr<const Eigen::VectorXd> errorOf(const Eigen::VectorXd& estimateDps,
+                                               const Eigen::VectorXd& referenceDps) {
+    return std::make_shared<const Eigen::VectorXd>(estimateDps - referenceDps);
+}
+
+} // namespace
+
+ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording& recording) {
+    if (const auto* fitted = std::get_if<ReferenceChoice::FittedSine>(&choice.kind)) {
+        return fittedSineReference(recording, fitted->minFrequencyHz, fitted->maxFrequencyHz);
+    }
+    return std::get<ReferenceSignal>(choice.kind);
+}
+
+void attachReference(FusionResult& result, const ReferenceSignal& resolved) {
+    const Recording& recording = *result.request.recording;
+    result.resolvedReference = resolved;
+    if (auto reference = referenceValues(resolved, recording)) {
+        result.referenceDps = std::make_shared<const Eigen::VectorXd>(std::move(*reference));
+        result.directErrorDps = errorOf(*result.directDps, *result.referenceDps);
+        result.differencingErrorDps = errorOf(*result.differencingDps, *result.referenceDps);
+        result.gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
+            recording.ratesDps.rowwise() - result.referenceDps->transpose());
+    }
+}
+
+FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& bandwidth) {
+    const FusionRequest& request = result.request;
+    FusionReportBuilder builder(*request.recording, result.resolvedReference,
+                                request.statisticsSpan);
+    builder.addDirect(request.qOmega, *result.directDps, bandwidth);
+    builder.addDifferencing(*result.differencingDps);
+    return builder.finish(*request.array);
+}
+
+Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
+                                  const FusionComputation::Superseded& superseded) {
+    Eigen::VectorXd estimate(recording.sampleCount());
+    for (Eigen::Index first = 0; first < recording.sampleCount(); first += kBlockSamples) {
+        if (superseded && superseded()) {
+            throw FusionSuperseded();
+        }
+        const Eigen::Index count = std::min(kBlockSamples, recording.sampleCount() - first);
+        filter.process(recording.ratesDps.middleCols(first, count), estimate.segment(first, count));
+    }
+    return estimate;
+}
+
+void FusionComputation::resetFor(const FusionRequest& request) {
+    if (valid_ && request.dataRevision == dataRevision_ && request.recording == recording_) {
+        return;
+    }
+    valid_ = false;
+    const Recording& recording = *request.recording;
+    recording.validate(); // once per revision: it reads every sample
+    if (recording.gyroCount() != request.array->gyroCount()) {
+        throw std::invalid_argument("the recording has " + std::to_string(recording.gyroCount()) +
+                                    " gyros, the array model " +
+                                    std::to_string(request.array->gyroCount()));
+    }
+    recording_ = request.recording;
+    reference_.reset();
+    statistics_.reset();
+    directDps_.reset();
+    directResponses_.clear();
+    directError_.reset();
+    differencingDps_.reset();
+    dataRevision_ = request.dataRevision;
+    bodeFrequenciesHz_ =
+        logSpacedFrequencies(kBodeMinHz, 0.5 * request.array->fsHz(), kBodePointsPerDecade);
+    try {
+        differencingBode_ =
+            bode(discreteDifferencingResponse(*request.array, request.options), bodeFrequenciesHz_);
+    } catch (const std::runtime_error&) {
+        differencingBode_ = {}; // the gain did not converge: no curve
+    }
+    valid_ = true;
+}
+
+std::shared_ptr<const Eigen::VectorXd>
+FusionComputation::directEstimate(const FusionRequest& request, const Superseded& superseded) {
+    if (!directDps_ || directQOmega_ != request.qOmega) {
+        DirectFilter direct(*request.array, request.qOmega, request.options);
+        directDps_ = std::make_shared<const Eigen::VectorXd>(
+            runFilterInBlocks(direct, *request.recording, superseded));
+        directQOmega_ = request.qOmega;
+        directSummary_ = summarize(request.recording->timeS, *directDps_);
+    }
+    return directDps_;
+}
+
+const FusionComputation::ReferenceSeries&
+FusionComputation::referenceSeries(const FusionRequest& request) {
+    if (!reference_ || !(reference_->choice == request.reference)) {
+        ReferenceSeries series{request.reference,
+                               resolveReference(request.reference, *recording_),
+                               nullptr,
+                               nullptr,
+                               nullptr,
+                               nullptr,
+                               {},
+                               nullptr};
+        if (auto values = referenceValues(series.resolved, *recording_)) {
+            series.valuesDps = std::make_shared<const Eigen::VectorXd>(std::move(*values));
+            series.gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
+                recording_->ratesDps.rowwise() - series.valuesDps->transpose());
+            series.differencingErrorDps = errorOf(*differencingDps_, *series.valuesDps);
+            series.valuesSummary = summarize(recording_->timeS, *series.valuesDps);
+            series.gyroErrorSummaries = summarizeRows(recording_->timeS, *series.gyroErrorsDps);
+            series.differencingErrorSummary =
+                summarize(recording_->timeS, *series.differencingErrorDps);
+        }
+        reference_ = std::move(series);
+    }
+    return *reference_;
+}
+
+const FusionReportBuilder& FusionComputation::statisticsBase(const FusionRequest& request,
+                                                             const ReferenceSignal& resolved) {
+    if (!statistics_ || !(statistics_->choice == request.reference) ||
+        statistics_->span != request.statisticsSpan) {
+        statistics_.reset();
+        statistics_.emplace(
+            StatisticsBase{request.reference, request.statisticsSpan,
+                           FusionReportBuilder(*recording_, resolved, request.statisticsSpan)});
+    }
+    return statistics_->builder;
+}
+
+const FusionComputation::DirectResponse&
+FusionComputation::directResponse(const FusionRequest& request, double qOmega) {
+    auto found = directResponses_.find(qOmega);
+    if (found == directResponses_.end()) {
+        DirectResponse response;
+        try {
+            const DiscreteResponse discrete =
+                discreteDirectResponse(*request.array, qOmega, request.options);
+            response.curve = bode(discrete, bodeFrequenciesHz_);
+            response.bandwidth = {bandwidthHz(discrete), true};
+        } catch (const std::runtime_error&) {
+            // The gain did not converge within the sample budget: no curve, no figure.
+            response.bandwidth = {std::nullopt, false};
+        }
+        found = directResponses_.emplace(qOmega, std::move(response)).first;
+    }
+    return found->second;
+}
+
+FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64_t generation,
+                                       const Superseded& superseded) {
+    const auto start = std::chrono::steady_clock::now();
+    if (!request.recording || !request.array) {
+        throw std::invalid_argument("no recording or no array model");
+    }
+    const Recording& recording = *request.recording;
+    validateQOmega(request.qOmega);
+    validate(request.options);
+    resetFor(request);
+
+    auto result = std::make_shared<FusionResult>();
+    result->request = request;
+    result->generation = generation;
+    // A new revision needs both models: the differencing one runs on a thread of its own
+    // meanwhile (the future's destructor waits for it if the direct model throws).
+    std::future<std::shared_ptr<const Eigen::VectorXd>> differencing;
+    if (!differencingDps_) {
+        differencing = std::async(std::launch::async, [&request, &superseded] {
+            runBehindTheGuiThread();
+            DifferencingFilter filter(*request.array, request.options);
+            return std::make_shared<const Eigen::VectorXd>(
+                runFilterInBlocks(filter, *request.recording, superseded));
+        });
+    }
+    result->directDps = directEstimate(request, superseded);
+    if (differencing.valid()) {
+        differencingDps_ = differencing.get();
+        differencingSummary_ = summarize(recording.timeS, *differencingDps_);
+    }
+    result->differencingDps = differencingDps_;
+    result->summaries.differencingDps = differencingSummary_;
+    result->summaries.directDps = directSummary_;
+
+    const ReferenceSeries& reference = referenceSeries(request);
+    result->resolvedReference = reference.resolved;
+    if (reference.valuesDps) {
+        result->referenceDps = reference.valuesDps;
+        result->gyroErrorsDps = reference.gyroErrorsDps;
+        result->differencingErrorDps = reference.differencingErrorDps;
+        if (!directError_ || directError_->estimateDps != result->directDps ||
+            directError_->referenceDps != reference.valuesDps) {
+            auto errorDps = errorOf(*result->directDps, *reference.valuesDps);
+            SeriesSummaryPtr summary = summarize(recording.timeS, *errorDps);
+            directError_ = DirectError{result->directDps, reference.valuesDps, std::move(errorDps),
+                                       std::move(summary)};
+        }
+        result->directErrorDps = directError_->errorDps;
+        result->summaries.referenceDps = reference.valuesSummary;
+        result->summaries.gyroErrorsDps = reference.gyroErrorSummaries;
+        result->summaries.differencingErrorDps = reference.differencingErrorSummary;
+        result->summaries.directErrorDps = directError_->summary;
+    }
+
+    const DirectResponse& current = directResponse(request, request.qOmega);
+    result->bandwidth = current.bandwidth;
+    result->dcGain = directDcGainTheory(*request.array, request.qOmega);
+
+    FusionReportBuilder builder = statisticsBase(request, reference.resolved);
+    builder.addDirect(request.qOmega, *result->directDps, result->bandwidth);
+    builder.addDifferencing(*result->differencingDps);
+    result->report = builder.finish(*request.array);
+
+    for (int decade = -kNeighbourDecades; decade <= kNeighbourDecades; ++decade) {
+        const double q = request.qOmega * std::pow(10.0, decade);
+        if (q < kMinQOmega || q > kMaxQOmega) {
+            continue;
+        }
+        if (superseded && superseded()) {
+            throw FusionSuperseded();
+        }
+        const DirectResponse& response = directResponse(request, q);
+        if (!response.curve.frequencyHz.empty()) {
+            result->bode.push_back(
+                {directLabel(q), q, decade == 0, response.curve, response.bandwidth.hz});
+        }
+    }
+    if (!differencingBode_.frequencyHz.empty()) {
+        result->bode.push_back(
+            {"differencing", std::nullopt, false, differencingBode_, std::nullopt});
+    }
+    result->elapsedMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+} // namespace vgyro

@@ -1,0 +1,107 @@
+#pragma once
+// Both fusion models over a recording, with what a new request leaves valid kept from the
+// last one: moving q_omega re-runs the direct model only (the differencing model has no
+// q_omega), moving the statistics span re-runs nothing but the statistics. Used from one
+// thread at a time (the fusion worker's).
+
+#include "core/pipeline/fusion_result.hpp"
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+
+namespace vgyro {
+
+// Thrown out of run() when the superseded callback says a newer request is waiting.
+class FusionSuperseded : public std::runtime_error {
+public:
+    FusionSuperseded()
+        : std::runtime_error("superseded by a newer request") {}
+};
+
+class FusionComputation {
+public:
+    // Asked between blocks of samples; true abandons the run with FusionSuperseded.
+    using Superseded = std::function<bool()>;
+
+    // Throws std::invalid_argument (bad request, recording or reference), FusionSuperseded.
+    FusionResultPtr run(const FusionRequest& request, std::uint64_t generation,
+                        const Superseded& superseded);
+
+    // Decades of q_omega drawn faintly either side of the current one in the Bode plot.
+    static constexpr int kNeighbourDecades = 2;
+    static constexpr double kMinQOmega = 1.0; // the slider's range [paper unit]
+    static constexpr double kMaxQOmega = 1e10;
+
+private:
+    struct DirectResponse {
+        BodeCurve curve;
+        DirectBandwidth bandwidth;
+    };
+
+    void resetFor(const FusionRequest& request);
+    std::shared_ptr<const Eigen::VectorXd> directEstimate(const FusionRequest& request,
+                                                          const Superseded& superseded);
+    const DirectResponse& directResponse(const FusionRequest& request, double qOmega);
+
+    // The reference of this revision: resolved, its values and the gyros' errors [deg/s].
+    struct ReferenceSeries {
+        ReferenceChoice choice;
+        ReferenceSignal resolved;
+        std::shared_ptr<const Eigen::VectorXd> valuesDps;
+        std::shared_ptr<const Eigen::MatrixXd> gyroErrorsDps;
+        std::shared_ptr<const Eigen::VectorXd> differencingErrorDps;
+        SeriesSummaryPtr valuesSummary;
+        std::vector<SeriesSummaryPtr> gyroErrorSummaries;
+        SeriesSummaryPtr differencingErrorSummary;
+    };
+    // The statistics that do not depend on the estimates (the gyros' rows), per span.
+    struct StatisticsBase {
+        ReferenceChoice choice;
+        std::optional<SampleSpan> span;
+        FusionReportBuilder builder;
+    };
+    const ReferenceSeries& referenceSeries(const FusionRequest& request);
+    const FusionReportBuilder& statisticsBase(const FusionRequest& request,
+                                              const ReferenceSignal& resolved);
+
+    std::uint64_t dataRevision_ = 0;
+    std::shared_ptr<const Recording> recording_; // of this revision (the builders point into it)
+    std::optional<ReferenceSeries> reference_;
+    std::optional<StatisticsBase> statistics_;
+    bool valid_ = false;
+    std::vector<double> bodeFrequenciesHz_;
+    std::shared_ptr<const Eigen::VectorXd> differencingDps_;
+    SeriesSummaryPtr differencingSummary_;
+    BodeCurve differencingBode_;
+    double directQOmega_ = 0.0;
+    std::shared_ptr<const Eigen::VectorXd> directDps_;
+    SeriesSummaryPtr directSummary_;
+    std::map<double, DirectResponse> directResponses_; // by q_omega, this revision only
+    // estimate - reference [deg/s] of the current direct estimate and reference values (a
+    // span change reuses it).
+    struct DirectError {
+        std::shared_ptr<const Eigen::VectorXd> estimateDps;
+        std::shared_ptr<const Eigen::VectorXd> referenceDps;
+        std::shared_ptr<const Eigen::VectorXd> errorDps;
+        SeriesSummaryPtr summary;
+    };
+    std::optional<DirectError> directError_;
+};
+
+// The reference as a signal: a FittedSine choice fitted to the recording now. Throws
+// std::invalid_argument as fittedSineReference.
+ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording& recording);
+
+// Fills in result.resolvedReference and, when it has values, the reference and error series
+// of result's recording and estimates. Throws std::invalid_argument as referenceValues.
+void attachReference(FusionResult& result, const ReferenceSignal& resolved);
+
+// The statistics of result's estimates over its request's span, with the bandwidth given.
+FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& bandwidth);
+
+// The filter over the whole recording in blocks, asking superseded between them.
+Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
+                                  const FusionComputation::Superseded& superseded);
+
+} // namespace vgyro

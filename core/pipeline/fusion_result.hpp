@@ -1,0 +1,62 @@
+#pragma once
+// What one run of the fusion models gives back. Results are immutable once published: the
+// GUI holds them through shared pointers to const data and never sees a buffer the worker is
+// still writing.
+
+#include "core/analysis/frequency_response.hpp"
+#include "core/analysis/fusion_report.hpp"
+#include "core/pipeline/fusion_request.hpp"
+#include "core/pipeline/series_summary.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vgyro {
+
+// One curve of the Bode plot.
+struct BodeSeries {
+    std::string label;            // "direct q_omega=1e+04", "differencing"
+    std::optional<double> qOmega; // direct model only
+    bool current = false;         // the request's own q_omega (drawn strong)
+    BodeCurve curve;
+    std::optional<double> bandwidthHz;
+};
+
+// Bounds and min/max envelopes of a result's full-length series, for the time plots: made in
+// the worker, so the GUI thread never scans a whole series. Null where the series is null
+// (and in live snapshots, whose windows are short).
+struct FusionSummaries {
+    SeriesSummaryPtr directDps;
+    SeriesSummaryPtr differencingDps;
+    SeriesSummaryPtr referenceDps;
+    SeriesSummaryPtr directErrorDps;
+    SeriesSummaryPtr differencingErrorDps;
+    std::vector<SeriesSummaryPtr> gyroErrorsDps; // one per gyro
+};
+
+struct FusionResult {
+    FusionRequest request;
+    std::uint64_t generation = 0;
+    // Full-length series [deg/s], one value per sample of the recording.
+    std::shared_ptr<const Eigen::VectorXd> directDps;
+    std::shared_ptr<const Eigen::VectorXd> differencingDps;
+    std::shared_ptr<const Eigen::VectorXd> referenceDps; // null without a reference
+    // estimate - reference [deg/s]; null without a reference. gyroErrorsDps is N x K.
+    std::shared_ptr<const Eigen::VectorXd> directErrorDps;
+    std::shared_ptr<const Eigen::VectorXd> differencingErrorDps;
+    std::shared_ptr<const Eigen::MatrixXd> gyroErrorsDps;
+    ReferenceSignal resolvedReference; // FittedSine replaced by the fitted sinusoid
+    FusionReport report;               // statistics over request.statisticsSpan
+    DirectBandwidth bandwidth;         // of the request's q_omega
+    double dcGain = 0.0;               // direct model, MODEL.md closed form
+    std::vector<BodeSeries> bode;
+    FusionSummaries summaries;
+    double elapsedMs = 0.0; // wall time of this run in the worker
+};
+
+using FusionResultPtr = std::shared_ptr<const FusionResult>;
+
+} // namespace vgyro

@@ -1,0 +1,48 @@
+#pragma once
+// The samples of a live stream kept for the filters, the frames and re-filtering, with both
+// models' estimates where the filters have run.
+
+#include "core/model/recording.hpp"
+#include "core/pipeline/fusion_result.hpp"
+#include "core/pipeline/live_block.hpp"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace vgyro {
+
+// The samples kept, oldest first (up to a cap), with both models' estimates where the
+// filters have run. Not thread-safe: LiveComputation guards it.
+class LiveHistory {
+public:
+    explicit LiveHistory(Eigen::Index maxSamples);
+    void append(const LiveBlock& block);
+    // Appends the estimates of the samples from index filtered() on.
+    void appendEstimates(const Eigen::VectorXd& directDps, const Eigen::VectorXd& differencingDps);
+    void clearEstimates();
+    Eigen::Index size() const { return static_cast<Eigen::Index>(timeS_.size()); }
+    Eigen::Index filtered() const { return static_cast<Eigen::Index>(directDps_.size()); }
+    int gyroCount() const { return gyroCount_; }
+    bool hasReference() const { return hasReference_; }
+    // Samples first .. first + count - 1 as a recording (N x K rates), for the filters.
+    Recording recording(Eigen::Index first, Eigen::Index count, double fsHz) const;
+    // The last samples within windowS of the newest, with their estimates.
+    FusionResultPtr tail(double windowS, double fsHz) const;
+    std::uint64_t droppedFromFront() const { return dropped_; }
+
+private:
+    void trim();
+
+    Eigen::Index maxSamples_;
+    int gyroCount_ = 0;
+    bool hasReference_ = false;
+    std::vector<double> timeS_;
+    std::vector<double> ratesDps_; // N per sample, sample-major
+    std::vector<double> referenceDps_;
+    std::vector<double> directDps_;
+    std::vector<double> differencingDps_;
+    std::uint64_t dropped_ = 0;
+};
+
+} // namespace vgyro

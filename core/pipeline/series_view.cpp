@@ -1,0 +1,49 @@
+#include "core/pipeline/series_view.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace vgyro {
+
+namespace {
+
+struct OwnedSeries {
+    std::vector<double> x;
+    std::vector<double> y;
+};
+
+} // namespace
+
+SeriesView SeriesView::owning(std::vector<double> x, std::vector<double> y) {
+    if (x.size() != y.size()) {
+        throw std::invalid_argument("series: " + std::to_string(x.size()) + " x values but " +
+                                    std::to_string(y.size()) + " y values");
+    }
+    auto owned = std::make_shared<const OwnedSeries>(OwnedSeries{std::move(x), std::move(y)});
+    SeriesView view;
+    view.x = owned->x.data();
+    view.y = owned->y.data();
+    view.count = static_cast<std::ptrdiff_t>(owned->x.size());
+    view.keepAlive = std::move(owned);
+    return view;
+}
+
+std::ptrdiff_t nearestSampleIndex(const double* x, std::ptrdiff_t count, double at) {
+    if (count <= 0) {
+        return -1;
+    }
+    const double* const end = x + count;
+    const double* const above = std::lower_bound(x, end, at);
+    if (above == x) {
+        return 0;
+    }
+    if (above == end) {
+        return count - 1;
+    }
+    const double* const below = above - 1;
+    return (at - *below <= *above - at) ? below - x : above - x;
+}
+
+} // namespace vgyro

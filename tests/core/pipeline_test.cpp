@@ -1,0 +1,320 @@
+// The fusion pipeline (core/pipeline) without an event loop, so it also runs under
+// ThreadSanitizer: the computation's results against the core's own report, what a q_omega or
+// span move re-runs, the plot summaries, bad requests, runs superseded from another thread
+// while the differencing model runs on a thread of its own; the live computation against the
+// batch filters; the files made from results.
+
+#include "core/analysis/fusion_report.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/pipeline/fusion_computation.hpp"
+#include "core/pipeline/live_computation.hpp"
+#include "core/pipeline/result_files.hpp"
+#include "tests/core/fusion_fixture.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+using namespace vgyro;
+using vgyro::test::rowLabelled;
+using vgyro::test::Swing;
+
+TEST(FusionComputation, TableMatchesTheCoreReport) {
+    const Swing swing;
+    FusionComputation computation;
+    const FusionResultPtr result = computation.run(swing.request(1e4), 1, {});
+
+    FusionReportSpec spec{*swing.array, {}, ReferenceSignal::recordingColumn(), {1e4}, {}};
+    const FusionReport core = fusionReport(*swing.recording, spec);
+    EXPECT_EQ(result->report.rows.size(), core.rows.size());
+    for (std::size_t i = 0; i < core.rows.size(); ++i) {
+        EXPECT_EQ(result->report.rows[i].label, core.rows[i].label);
+        EXPECT_EQ(result->report.rows[i].error->errorStdDps, core.rows[i].error->errorStdDps);
+        EXPECT_EQ(result->report.rows[i].meanDps, core.rows[i].meanDps);
+    }
+    EXPECT_EQ(result->bandwidth.hz.value(), core.bandwidthHz.front().value());
+    EXPECT_EQ(result->dcGain, directDcGainTheory(*swing.array, 1e4));
+    // Errors are estimate - reference, sample by sample.
+    const Eigen::Index k = swing.recording->sampleCount() / 2;
+    EXPECT_EQ((*result->directErrorDps)(k),
+              (*result->directDps)(k) - (*swing.recording->referenceDps)(k));
+    EXPECT_EQ((*result->gyroErrorsDps)(2, k),
+              swing.recording->ratesDps(2, k) - (*swing.recording->referenceDps)(k));
+}
+
+TEST(FusionComputation, MovingQOmegaReRunsTheDirectModelOnly) {
+    const Swing swing;
+    FusionComputation computation;
+    const FusionResultPtr first = computation.run(swing.request(1e4), 1, {});
+    const FusionResultPtr second = computation.run(swing.request(1e3), 2, {});
+    EXPECT_TRUE(second->differencingDps == first->differencingDps); // the same buffer
+    EXPECT_TRUE(second->directDps != first->directDps);
+    EXPECT_TRUE(rowLabelled(second->report, "direct").error->errorStdDps !=
+                rowLabelled(first->report, "direct").error->errorStdDps);
+    EXPECT_EQ(rowLabelled(second->report, "differencing").error->errorStdDps,
+              rowLabelled(first->report, "differencing").error->errorStdDps);
+    // The Bode plot: the current curve moves with q_omega, a faint decade either side.
+    const auto current = [](const FusionResult& r) {
+        for (const BodeSeries& s : r.bode) {
+            if (s.current) {
+                return s;
+            }
+        }
+        throw std::runtime_error("no current Bode curve");
+    };
+    EXPECT_EQ(current(*second).qOmega.value(), 1e3);
+    EXPECT_TRUE(current(*second).curve.magnitudeDb != current(*first).curve.magnitudeDb);
+    EXPECT_TRUE(second->bode.size() == 2 * FusionComputation::kNeighbourDecades + 2);
+    // A lower q_omega follows the rate more slowly: a narrower bandwidth.
+    EXPECT_TRUE(first->bandwidth.hz.has_value() && second->bandwidth.hz.has_value());
+    EXPECT_TRUE(*second->bandwidth.hz < *first->bandwidth.hz);
+}
+
+TEST(FusionComputation, EverySeriesComesWithItsPlotSummary) {
+    const Swing swing;
+    FusionComputation computation;
+    const FusionResultPtr first = computation.run(swing.request(1e4), 1, {});
+    const Recording& recording = *swing.recording;
+    const auto expectBounds = [&](const SeriesSummaryPtr& summary, const auto& values) {
+        ASSERT_NE(summary, nullptr);
+        EXPECT_FALSE(summary->bounds.empty);
+        EXPECT_EQ(summary->bounds.minX, recording.timeS(0));
+        EXPECT_EQ(summary->bounds.maxX, recording.timeS(recording.sampleCount() - 1));
+        EXPECT_EQ(summary->bounds.minY, values.minCoeff());
+        EXPECT_EQ(summary->bounds.maxY, values.maxCoeff());
+    };
+    const FusionSummaries& summaries = first->summaries;
+    expectBounds(summaries.directDps, *first->directDps);
+    expectBounds(summaries.differencingDps, *first->differencingDps);
+    expectBounds(summaries.referenceDps, *first->referenceDps);
+    expectBounds(summaries.directErrorDps, *first->directErrorDps);
+    expectBounds(summaries.differencingErrorDps, *first->differencingErrorDps);
+    EXPECT_EQ(static_cast<int>(summaries.gyroErrorsDps.size()), recording.gyroCount());
+    for (int gyro = 0; gyro < recording.gyroCount(); ++gyro) {
+        expectBounds(summaries.gyroErrorsDps[static_cast<std::size_t>(gyro)],
+                     first->gyroErrorsDps->row(gyro));
+    }
+    // A q_omega move summarises the new direct series only.
+    const FusionResultPtr second = computation.run(swing.request(1e6), 2, {});
+    EXPECT_TRUE(second->summaries.differencingDps == summaries.differencingDps);
+    EXPECT_TRUE(second->summaries.gyroErrorsDps == summaries.gyroErrorsDps);
+    EXPECT_TRUE(second->summaries.directDps != summaries.directDps);
+    expectBounds(second->summaries.directDps, *second->directDps);
+}
+
+TEST(FusionComputation, ASpanChangeReusesBothEstimates) {
+    const Swing swing;
+    FusionComputation computation;
+    const FusionResultPtr whole = computation.run(swing.request(1e4), 1, {});
+    FusionRequest zoomed = swing.request(1e4);
+    zoomed.statisticsSpan = SampleSpan{1000, 2000};
+    const FusionResultPtr part = computation.run(zoomed, 2, {});
+    EXPECT_TRUE(part->directDps == whole->directDps);
+    EXPECT_TRUE(part->differencingDps == whole->differencingDps);
+    EXPECT_TRUE(part->directErrorDps == whole->directErrorDps);
+    EXPECT_EQ(rowLabelled(part->report, "direct").error->sampleCount, std::size_t{2000});
+    // A new data revision runs both again.
+    FusionRequest changed = swing.request(1e4);
+    changed.dataRevision = 2;
+    EXPECT_TRUE(computation.run(changed, 3, {})->differencingDps != whole->differencingDps);
+}
+
+TEST(FusionComputation, BadRequestsFailWithAReason) {
+    const Swing swing;
+    FusionComputation computation;
+    FusionRequest request = swing.request(-1.0);
+    EXPECT_THROW(computation.run(request, 1, {}), std::invalid_argument);
+    request = swing.request(1e4);
+    request.array = std::make_shared<const GyroArrayModel>(
+        GyroArrayModel::identical(3, swing.array->fsHz(), 6.2, 100.0));
+    EXPECT_THROW(computation.run(request, 2, {}), std::invalid_argument);
+}
+
+TEST(FusionComputation, ARunSupersededFromAnotherThreadLeavesTheComputationUsable) {
+    // Long enough for a flag set from another thread to land while both models run (the
+    // differencing one on a thread of its own).
+    const FusionRequest request = vgyro::test::longStaticRequest();
+
+    std::atomic<int> checks{0};
+    std::atomic<bool> newer{false};
+    std::thread gui([&] {
+        while (checks.load() < 3) {
+            std::this_thread::yield();
+        }
+        newer = true; // as a newer request does, from the thread that submits it
+    });
+    FusionComputation computation;
+    const auto superseded = [&] {
+        ++checks;
+        return newer.load();
+    };
+    EXPECT_THROW(computation.run(request, 1, superseded), FusionSuperseded);
+    gui.join();
+
+    // The same computation carries on as a fresh one would.
+    const FusionResultPtr again = computation.run(request, 2, {});
+    const FusionResultPtr fresh = FusionComputation().run(request, 3, {});
+    EXPECT_TRUE(*again->directDps == *fresh->directDps);
+    EXPECT_TRUE(*again->differencingDps == *fresh->differencingDps);
+    EXPECT_EQ(rowLabelled(again->report, "direct").meanDps,
+              rowLabelled(fresh->report, "direct").meanDps);
+}
+
+namespace {
+
+// The samples first .. first + count - 1 of a recording as a live block.
+LiveBlock blockOf(const Recording& recording, Eigen::Index first, Eigen::Index count) {
+    LiveBlock block;
+    block.timeS = recording.timeS.segment(first, count);
+    block.ratesDps = recording.ratesDps.middleCols(first, count);
+    if (recording.referenceDps) {
+        block.referenceDps = recording.referenceDps->segment(first, count);
+    }
+    for (Eigen::Index k = first; k < first + count; ++k) {
+        block.sampleIndex.push_back(static_cast<std::uint64_t>(k));
+    }
+    return block;
+}
+
+// Feeds the whole recording to the live computation in blocks of uneven sizes.
+void stream(LiveComputation& live, const Recording& recording) {
+    const Eigen::Index sizes[] = {1, 7, 300, 64, 2048, 13};
+    Eigen::Index first = 0;
+    for (std::size_t i = 0; first < recording.sampleCount(); ++i) {
+        const Eigen::Index count = std::min(sizes[i % 6], recording.sampleCount() - first);
+        live.append({blockOf(recording, first, count)});
+        live.filterPending();
+        first += count;
+    }
+}
+
+double maxAbsDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+    return (a - b).cwiseAbs().maxCoeff();
+}
+
+} // namespace
+
+TEST(LiveComputation, BlocksGiveTheBatchFiltersEstimates) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    LiveComputation live;
+    // The model comes with the shape: the first samples wait in the history.
+    live.append({blockOf(recording, 0, LiveComputation::kShapeSamples)});
+    ASSERT_TRUE(live.shape().has_value());
+    EXPECT_EQ(live.shape()->gyroCount, recording.gyroCount());
+    EXPECT_NEAR(live.shape()->fsHz, recording.fsHz, 1e-9 * recording.fsHz);
+    live.configure(*swing.array, {}, 1e4);
+    live.setWindowS(recording.durationS() + 1.0); // the whole stream in one frame
+    live.setReference({ReferenceSignal::recordingColumn()});
+    const Recording rest =
+        slice(recording, {LiveComputation::kShapeSamples,
+                          recording.sampleCount() - LiveComputation::kShapeSamples});
+    stream(live, rest);
+    ASSERT_TRUE(live.publishFrame(false));
+    EXPECT_FALSE(live.publishFrame(false)); // nothing new since
+
+    const FusionResultPtr frame = live.latestFrame().samples;
+    ASSERT_NE(frame, nullptr);
+    ASSERT_EQ(frame->directDps->size(), recording.sampleCount());
+    DirectFilter direct(*swing.array, 1e4, {});
+    DifferencingFilter differencing(*swing.array, {});
+    EXPECT_LE(maxAbsDifference(*frame->directDps, runFilter(direct, recording)), 1e-9);
+    EXPECT_LE(maxAbsDifference(*frame->differencingDps, runFilter(differencing, recording)), 1e-9);
+    ASSERT_NE(frame->directErrorDps, nullptr);
+    EXPECT_EQ((*frame->directErrorDps)(100),
+              (*frame->directDps)(100) - (*recording.referenceDps)(100));
+    EXPECT_EQ(live.samplesReceived(), static_cast<std::uint64_t>(recording.sampleCount()));
+
+    // The statistics of that frame are the batch report's over the same samples.
+    const FusionResultPtr statistics = live.makeStatistics();
+    ASSERT_NE(statistics, nullptr);
+    FusionReportSpec spec{*swing.array, {}, ReferenceSignal::recordingColumn(), {1e4}, {}};
+    const FusionReport batch = fusionReport(recording, spec);
+    EXPECT_NEAR(rowLabelled(statistics->report, "direct").error->errorStdDps,
+                rowLabelled(batch, "direct").error->errorStdDps, 1e-9);
+    EXPECT_EQ(live.makeStatistics(), nullptr); // the same frame again: nothing new
+}
+
+TEST(LiveComputation, SettersFromAnotherThreadWhileTheFiltersRun) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    LiveComputation live;
+    live.append({blockOf(recording, 0, LiveComputation::kShapeSamples)});
+    live.configure(*swing.array, {}, 1e4);
+    std::atomic<bool> done{false};
+    std::thread gui([&] {
+        for (int i = 0; !done.load(); ++i) {
+            live.setQOmega(i % 2 ? 1e3 : 1e5);
+            live.setPlotColumns(100 + i % 50);
+            (void)live.latestFrame();
+            if (i % 64 == 0) {
+                live.refilterHistory();
+            }
+            std::this_thread::yield();
+        }
+    });
+    stream(live, slice(recording, {LiveComputation::kShapeSamples,
+                                   recording.sampleCount() - LiveComputation::kShapeSamples}));
+    live.publishFrame(true);
+    done = true;
+    gui.join();
+    live.filterPending(); // what a refilter left to do
+    live.publishFrame(false);
+    const FusionResultPtr frame = live.latestFrame().samples;
+    ASSERT_NE(frame, nullptr);
+    EXPECT_TRUE(frame->directDps->allFinite());
+}
+
+TEST(ResultFiles, FusedCsvHasEveryColumnAndTheProvenance) {
+    const Swing swing;
+    FusionComputation computation;
+    const std::vector<FusionResultPtr> results = {computation.run(swing.request(1e4), 1, {}),
+                                                  computation.run(swing.request(1e6), 2, {})};
+    const std::filesystem::path path =
+        std::filesystem::path(::testing::TempDir()) / "vgyro_fused_test.csv";
+    writeFusedCsv(path.string(), results, "swing.csv", SampleSpan{10, 20});
+    std::ifstream in(path);
+    std::vector<std::string> comments;
+    std::string header;
+    for (std::string line; std::getline(in, line);) {
+        if (line.starts_with("# ")) {
+            comments.push_back(line);
+        } else {
+            header = line;
+            break;
+        }
+    }
+    EXPECT_TRUE(comments.front().starts_with("# vgyro fused rates [deg/s], written 20"));
+    EXPECT_NE(std::find(comments.begin(), comments.end(), "# q_omega_deg_per_h=10000,1e+06"),
+              comments.end());
+    EXPECT_EQ(header, "time_s,reference_dps,direct_q10000_dps,direct_q1e+06_dps,"
+                      "differencing_dps,mean_of_gyros_dps,direct_q10000_error_dps,"
+                      "direct_q1e+06_error_dps,differencing_error_dps");
+    // The values read back exactly (shortest round-trip text), the span's samples only.
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);) {
+        std::vector<double> row;
+        std::istringstream fields(line);
+        for (std::string field; std::getline(fields, field, ',');) {
+            row.push_back(std::strtod(field.c_str(), nullptr));
+        }
+        rows.push_back(row);
+    }
+    in.close();
+    std::filesystem::remove(path);
+    ASSERT_EQ(rows.size(), 20U);
+    const Recording& recording = *swing.recording;
+    EXPECT_EQ(rows[0][0], recording.timeS(10));
+    EXPECT_EQ(rows[0][1], (*recording.referenceDps)(10));
+    EXPECT_EQ(rows[5][2], (*results[0]->directDps)(15));
+    EXPECT_EQ(rows[5][3], (*results[1]->directDps)(15));
+    EXPECT_EQ(rows[19][4], (*results[0]->differencingDps)(29));
+    EXPECT_DOUBLE_EQ(rows[0][5], recording.ratesDps.col(10).mean());
+    EXPECT_EQ(rows[7][8], (*results[0]->differencingErrorDps)(17));
+}

@@ -1,0 +1,103 @@
+#include "ui/window/plot_tabs.hpp"
+
+#include "ui/plots/allan_plot.hpp"
+#include "ui/plots/bode_plot.hpp"
+#include "ui/plots/time_plot.hpp"
+#include "ui/views/allan_view.hpp"
+#include "ui/views/table_model.hpp"
+#include "ui/views/time_series_view.hpp"
+
+#include <QHeaderView>
+#include <QLabel>
+#include <QTabWidget>
+#include <QTableView>
+#include <QVBoxLayout>
+
+namespace vgyro::ui {
+
+PlotTabs::PlotTabs(QWidget* parent)
+    : QSplitter(Qt::Vertical, parent)
+    , tabs_(new QTabWidget)
+    , timeView_(new TimeSeriesView)
+    , bodePlot_(new BodePlot)
+    , allanView_(new AllanView)
+    , statisticsModel_(new TableModel(this))
+    , statisticsSpan_(new QLabel(QStringLiteral("statistics over the whole recording"))) {
+    bodePlot_->setTitle(QStringLiteral("Frequency response: common rate to fused rate"));
+    bodePlot_->setEmptyText(QStringLiteral("no filter yet"));
+    tabs_->addTab(timeView_, QStringLiteral("Time"));
+    tabs_->addTab(bodePlot_, QStringLiteral("Bode"));
+    tabs_->addTab(allanView_, QStringLiteral("Allan"));
+    auto* table = new QTableView;
+    table->setModel(statisticsModel_);
+    table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table->verticalHeader()->hide();
+    table->setAlternatingRowColors(true);
+    table->setMinimumHeight(120);
+    auto* statistics = new QWidget;
+    auto* layout = new QVBoxLayout(statistics);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(statisticsSpan_);
+    layout->addWidget(table);
+    addWidget(tabs_);
+    addWidget(statistics);
+    setStretchFactor(0, 3);
+    setStretchFactor(1, 1);
+    setSizes({700, 260});
+    connect(tabs_, &QTabWidget::currentChanged, this, [this] {
+        if (showsAllan()) {
+            emit allanShown();
+        }
+    });
+}
+
+std::vector<std::pair<QString, QWidget*>> PlotTabs::tabs() const {
+    return {{QStringLiteral("&Time plots"), timeView_},
+            {QStringLiteral("&Bode plot"), bodePlot_},
+            {QStringLiteral("&Allan deviation"), allanView_}};
+}
+
+void PlotTabs::showTab(QWidget* tab) {
+    tabs_->setCurrentWidget(tab);
+}
+
+bool PlotTabs::showTab(const QString& name) {
+    const std::pair<QString, QWidget*> byName[] = {{QStringLiteral("time"), timeView_},
+                                                   {QStringLiteral("bode"), bodePlot_},
+                                                   {QStringLiteral("allan"), allanView_}};
+    for (const auto& [tabName, widget] : byName) {
+        if (tabName == name) {
+            tabs_->setCurrentWidget(widget);
+            return true;
+        }
+    }
+    return false;
+}
+
+bool PlotTabs::showsAllan() const {
+    return tabs_->currentWidget() == allanView_;
+}
+
+QwtPlot* PlotTabs::currentPlot() const {
+    if (tabs_->currentWidget() == bodePlot_) {
+        return bodePlot_;
+    }
+    if (tabs_->currentWidget() == allanView_) {
+        return allanView_->plot();
+    }
+    return timeView_->fusedPlot();
+}
+
+std::vector<std::pair<QString, QwtPlot*>> PlotTabs::namedPlots() const {
+    std::vector<std::pair<QString, QwtPlot*>> plots = {
+        {QStringLiteral("raw"), timeView_->rawPlot()},
+        {QStringLiteral("fused"), timeView_->fusedPlot()},
+        {QStringLiteral("errors"), timeView_->errorPlot()},
+        {QStringLiteral("bode"), bodePlot_}};
+    if (allanView_->plot()->channelCount() > 0) {
+        plots.emplace_back(QStringLiteral("allan"), allanView_->plot());
+    }
+    return plots;
+}
+
+} // namespace vgyro::ui

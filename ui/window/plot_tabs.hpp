@@ -1,0 +1,56 @@
+#pragma once
+// The centre of the main window: the Time, Bode and Allan tabs above the statistics table
+// (with a line saying what the statistics cover).
+
+#include <QSplitter>
+#include <QString>
+#include <utility>
+#include <vector>
+
+class QLabel;
+class QTabWidget;
+class QwtPlot;
+
+namespace vgyro::ui {
+
+class AllanView;
+class BodePlot;
+class TableModel;
+class TimeSeriesView;
+
+class PlotTabs : public QSplitter {
+    Q_OBJECT
+public:
+    explicit PlotTabs(QWidget* parent = nullptr);
+
+    TimeSeriesView* timeView() const { return timeView_; }
+    BodePlot* bodePlot() const { return bodePlot_; }
+    AllanView* allanView() const { return allanView_; }
+    TableModel* statisticsModel() const { return statisticsModel_; }
+    QLabel* statisticsSpan() const { return statisticsSpan_; }
+
+    // The tabs with their menu titles, in order.
+    std::vector<std::pair<QString, QWidget*>> tabs() const;
+    void showTab(QWidget* tab);
+    // Shows the tab "time", "bode" or "allan"; false for another name.
+    bool showTab(const QString& name);
+    bool showsAllan() const;
+    // The plot of the tab in view (the fused-rate plot on the Time tab).
+    QwtPlot* currentPlot() const;
+    // Every plot with a file-name stem ("raw", "fused", "errors", "bode", "allan" once it has
+    // curves).
+    std::vector<std::pair<QString, QwtPlot*>> namedPlots() const;
+
+signals:
+    void allanShown();
+
+private:
+    QTabWidget* tabs_;
+    TimeSeriesView* timeView_;
+    BodePlot* bodePlot_;
+    AllanView* allanView_;
+    TableModel* statisticsModel_;
+    QLabel* statisticsSpan_;
+};
+
+} // namespace vgyro::ui
