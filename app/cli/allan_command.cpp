@@ -1,4 +1,4 @@
-// allan: noise identification from a static recording (MODEL.md, "Noise identification").
+// allan: noise identification from a static recording (docs/model.md, "Noise identification").
 #include "core/analysis/allan.hpp"
 #include "core/analysis/fused_allan.hpp"
 #include "core/analysis/noise_fit.hpp"

@@ -63,7 +63,7 @@ DiscreteResponse discreteDirectResponse(const GyroArrayModel& array, double qOme
 DiscreteResponse discreteDifferencingResponse(const GyroArrayModel& array,
                                               const FilterOptions& options = {});
 
-// MODEL.md: DC gain of the direct model = sigma_omega^2 / (sigma_omega^2 + s_b^2) with
+// docs/model.md: DC gain of the direct model = sigma_omega^2 / (sigma_omega^2 + s_b^2) with
 // 1/s_b^2 = sum 1/sigma_bi^2 (1 when a gyro has no bias drift).
 double directDcGainTheory(const GyroArrayModel& array, double qOmega);
 

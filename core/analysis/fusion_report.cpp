@@ -121,7 +121,7 @@ FusionReport FusionReportBuilder::finish(const GyroArrayModel& array) const {
     report.differencingIsPlainMean = differencingEqualsPlainMean(array);
     if (report.differencingIsPlainMean) {
         report.notes.push_back("all gyros have the same RRW, so the differencing model's output "
-                               "is exactly the plain mean of the gyros (MODEL.md)");
+                               "is exactly the plain mean of the gyros (docs/model.md)");
     }
     if (!bandwidthsConverged_) {
         report.notes.push_back("some bandwidths are missing: the filter's gain did not converge "

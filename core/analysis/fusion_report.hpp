@@ -35,7 +35,7 @@ struct FusionReport {
     std::vector<EstimateRow> rows;
     std::vector<std::optional<double>> bandwidthHz; // per row: discrete -3 dB bandwidth
     bool hasReference = false;
-    bool differencingIsPlainMean = false; // MODEL.md: equal RRW -> exactly the mean
+    bool differencingIsPlainMean = false; // docs/model.md: equal RRW -> exactly the mean
     std::vector<std::string> notes;       // what the reader should know about the numbers
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Figures of merit of a rate estimate (MODEL.md, "Figures of merit"; the paper's Tables 2-5):
+// Figures of merit of a rate estimate (docs/model.md, "Figures of merit"; the paper's Tables 2-5):
 // mean, error statistics against the true rate, a sine fit for sinusoidal inputs, and
 // reduction factors against the individual gyros and against their plain mean.
 

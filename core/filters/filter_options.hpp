@@ -9,9 +9,9 @@ enum class InitialStateMode {
 };
 
 struct FilterOptions {
-    // The default for users: from zero, the initial rate error is shared between the rate
-    // and the (unobservable) mean bias in the ratio of P0, and the mean bias keeps its
-    // share for as long as the bias drift allows (a lasting offset of the estimate).
+    // FirstSample by default: from zero, the initial rate error would be shared between the
+    // rate and the (unobservable) mean bias in the ratio of P0, and the mean bias would keep
+    // its share for as long as the bias drift allows (a lasting offset of the estimate).
     InitialStateMode initialState = InitialStateMode::FirstSample;
     double initialBiasVarianceDps2 = 1.0;   // P0 of each bias [(deg/s)^2]
     double initialRateVarianceDps2 = 100.0; // P0 of the rate (direct model) [(deg/s)^2]

@@ -19,7 +19,7 @@ constexpr double rrwToDegPerHourPerSqrtHour(double rrwDpsPerSqrtS) {
 }
 
 // The paper's q_omega (quoted in "deg/h") is the amplitude density of the rate random
-// walk: sigma_omega [(deg/s)/sqrt(s)] = q_omega / 3600 (MODEL.md, checked against Table 2).
+// walk: sigma_omega [(deg/s)/sqrt(s)] = q_omega / 3600 (docs/model.md, checked against Table 2).
 constexpr double qOmegaToSigmaOmegaDpsPerSqrtS(double qOmegaPaper) { return qOmegaPaper / 3600.0; }
 
 // Bias instability: deg/s -> deg/h.

@@ -51,7 +51,7 @@ struct FusionResult {
     ReferenceSignal resolvedReference; // FittedSine replaced by the fitted sinusoid
     FusionReport report;               // statistics over request.statisticsSpan
     DirectBandwidth bandwidth;         // of the request's q_omega
-    double dcGain = 0.0;               // direct model, MODEL.md closed form
+    double dcGain = 0.0;               // direct model, docs/model.md closed form
     std::vector<BodeSeries> bode;
     FusionSummaries summaries;
     double elapsedMs = 0.0; // wall time of this run in the worker

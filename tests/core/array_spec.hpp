@@ -1,5 +1,5 @@
 #pragma once
-// A gyro array in data-sheet units for the tests, with MODEL.md's unit conversions
+// A gyro array in data-sheet units for the tests, with docs/model.md's unit conversions
 // written out here rather than taken from model/units.hpp (the tests stay independent).
 
 #include "core/model/gyro_array.hpp"

@@ -1,4 +1,4 @@
-// Tests of the fusion filters (MODEL.md, models 1 and 2): the fast engine against a plain
+// Tests of the fusion filters (docs/model.md, models 1 and 2): the fast engine against a plain
 // textbook dense Kalman filter written here, a closed-form steady gain, the invariants of
 // the steady-state path, streaming, parameter changes and errors, and the paper's
 // qualitative results on its simulated scenarios.
@@ -535,7 +535,7 @@ TEST(DirectFilter, StaysFiniteAndSensibleForEveryDecadeOfQOmegaOverAnHour) {
 }
 
 TEST(DifferencingFilter, IsThePlainMeanWhenAllRrwAreEqual) {
-    // Different and correlated ARW, equal RRW: the mean bias never moves (MODEL.md).
+    // Different and correlated ARW, equal RRW: the mean bias never moves (docs/model.md).
     const std::vector<ArrayCase> cases = {
         ArrayCase{"correlated", {3.0, 6.0, 9.0, 12.0}, {800.0, 800.0, 800.0, 800.0}, 0.3, 100.0},
         ArrayCase{"negatively correlated", {5.0, 5.0, 7.0}, {300.0, 300.0, 300.0}, -0.4, 200.0},
@@ -761,7 +761,7 @@ TEST(InvalidInput, Throws) {
 // ---------------------------------------------------------------- 4. the paper's scenarios
 
 TEST(PaperScenarios, Table2SmallQOmegaAttenuatesByTheDcGain) {
-    // MODEL.md: DC gain = sigma_omega^2 / (sigma_omega^2 + s_b^2), s_b^2 = sigma_b^2 / N.
+    // docs/model.md: DC gain = sigma_omega^2 / (sigma_omega^2 + s_b^2), s_b^2 = sigma_b^2 / N.
     const Scenario sc = scenario("table2-constant", 16);
     const Recording rec = simulateArray(sc.spec);
     const double sigmaBias = rrwToDpsPerSqrtS(600.0);

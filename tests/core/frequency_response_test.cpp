@@ -51,7 +51,7 @@ ArraySpec fastMixedSpec() {
     return ArraySpec{{4.0, 6.0, 8.0, 10.0}, {1e4, 2e4, 3e4, 4e4}, 0.2, 100.0};
 }
 
-// MODEL.md: sigma_omega^2 / (sigma_omega^2 + s_b^2), 1/s_b^2 = sum 1/sigma_bi^2.
+// docs/model.md: sigma_omega^2 / (sigma_omega^2 + s_b^2), 1/s_b^2 = sum 1/sigma_bi^2.
 double dcGainByHand(const ArraySpec& spec, double qOmega) {
     const double sigmaOmega = sigmaOmegaDpsPerSqrtS(qOmega);
     const double sb2 = 1.0 / spec.rrwDps().array().square().inverse().sum();
@@ -160,7 +160,7 @@ TEST(DcGain, DiscreteResponseAtZeroIsTheDiscreteFilterDcGain) {
         const double simulated = simulatedDiscreteDcGain(spec, qOmega);
         EXPECT_NEAR(response.at(0.0).real(), simulated, 1e-9);
         EXPECT_NEAR(response.at(0.0).imag(), 0.0, 1e-12);
-        // The static split of a slow common change (MODEL.md) holds for the discrete
+        // The static split of a slow common change (docs/model.md) holds for the discrete
         // filter as well.
         EXPECT_NEAR(simulated, dcGainByHand(spec, qOmega), 1e-9);
     }
