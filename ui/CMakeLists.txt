@@ -1,6 +1,6 @@
 # The Qt user interface (widgets, Qwt plots, worker thread, serial adapter, exporters).
 # vgyro::ui is a static library of everything Qt; app/ holds only the main functions.
-find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Svg PrintSupport Concurrent SerialPort Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Widgets Svg PrintSupport SerialPort Test)
 find_package(Qwt 6.2 REQUIRED)
 message(STATUS "Qwt ${Qwt_VERSION}: ${Qwt_LIBRARY}")
 
@@ -14,6 +14,7 @@ add_library(vgyro_ui STATIC ${vgyro_ui_sources})
 add_library(vgyro::ui ALIAS vgyro_ui)
 target_include_directories(vgyro_ui PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vgyro_ui
-  PUBLIC vgyro::core Qwt::Qwt Qt6::Widgets Qt6::Svg Qt6::PrintSupport Qt6::Concurrent
+  PUBLIC vgyro::core Qwt::Qwt Qt6::Widgets Qt6::Svg Qt6::PrintSupport
          Qt6::SerialPort
   PRIVATE vgyro_build_options)
+target_precompile_headers(vgyro_ui PRIVATE precompiled.hpp)
