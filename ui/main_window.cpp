@@ -94,8 +94,9 @@ void MainWindow::connectFlows() {
             [this](double t0S, double t1S) { flow_->timeRangeChanged(t0S, t1S); });
     connect(livePanel_, &LiveSourcePanel::sourceConnected, this, &MainWindow::startLive);
     connect(livePanel_, &LiveSourcePanel::sourceDisconnected, this, &MainWindow::stopLive);
+    // The flow whose picture is on screen is the active one: a stopped stream's last frame
+    // stays (and exports) until a recording is loaded.
     connect(live_, &LiveController::started, this, [this] { flow_ = live_; });
-    connect(live_, &LiveController::stopped, this, [this] { flow_ = offline_; });
     connect(live_, &LiveController::statisticsShown, this, &MainWindow::liveStatisticsShown);
     connect(offline_, &OfflineController::resultShown, this, [this] {
         if (plots_->showsAllan()) {
@@ -109,6 +110,7 @@ void MainWindow::connectFlows() {
             recentFiles_->add(source.origin.filePath);
         }
         setWindowTitle(QStringLiteral("vgyro - %1").arg(source.title));
+        flow_ = offline_;
         emit sourceLoaded();
     });
     connect(offline_, &OfflineController::loadFailed, this, [this](const QString& message) {
@@ -122,7 +124,7 @@ void MainWindow::connectFlows() {
     connect(sourcePanel_, &SourcePanel::openFileRequested, opener_, &SourceOpener::chooseFile);
     connect(opener_, &SourceOpener::fileChosen, this,
             [this](const QString& path, const std::optional<ColumnMapping>& mapping) {
-                offline_->load({SourceOrigin::Kind::File, path, mapping, {}, 0}, path);
+                loadOffline({SourceOrigin::Kind::File, path, mapping, {}, 0}, path, std::nullopt);
             });
     connect(opener_, &SourceOpener::sessionChosen, this, &MainWindow::openSession);
     connect(opener_, &SourceOpener::message, this,
@@ -225,6 +227,12 @@ void MainWindow::stopLive() {
     live_->stop();
 }
 
+void MainWindow::loadOffline(const SourceOrigin& origin, const QString& what,
+                             std::optional<Session> session) {
+    live_->stop(); // a recording chosen while streaming replaces the stream
+    offline_->load(origin, what, std::move(session));
+}
+
 void MainWindow::openFile(const QString& path) {
     opener_->openFile(path);
 }
@@ -239,8 +247,8 @@ void MainWindow::editColumnMapping() {
 }
 
 void MainWindow::simulate(const QString& scenarioName, std::uint64_t seed) {
-    offline_->load({SourceOrigin::Kind::Simulation, {}, std::nullopt, scenarioName, seed},
-                   scenarioName);
+    loadOffline({SourceOrigin::Kind::Simulation, {}, std::nullopt, scenarioName, seed},
+                scenarioName, std::nullopt);
 }
 
 // ----------------------------------------------------------------------------- sessions
@@ -282,7 +290,7 @@ void MainWindow::openSession(const QString& path) {
         livePanel_->setFields(session.live->fields);
         live_->setWindowS(session.live->windowS);
     }
-    offline_->load(session.origin, QFileInfo(path).fileName(), session);
+    loadOffline(session.origin, QFileInfo(path).fileName(), session);
 }
 
 // ------------------------------------------------------------------------- views, exports

@@ -112,6 +112,8 @@ private:
     void restoreSettings();
     void saveSettings() const;
     void showError(const QString& title, const QString& text);
+    void loadOffline(const SourceOrigin& origin, const QString& what,
+                     std::optional<Session> session);
     void chooseSessionToSave();
     void showSweepDialog();
 

@@ -57,7 +57,6 @@ void LiveController::stop() {
     if (live_) {
         showFrame(); // the last picture stays
         live_.reset();
-        emit stopped();
     }
 }
 

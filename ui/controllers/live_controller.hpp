@@ -42,7 +42,6 @@ public:
 
 signals:
     void started();
-    void stopped();
     // A live statistics table is on screen (about once a second while live).
     void statisticsShown();
 
