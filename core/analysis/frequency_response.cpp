@@ -207,7 +207,9 @@ BodeCurve bode(const TransferFunction& response, const std::vector<double>& freq
 
 std::optional<double> bandwidthHz(const TransferFunction& response, double minHz) {
     const double dc = std::abs(response.at(0.0));
-    const double threshold = dc * std::pow(10.0, -3.0 / 20.0);
+    // Half power (-3.0103 dB), not exactly -3 dB: for a first-order low-pass the cut is then
+    // at its corner, f = k / 2 pi (MODEL.md).
+    const double threshold = dc / std::numbers::sqrt2;
     const double maxHz = response.maxFrequencyHz();
     if (!(dc > 0.0) || !(maxHz > minHz)) {
         return std::nullopt;

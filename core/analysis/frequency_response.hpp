@@ -76,8 +76,9 @@ struct BodeCurve {
 std::vector<double> logSpacedFrequencies(double minHz, double maxHz, int pointsPerDecade);
 BodeCurve bode(const TransferFunction& response, const std::vector<double>& frequencyHz);
 
-// Lowest frequency at which |H| is 3 dB below |H(0)|, searched from minHz up to the
-// response's maximum frequency; nullopt when it never drops that far there.
+// The -3 dB bandwidth: the lowest frequency at which |H| is down to the half-power point
+// |H(0)| / sqrt(2) (-3.0103 dB), searched from minHz up to the response's maximum frequency;
+// nullopt when it never drops that far there.
 std::optional<double> bandwidthHz(const TransferFunction& response, double minHz = 1e-6);
 
 } // namespace vgyro

@@ -4,7 +4,6 @@
 // the doubling steady state against the sample-by-sample recursion, and the Bode helpers.
 
 #include "core/analysis/frequency_response.hpp"
-#include "tests/core/array_spec.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
 #include "core/filters/filter_options.hpp"
@@ -12,6 +11,7 @@
 #include "core/filters/modal_decomposition.hpp"
 #include "core/filters/steady_state.hpp"
 #include "core/model/gyro_array.hpp"
+#include "tests/core/array_spec.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -30,10 +30,9 @@ namespace vgyro {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// |H| at the -3 dB point relative to |H(0)|: 10^(-3/20) (not 1/sqrt(2), which is -3.0103 dB).
-const double kMinus3Db = std::pow(10.0, -3.0 / 20.0);
-// A first-order low-pass 1/(1 + j f/fc) is 3 dB down at f = fc sqrt(10^0.3 - 1).
-const double kFirstOrderMinus3DbOverCorner = std::sqrt(std::pow(10.0, 0.3) - 1.0);
+// |H| at the -3 dB point relative to |H(0)|: the half-power point 1/sqrt(2) (-3.0103 dB),
+// which a first-order low-pass 1/(1 + j f/fc) reaches exactly at its corner f = fc.
+const double kHalfPower = 1.0 / std::sqrt(2.0);
 
 using test::ArraySpec;
 using test::arwToDpsPerSqrtHz;
@@ -207,8 +206,8 @@ TEST(ContinuousResponse, IdenticalGyrosAreFirstOrder) {
         }
         const std::optional<double> bandwidth = bandwidthHz(response);
         ASSERT_TRUE(bandwidth.has_value());
-        const double expectedBandwidth =
-            expected.poleRadPerS / (2.0 * kPi) * kFirstOrderMinus3DbOverCorner;
+        // MODEL.md: f = k / (2 pi), k = sqrt((N q_w + q_b) / r).
+        const double expectedBandwidth = expected.poleRadPerS / (2.0 * kPi);
         EXPECT_NEAR(*bandwidth, expectedBandwidth, 1e-9 * expectedBandwidth);
     }
 }
@@ -236,13 +235,13 @@ TEST(Bandwidth, IncreasesWithQOmega) {
 TEST(Bandwidth, ApproachesTheCommonModeAsymptoteAndThePaperFit) {
     // sigma_n = 0.1 (deg/s)/sqrt(Hz) (6 deg/sqrt(h)), N = 6. For large sigma_omega the
     // common-mode pole is sigma_omega sqrt(N) / sigma_n rad/s, so the -3 dB bandwidth tends
-    // to q sqrt(N) / (2 pi 3600 sigma_n) Hz (times sqrt(10^0.3 - 1) for exactly -3 dB).
+    // to q sqrt(N) / (2 pi 3600 sigma_n) Hz (half power: at the pole).
     const double sigmaN = 0.1;
     const GyroArrayModel array = GyroArrayModel::identical(6, 200.0, 6.0, 100.0);
     const double slopeHzPerQ = std::sqrt(6.0) / (2.0 * kPi * 3600.0 * sigmaN);
     for (double qOmega : {1e5, 1e6, 1e7}) {
         const double bandwidth = *bandwidthHz(ContinuousDirectResponse(array, qOmega));
-        const double asymptote = slopeHzPerQ * qOmega * kFirstOrderMinus3DbOverCorner;
+        const double asymptote = slopeHzPerQ * qOmega;
         EXPECT_NEAR(bandwidth, asymptote, 0.01 * asymptote) << qOmega;
     }
     // The paper's fit BW = 0.001027 q + 0.04304 (Table 1), from its ADXRS300 array.
@@ -270,7 +269,7 @@ TEST(ContinuousResponse, LargeQOmegaWithDifferentGyrosIsTheCommonModeFirstOrder)
                 mu / (std::complex<double>(0.0, 2.0 * kPi * f) + mu);
             EXPECT_LT(std::abs(response.at(f) - expected), 1e-6) << f << " Hz: " << response.at(f);
         }
-        const double expectedBandwidth = mu / (2.0 * kPi) * kFirstOrderMinus3DbOverCorner;
+        const double expectedBandwidth = mu / (2.0 * kPi);
         EXPECT_NEAR(*bandwidthHz(response), expectedBandwidth, 1e-6 * expectedBandwidth);
     }
 }
@@ -516,8 +515,8 @@ TEST(Bode, FirstOrderMagnitudeAndPhase) {
     EXPECT_NEAR(corner.phaseDeg[0], -45.0, 1e-12);
     const std::optional<double> bandwidth = bandwidthHz(response);
     ASSERT_TRUE(bandwidth.has_value());
-    EXPECT_NEAR(*bandwidth, cornerHz * kFirstOrderMinus3DbOverCorner, 1e-9 * cornerHz);
-    EXPECT_NEAR(std::abs(response.at(*bandwidth)), kMinus3Db, 1e-9);
+    EXPECT_NEAR(*bandwidth, cornerHz, 1e-9 * cornerHz);
+    EXPECT_NEAR(std::abs(response.at(*bandwidth)), kHalfPower, 1e-9);
 }
 
 TEST(Bode, PhaseIsUnwrappedPastMinus180) {
