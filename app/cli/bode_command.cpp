@@ -1,11 +1,10 @@
 // bode: frequency response of both models from a rate common to all gyros.
-#include "core/analysis/frequency_response.hpp"
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
+#include "core/analysis/frequency_response.hpp"
 #include "core/io/csv_writer.hpp"
 #include "core/io/table.hpp"
 
-#include <limits>
 #include <ostream>
 #include <stdexcept>
 
@@ -72,11 +71,11 @@ int bodeCommand(const std::vector<std::string>& argv, std::ostream& out) {
     const std::vector<double> frequencies = logSpacedFrequencies(fmin, fmax, perDecade);
 
     Table table("Frequency response, common rate -> fused estimate", {{"model"},
-                                                                          {"q_omega [deg/h]", 3},
-                                                                          {"DC gain theory", 6},
-                                                                          {"DC gain discrete", 6},
-                                                                          {"BW continuous [Hz]", 5},
-                                                                          {"BW discrete [Hz]", 5}});
+                                                                      {"q_omega [deg/h]", 3},
+                                                                      {"DC gain theory", 6},
+                                                                      {"DC gain discrete", 6},
+                                                                      {"BW continuous [Hz]", 5},
+                                                                      {"BW discrete [Hz]", 5}});
     table.addComment("array: " + std::to_string(gyroCount) + " gyros at " + std::to_string(fsHz) +
                      " Hz");
     for (const std::string& line : arrayHeaderLines(array)) {
@@ -93,24 +92,30 @@ int bodeCommand(const std::vector<std::string>& argv, std::ostream& out) {
             c.phaseDeg.data(), static_cast<Eigen::Index>(c.phaseDeg.size())));
         names.push_back(label + "_phase_deg");
     };
-    const double none = std::numeric_limits<double>::quiet_NaN();
+    // A missing bandwidth: |H| above half power up to Nyquist (or two decades above the
+    // continuous filter's fastest pole), or no such figure for the model.
+    const auto bandwidth = [](const TransferFunction& h) -> Table::Cell {
+        const std::optional<double> hz = bandwidthHz(h);
+        return hz ? Table::Cell(*hz) : Table::Cell(Table::NoValue{"> Nyquist"});
+    };
     for (const double q : qOmegas) {
         const ContinuousDirectResponse continuous(array, q);
         const DiscreteResponse discrete = discreteDirectResponse(array, q, options);
         table.addRow({std::string("direct"), q, directDcGainTheory(array, q),
-                      std::abs(discrete.at(0.0)), bandwidthHz(continuous).value_or(none),
-                      bandwidthHz(discrete).value_or(none)});
+                      std::abs(discrete.at(0.0)), bandwidth(continuous), bandwidth(discrete)});
         std::ostringstream label;
         label << "direct_q" << q;
         addCurves(label.str() + "_continuous", continuous);
         addCurves(label.str() + "_discrete", discrete);
     }
     const DiscreteResponse differencing = discreteDifferencingResponse(array, options);
-    table.addRow({std::string("differencing"), none, 1.0, std::abs(differencing.at(0.0)), none,
-                  bandwidthHz(differencing).value_or(none)});
+    table.addRow({std::string("differencing"), Table::NoValue{"n/a"}, 1.0,
+                  std::abs(differencing.at(0.0)), Table::NoValue{"n/a"}, bandwidth(differencing)});
     addCurves("differencing_discrete", differencing);
-    table.addComment("note: '-' bandwidth = |H| never 3 dB below DC up to Nyquist (differencing "
-                     "passes a common rate unchanged)");
+    table.addComment("note: bandwidth = half-power point |H| = |H(0)|/sqrt(2) (-3.0103 dB); "
+                     "'> Nyquist' = |H| stays above it up to Nyquist (differencing passes a "
+                     "common rate unchanged), 'n/a' = the model has no such figure (no "
+                     "continuous form, no q_omega); both are empty in CSV");
 
     if (args.has("csv")) {
         table.writeCsv(out);

@@ -19,6 +19,24 @@ Table::Cell optionalCell(const std::optional<double>& value) {
     return value ? Table::Cell(*value) : Table::Cell(kNoValue);
 }
 
+// The two reasons a bandwidth is missing: a filter whose |H| stays above half power up to
+// Nyquist, and a row that is no filter (the gyros, their mean).
+const char* const kAboveNyquist = "> Nyquist";
+const char* const kNotApplicable = "n/a";
+const char* const kNotConverged = "not converged";
+
+Table::Cell bandwidthCell(const EstimateRow& row, const std::optional<double>& bandwidthHz,
+                          bool converged) {
+    if (bandwidthHz) {
+        return *bandwidthHz;
+    }
+    if (!converged) {
+        return Table::NoValue{kNotConverged};
+    }
+    const bool filter = row.qOmega.has_value() || row.label == "differencing";
+    return Table::NoValue{filter ? kAboveNyquist : kNotApplicable};
+}
+
 } // namespace
 
 Eigen::VectorXd runFilter(FusionFilter& filter, const Recording& recording) {
@@ -99,12 +117,14 @@ void FusionReportBuilder::addRow(std::string label, std::optional<double> qOmega
                                             recording_->timeS.segment(span_.first, span_.count),
                                             *referenceDps_, reference_, baseline_));
     report_.bandwidthHz.push_back(bandwidthHz);
+    report_.bandwidthConverged.push_back(true);
 }
 
 void FusionReportBuilder::addDirect(double qOmega,
                                     const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
                                     const DirectBandwidth& bandwidth) {
     addRow("direct", qOmega, estimateDps, bandwidth.hz);
+    report_.bandwidthConverged.back() = bandwidth.converged;
     bandwidthsConverged_ = bandwidthsConverged_ && bandwidth.converged;
 }
 
@@ -117,6 +137,7 @@ FusionReport FusionReportBuilder::finish(const GyroArrayModel& array) const {
     for (const EstimateRow& row : individual_) {
         report.rows.push_back(row);
         report.bandwidthHz.push_back(std::nullopt);
+        report.bandwidthConverged.push_back(true);
     }
     report.differencingIsPlainMean = differencingEqualsPlainMean(array);
     if (report.differencingIsPlainMean) {
@@ -130,8 +151,10 @@ FusionReport FusionReportBuilder::finish(const GyroArrayModel& array) const {
     if (!report.hasReference) {
         report.notes.push_back("no reference: error statistics are not available");
     }
-    report.notes.push_back("bandwidth: -3 dB of the converged discrete filter for a rate common "
-                           "to all gyros; '-' = not below Nyquist (differencing: all-pass)");
+    report.notes.push_back("bandwidth: half-power (-3.0103 dB) point of the converged discrete "
+                           "filter for a rate common to all gyros; '> Nyquist' = |H| stays above "
+                           "half power up to Nyquist (differencing: passes a common rate "
+                           "unchanged), 'n/a' = not a filter (empty in CSV)");
     return report;
 }
 
@@ -154,10 +177,9 @@ FusionReport fusionReport(const Recording& recording, const FusionReportSpec& sp
 }
 
 Table fusionTable(const FusionReport& report, const std::string& title,
-                      const std::vector<std::string>& provenance) {
+                  const std::vector<std::string>& provenance) {
     const bool sine = !report.rows.empty() && report.rows.front().sine.has_value();
-    std::vector<Table::Column> columns = {
-        {"model"}, {"q_omega [deg/h]", 3}, {"mean [deg/s]", 6}};
+    std::vector<Table::Column> columns = {{"model"}, {"q_omega [deg/h]", 3}, {"mean [deg/s]", 6}};
     if (sine) {
         columns.push_back({"sine amplitude [deg/s]", 6});
         columns.push_back({"sine phase [deg]", 4});
@@ -192,7 +214,9 @@ Table fusionTable(const FusionReport& report, const std::string& title,
             cells.push_back(optionalCell(row.reductionVsIndividual));
             cells.push_back(optionalCell(row.reductionVsMean));
         }
-        cells.push_back(optionalCell(report.bandwidthHz[i]));
+        cells.push_back(
+            bandwidthCell(row, report.bandwidthHz[i],
+                          i >= report.bandwidthConverged.size() || report.bandwidthConverged[i]));
         table.addRow(std::move(cells));
     }
     return table;

@@ -34,6 +34,7 @@ struct FusionReportSpec {
 struct FusionReport {
     std::vector<EstimateRow> rows;
     std::vector<std::optional<double>> bandwidthHz; // per row: discrete -3 dB bandwidth
+    std::vector<bool> bandwidthConverged;           // per row: false if its gain did not
     bool hasReference = false;
     bool differencingIsPlainMean = false; // MODEL.md: equal RRW -> exactly the mean
     std::vector<std::string> notes;       // what the reader should know about the numbers
@@ -87,6 +88,6 @@ private:
 
 // The report as a table; provenance lines go in its comments.
 Table fusionTable(const FusionReport& report, const std::string& title,
-                      const std::vector<std::string>& provenance);
+                  const std::vector<std::string>& provenance);
 
 } // namespace vgyro

@@ -68,30 +68,41 @@ void Table::addRow(std::vector<Cell> cells) {
     for (const Cell& cell : cells) {
         if (const auto* text = std::get_if<std::string>(&cell)) {
             requireSingleLine(*text, "table cell");
+        } else if (const auto* none = std::get_if<NoValue>(&cell)) {
+            requireSingleLine(none->shown, "table cell");
         }
     }
     rows_.push_back(std::move(cells));
 }
 
-std::string Table::cellText(const Cell& cell, std::size_t column, Missing missing) const {
+std::string Table::cellText(const Cell& cell, std::size_t column, Rendering rendering) const {
     if (const auto* text = std::get_if<std::string>(&cell)) {
         return *text;
     }
+    if (const auto* none = std::get_if<NoValue>(&cell)) {
+        return rendering == Rendering::Text ? none->shown : "";
+    }
     const double value = std::get<double>(cell);
     if (std::isnan(value)) {
-        return missing == Missing::Dash ? "-" : "";
+        return rendering == Rendering::Text ? "-" : "";
     }
-    return significantNumberText(value, columns_[column].significantDigits);
+    return significantNumberText(value, rendering == Rendering::Text
+                                            ? columns_[column].significantDigits
+                                            : kRoundTripDigits);
+}
+
+bool Table::isNumberCell(const Cell& cell) {
+    return !std::holds_alternative<std::string>(cell);
 }
 
 bool Table::isNumericColumn(std::size_t column) const {
     return !rows_.empty() && std::all_of(rows_.begin(), rows_.end(), [column](const auto& row) {
-        return std::holds_alternative<double>(row[column]);
+        return isNumberCell(row[column]);
     });
 }
 
 std::string Table::displayText(std::size_t row, std::size_t column) const {
-    return cellText(rows_.at(row).at(column), column, Missing::Dash);
+    return cellText(rows_.at(row).at(column), column, Rendering::Text);
 }
 
 std::vector<std::vector<std::string>> Table::displayTexts() const {
@@ -100,7 +111,7 @@ std::vector<std::vector<std::string>> Table::displayTexts() const {
     for (const auto& row : rows_) {
         std::vector<std::string>& line = texts.emplace_back();
         for (std::size_t c = 0; c < row.size(); ++c) {
-            line.push_back(cellText(row[c], c, Missing::Dash));
+            line.push_back(cellText(row[c], c, Rendering::Text));
         }
     }
     return texts;
@@ -141,7 +152,7 @@ void Table::writeAligned(std::ostream& out) const {
     for (std::size_t r = 0; r < rows_.size(); ++r) {
         std::string line;
         for (std::size_t c = 0; c < columns_.size(); ++c) {
-            const bool isNumber = std::holds_alternative<double>(rows_[r][c]);
+            const bool isNumber = isNumberCell(rows_[r][c]);
             line += (c == 0 ? "" : "  ") + padded(texts[r][c], widths[c], isNumber);
         }
         writeTrimmedLine(out, line);
@@ -161,7 +172,7 @@ void Table::writeCsv(std::ostream& out) const {
     out << '\n';
     for (const auto& row : rows_) {
         for (std::size_t c = 0; c < row.size(); ++c) {
-            out << (c == 0 ? "" : ",") << csvField(cellText(row[c], c, Missing::Empty));
+            out << (c == 0 ? "" : ",") << csvField(cellText(row[c], c, Rendering::Csv));
         }
         out << '\n';
     }
@@ -204,7 +215,7 @@ void Table::writeMarkdown(std::ostream& out) const {
     for (std::size_t r = 0; r < rows_.size(); ++r) {
         std::string line = "|";
         for (std::size_t c = 0; c < columns_.size(); ++c) {
-            const bool isNumber = std::holds_alternative<double>(rows_[r][c]);
+            const bool isNumber = isNumberCell(rows_[r][c]);
             line += ' ' + padded(texts[r][c], widths[c], isNumber) + " |";
         }
         out << line << '\n';

@@ -11,8 +11,14 @@ namespace vgyro {
 
 class Table {
 public:
-    // A cell holds text or a number; NaN means "no value".
-    using Cell = std::variant<std::string, double>;
+    // A number that does not exist, with the reason the text renderings show instead (e.g.
+    // "> Nyquist", "n/a"); CSV leaves the field empty. A column of numbers and NoValues
+    // stays numeric.
+    struct NoValue {
+        std::string shown;
+    };
+    // A cell holds text, a number or NoValue; NaN means "no value" shown as "-".
+    using Cell = std::variant<std::string, double, NoValue>;
 
     struct Column {
         std::string header;        // carries the unit, e.g. "1-sigma error [deg/s]"
@@ -31,7 +37,8 @@ public:
     const std::vector<Column>& columns() const { return columns_; }
     const std::vector<std::vector<Cell>>& rows() const { return rows_; }
     const std::vector<std::string>& comments() const { return comments_; }
-    // A cell as the aligned rendering shows it (the column's digits, NaN as "-").
+    // A cell as the aligned rendering shows it (the column's digits, NaN as "-", NoValue as
+    // its text).
     // Throws std::out_of_range outside the table.
     std::string displayText(std::size_t row, std::size_t column) const;
     bool isNumericColumn(std::size_t column) const;
@@ -39,14 +46,19 @@ public:
     // Title, "# " comment lines, then the header underlined with dashes; numbers are
     // right-aligned, text left-aligned, NaN shows as "-".
     void writeAligned(std::ostream& out) const;
-    // "# " title and comment lines, header row, rows; RFC 4180 quoting, NaN as empty field.
+    // "# " title and comment lines, header row, rows; RFC 4180 quoting, numbers with 17
+    // significant digits (%.17g: they read back as the same double), NaN and NoValue as
+    // empty fields.
     void writeCsv(std::ostream& out) const;
     // "### title", the comments as a list, then a pipe table aligned like writeAligned.
     void writeMarkdown(std::ostream& out) const;
 
 private:
-    enum class Missing { Dash, Empty };
-    std::string cellText(const Cell& cell, std::size_t column, Missing missing) const;
+    // Text: the column's digits, NaN as "-"; Csv: round-trip digits, no value as "".
+    enum class Rendering { Text, Csv };
+    static constexpr int kRoundTripDigits = 17;
+    std::string cellText(const Cell& cell, std::size_t column, Rendering rendering) const;
+    static bool isNumberCell(const Cell& cell);
     // Display text of every cell, row by row, with NaN as "-".
     std::vector<std::vector<std::string>> displayTexts() const;
     // Display width of each column: the widest of header and cells.

@@ -956,8 +956,7 @@ TEST(NoiseHeader, OneValueForAllAndClearErrors) {
               std::string::npos);
     EXPECT_NE(message({{kArwHeaderKey, "6.2,x"}, {kRrwHeaderKey, "1"}}, 2).find("'x'"),
               std::string::npos);
-    EXPECT_NE(message({{kArwHeaderKey, "1,2,3"}, {kRrwHeaderKey, "1"}}, 2)
-                  .find("expected 1 or 2"),
+    EXPECT_NE(message({{kArwHeaderKey, "1,2,3"}, {kRrwHeaderKey, "1"}}, 2).find("expected 1 or 2"),
               std::string::npos);
     header[kCorrelationHeaderKey] = "0.1,0.2";
     EXPECT_NE(message(header, 3).find("expected 3"), std::string::npos);
@@ -1004,9 +1003,51 @@ TEST(Table, CsvOutput) {
     EXPECT_EQ(out.str(), "# Table 2: constant 25 deg/s\n"
                          "# source: sim seed=7\n"
                          "model,q_omega [deg/h],1-sigma error [deg/s]\n"
-                         "direct,1e+08,1.4558\n"
-                         "differencing,,0.59741\n"
+                         "direct,100000000,1.45583\n"
+                         "differencing,,0.59741200000000005\n"
                          "\"a,\"\"b\"\"\",10,25\n");
+}
+
+TEST(Table, CsvNumbersReadBackExactly) {
+    // %.17g: every double survives the text (the aligned table rounds to the column's digits).
+    Table table("round trip", {{"x [1]", 3}});
+    const std::vector<double> values = {0.1, 1.0 / 3.0, 6.02214076e23, -2.5e-300,
+                                        1.4558300000000001};
+    for (const double v : values) {
+        table.addRow({v});
+    }
+    std::ostringstream out;
+    table.writeCsv(out);
+    std::istringstream in(out.str());
+    std::string line;
+    std::getline(in, line); // title
+    std::getline(in, line); // header
+    for (const double v : values) {
+        ASSERT_TRUE(std::getline(in, line));
+        EXPECT_EQ(std::stod(line), v) << line;
+    }
+}
+
+TEST(Table, NoValueShowsItsReasonInTextAndIsEmptyInCsv) {
+    Table table("bandwidths", {{"model"}, {"bandwidth [Hz]", 4}});
+    table.addRow({"direct", 1.23456});
+    table.addRow({"direct", Table::NoValue{"> Nyquist"}});
+    table.addRow({"gyro 1", Table::NoValue{"n/a"}});
+    EXPECT_TRUE(table.isNumericColumn(1));
+    EXPECT_EQ(table.displayText(1, 1), "> Nyquist");
+    EXPECT_EQ(table.displayText(2, 1), "n/a");
+    std::ostringstream aligned;
+    table.writeAligned(aligned);
+    EXPECT_EQ(aligned.str(), "bandwidths\n"
+                             "model   bandwidth [Hz]\n"
+                             "------  --------------\n"
+                             "direct           1.235\n"
+                             "direct       > Nyquist\n"
+                             "gyro 1             n/a\n");
+    std::ostringstream csv;
+    table.writeCsv(csv);
+    EXPECT_EQ(csv.str(),
+              "# bandwidths\nmodel,bandwidth [Hz]\ndirect,1.2345600000000001\ndirect,\ngyro 1,\n");
 }
 
 TEST(Table, MarkdownOutput) {
