@@ -78,6 +78,38 @@ void BM_DirectSteadyState(benchmark::State& state) {
 }
 BENCHMARK(BM_DirectSteadyState)->Unit(benchmark::kMillisecond);
 
+// The same two paths while summing the log-likelihood (q_omega tuning by likelihood).
+void BM_DirectTimeVaryingWithLikelihood(benchmark::State& state) {
+    const Recording& rec = hourOfSixGyros();
+    FilterOptions options;
+    options.steadyStateFastPath = false;
+    Eigen::VectorXd out(rec.sampleCount());
+    for (auto _ : state) {
+        DirectFilter filter(array(), 1e4, options);
+        filter.processWithLikelihood(rec.ratesDps, out);
+        benchmark::DoNotOptimize(filter.logLikelihood());
+    }
+    reportSamples(state, rec.sampleCount());
+}
+BENCHMARK(BM_DirectTimeVaryingWithLikelihood)->Unit(benchmark::kMillisecond);
+
+void BM_DirectSteadyStateWithLikelihood(benchmark::State& state) {
+    const Recording& rec = hourOfSixGyros();
+    DirectFilter filter(array(), 1e4);
+    Eigen::VectorXd out(rec.sampleCount());
+    filter.process(rec.ratesDps, out);
+    if (!filter.isSteady()) {
+        state.SkipWithError("the direct filter did not converge within the hour");
+        return;
+    }
+    for (auto _ : state) {
+        filter.processWithLikelihood(rec.ratesDps, out);
+        benchmark::DoNotOptimize(filter.logLikelihood());
+    }
+    reportSamples(state, rec.sampleCount());
+}
+BENCHMARK(BM_DirectSteadyStateWithLikelihood)->Unit(benchmark::kMillisecond);
+
 // The converged discrete direct filter of one q_omega (argument: log10 q_omega) and its
 // -3 dB bandwidth and DC gain, for the ADXRS300-like array above (slow bias modes).
 void BM_DirectBandwidthOfOneQOmega(benchmark::State& state) {

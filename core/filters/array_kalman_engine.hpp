@@ -13,10 +13,17 @@
 // with constant A = I - K H. A is similar to the symmetric I - L^T W L (P = L L^T,
 // W = H^T R^-1 H), so it is diagonalised with an orthogonal eigensolver (Bayard and
 // Ploen's modal form) and each sample costs one N-vector product per mode.
+//
+// Likelihood (on request, process<true>): the scalar innovations v_j = z_j - xi_j(prior) with
+// variances s_j are independent given the past, so sum_j (log s_j + v_j^2 / s_j) is
+// log det S + v^T S^-1 v of the batch innovation (S = H P H^T + R, factored by the sequential
+// updates). In the steady state S is constant: the innovation is whitened with its Cholesky
+// factor, w = L^-1 (T y - H x_prior), and the sample adds log det S + |w|^2.
 
 #include "core/filters/modal_decomposition.hpp"
 #include "core/filters/scalar_measurement_model.hpp"
 
+#include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -33,6 +40,7 @@ public:
     using GainMatrix = Eigen::Matrix<double, S, M>;
     using TransformMatrix = Eigen::Matrix<double, M, N>;
     using InputMatrix = Eigen::Matrix<double, S, N>;
+    using InnovationFromState = Eigen::Matrix<double, M, S>;
 
     ArrayKalmanEngine(const ScalarMeasurementModel& model, bool steadyStateFastPath)
         : transform_(model.readingTransform)
@@ -58,6 +66,7 @@ public:
         lastGain_.setZero(stateCount(), measurementCount());
         lastChange_ = 0.0;
         quietChecks_ = 0;
+        innovationCost_ = 0.0;
     }
 
     // For an initial state that depends on the data (rate = mean of the first reading).
@@ -72,15 +81,22 @@ public:
         leaveSteadyState();
     }
 
+    // WithLikelihood: also add every sample's innovation cost (see innovationCost).
+    template <bool WithLikelihood>
     void process(const Eigen::Ref<const Eigen::MatrixXd>& readings,
                  Eigen::Ref<Eigen::VectorXd> estimate) {
         const Eigen::Index count = readings.cols();
         for (Eigen::Index k = 0; k < count; ++k) {
             const ReadingMap y(readings.col(k).data(), readings.rows());
-            estimate(k) = steady_ ? steadyStep(y) : timeVaryingStep(y);
+            estimate(k) =
+                steady_ ? steadyStep<WithLikelihood>(y) : timeVaryingStep<WithLikelihood>(y);
             ++samples_;
         }
     }
+
+    // Sum over the samples processed with the likelihood since the last reset of
+    // log det S_k + v_k^T S_k^-1 v_k (innovations of z = T y; S_k their covariance).
+    double innovationCost() const { return innovationCost_; }
 
     bool isSteady() const { return steady_; }
     long long sampleCount() const { return samples_; }
@@ -100,14 +116,14 @@ private:
     Eigen::Index stateCount() const { return processCovariance_.rows(); }
     Eigen::Index measurementCount() const { return noiseVariance_.size(); }
 
-    double timeVaryingStep(const ReadingMap& y) {
+    template <bool WithLikelihood> double timeVaryingStep(const ReadingMap& y) {
         p_ += processCovariance_;
         const MeasurementVector z = transform_ * y;
         for (Eigen::Index j = 0; j < measurementCount(); ++j) {
             if (j == rateState_) {
-                updateWithRateIncrement(j, z(j), noiseVariance_(j));
+                updateWithRateIncrement<WithLikelihood>(j, z(j), noiseVariance_(j));
             } else {
-                update(j, z(j), noiseVariance_(j));
+                update<WithLikelihood>(j, z(j), noiseVariance_(j));
             }
         }
         if (allowSteady_ && (samples_ + 1) % kGainCheckInterval == 0) {
@@ -121,11 +137,16 @@ private:
     // s = a_j + r, k = a / s; applied as the symmetric rank-2 update
     // P + k u^T + u k^T with u = s k / 2 - a. k_i u_j + u_i k_j is the same sum either
     // way round, so P stays exactly symmetric.
-    void update(Eigen::Index j, double z, double r) {
+    template <bool WithLikelihood> void update(Eigen::Index j, double z, double r) {
         const StateVector a = p_.col(j);
         const double s = a(j) + r;
-        const StateVector k = a * (1.0 / s); // one division, not one per state
-        x_ += k * (z - x_(j));
+        const double sInverse = 1.0 / s; // one division, not one per state
+        const StateVector k = a * sInverse;
+        const double innovation = z - x_(j);
+        if constexpr (WithLikelihood) {
+            innovationCost_ += std::log(s) + innovation * innovation * sInverse;
+        }
+        x_ += k * innovation;
         addSymmetricRank2(k, 0.5 * s * k - a);
     }
 
@@ -134,6 +155,7 @@ private:
     // k = a / s, and the Joseph form becomes P - k alpha^T - alpha k^T + s0 k k^T + q m m^T
     // with m = (I - k e_j^T) e_j = (s0 e_j - alpha) / s: every term is bounded, nothing of
     // size q cancels.
+    template <bool WithLikelihood>
     void updateWithRateIncrement(Eigen::Index j, double z, double r) {
         const double q = rateIncrementVariance_;
         const StateVector alpha = p_.col(j);
@@ -145,7 +167,11 @@ private:
         StateVector m = -alpha * sInverse;
         m(j) += s0 * sInverse;
         m *= std::sqrt(q); // q m m^T as (sqrt(q) m)(sqrt(q) m)^T: exactly symmetric
-        x_ += k * (z - x_(j));
+        const double innovation = z - x_(j);
+        if constexpr (WithLikelihood) {
+            innovationCost_ += std::log(s0 + q) + innovation * innovation * sInverse;
+        }
+        x_ += k * innovation;
         addSymmetricRank2(k, 0.5 * s0 * k - alpha);
         for (Eigen::Index c = 0; c < stateCount(); ++c) {
             p_.col(c) += m(c) * m;
@@ -208,6 +234,7 @@ private:
         eigenvalues_ = form_.eigenvalues;
         modalOutput_ = form_.modalOutput;
         zeta_ = modal->modesInverse * Eigen::VectorXd(x_);
+        steadyInnovation();
         steady_ = true;
         steadySince_ = samples_ + 1;
     }
@@ -223,7 +250,29 @@ private:
         lastChange_ = 0.0;
     }
 
-    double steadyStep(const ReadingMap& y) {
+    // The constant innovation covariance from here on, S = H (P + Q + q e e^T) H^T + R with
+    // P the posterior just reached, factored as L L^T: the whitened innovation is
+    // w = L^-1 T y - L^-1 H X zeta_prior (X the modes). Small dynamic matrices, once.
+    void steadyInnovation() {
+        const Eigen::Index m = measurementCount();
+        Eigen::MatrixXd prior = Eigen::MatrixXd(p_ + processCovariance_).topLeftCorner(m, m);
+        if (rateState_ >= 0) {
+            prior(rateState_, rateState_) += rateIncrementVariance_;
+        }
+        prior.diagonal() += Eigen::VectorXd(noiseVariance_);
+        const Eigen::LLT<Eigen::MatrixXd> factor(prior);
+        const Eigen::MatrixXd l = factor.matrixL();
+        steadyLogDet_ = 2.0 * l.diagonal().array().log().sum();
+        whitenedFromReading_ = l.triangularView<Eigen::Lower>().solve(Eigen::MatrixXd(transform_));
+        whitenedFromModes_ = l.triangularView<Eigen::Lower>().solve(
+            Eigen::MatrixXd(Eigen::MatrixXd(modes_).topRows(m)));
+    }
+
+    template <bool WithLikelihood> double steadyStep(const ReadingMap& y) {
+        if constexpr (WithLikelihood) {
+            const MeasurementVector w = whitenedFromReading_ * y - whitenedFromModes_ * zeta_;
+            innovationCost_ += steadyLogDet_ + w.squaredNorm();
+        }
         zeta_ = eigenvalues_.cwiseProduct(zeta_) + modalInput_ * y;
         return modalOutput_.dot(zeta_) + outputFromReading_.dot(y);
     }
@@ -262,6 +311,12 @@ private:
     StateVector eigenvalues_;
     StateVector modalOutput_;
     StateVector zeta_;
+
+    // Likelihood: the running cost, and the steady state's innovation whitening.
+    double innovationCost_ = 0.0;
+    double steadyLogDet_ = 0.0;
+    TransformMatrix whitenedFromReading_;
+    InnovationFromState whitenedFromModes_;
 };
 
 } // namespace vgyro::detail

@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace vgyro {
@@ -67,7 +68,12 @@ ScalarMeasurementModel directModel(const GyroArrayModel& array, double qOmega,
 }
 
 DirectFilter::DirectFilter(const GyroArrayModel& array, double qOmega, const FilterOptions& options)
-    : KalmanFusionFilter("direct", directModel(array, qOmega, options), options.steadyStateFastPath)
+    : DirectFilter(array, qOmega, options, directModel(array, qOmega, options)) {}
+
+DirectFilter::DirectFilter(const GyroArrayModel& array, double qOmega, const FilterOptions& options,
+                           const ScalarMeasurementModel& model)
+    : KalmanFusionFilter("direct", model, options.steadyStateFastPath)
+    , logAbsDetTransform_(std::log(std::abs(model.readingTransform.determinant())))
     , fsHz_(array.fsHz())
     , qOmega_(qOmega)
     , initialState_(options.initialState) {}
@@ -84,6 +90,24 @@ void DirectFilter::beforeFirstSample(const Eigen::Ref<const Eigen::MatrixXd>& ra
 
 Eigen::VectorXd DirectFilter::state() const {
     return engine().state();
+}
+
+void DirectFilter::processWithLikelihood(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
+                                         Eigen::Ref<Eigen::VectorXd> estimateDps) {
+    KalmanFusionFilter::processWithLikelihood(ratesDps, estimateDps);
+    likelihoodSamples_ += ratesDps.cols();
+}
+
+void DirectFilter::reset() {
+    KalmanFusionFilter::reset();
+    likelihoodSamples_ = 0;
+}
+
+double DirectFilter::logLikelihood() const {
+    const auto samples = static_cast<double>(likelihoodSamples_);
+    const double perSampleConstant = gyroCount() * std::log(2.0 * std::numbers::pi);
+    return -0.5 * (engine().innovationCost() + samples * perSampleConstant) +
+           samples * logAbsDetTransform_;
 }
 
 void DirectFilter::setQOmega(double qOmega) {

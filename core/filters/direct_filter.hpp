@@ -24,9 +24,23 @@ public:
     // [b_1 .. b_N, omega] in deg/s.
     Eigen::VectorXd state() const;
 
+    // process, also adding the block to the Gaussian log-likelihood of the readings.
+    void processWithLikelihood(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
+                               Eigen::Ref<Eigen::VectorXd> estimateDps);
+    // ln p(y_k, k in the blocks given to processWithLikelihood | the samples before them),
+    // with y in deg/s: sum_k -1/2 (ln det S_k + v_k^T S_k^-1 v_k + N ln 2 pi) over the
+    // innovations of the decorrelated readings z = T y, plus ln |det T| per sample (the
+    // change of variables; T is fixed, so this does not depend on q_omega). 0 before any.
+    double logLikelihood() const;
+    void reset() override;
+
 private:
+    DirectFilter(const GyroArrayModel& array, double qOmega, const FilterOptions& options,
+                 const ScalarMeasurementModel& model);
     void beforeFirstSample(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps) override;
 
+    double logAbsDetTransform_; // ln |det T| of the readings' decorrelating transform
+    long long likelihoodSamples_ = 0;
     double fsHz_;
     double qOmega_;
     InitialStateMode initialState_;

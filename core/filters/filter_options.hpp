@@ -20,7 +20,7 @@ struct FilterOptions {
     bool steadyStateFastPath = true;
 };
 
-// Throws std::invalid_argument when a variance is not finite and > 0.
+// Throws std::invalid_argument when a variance is not finite and >= 0 (0: the paper's start).
 void validate(const FilterOptions& options);
 
 } // namespace vgyro

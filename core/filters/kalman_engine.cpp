@@ -36,11 +36,11 @@ ScalarMeasurementModel padded(const ScalarMeasurementModel& model, int stateCoun
 // The per-sample loop with everything it calls inlined, in one version per vector width: the
 // covariance updates are plain loops that the compiler widens, and every version gives the
 // same bits.
-template <int S, int N, int M>
+template <bool WithLikelihood, int S, int N, int M>
 VGYRO_WIDEST_SIMD_FLATTENED void processBlock(ArrayKalmanEngine<S, N, M>& engine,
                                               const Eigen::Ref<const Eigen::MatrixXd>& readings,
                                               Eigen::Ref<Eigen::VectorXd> estimate) {
-    engine.process(readings, estimate);
+    engine.template process<WithLikelihood>(readings, estimate);
 }
 
 template <int S, int N, int M> class SizedEngine final : public KalmanEngine {
@@ -50,8 +50,13 @@ public:
         , modelStates_(model.stateCount()) {}
     void process(const Eigen::Ref<const Eigen::MatrixXd>& readings,
                  Eigen::Ref<Eigen::VectorXd> estimate) override {
-        processBlock(engine_, readings, estimate);
+        processBlock<false>(engine_, readings, estimate);
     }
+    void processWithLikelihood(const Eigen::Ref<const Eigen::MatrixXd>& readings,
+                               Eigen::Ref<Eigen::VectorXd> estimate) override {
+        processBlock<true>(engine_, readings, estimate);
+    }
+    double innovationCost() const override { return engine_.innovationCost(); }
     void reset() override { engine_.reset(); }
     void setInitialState(const Eigen::VectorXd& x0) override {
         auto xPadded = engine_.state();

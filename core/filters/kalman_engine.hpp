@@ -14,6 +14,10 @@ public:
     virtual ~KalmanEngine() = default;
     virtual void process(const Eigen::Ref<const Eigen::MatrixXd>& readings,
                          Eigen::Ref<Eigen::VectorXd> estimate) = 0;
+    // process, also adding each sample's log det S + v^T S^-1 v to innovationCost.
+    virtual void processWithLikelihood(const Eigen::Ref<const Eigen::MatrixXd>& readings,
+                                       Eigen::Ref<Eigen::VectorXd> estimate) = 0;
+    virtual double innovationCost() const = 0;
     virtual void reset() = 0;
     virtual void setInitialState(const Eigen::VectorXd& x0) = 0;
     virtual void setRateIncrementVariance(double q) = 0;

@@ -16,6 +16,16 @@ KalmanFusionFilter::~KalmanFusionFilter() = default;
 
 void KalmanFusionFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
                                  Eigen::Ref<Eigen::VectorXd> estimateDps) {
+    run(ratesDps, estimateDps, false);
+}
+
+void KalmanFusionFilter::processWithLikelihood(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
+                                               Eigen::Ref<Eigen::VectorXd> estimateDps) {
+    run(ratesDps, estimateDps, true);
+}
+
+void KalmanFusionFilter::run(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
+                             Eigen::Ref<Eigen::VectorXd> estimateDps, bool withLikelihood) {
     if (ratesDps.rows() != gyroCount_) {
         throw std::invalid_argument(modelName_ + " filter: block has " +
                                     std::to_string(ratesDps.rows()) + " channels, the array has " +
@@ -32,7 +42,11 @@ void KalmanFusionFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& ratesD
     if (engine_->sampleCount() == 0) {
         beforeFirstSample(ratesDps);
     }
-    engine_->process(ratesDps, estimateDps);
+    if (withLikelihood) {
+        engine_->processWithLikelihood(ratesDps, estimateDps);
+    } else {
+        engine_->process(ratesDps, estimateDps);
+    }
 }
 
 void KalmanFusionFilter::beforeFirstSample(const Eigen::Ref<const Eigen::MatrixXd>&) {}

@@ -31,10 +31,16 @@ protected:
                        bool steadyStateFastPath);
     // Called with the first block after construction or reset, before it is filtered.
     virtual void beforeFirstSample(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps);
+    // process, also adding the samples' innovation cost (engine().innovationCost()).
+    void processWithLikelihood(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
+                               Eigen::Ref<Eigen::VectorXd> estimateDps);
     detail::KalmanEngine& engine() { return *engine_; }
     const detail::KalmanEngine& engine() const { return *engine_; }
 
 private:
+    void run(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
+             Eigen::Ref<Eigen::VectorXd> estimateDps, bool withLikelihood);
+
     std::string modelName_;
     int gyroCount_;
     std::unique_ptr<detail::KalmanEngine> engine_;

@@ -3,7 +3,6 @@
 // the steady-state path, streaming, parameter changes and errors, and the paper's
 // qualitative results on its simulated scenarios.
 
-#include "tests/core/array_spec.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
 #include "core/filters/filter_options.hpp"
@@ -11,6 +10,7 @@
 #include "core/sim/array_simulator.hpp"
 #include "core/sim/rate_profile.hpp"
 #include "core/sim/scenarios.hpp"
+#include "tests/core/array_spec.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -92,7 +92,13 @@ public:
         const Eigen::LLT<Eigen::MatrixXd> sLlt(s);
         // K = P H^T S^-1 = (S^-1 H P)^T, P and S symmetric.
         k_ = sLlt.solve(h_ * p_).transpose();
-        x_ += k_ * (z - h_ * x_);
+        // Gaussian log-likelihood of z given the past: -1/2 (ln det S + v^T S^-1 v + m ln 2 pi).
+        const Eigen::VectorXd innovation = z - h_ * x_;
+        const Eigen::MatrixXd l = sLlt.matrixL();
+        logLikelihood_ -=
+            0.5 * (2.0 * l.diagonal().array().log().sum() + innovation.dot(sLlt.solve(innovation)) +
+                   static_cast<double>(z.size()) * std::log(2.0 * kPi));
+        x_ += k_ * innovation;
         const Eigen::MatrixXd a = Eigen::MatrixXd::Identity(p_.rows(), p_.cols()) - k_ * h_;
         p_ = a * p_ * a.transpose() + k_ * r_ * k_.transpose();
     }
@@ -100,8 +106,11 @@ public:
     void setProcessVariance(Eigen::Index i, double q) { q_(i) = q; }
     const Eigen::VectorXd& state() const { return x_; }
     const Eigen::MatrixXd& gain() const { return k_; }
+    double logLikelihood() const { return logLikelihood_; }
 
 private:
+    static constexpr double kPi = 3.14159265358979323846;
+    double logLikelihood_ = 0.0;
     Eigen::MatrixXd h_;
     Eigen::MatrixXd r_;
     Eigen::VectorXd q_;
@@ -235,6 +244,64 @@ TEST_P(AgainstDenseReference, DirectFilterMatchesTextbookFilter) {
             EXPECT_LT((filter.state() - kf.state()).cwiseAbs().maxCoeff(),
                       1e-9 * std::max(1.0, kf.state().cwiseAbs().maxCoeff()));
             EXPECT_FALSE(filter.isSteady());
+        }
+    }
+}
+
+TEST_P(AgainstDenseReference, ZeroInitialCovarianceMatchesTextbookFilter) {
+    // The paper's start: x = 0 known exactly (P0 = 0). The first gain is then only the
+    // process noise against the measurement noise, so the first estimate stays near 0.
+    const ArrayCase c = GetParam();
+    const Recording rec = simulate(c, 3000.0 / c.fsHz, 13);
+    FilterOptions options;
+    options.initialState = InitialStateMode::Zero;
+    options.initialBiasVarianceDps2 = 0.0;
+    options.initialRateVarianceDps2 = 0.0;
+    options.steadyStateFastPath = false;
+    for (double qOmega : {10.0, 1e3, 1e5}) {
+        SCOPED_TRACE("q_omega " + std::to_string(qOmega));
+        DirectFilter filter(c.model(), qOmega, options);
+        EXPECT_EQ(maxAbs(filter.state()), 0.0);
+        const Eigen::VectorXd fast = runFilter(filter, rec.ratesDps);
+        DenseKalmanFilter kf = directReference(c, qOmega, options, rec.ratesDps.col(0));
+        const Eigen::VectorXd slow = runDirectReference(kf, rec.ratesDps);
+        ASSERT_TRUE(fast.allFinite());
+        EXPECT_LT(relativeDifference(fast, slow), 1e-9);
+        // From x = 0, P = 0 the first prior is P = Q_d, so the first estimate is
+        // q 1^T S^-1 y_0 with S = diag(sigma_b^2 T) + q 1 1^T + R_d (q = sigma_omega^2 T).
+        const double q = std::pow(sigmaOmegaDpsPerSqrtS(qOmega), 2) * c.periodS();
+        const Eigen::VectorXd ones = Eigen::VectorXd::Ones(c.size());
+        const Eigen::MatrixXd firstS = Eigen::MatrixXd(c.biasIncrementVariance().asDiagonal()) +
+                                       q * ones * ones.transpose() + c.noiseCovariancePerSample();
+        const double firstEstimate = q * ones.dot(firstS.llt().solve(rec.ratesDps.col(0)));
+        EXPECT_NEAR(fast(0), firstEstimate, 1e-12 * std::max(1.0, std::abs(firstEstimate)));
+    }
+    DifferencingFilter differencing(c.model(), options);
+    const Eigen::VectorXd fast = runFilter(differencing, rec.ratesDps);
+    DenseKalmanFilter kf = differencingReference(c, options);
+    EXPECT_LT(relativeDifference(fast, runDifferencingReference(kf, rec.ratesDps)), 1e-9);
+}
+
+TEST_P(AgainstDenseReference, DirectLikelihoodMatchesTextbookFilter) {
+    // The engine sums scalar innovations of decorrelated readings z = T y; the textbook
+    // filter sees y itself with its full innovation covariance. They agree once the
+    // engine adds ln |det T| per sample.
+    const ArrayCase c = GetParam();
+    const Recording rec = simulate(c, 3000.0 / c.fsHz, 14);
+    for (double qOmega : {10.0, 1e3, 1e6}) {
+        for (InitialStateMode mode : {InitialStateMode::Zero, InitialStateMode::FirstSample}) {
+            SCOPED_TRACE("q_omega " + std::to_string(qOmega) + ", " + modeName(mode));
+            FilterOptions options;
+            options.initialState = mode;
+            options.steadyStateFastPath = false;
+            DirectFilter filter(c.model(), qOmega, options);
+            Eigen::VectorXd out(rec.sampleCount());
+            filter.processWithLikelihood(rec.ratesDps, out);
+            DenseKalmanFilter kf = directReference(c, qOmega, options, rec.ratesDps.col(0));
+            const Eigen::VectorXd slow = runDirectReference(kf, rec.ratesDps);
+            EXPECT_LT(relativeDifference(out, slow), 1e-9);
+            EXPECT_NEAR(filter.logLikelihood(), kf.logLikelihood(),
+                        1e-9 * std::abs(kf.logLikelihood()));
         }
     }
 }
@@ -402,6 +469,33 @@ TEST(SteadyStatePath, EqualsTimeVaryingFilterOnALongTurntableRun) {
 // about a minute.
 ArrayCase mixedArray() {
     return ArrayCase{"mixed", {3.0, 6.0, 9.0, 12.0}, {3000.0, 6000.0, 9000.0, 20000.0}, 0.3, 100.0};
+}
+
+TEST(SteadyStatePath, LikelihoodEqualsTheTimeVaryingFilters) {
+    // In the steady state the innovation covariance is constant and the innovation comes
+    // from the modal state; the sum must continue the time-varying filter's.
+    const ArrayCase c = mixedArray();
+    const Recording rec = simulate(c, 1000.0, 6);
+    for (double qOmega : {1e2, 1e4, 1e8}) {
+        SCOPED_TRACE("q_omega " + std::to_string(qOmega));
+        FilterOptions options;
+        DirectFilter fast(c.model(), qOmega, options);
+        options.steadyStateFastPath = false;
+        DirectFilter slow(c.model(), qOmega, options);
+        Eigen::VectorXd out(rec.sampleCount());
+        fast.processWithLikelihood(rec.ratesDps, out);
+        slow.processWithLikelihood(rec.ratesDps, out);
+        ASSERT_TRUE(fast.isSteady());
+        ASSERT_LT(fast.steadySinceSample(), rec.sampleCount() / 2);
+        EXPECT_NEAR(fast.logLikelihood(), slow.logLikelihood(),
+                    1e-9 * std::abs(slow.logLikelihood()));
+        // Without the likelihood the sum stays where it was; a reset clears it.
+        const double before = fast.logLikelihood();
+        runFilter(fast, rec.ratesDps.leftCols(100));
+        EXPECT_EQ(fast.logLikelihood(), before);
+        fast.reset();
+        EXPECT_EQ(fast.logLikelihood(), 0.0);
+    }
 }
 
 TEST(SteadyStatePath, DifferentGyrosDeviateOnlyAlongTheUnobservableMode) {
@@ -729,7 +823,7 @@ TEST(InvalidInput, Throws) {
         EXPECT_THROW(filter.setQOmega(q), std::invalid_argument) << q;
         EXPECT_EQ(filter.qOmega(), 1e3);
     }
-    for (double variance : {0.0, -1.0, nan, inf}) {
+    for (double variance : {-1.0, nan, inf}) { // 0 is the paper's start and allowed
         FilterOptions badBias;
         badBias.initialBiasVarianceDps2 = variance;
         FilterOptions badRate;
