@@ -1,9 +1,9 @@
 // allan: noise identification from a static recording (MODEL.md, "Noise identification").
+#include "app/cli/cli_inputs.hpp"
+#include "app/cli/commands.hpp"
 #include "core/analysis/allan.hpp"
 #include "core/analysis/fused_allan.hpp"
 #include "core/analysis/noise_fit.hpp"
-#include "app/cli/cli_inputs.hpp"
-#include "app/cli/commands.hpp"
 #include "core/io/csv_writer.hpp"
 #include "core/io/table.hpp"
 #include "core/model/units.hpp"
@@ -65,8 +65,10 @@ AllanOptions curveOptions(const Arguments& args) {
     return options;
 }
 
-NoiseFitOptions fitOptions(const Arguments& args) {
+// sampleCount: the record's, for the RRW line's uncertainty.
+NoiseFitOptions fitOptions(const Arguments& args, long long sampleCount) {
     NoiseFitOptions options;
+    options.sampleCount = sampleCount;
     if (const auto tolerance = args.value("slope-tolerance")) {
         options.slopeTolerance = parseNumber(*tolerance, "--slope-tolerance");
     }
@@ -132,29 +134,55 @@ std::string regionText(const TauRegion& region) {
 }
 
 Table fitTable(const std::string& title, const std::vector<ChannelAllanCurve>& curves,
-                   const NoiseFitOptions& options) {
+               const NoiseFitOptions& options) {
     Table table(title, {{"channel"},
-                            {"ARW [deg/sqrt(h)]", 4},
-                            {"RRW [deg/h/sqrt(h)]", 4},
-                            {"bias instability [deg/h]", 4},
-                            {"ARW [(deg/s)/sqrt(Hz)]", 4},
-                            {"RRW [(deg/s)/sqrt(s)]", 4},
-                            {"ARW region"},
-                            {"RRW region"},
-                            {"BI at tau [s]", 4}});
+                        {"ARW [deg/sqrt(h)]", 4},
+                        {"RRW [deg/h/sqrt(h)]", 4},
+                        {"RRW 1-sigma [deg/h/sqrt(h)]", 2},
+                        {"bias instability [deg/h]", 4},
+                        {"bias instability is"},
+                        {"ARW [(deg/s)/sqrt(Hz)]", 4},
+                        {"RRW [(deg/s)/sqrt(s)]", 4},
+                        {"ARW region"},
+                        {"RRW region"},
+                        {"BI at tau [s]", 4}});
+    std::vector<std::string> missingRrw;
+    bool anyUpperBound = false;
     for (const ChannelAllanCurve& channel : curves) {
         const NoiseFit fit = fitNoise(channel.curve, options);
+        const std::optional<double> rrwSigma =
+            fit.rrw && fit.rrw->relativeUncertainty
+                ? std::optional<double>(*fit.rrw->relativeUncertainty *
+                                        fit.rrw->rrwDegPerHourPerSqrtHour)
+                : std::nullopt;
+        const auto& bias = fit.biasInstability;
+        anyUpperBound = anyUpperBound || (bias && bias->upperBound);
         table.addRow({channel.label, fit.arw ? fit.arw->arwDegPerSqrtHour : kNone,
-                      fit.rrw ? fit.rrw->rrwDegPerHourPerSqrtHour : kNone,
-                      fit.biasInstability ? fit.biasInstability->biasInstabilityDegPerHour : kNone,
+                      fit.rrw ? fit.rrw->rrwDegPerHourPerSqrtHour : kNone, rrwSigma.value_or(kNone),
+                      bias ? bias->biasInstabilityDegPerHour : kNone,
+                      std::string(!bias              ? "-"
+                                  : bias->upperBound ? "upper bound"
+                                                     : "flat floor"),
                       fit.arw ? fit.arw->arwDpsPerSqrtHz : kNone,
                       fit.rrw ? fit.rrw->rrwDpsPerSqrtS : kNone,
                       fit.arw ? regionText(fit.arw->region) : std::string("-"),
                       fit.rrw ? regionText(fit.rrw->region) : std::string("-"),
-                      fit.biasInstability ? fit.biasInstability->tauAtMinimumS : kNone});
+                      bias ? bias->tauAtMinimumS : kNone});
+        if (!fit.rrw) {
+            missingRrw.push_back(channel.label + ": " + fit.rrwMissingReason);
+        }
     }
-    table.addComment("ARW: -1/2 line read at tau = 1 s; RRW: +1/2 line read at tau = 3 s; bias "
+    table.addComment("ARW: -1/2 line read at tau = 1 s; RRW: +1/2 line read at tau = 3 s (at "
+                     "least 3 points), its 1-sigma from the points' equivalent degrees of "
+                     "freedom (random-walk FM, errors taken as fully correlated); bias "
                      "instability: min ADEV / 0.664 (IEEE Std 952)");
+    if (anyUpperBound) {
+        table.addComment("bias instability 'upper bound': no flat region around the minimum "
+                         "(the ARW and RRW lines cross there), so the flicker floor lies below");
+    }
+    for (const std::string& line : missingRrw) {
+        table.addComment(line);
+    }
     table.addComment("'-': the curve has no such region (e.g. no +1/2 slope when the record is "
                      "short next to the ARW/RRW crossover tau = sqrt(3) N / K, or no interior "
                      "minimum); --arw-region/--rrw-region fix the regions by hand");
@@ -244,8 +272,9 @@ std::vector<std::string> appendFused(std::vector<ChannelAllanCurve>& curves,
     }
     const double qOmega = parseNumber(*q, "--q");
     const bool given = args.has("arw") || args.has("rrw");
-    const GyroArrayModel model = given ? arrayModel(args, array->gyroCount(), array->fsHz, {})
-                                       : identifiedArrayModel(*array, curves, fitOptions(args));
+    const GyroArrayModel model =
+        given ? arrayModel(args, array->gyroCount(), array->fsHz, {})
+              : identifiedArrayModel(*array, curves, fitOptions(args, array->sampleCount()));
     appendFusedAllanCurves(curves, *array, model, qOmega, filterOptions(args), curveOptions(args));
     std::ostringstream note;
     note << "fused outputs: direct at q_omega = " << qOmega << " deg/h and differencing, noise "
@@ -281,6 +310,7 @@ int allanCommand(const std::vector<std::string>& argv, std::ostream& out) {
     const AllanOptions options = curveOptions(args);
     std::vector<ChannelAllanCurve> curves;
     std::optional<Recording> array;
+    long long sampleCountOfSingle = 0;
     std::string source;
     if (std::optional<SingleChannel> single = readSingleChannel(path)) {
         const auto fs = args.value("fs");
@@ -290,6 +320,7 @@ int allanCommand(const std::vector<std::string>& argv, std::ostream& out) {
         const double fsHz = parseNumber(*fs, "--fs");
         curves.push_back({single->name, overlappingAllanDeviation(single->rateDps, fsHz, options)});
         source = sourceText(path, 1, single->rateDps.size(), fsHz);
+        sampleCountOfSingle = single->rateDps.size();
     } else {
         LoadedRecording loaded = loadRecording(path, args);
         printLoadMessages(path, loaded);
@@ -302,8 +333,9 @@ int allanCommand(const std::vector<std::string>& argv, std::ostream& out) {
     if (args.has("fused")) {
         fusedNotes = appendFused(curves, array, args);
     }
+    const long long sampleCount = array ? array->sampleCount() : sampleCountOfSingle;
     Table fits = fitTable("Noise identification (overlapping Allan deviation): " + path, curves,
-                              fitOptions(args));
+                          fitOptions(args, sampleCount));
     fits.addComment(source);
     for (const std::string& note : fusedNotes) {
         fits.addComment(note);

@@ -51,8 +51,9 @@ GyroArrayModel identifiedArrayModel(const Recording& recording,
         if (!fit.arw || !fit.rrw) {
             throw std::invalid_argument(
                 "noise identification: the Allan curve of " + channel.label + " has no " +
-                (fit.arw ? "+1/2 (RRW)" : "-1/2 (ARW)") +
-                " region, so its noise cannot be fitted; give the noise parameters by hand");
+                (fit.arw ? "+1/2 (RRW) region (" + fit.rrwMissingReason + ")"
+                         : std::string("-1/2 (ARW) region")) +
+                ", so its noise cannot be fitted; give the noise parameters by hand");
         }
         gyros.push_back({fit.arw->arwDpsPerSqrtHz, fit.rrw->rrwDpsPerSqrtS});
     }

@@ -94,19 +94,89 @@ double fixedSlopeLineAt(const AllanCurve& curve, const PointRun& run, double slo
     return std::exp(sumLog / static_cast<double>(run.size()));
 }
 
+// Fully correlated errors of ln ADEV (see RrwFit): the mean of their standard deviations.
+std::optional<double> fittedLineUncertainty(const AllanCurve& curve, const PointRun& run,
+                                            long long sampleCount) {
+    const bool fromSamples = sampleCount > 0 && curve.clusterSize.size() == curve.tauS.size();
+    if (!fromSamples && curve.edf.size() != curve.tauS.size()) {
+        return std::nullopt;
+    }
+    double sum = 0.0;
+    for (std::size_t i = run.first; i <= run.last; ++i) {
+        const double edf = fromSamples ? overlappingAllanEdf(sampleCount, curve.clusterSize[i],
+                                                             AllanConfidenceNoise::RandomWalkFm)
+                                       : curve.edf[i];
+        sum += 1.0 / std::sqrt(2.0 * edf);
+    }
+    return sum / static_cast<double>(run.size());
+}
+
+// Local slope of sqrt(N^2 / tau + K^2 tau / 3) is 1/2 - tolerance where the RRW term is
+// (1 - tolerance) / tolerance times the ARW one, i.e. at tau = sqrt(that ratio) times the
+// crossover sqrt(3) N / K. kMinRrwPoints points from there, on the curve's tau spacing,
+// and the longest cluster time is about half the record.
+double recordNeededForRrwS(double arwDps, double rrwDps, double tolerance, double tauRatio) {
+    const double crossoverS = std::sqrt(3.0) * arwDps / rrwDps;
+    const double slopeStartS = std::sqrt((1.0 - tolerance) / tolerance) * crossoverS;
+    return 2.0 * slopeStartS * std::pow(tauRatio, static_cast<double>(kMinRrwPoints - 1));
+}
+
+std::string hoursText(double seconds) {
+    std::ostringstream text;
+    text.precision(2);
+    text << seconds / 3600.0 << " h";
+    return text.str();
+}
+
+// Why there is no RRW line, and how long a record would give one.
+void explainMissingRrw(const AllanCurve& curve, const NoiseFitOptions& options, NoiseFit& fit) {
+    const std::size_t last = curve.tauS.size() - 1;
+    const double tauRatio = curve.tauS[last] / curve.tauS[last - 1];
+    const double tauLastS = curve.tauS[last];
+    if (!fit.arw) {
+        fit.rrwMissingReason = "record too short for RRW: no +1/2 slope of " +
+                               std::to_string(kMinRrwPoints) + " points (nor an ARW line to " +
+                               "tell how long a record would need to be)";
+        return;
+    }
+    const double n = fit.arw->arwDpsPerSqrtHz;
+    const double excess = curve.adevDps[last] * curve.adevDps[last] - n * n / tauLastS;
+    // The rise above the ARW line at the last point gives K; without a rise K is below
+    // what the last point could show, so the record needs to be longer than that.
+    const double showableRrw = std::sqrt(3.0) * n / tauLastS;
+    const double rrw = excess > 0.0 ? std::sqrt(3.0 * excess / tauLastS) : showableRrw;
+    fit.rrwRecordNeededS = recordNeededForRrwS(n, rrw, options.slopeTolerance, tauRatio);
+    fit.rrwMissingReason = std::string("record too short for RRW: need ") +
+                           (excess > 0.0 ? "about " : "well over ") +
+                           hoursText(*fit.rrwRecordNeededS) + " (" + std::to_string(kMinRrwPoints) +
+                           " points on the +1/2 slope)";
+}
+
 TauRegion regionOf(const AllanCurve& curve, const PointRun& run) {
     return {curve.tauS[run.first], curve.tauS[run.last], run.size()};
 }
 
-// The lowest point, when it is a true minimum inside the curve (not at either end).
-std::optional<BiasInstabilityFit> biasInstabilityOf(const AllanCurve& curve) {
+// The lowest point, when it is a true minimum inside the curve (not at either end). It is
+// a flicker floor when it lies in a flat run (|slope| <= tolerance, at least 3 points), else
+// only an upper bound.
+std::optional<BiasInstabilityFit>
+biasInstabilityOf(const AllanCurve& curve, const std::vector<double>& slopes, double tolerance) {
     const auto lowest = std::min_element(curve.adevDps.begin(), curve.adevDps.end());
     if (lowest == curve.adevDps.begin() || lowest == curve.adevDps.end() - 1) {
         return std::nullopt;
     }
+    const auto at = static_cast<std::size_t>(lowest - curve.adevDps.begin());
+    std::size_t first = at;
+    std::size_t last = at;
+    while (first > 0 && std::abs(slopes[first - 1]) <= tolerance) {
+        --first;
+    }
+    while (last + 1 < slopes.size() && std::abs(slopes[last + 1]) <= tolerance) {
+        ++last;
+    }
+    const bool flat = last - first + 1 >= 3;
     const double biasDps = *lowest / kBiasInstabilityFactor;
-    return BiasInstabilityFit{biasDps, units::dpsToDegPerHour(biasDps),
-                              curve.tauS[static_cast<std::size_t>(lowest - curve.adevDps.begin())]};
+    return BiasInstabilityFit{biasDps, units::dpsToDegPerHour(biasDps), curve.tauS[at], !flat};
 }
 
 // Root sum of squares of a centred channel; 0 would make its correlations 0 / 0.
@@ -159,12 +229,26 @@ NoiseFit fitNoise(const AllanCurve& curve, const NoiseFitOptions& options) {
         const double arw = fixedSlopeLineAt(curve, *run, -0.5, 1.0);
         fit.arw = ArwFit{arw, units::arwToDegPerSqrtHour(arw), regionOf(curve, *run)};
     }
-    if (const auto run =
-            regionFor(curve, slopes, options.rrwRegion, 0.5, options.slopeTolerance, "RRW")) {
-        const double rrw = fixedSlopeLineAt(curve, *run, 0.5, kRrwReadTauS);
-        fit.rrw = RrwFit{rrw, units::rrwToDegPerHourPerSqrtHour(rrw), regionOf(curve, *run)};
+    std::optional<PointRun> rrwRun =
+        regionFor(curve, slopes, options.rrwRegion, 0.5, options.slopeTolerance, "RRW");
+    if (rrwRun && rrwRun->size() < kMinRrwPoints) {
+        if (options.rrwRegion) {
+            std::ostringstream msg;
+            msg << "noise fit: the RRW region " << options.rrwRegion->minTauS << " .. "
+                << options.rrwRegion->maxTauS << " s holds " << rrwRun->size()
+                << " curve point(s); an RRW line needs at least " << kMinRrwPoints;
+            throw std::invalid_argument(msg.str());
+        }
+        rrwRun.reset();
     }
-    fit.biasInstability = biasInstabilityOf(curve);
+    if (rrwRun) {
+        const double rrw = fixedSlopeLineAt(curve, *rrwRun, 0.5, kRrwReadTauS);
+        fit.rrw = RrwFit{rrw, units::rrwToDegPerHourPerSqrtHour(rrw), regionOf(curve, *rrwRun),
+                         fittedLineUncertainty(curve, *rrwRun, options.sampleCount)};
+    } else {
+        explainMissingRrw(curve, options, fit);
+    }
+    fit.biasInstability = biasInstabilityOf(curve, slopes, options.slopeTolerance);
     return fit;
 }
 

@@ -288,11 +288,20 @@ TEST(AllanDeviation, RateRandomWalkHasSlopePlusHalfAndGivesItsRrw) {
         const double theory = rrwDpsPerSqrtS * std::sqrt(curve.tauS[i] / 3.0);
         EXPECT_NEAR(curve.adevDps[i] / theory, 1.0, 0.25) << "tau = " << curve.tauS[i];
     }
-    const NoiseFit fit = fitNoise(curve);
+    NoiseFitOptions options;
+    options.sampleCount = 200000;
+    const NoiseFit fit = fitNoise(curve, options);
     ASSERT_TRUE(fit.rrw);
     EXPECT_NEAR(fit.rrw->rrwDegPerHourPerSqrtHour, 100.0, 10.0);
     EXPECT_NEAR(fit.rrw->rrwDpsPerSqrtS, rrwDpsPerSqrtS, 0.1 * rrwDpsPerSqrtS);
     EXPECT_FALSE(fit.arw); // no -1/2 region in a pure random walk
+    // The stated uncertainty covers the actual error (3 sigma), and is not absurdly wide:
+    // the long taus of 20000 s of data leave a few to some tens of degrees of freedom.
+    ASSERT_TRUE(fit.rrw->relativeUncertainty);
+    const double sigma = *fit.rrw->relativeUncertainty;
+    EXPECT_GT(sigma, 0.01);
+    EXPECT_LT(sigma, 0.5);
+    EXPECT_LE(std::abs(fit.rrw->rrwDpsPerSqrtS / rrwDpsPerSqrtS - 1.0), 3.0 * sigma);
 }
 
 TEST(AllanDeviation, SimulatedArrayGivesBothArwAndRrw) {
@@ -424,17 +433,79 @@ TEST(NoiseFit, CallerRegionsOverrideTheSearch) {
     const AllanCurve curve = theoreticalCurve(logTaus(0.1, 100.0, 31), arw, 0.0);
     NoiseFitOptions options;
     options.arwRegion = TauBounds{0.99, 10.01};
-    options.rrwRegion = TauBounds{9.99, 10.01};
+    options.rrwRegion = TauBounds{9.99, 15.9}; // tau = 10, 12.6, 15.8
     const NoiseFit fit = fitNoise(curve, options);
     ASSERT_TRUE(fit.arw && fit.rrw);
     EXPECT_NEAR(fit.arw->arwDpsPerSqrtHz, arw, 1e-12);
     EXPECT_NEAR(fit.arw->region.minTauS, 1.0, 1e-9);
     EXPECT_NEAR(fit.arw->region.maxTauS, 10.0, 1e-9);
     EXPECT_EQ(fit.arw->region.pointCount, 11U);
-    EXPECT_NEAR(fit.rrw->rrwDpsPerSqrtS, arw / std::sqrt(10.0) * std::sqrt(3.0 / 10.0), 1e-12);
-    EXPECT_FALSE(fit.biasInstability); // monotonic: no interior minimum
+    // Mean of ln(N / sqrt(tau)) - 1/2 ln(tau / 3): K = N sqrt(3) / geometric mean of tau.
+    EXPECT_EQ(fit.rrw->region.pointCount, 3U);
+    EXPECT_NEAR(fit.rrw->rrwDpsPerSqrtS, arw * std::sqrt(3.0) / std::pow(10.0, 1.1), 1e-12);
+    EXPECT_FALSE(fit.rrw->relativeUncertainty); // the curve carries no EDF
+    EXPECT_FALSE(fit.biasInstability);          // monotonic: no interior minimum
+    options.rrwRegion = TauBounds{9.99, 12.7};
+    expectInvalidArgumentMentioning([&] { fitNoise(curve, options); }, "needs at least 3");
     options.rrwRegion = TauBounds{200.0, 300.0};
     expectInvalidArgumentMentioning([&] { fitNoise(curve, options); }, "no curve point");
+}
+
+TEST(NoiseFit, RrwUncertaintyFollowsTheDegreesOfFreedom) {
+    // ln ADEV = 1/2 ln AVAR, var(ln AVAR) = 2 / edf: sigma(ln ADEV) = 1 / sqrt(2 edf).
+    AllanCurve curve = theoreticalCurve(logTaus(1e-3, 1e6, 91), 0.02, 0.002);
+    curve.edf.assign(curve.tauS.size(), 50.0);
+    const NoiseFit fit = fitNoise(curve);
+    ASSERT_TRUE(fit.rrw && fit.rrw->relativeUncertainty);
+    EXPECT_NEAR(*fit.rrw->relativeUncertainty, 0.1, 1e-12);
+}
+
+TEST(NoiseFit, TooShortARecordForRrwSaysHowLongItMustBe) {
+    // N = 0.02, K = 0.002: crossover sqrt(3) N / K = 17.3 s. The local slope of
+    // sqrt(N^2/tau + K^2 tau/3) reaches 1/2 - 0.15 where K^2 tau/3 = (0.85/0.15) N^2/tau,
+    // i.e. at sqrt(0.85/0.15) x 17.3 s = 41.2 s; 3 points at 10 per decade end at
+    // 41.2 x 10^0.2 s, and the longest cluster is about half the record.
+    const double arw = 0.02;
+    const double rrw = 0.002;
+    const double slopeStartS = std::sqrt(0.85 / 0.15) * std::sqrt(3.0) * arw / rrw;
+    const double neededS = 2.0 * slopeStartS * std::pow(10.0, 0.2);
+    const NoiseFit shortFit = fitNoise(theoreticalCurve(logTaus(1e-2, 30.0, 36), arw, rrw));
+    EXPECT_FALSE(shortFit.rrw);
+    ASSERT_TRUE(shortFit.rrwRecordNeededS);
+    // K comes from the last point's rise above the fitted ARW line, whose region the RRW
+    // term already bends a little: within 2 %.
+    EXPECT_NEAR(*shortFit.rrwRecordNeededS, neededS, 0.02 * neededS);
+    EXPECT_NE(shortFit.rrwMissingReason.find("record too short for RRW: need about 0.036 h"),
+              std::string::npos)
+        << shortFit.rrwMissingReason;
+    // A curve reaching about half that record (same spacing) has the 3 points.
+    const NoiseFit longFit =
+        fitNoise(theoreticalCurve(logTaus(1e-2, 1e-2 * std::pow(10.0, 4.2), 43), arw, rrw));
+    ASSERT_TRUE(longFit.rrw);
+    EXPECT_GE(longFit.rrw->region.pointCount, 3U);
+    EXPECT_GE(1e-2 * std::pow(10.0, 4.2), 0.5 * neededS * 0.99);
+}
+
+TEST(NoiseFit, BiasInstabilityIsAnUpperBoundWithoutAFlatRegion) {
+    // ARW and RRW only: the minimum is where the lines cross, no flicker floor.
+    const NoiseFit crossing = fitNoise(theoreticalCurve(logTaus(1e-3, 1e6, 91), 0.02, 0.002));
+    ASSERT_TRUE(crossing.biasInstability);
+    EXPECT_TRUE(crossing.biasInstability->upperBound);
+    // A flicker floor 0.664 B (B = 0.05) well above the crossing's minimum (0.0068): flat
+    // over decades, so B is estimated, not bounded.
+    AllanCurve floor = theoreticalCurve(logTaus(1e-3, 1e6, 91), 0.02, 0.002);
+    for (double& adev : floor.adevDps) {
+        adev = std::sqrt(adev * adev + std::pow(0.664 * 0.05, 2));
+    }
+    const NoiseFit flat = fitNoise(floor);
+    ASSERT_TRUE(flat.biasInstability);
+    EXPECT_FALSE(flat.biasInstability->upperBound);
+    // min over tau of sqrt(N^2/tau + K^2 tau/3 + F^2) = sqrt(2 N K / sqrt(3) + F^2), read
+    // on the 10-per-decade grid (within 0.4 %).
+    const double floorMinimum =
+        std::sqrt(2.0 * 0.02 * 0.002 / std::sqrt(3.0) + std::pow(0.664 * 0.05, 2));
+    EXPECT_NEAR(flat.biasInstability->biasInstabilityDps, floorMinimum / 0.664,
+                4e-3 * floorMinimum / 0.664);
 }
 
 TEST(NoiseFit, ZeroAdevIsRejectedNotLogged) {
