@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <optional>
 #include <sstream>
@@ -53,7 +55,14 @@ RateProfile readProfile(const std::string& path) {
     }
 }
 
-RateProfile parseInput(const std::string& spec) {
+// The random walk's own seed, from the simulation's: deterministic, and not the stream of
+// the gyros' noise.
+std::uint64_t randomWalkSeed(std::uint64_t simulationSeed) {
+    return simulationSeed ^ 0x9E3779B97F4A7C15ULL;
+}
+
+// fsHz and seed: the simulation's, for a random walk stepped once per sample.
+RateProfile parseInput(const std::string& spec, double fsHz, std::uint64_t seed) {
     const auto colon = spec.find(':');
     const std::string kind = spec.substr(0, colon);
     if (kind == "profile") {
@@ -99,6 +108,13 @@ RateProfile parseInput(const std::string& spec) {
         need(4);
         return RateProfile::chirp(p[0], p[1], p[2], p[3]);
     }
+    if (kind == "random-walk") {
+        need(1);
+        if (!(fsHz > 0.0) || !std::isfinite(fsHz)) {
+            throw std::invalid_argument("--input random-walk: the sample rate must be > 0");
+        }
+        return RateProfile::randomWalk(p[0], 1.0 / fsHz, randomWalkSeed(seed));
+    }
     throw std::invalid_argument("--input: unknown kind '" + kind + "'");
 }
 
@@ -112,8 +128,9 @@ std::vector<OptionSpec> simulationOptionSpecs(const std::string& durationHelp) {
           {"gyros", "N", "number of gyros (custom; default 6)"},
           {"input", "SPEC",
            "true rate [deg/s]: constant:R | sine:A,F | swing-angle:DEG,F | swing-rate:A,F | "
-           "step:R0,R1,T | ramp:R0,SLOPE,T0 | chirp:A,F0,F1,D | profile:FILE (time_s, rate_dps "
-           "per line, linear in between)"}},
+           "step:R0,R1,T | ramp:R0,SLOPE,T0 | chirp:A,F0,F1,D | random-walk:Q (from 0, "
+           "sigma_omega = Q/3600 (deg/s)/sqrt(s), one step per sample, seeded by --seed) | "
+           "profile:FILE (time_s, rate_dps per line, linear in between)"}},
          arrayOptionSpecs()});
 }
 
@@ -156,14 +173,14 @@ SimulationSpec simulationSpec(const Arguments& args, const std::string& command)
         }
         const GyroArrayModel array = arrayModel(args, gyroCount, fsHz, fromPreset);
         const RateProfile input =
-            args.value("input") ? parseInput(*args.value("input"))
+            args.value("input") ? parseInput(*args.value("input"), fsHz, seed)
             : spec              ? spec->input
                    : throw std::invalid_argument(command + ": give a preset or --input");
         Eigen::VectorXd bias =
             spec && gyroCount == spec->array.gyroCount() ? spec->initialBiasDps : Eigen::VectorXd();
         spec = SimulationSpec{array, input, spec ? spec->durationS : 60.0, seed, bias};
     } else if (args.value("input")) {
-        spec->input = parseInput(*args.value("input"));
+        spec->input = parseInput(*args.value("input"), fsHz, seed);
     }
     if (const auto duration = args.value("duration")) {
         spec->durationS = parseNumber(*duration, "--duration");

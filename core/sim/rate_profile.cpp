@@ -1,7 +1,10 @@
 #include "core/sim/rate_profile.hpp"
 
+#include "core/sim/normal_generator.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -80,6 +83,12 @@ void validate(const rate::Table& p) {
     }
 }
 
+void validate(const rate::RandomWalk& p) {
+    requirePositive(p.qOmegaDegH, "random walk q_omega");
+    requirePositive(p.stepS, "random walk step");
+    requireFinite(p.startRateDps, "random walk start rate");
+}
+
 double rateAt(const rate::Constant& p, double) {
     return p.rateDps;
 }
@@ -129,6 +138,11 @@ double rateAt(const rate::Table& p, double timeS) {
     return p.ratesDps[i - 1] + fraction * (p.ratesDps[i] - p.ratesDps[i - 1]);
 }
 
+double rateAt(const rate::RandomWalk&, double) {
+    // Evaluated through the profile's RandomWalkPath, which holds the drawn values.
+    throw std::logic_error("random walk evaluated without its path");
+}
+
 void describeTo(std::ostream& out, const rate::Constant& p) {
     out << "constant " << p.rateDps << " deg/s";
 }
@@ -168,7 +182,56 @@ void describeTo(std::ostream& out, const rate::Table& p) {
         << p.timesS.back() << " s";
 }
 
+void describeTo(std::ostream& out, const rate::RandomWalk& p) {
+    out << "random walk q_omega " << p.qOmegaDegH << " deg/h (sigma_omega " << p.qOmegaDegH / 3600.0
+        << " (deg/s)/sqrt(s)), step " << p.stepS << " s, seed " << p.seed << ", from "
+        << p.startRateDps << " deg/s";
+}
+
 } // namespace
+
+namespace detail {
+
+// The walk's values at k dt, drawn on demand in order (so any evaluation order gives the
+// same walk); the mutex lets copies of one profile be evaluated from several threads.
+class RandomWalkPath {
+public:
+    explicit RandomWalkPath(const rate::RandomWalk& walk)
+        : stepS_(walk.stepS)
+        , incrementStdDps_(walk.qOmegaDegH / 3600.0 * std::sqrt(walk.stepS))
+        , normal_(walk.seed)
+        , valuesDps_{walk.startRateDps} {}
+
+    double at(double timeS) {
+        if (!(timeS > 0.0)) {
+            return valuesDps_.front();
+        }
+        const double steps = timeS / stepS_;
+        const double nearest = std::round(steps);
+        // A sample time k / fs with dt = 1 / fs lands on step k up to rounding.
+        const bool onStep = std::abs(steps - nearest) <= 1e-9 * std::max(1.0, nearest);
+        const double below = onStep ? nearest : std::floor(steps);
+        const auto k = static_cast<std::size_t>(below);
+        const std::lock_guard<std::mutex> lock(mutex_);
+        while (valuesDps_.size() < k + 2) {
+            valuesDps_.push_back(valuesDps_.back() + incrementStdDps_ * normal_.next());
+        }
+        if (onStep) {
+            return valuesDps_[k];
+        }
+        const double fraction = steps - below;
+        return valuesDps_[k] + fraction * (valuesDps_[k + 1] - valuesDps_[k]);
+    }
+
+private:
+    double stepS_;
+    double incrementStdDps_;
+    NormalGenerator normal_;
+    std::vector<double> valuesDps_;
+    std::mutex mutex_;
+};
+
+} // namespace detail
 
 double rate::Swing::rateAmplitudeDps() const {
     return angleAmplitudeDeg * kTwoPi * frequencyHz;
@@ -177,6 +240,9 @@ double rate::Swing::rateAmplitudeDps() const {
 RateProfile::RateProfile(Kind kind)
     : kind_(std::move(kind)) {
     std::visit([](const auto& p) { validate(p); }, kind_);
+    if (const auto* walk = std::get_if<rate::RandomWalk>(&kind_)) {
+        walk_ = std::make_shared<detail::RandomWalkPath>(*walk);
+    }
 }
 
 RateProfile RateProfile::constant(double rateDps) {
@@ -215,7 +281,15 @@ RateProfile RateProfile::table(std::vector<double> timesS, std::vector<double> r
     return RateProfile(rate::Table{std::move(timesS), std::move(ratesDps)});
 }
 
+RateProfile RateProfile::randomWalk(double qOmegaDegH, double stepS, std::uint64_t seed,
+                                    double startRateDps) {
+    return RateProfile(rate::RandomWalk{qOmegaDegH, stepS, seed, startRateDps});
+}
+
 double RateProfile::rateDps(double timeS) const {
+    if (walk_) {
+        return walk_->at(timeS);
+    }
     return std::visit([timeS](const auto& p) { return rateAt(p, timeS); }, kind_);
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The true input rate omega(t) fed to a simulated gyro array.
 
+#include <cstdint>
+#include <memory>
 #include <string>
 #include <variant>
 #include <vector>
@@ -59,15 +61,32 @@ struct Table {
     std::vector<double> ratesDps;
 };
 
+// The direct model's own assumption: the rate is a random walk of density
+// sigma_omega = qOmegaDegH / 3600 (deg/s)/sqrt(s) (MODEL.md). From startRateDps at t = 0,
+// omega(k dt) = omega((k-1) dt) + sigma_omega sqrt(dt) z_k with z_k the seeded
+// NormalGenerator's variates, linear in between, held at the start before 0. With dt the
+// sample period the samples are the exact discrete random walk.
+struct RandomWalk {
+    double qOmegaDegH = 0.0;
+    double stepS = 0.0;
+    std::uint64_t seed = 0;
+    double startRateDps = 0.0;
+};
+
 } // namespace rate
+
+namespace detail {
+class RandomWalkPath;
+}
 
 class RateProfile {
 public:
     using Kind = std::variant<rate::Constant, rate::Sine, rate::Swing, rate::Step, rate::Ramp,
-                              rate::Chirp, rate::Table>;
+                              rate::Chirp, rate::Table, rate::RandomWalk>;
 
-    // Throws std::invalid_argument when a parameter is not finite, a frequency or duration
-    // is not > 0, or a table is empty, of unequal lengths or not strictly increasing in time.
+    // Throws std::invalid_argument when a parameter is not finite, a frequency, duration,
+    // random-walk step or q_omega is not > 0, or a table is empty, of unequal lengths or not
+    // strictly increasing in time.
     explicit RateProfile(Kind kind);
 
     static RateProfile constant(double rateDps);
@@ -80,6 +99,8 @@ public:
     static RateProfile chirp(double amplitudeDps, double startFrequencyHz, double endFrequencyHz,
                              double sweepDurationS);
     static RateProfile table(std::vector<double> timesS, std::vector<double> ratesDps);
+    static RateProfile randomWalk(double qOmegaDegH, double stepS, std::uint64_t seed,
+                                  double startRateDps = 0.0);
 
     double rateDps(double timeS) const;
     // Human-readable text with units, e.g. "sine 50 deg/s, 0.159155 Hz".
@@ -88,6 +109,8 @@ public:
 
 private:
     Kind kind_;
+    // A random walk's values, drawn as far as asked for; shared by copies (the same walk).
+    std::shared_ptr<detail::RandomWalkPath> walk_;
 };
 
 } // namespace vgyro
