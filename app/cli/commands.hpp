@@ -14,6 +14,7 @@ int sweepCommand(const std::vector<std::string>& args, std::ostream& out);
 int bodeCommand(const std::vector<std::string>& args, std::ostream& out);
 int allanCommand(const std::vector<std::string>& args, std::ostream& out);
 int convertCommand(const std::vector<std::string>& args, std::ostream& out);
+int tuneCommand(const std::vector<std::string>& args, std::ostream& out);
 int streamCommand(const std::vector<std::string>& args, std::ostream& out);
 
 } // namespace vgyro::cli

@@ -20,6 +20,7 @@ const char* const kUsage =
     "  fuse       both models over a recording -> statistics table, fused CSV\n"
     "  sweep      the direct model over a list of q_omega -> table like the paper's\n"
     "  bode       frequency response, DC gain and -3 dB bandwidth per q_omega\n"
+    "  tune       the best q_omega: against the reference, or by maximum likelihood\n"
     "  allan      Allan deviation of a static recording -> ARW, RRW, bias instability\n"
     "  convert    a recording from CSV to .mat or back (by the file extensions)\n"
     "  stream     a simulated array board: live ASCII or binary frames, real-time paced\n"
@@ -34,7 +35,7 @@ int main(int argc, char** argv) {
         {"simulate", vgyro::cli::simulateCommand}, {"fuse", vgyro::cli::fuseCommand},
         {"sweep", vgyro::cli::sweepCommand},       {"bode", vgyro::cli::bodeCommand},
         {"allan", vgyro::cli::allanCommand},       {"convert", vgyro::cli::convertCommand},
-        {"stream", vgyro::cli::streamCommand}};
+        {"stream", vgyro::cli::streamCommand},     {"tune", vgyro::cli::tuneCommand}};
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (args.empty() || args.front() == "--help" || args.front() == "-h") {
         std::cout << kUsage;

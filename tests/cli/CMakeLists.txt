@@ -174,3 +174,41 @@ vgyro_cli_error_test(stream_value_does_not_fit "does not fit 16-bit counts at 0.
 vgyro_cli_error_test(stream_unwritable "no-such-dir/x.txt" stream static --duration 1 -o no-such-dir/x.txt)
 vgyro_cli_error_test(stream_bad_baud "--baud: 12345 is not a standard rate"
                      stream static --duration 1 --baud 12345)
+
+# tune: the best q_omega by reference and by likelihood, as JSON that a JSON parser reads
+# (CMake's string(JSON)) with the documented fields; the aligned table; the refusals.
+set(check_tune "${CMAKE_CURRENT_SOURCE_DIR}/check_tune_json.cmake")
+add_test(NAME cli.tune_json_reference
+         COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DFILE=sim.csv -DBY=reference -DCRITERION=sigma
+                 -P ${check_tune} WORKING_DIRECTORY "${work}")
+add_test(NAME cli.tune_json_likelihood
+         COMMAND ${CMAKE_COMMAND} -DCLI=${cli} -DFILE=sim.csv -DBY=likelihood
+                 -DCRITERION=likelihood "-DEXTRA=--span 10:60 --range 1e2:1e8" -P ${check_tune}
+                 WORKING_DIRECTORY "${work}")
+vgyro_cli_test(tune_table "q_omega \\[deg/h\\] +RMS error \\[deg/s\\] +point\n.*golden section.*\nbest q_omega: [0-9.e+]+ deg/h, RMS error \\[deg/s\\] [0-9.]+\n"
+               tune sim.csv --by reference --criterion rms --points 11)
+vgyro_cli_error_test(tune_needs_by "tune: give --by reference or --by likelihood" tune sim.csv)
+vgyro_cli_error_test(tune_criterion_with_likelihood "--criterion applies to --by reference only"
+                     tune sim.csv --by likelihood --criterion rms)
+vgyro_cli_error_test(tune_needs_reference "q_omega by sigma needs a reference"
+                     tune sim.csv --by reference --reference none)
+vgyro_cli_error_test(tune_bad_range "the lower end must be below the upper end"
+                     tune sim.csv --by likelihood --range 1e5:1e3)
+set_tests_properties(cli.tune_json_reference cli.tune_json_likelihood cli.tune_table
+                     cli.tune_needs_by cli.tune_needs_by.exit_code
+                     cli.tune_criterion_with_likelihood cli.tune_criterion_with_likelihood.exit_code
+                     cli.tune_needs_reference cli.tune_needs_reference.exit_code
+                     cli.tune_bad_range cli.tune_bad_range.exit_code
+                     PROPERTIES FIXTURES_REQUIRED sim_csv)
+
+# The paper's zero start, x = 0 and P0 = 0, is accepted end to end; past the start-up
+# transient (span from 20 s) q_omega = 10 keeps 6/7 of 25 deg/s = 21.43 deg/s.
+vgyro_cli_test(paper_zero_start "\ndirect +1e\\+08 +2[45]\\.9[0-9]*.*\ndirect +10 +21\\.4[0-9]* "
+               sweep "${PROJECT_SOURCE_DIR}/sample-data/table2-constant.csv" --q 1e8,10
+               --init zero --p0-bias 0 --p0-rate 0 --span 20:100)
+# The random-walk input: its true rate is in the reference column.
+vgyro_cli_test(simulate_random_walk "wrote walk.csv: 6 gyros, 2000 samples at 200 Hz"
+               simulate --gyros 6 --fs 200 --duration 10 --input random-walk:1e4 --arw 6.2
+               --rrw 100 --seed 3 -o walk.csv)
+vgyro_cli_error_test(random_walk_bad_q "random walk q_omega must be finite and > 0"
+                     simulate --gyros 2 --duration 1 --input random-walk:0 --arw 1 --rrw 1 -o x.csv)
