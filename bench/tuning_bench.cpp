@@ -7,6 +7,7 @@
 #include "core/sim/array_simulator.hpp"
 
 #include <benchmark/benchmark.h>
+#include <string>
 
 namespace {
 
@@ -31,15 +32,15 @@ void tune(benchmark::State& state, TuningCriterion criterion) {
                                           ? ReferenceSignal::recordingColumn()
                                           : ReferenceSignal::none();
     std::size_t runs = 0;
-    double best = 0.0;
+    std::string best;
     for (auto _ : state) {
         const QOmegaTuning tuning = tuneQOmega(rec, reference, spec);
+        benchmark::DoNotOptimize(tuning.best);
         runs = tuning.grid.size() + tuning.refinement.size();
-        best = tuning.best.qOmegaDegH;
-        benchmark::DoNotOptimize(best);
+        best = "best q_omega " + std::to_string(tuning.best.qOmegaDegH) + " deg/h";
     }
     state.counters["filter_runs"] = static_cast<double>(runs);
-    state.counters["best_q_omega_deg_h"] = best;
+    state.SetLabel(best);
 }
 
 void BM_TuneByReference(benchmark::State& state) {

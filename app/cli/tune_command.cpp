@@ -115,7 +115,8 @@ void writeJson(std::ostream& out, const QOmegaTuning& tuning, const std::string&
         << "\", \"criterion\": \"" << criterionName(tuning.criterion) << "\", \"value_unit\": \""
         << (tuning.criterion == TuningCriterion::LogLikelihood ? "1" : "deg/s")
         << "\", \"span_s\": [" << jsonNumber(spanStartS) << ", " << jsonNumber(spanEndS)
-        << "], \"differencing_value\": "
+        << "], \"best_at_range_end\": " << (tuning.bestAtRangeEnd ? "true" : "false")
+        << ", \"differencing_value\": "
         << (tuning.differencingValue ? jsonNumber(*tuning.differencingValue) : "null")
         << ", \"curve\": [";
     const std::vector<CurvePoint> points = curve(tuning);
@@ -153,6 +154,10 @@ void writeTable(std::ostream& out, const QOmegaTuning& tuning, const std::string
     out << "best q_omega: " << significantNumberText(tuning.best.qOmegaDegH, 6) << " deg/h, "
         << valueLabel(tuning.criterion) << ' '
         << significantNumberText(tuning.best.value, likelihood ? 12 : 6) << '\n';
+    if (tuning.bestAtRangeEnd) {
+        out << "note: the best is at an end of the q_omega range; the optimum may lie beyond "
+               "it (--range)\n";
+    }
 }
 
 } // namespace

@@ -277,6 +277,7 @@ QOmegaTuning tuneQOmega(const Recording& recording, const ReferenceSignal& refer
                          lo, hi, spec.log10Tolerance, visited);
 
     tuning.best = tuning.grid[bestIndex];
+    tuning.bestAtRangeEnd = bestIndex == 0 || bestIndex + 1 == grid.size();
     for (const auto& [log10Q, minimised] : visited) {
         const TuningPoint point{std::pow(10.0, log10Q), sign * minimised};
         tuning.refinement.push_back(point);

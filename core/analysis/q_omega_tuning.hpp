@@ -48,8 +48,9 @@ struct QOmegaTuningSpec {
     double minQOmegaDegH = 1.0;
     double maxQOmegaDegH = 1e10;
     int gridPoints = 41; // log-spaced, both ends included
-    // Golden section stops when the bracket is this narrow in log10 q_omega (decades).
-    double log10Tolerance = 1e-3;
+    // Golden section stops when the bracket is this narrow in log10 q_omega (decades); 0.01
+    // is 2.3 % in q_omega, over which the curve is flat to a few parts in 1e4.
+    double log10Tolerance = 0.01;
     // Filter runs at a time; 0: the machine's hardware threads.
     int threads = 0;
 };
@@ -67,6 +68,9 @@ struct QOmegaTuning {
     // The differencing model's figure (it has no q_omega: a flat line); error criteria only.
     std::optional<double> differencingValue;
     SampleSpan span; // the samples the figures cover
+    // The best point is the first or last grid point: the optimum may lie outside the range
+    // (e.g. by likelihood on a still record, where q_omega -> 0 explains the data best).
+    bool bestAtRangeEnd = false;
 };
 
 // Thrown by tuneQOmega when TuningControl::cancelled returns true.

@@ -26,6 +26,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <optional>
 
 namespace vgyro::detail {
@@ -67,6 +68,8 @@ public:
         lastChange_ = 0.0;
         quietChecks_ = 0;
         innovationCost_ = 0.0;
+        varianceProduct_ = 1.0;
+        varianceExponent_ = 0;
     }
 
     // For an initial state that depends on the data (rate = mean of the first reading).
@@ -96,7 +99,10 @@ public:
 
     // Sum over the samples processed with the likelihood since the last reset of
     // log det S_k + v_k^T S_k^-1 v_k (innovations of z = T y; S_k their covariance).
-    double innovationCost() const { return innovationCost_; }
+    double innovationCost() const {
+        return innovationCost_ + std::log(varianceProduct_) +
+               static_cast<double>(varianceExponent_) * std::numbers::ln2;
+    }
 
     bool isSteady() const { return steady_; }
     long long sampleCount() const { return samples_; }
@@ -126,6 +132,13 @@ private:
                 update<WithLikelihood>(j, z(j), noiseVariance_(j));
             }
         }
+        if constexpr (WithLikelihood) {
+            // sum ln s_j as ln of their product, one frexp per sample instead of a log per
+            // update: mantissa in [0.5, 1), exponent counted apart, so it never overflows.
+            int exponent = 0;
+            varianceProduct_ = std::frexp(varianceProduct_, &exponent);
+            varianceExponent_ += exponent;
+        }
         if (allowSteady_ && (samples_ + 1) % kGainCheckInterval == 0) {
             checkConvergence();
         }
@@ -144,7 +157,8 @@ private:
         const StateVector k = a * sInverse;
         const double innovation = z - x_(j);
         if constexpr (WithLikelihood) {
-            innovationCost_ += std::log(s) + innovation * innovation * sInverse;
+            varianceProduct_ *= s;
+            innovationCost_ += innovation * innovation * sInverse;
         }
         x_ += k * innovation;
         addSymmetricRank2(k, 0.5 * s * k - a);
@@ -169,7 +183,8 @@ private:
         m *= std::sqrt(q); // q m m^T as (sqrt(q) m)(sqrt(q) m)^T: exactly symmetric
         const double innovation = z - x_(j);
         if constexpr (WithLikelihood) {
-            innovationCost_ += std::log(s0 + q) + innovation * innovation * sInverse;
+            varianceProduct_ *= s0 + q;
+            innovationCost_ += innovation * innovation * sInverse;
         }
         x_ += k * innovation;
         addSymmetricRank2(k, 0.5 * s0 * k - alpha);
@@ -312,8 +327,12 @@ private:
     StateVector modalOutput_;
     StateVector zeta_;
 
-    // Likelihood: the running cost, and the steady state's innovation whitening.
+    // Likelihood: the running cost (quadratic terms and ln det S of the steady state), the
+    // time-varying innovation variances' product as mantissa and binary exponent, and the
+    // steady state's innovation whitening.
     double innovationCost_ = 0.0;
+    double varianceProduct_ = 1.0;
+    long long varianceExponent_ = 0;
     double steadyLogDet_ = 0.0;
     TransformMatrix whitenedFromReading_;
     InnovationFromState whitenedFromModes_;

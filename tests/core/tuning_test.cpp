@@ -103,6 +103,13 @@ TEST(QOmegaTuning, GoldenSectionOptimumIsTheFineGridsMinimum) {
     for (const TuningPoint& p : tuning.grid) {
         EXPECT_LE(tuning.best.value, p.value);
     }
+    EXPECT_FALSE(tuning.bestAtRangeEnd);
+    // Cut the range below the optimum: the best is then its upper end, and says so.
+    spec.maxQOmegaDegH = tuning.best.qOmegaDegH / 10.0;
+    const QOmegaTuning cut = tuneQOmega(rec, ReferenceSignal::recordingColumn(), spec);
+    EXPECT_TRUE(cut.bestAtRangeEnd);
+    EXPECT_NEAR(std::log10(cut.best.qOmegaDegH), std::log10(spec.maxQOmegaDegH),
+                spec.log10Tolerance);
 }
 
 TEST(QOmegaTuning, TheResultDoesNotDependOnTheThreadCount) {
