@@ -20,8 +20,9 @@ vgyro_core_library(filters filters vgyro::model)
 find_package(Threads REQUIRED)
 vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io Threads::Threads)
 vgyro_core_library(stream stream vgyro::model)
+vgyro_core_library(pipeline pipeline vgyro::model vgyro::filters vgyro::analysis vgyro::io)
 
 add_library(vgyro_core INTERFACE)
 add_library(vgyro::core ALIAS vgyro_core)
 target_link_libraries(vgyro_core INTERFACE vgyro::model vgyro::sim vgyro::io vgyro::filters
-                                           vgyro::analysis vgyro::stream)
+                                           vgyro::analysis vgyro::stream vgyro::pipeline)

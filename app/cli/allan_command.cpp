@@ -1,4 +1,4 @@
-// allan: noise identification from a static recording (MODEL.md, "Noise identification").
+// allan: noise identification from a static recording (docs/model.md, "Noise identification").
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/analysis/allan.hpp"

@@ -36,7 +36,7 @@ struct FusionReport {
     std::vector<std::optional<double>> bandwidthHz; // per row: discrete -3 dB bandwidth
     std::vector<bool> bandwidthConverged;           // per row: false if its gain did not
     bool hasReference = false;
-    bool differencingIsPlainMean = false; // MODEL.md: equal RRW -> exactly the mean
+    bool differencingIsPlainMean = false; // docs/model.md: equal RRW -> exactly the mean
     std::vector<std::string> notes;       // what the reader should know about the numbers
 };
 
