@@ -145,7 +145,17 @@ void explainMissingRrw(const AllanCurve& curve, const NoiseFitOptions& options, 
     // what the last point could show, so the record needs to be longer than that.
     const double showableRrw = std::sqrt(3.0) * n / tauLastS;
     const double rrw = excess > 0.0 ? std::sqrt(3.0 * excess / tauLastS) : showableRrw;
-    fit.rrwRecordNeededS = recordNeededForRrwS(n, rrw, options.slopeTolerance, tauRatio);
+    const double neededS = recordNeededForRrwS(n, rrw, options.slopeTolerance, tauRatio);
+    // The longest cluster is about half the record: when that already reaches far enough,
+    // the run is missing because the few-degree-of-freedom points at long tau scatter.
+    if (excess > 0.0 && neededS <= 2.0 * tauLastS) {
+        fit.rrwMissingReason = "no " + std::to_string(kMinRrwPoints) +
+                               " consecutive points on the +1/2 slope within the tolerance: the "
+                               "long-tau points scatter (--rrw-region fixes the region, "
+                               "--slope-tolerance widens it)";
+        return;
+    }
+    fit.rrwRecordNeededS = neededS;
     fit.rrwMissingReason = std::string("record too short for RRW: need ") +
                            (excess > 0.0 ? "about " : "well over ") +
                            hoursText(*fit.rrwRecordNeededS) + " (" + std::to_string(kMinRrwPoints) +
@@ -157,8 +167,10 @@ TauRegion regionOf(const AllanCurve& curve, const PointRun& run) {
 }
 
 // The lowest point, when it is a true minimum inside the curve (not at either end). It is
-// a flicker floor when it lies in a flat run (|slope| <= tolerance, at least 3 points), else
-// only an upper bound.
+// a flicker floor when it lies in a flat run (|slope| <= tolerance) wider than where the ARW
+// and RRW lines alone cross: their slope 1/2 (r - 1) / (r + 1), r = (tau / tau_c)^2, is
+// within the tolerance t over a tau ratio of (1 + 2t) / (1 - 2t) (1.86 for 0.15); a floor
+// must be flat over twice that in log tau. Else the minimum is only an upper bound.
 std::optional<BiasInstabilityFit>
 biasInstabilityOf(const AllanCurve& curve, const std::vector<double>& slopes, double tolerance) {
     const auto lowest = std::min_element(curve.adevDps.begin(), curve.adevDps.end());
@@ -174,7 +186,8 @@ biasInstabilityOf(const AllanCurve& curve, const std::vector<double>& slopes, do
     while (last + 1 < slopes.size() && std::abs(slopes[last + 1]) <= tolerance) {
         ++last;
     }
-    const bool flat = last - first + 1 >= 3;
+    const double crossingRatio = (1.0 + 2.0 * tolerance) / (1.0 - 2.0 * tolerance);
+    const bool flat = curve.tauS[last] / curve.tauS[first] >= crossingRatio * crossingRatio;
     const double biasDps = *lowest / kBiasInstabilityFactor;
     return BiasInstabilityFit{biasDps, units::dpsToDegPerHour(biasDps), curve.tauS[at], !flat};
 }

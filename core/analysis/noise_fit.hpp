@@ -47,7 +47,7 @@ struct BiasInstabilityFit {
     double biasInstabilityDps = 0.0; // min ADEV / 0.664
     double biasInstabilityDegPerHour = 0.0;
     double tauAtMinimumS = 0.0;
-    // No flat region around the minimum (it is where the ARW and RRW lines cross): the
+    // No flat region around the minimum wider than the ARW and RRW lines' own crossing: the
     // flicker floor lies below it, so the figure is only an upper bound.
     bool upperBound = false;
 };
@@ -57,10 +57,11 @@ struct NoiseFit {
     std::optional<ArwFit> arw;
     std::optional<RrwFit> rrw;
     std::optional<BiasInstabilityFit> biasInstability;
-    // Without an RRW fit: why, e.g. "record too short for RRW: need about 5.2 h".
+    // Without an RRW fit: why, e.g. "record too short for RRW: need about 5.2 h", or that
+    // the record is long enough but its long-tau points scatter off the +1/2 slope.
     std::string rrwMissingReason;
-    // The record length the RRW fit would need [s], when it can be estimated from the ARW
-    // line and the curve's last point (ADEV^2 = N^2 / tau + K^2 tau / 3).
+    // The record length the RRW fit would need [s], when the record is too short for it and
+    // the ARW line and the curve's last point (ADEV^2 = N^2 / tau + K^2 tau / 3) tell.
     std::optional<double> rrwRecordNeededS;
 };
 

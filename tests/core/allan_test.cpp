@@ -5,6 +5,7 @@
 #include "core/sim/array_simulator.hpp"
 #include "core/sim/normal_generator.hpp"
 
+#include <array>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
@@ -484,6 +485,21 @@ TEST(NoiseFit, TooShortARecordForRrwSaysHowLongItMustBe) {
     ASSERT_TRUE(longFit.rrw);
     EXPECT_GE(longFit.rrw->region.pointCount, 3U);
     EXPECT_GE(1e-2 * std::pow(10.0, 4.2), 0.5 * neededS * 0.99);
+    // Long enough, but the long-tau points scatter (x1.3, x1, x0.77 in turn: the central
+    // slopes are off +1/2 by -1.1, +0.57, +0.57) so that no 3 consecutive local slopes are
+    // within 0.15 of +1/2: not "too short", and no length is claimed.
+    AllanCurve scattered =
+        theoreticalCurve(logTaus(1e-2, 1e-2 * std::pow(10.0, 4.2), 43), arw, rrw);
+    for (std::size_t i = 0; i < scattered.tauS.size(); ++i) {
+        if (scattered.tauS[i] > 30.0) {
+            scattered.adevDps[i] *= std::array<double, 3>{1.3, 1.0, 0.77}[i % 3];
+        }
+    }
+    const NoiseFit scatteredFit = fitNoise(scattered);
+    EXPECT_FALSE(scatteredFit.rrw);
+    EXPECT_FALSE(scatteredFit.rrwRecordNeededS);
+    EXPECT_NE(scatteredFit.rrwMissingReason.find("the long-tau points scatter"), std::string::npos)
+        << scatteredFit.rrwMissingReason;
 }
 
 TEST(NoiseFit, BiasInstabilityIsAnUpperBoundWithoutAFlatRegion) {

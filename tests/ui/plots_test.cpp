@@ -115,7 +115,8 @@ vgyro::AllanCurve syntheticAllan(double arwDps, double rrwDps) {
 vgyro::NoiseFit syntheticFit(const vgyro::AllanCurve& curve, double arwDps, double rrwDps) {
     vgyro::NoiseFit fit;
     fit.arw = vgyro::ArwFit{arwDps, arwDps * 60.0, {curve.tauS[0], curve.tauS[8], 9}};
-    fit.rrw = vgyro::RrwFit{rrwDps, rrwDps * 3600.0 * 60.0, {curve.tauS[24], curve.tauS[30], 7}};
+    fit.rrw = vgyro::RrwFit{
+        rrwDps, rrwDps * 3600.0 * 60.0, {curve.tauS[24], curve.tauS[30], 7}, std::nullopt};
     return fit;
 }
 
