@@ -19,11 +19,13 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 find_package(ZLIB REQUIRED)
 target_link_libraries(vgyro_io PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
 vgyro_core_library(filters filters vgyro::model)
-vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io)
+find_package(Threads REQUIRED)
+vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io Threads::Threads)
 # stream reads captures into recordings with the io library's timing analysis.
 vgyro_core_library(stream stream vgyro::model vgyro::io)
+vgyro_core_library(pipeline pipeline vgyro::model vgyro::filters vgyro::analysis vgyro::io)
 
 add_library(vgyro_core INTERFACE)
 add_library(vgyro::core ALIAS vgyro_core)
 target_link_libraries(vgyro_core INTERFACE vgyro::model vgyro::sim vgyro::io vgyro::filters
-                                           vgyro::analysis vgyro::stream)
+                                           vgyro::analysis vgyro::stream vgyro::pipeline)

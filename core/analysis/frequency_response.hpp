@@ -63,7 +63,7 @@ DiscreteResponse discreteDirectResponse(const GyroArrayModel& array, double qOme
 DiscreteResponse discreteDifferencingResponse(const GyroArrayModel& array,
                                               const FilterOptions& options = {});
 
-// MODEL.md: DC gain of the direct model = sigma_omega^2 / (sigma_omega^2 + s_b^2) with
+// docs/model.md: DC gain of the direct model = sigma_omega^2 / (sigma_omega^2 + s_b^2) with
 // 1/s_b^2 = sum 1/sigma_bi^2 (1 when a gyro has no bias drift).
 double directDcGainTheory(const GyroArrayModel& array, double qOmega);
 
@@ -76,8 +76,9 @@ struct BodeCurve {
 std::vector<double> logSpacedFrequencies(double minHz, double maxHz, int pointsPerDecade);
 BodeCurve bode(const TransferFunction& response, const std::vector<double>& frequencyHz);
 
-// Lowest frequency at which |H| is 3 dB below |H(0)|, searched from minHz up to the
-// response's maximum frequency; nullopt when it never drops that far there.
+// The -3 dB bandwidth: the lowest frequency at which |H| is down to the half-power point
+// |H(0)| / sqrt(2) (-3.0103 dB), searched from minHz up to the response's maximum frequency;
+// nullopt when it never drops that far there.
 std::optional<double> bandwidthHz(const TransferFunction& response, double minHz = 1e-6);
 
 } // namespace vgyro
