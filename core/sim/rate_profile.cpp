@@ -59,25 +59,44 @@ void validate(const rate::Chirp& p) {
     requirePositive(p.sweepDurationS, "chirp sweep duration");
 }
 
-void validate(const rate::Table& p) {
-    if (p.timesS.empty()) {
-        throw std::invalid_argument("rate profile table needs at least 1 point");
+// Times of a table or a segment list: as many as the values, finite, strictly increasing.
+void validateTimes(const std::vector<double>& timesS, std::size_t valueCount, const char* what,
+                   const char* values) {
+    if (timesS.empty()) {
+        throw std::invalid_argument(std::string("rate profile ") + what +
+                                    " needs at least 1 point");
     }
-    if (p.timesS.size() != p.ratesDps.size()) {
-        throw std::invalid_argument("rate profile table has " + std::to_string(p.timesS.size()) +
-                                    " times but " + std::to_string(p.ratesDps.size()) + " rates");
+    if (timesS.size() != valueCount) {
+        throw std::invalid_argument(std::string("rate profile ") + what + " has " +
+                                    std::to_string(timesS.size()) + " times but " +
+                                    std::to_string(valueCount) + " " + values);
     }
-    for (std::size_t i = 0; i < p.timesS.size(); ++i) {
-        if (!std::isfinite(p.timesS[i]) || !std::isfinite(p.ratesDps[i])) {
-            throw std::invalid_argument("rate profile table: point " + std::to_string(i + 1) +
-                                        " is not finite");
+    for (std::size_t i = 0; i < timesS.size(); ++i) {
+        if (!std::isfinite(timesS[i])) {
+            throw std::invalid_argument(std::string("rate profile ") + what + ": time " +
+                                        std::to_string(i + 1) + " is not finite");
         }
-        if (i > 0 && !(p.timesS[i] > p.timesS[i - 1])) {
-            throw std::invalid_argument("rate profile table: times must be strictly increasing "
-                                        "(point " +
+        if (i > 0 && !(timesS[i] > timesS[i - 1])) {
+            throw std::invalid_argument(std::string("rate profile ") + what +
+                                        ": times must be strictly increasing (point " +
                                         std::to_string(i + 1) + ")");
         }
     }
+}
+
+void validate(const rate::Table& p) {
+    validateTimes(p.timesS, p.ratesDps.size(), "table", "rates");
+    for (std::size_t i = 0; i < p.ratesDps.size(); ++i) {
+        if (!std::isfinite(p.ratesDps[i])) {
+            throw std::invalid_argument("rate profile table: point " + std::to_string(i + 1) +
+                                        " is not finite");
+        }
+    }
+}
+
+// Each piece was validated when it was built.
+void validate(const rate::Segments& p) {
+    validateTimes(p.startTimesS, p.pieces.size(), "segment list", "pieces");
 }
 
 double rateAt(const rate::Constant& p, double) {
@@ -129,6 +148,14 @@ double rateAt(const rate::Table& p, double timeS) {
     return p.ratesDps[i - 1] + fraction * (p.ratesDps[i] - p.ratesDps[i - 1]);
 }
 
+double rateAt(const rate::Segments& p, double timeS) {
+    const auto upper = std::upper_bound(p.startTimesS.begin(), p.startTimesS.end(), timeS);
+    const auto i = upper == p.startTimesS.begin()
+                       ? std::size_t{0}
+                       : static_cast<std::size_t>(upper - p.startTimesS.begin()) - 1;
+    return p.pieces[i].rateDps(timeS - p.startTimesS[i]);
+}
+
 void describeTo(std::ostream& out, const rate::Constant& p) {
     out << "constant " << p.rateDps << " deg/s";
 }
@@ -166,6 +193,14 @@ void describeTo(std::ostream& out, const rate::Chirp& p) {
 void describeTo(std::ostream& out, const rate::Table& p) {
     out << "table of " << p.timesS.size() << " points, " << p.timesS.front() << " .. "
         << p.timesS.back() << " s";
+}
+
+void describeTo(std::ostream& out, const rate::Segments& p) {
+    out << "segments:";
+    for (std::size_t i = 0; i < p.pieces.size(); ++i) {
+        out << (i == 0 ? " " : "; ") << p.pieces[i].describe() << " from " << p.startTimesS[i]
+            << " s";
+    }
 }
 
 } // namespace
@@ -213,6 +248,11 @@ RateProfile RateProfile::chirp(double amplitudeDps, double startFrequencyHz, dou
 
 RateProfile RateProfile::table(std::vector<double> timesS, std::vector<double> ratesDps) {
     return RateProfile(rate::Table{std::move(timesS), std::move(ratesDps)});
+}
+
+RateProfile RateProfile::segments(std::vector<double> startTimesS,
+                                  std::vector<RateProfile> pieces) {
+    return RateProfile(rate::Segments{std::move(startTimesS), std::move(pieces)});
 }
 
 double RateProfile::rateDps(double timeS) const {

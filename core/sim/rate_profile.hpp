@@ -7,6 +7,8 @@
 
 namespace vgyro {
 
+class RateProfile;
+
 // The kinds of input, one plain struct each; RateProfile validates them.
 namespace rate {
 
@@ -59,15 +61,24 @@ struct Table {
     std::vector<double> ratesDps;
 };
 
+// Piecewise: piece i runs from startTimesS[i] to startTimesS[i + 1] (the first also before,
+// the last for ever) and is evaluated on its own clock, t - startTimesS[i], so a swing or a
+// step inside a piece starts where the piece does.
+struct Segments {
+    std::vector<double> startTimesS;
+    std::vector<RateProfile> pieces;
+};
+
 } // namespace rate
 
 class RateProfile {
 public:
     using Kind = std::variant<rate::Constant, rate::Sine, rate::Swing, rate::Step, rate::Ramp,
-                              rate::Chirp, rate::Table>;
+                              rate::Chirp, rate::Table, rate::Segments>;
 
     // Throws std::invalid_argument when a parameter is not finite, a frequency or duration
-    // is not > 0, or a table is empty, of unequal lengths or not strictly increasing in time.
+    // is not > 0, or a table or a segment list is empty, of unequal lengths or not strictly
+    // increasing in time.
     explicit RateProfile(Kind kind);
 
     static RateProfile constant(double rateDps);
@@ -80,6 +91,7 @@ public:
     static RateProfile chirp(double amplitudeDps, double startFrequencyHz, double endFrequencyHz,
                              double sweepDurationS);
     static RateProfile table(std::vector<double> timesS, std::vector<double> ratesDps);
+    static RateProfile segments(std::vector<double> startTimesS, std::vector<RateProfile> pieces);
 
     double rateDps(double timeS) const;
     // Human-readable text with units, e.g. "sine 50 deg/s, 0.159155 Hz".

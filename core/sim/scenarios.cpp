@@ -36,6 +36,16 @@ struct Preset {
     std::vector<double> qOmegaValues;
 };
 
+// The mixed record for the adaptive model: still, swinging, still, then a held rate, 30 s each.
+// The swing lasts a whole number of half periods, so the rate is continuous at both its ends;
+// the held rate is a step (the hardest case for a model that must notice the change).
+RateProfile mixedMotion() {
+    return RateProfile::segments({0.0, 30.0, 60.0, 90.0},
+                                 {RateProfile::constant(0.0),
+                                  RateProfile::swingFromAngle(40.0, 0.25),
+                                  RateProfile::constant(0.0), RateProfile::constant(40.0)});
+}
+
 const std::vector<Preset>& presets() {
     using namespace adxrs300_like;
     static const std::vector<Preset> list = {
@@ -88,6 +98,17 @@ const std::vector<Preset>& presets() {
          RateProfile::constant(0.0),
          1800.0,
          Eigen::VectorXd(),
+         {}},
+        {"mixed",
+         "Mixed motion for the adaptive model: still 0-30 s, swing 40 deg at 0.25 Hz (62.8 "
+         "deg/s) 30-60 s, still 60-90 s, held 40 deg/s 90-120 s; 6 ADXRS300-like gyros with "
+         "fixed biases, 200 Hz",
+         200.0,
+         kArwDegPerSqrtHour,
+         kRrwDegPerHourPerSqrtHour,
+         mixedMotion(),
+         120.0,
+         initialBiasDps(),
          {}},
     };
     return list;

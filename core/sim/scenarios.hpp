@@ -1,5 +1,5 @@
 #pragma once
-// Simulator presets for the paper's scenarios (Tables 2-5) and a static recording.
+// Simulator presets for the paper's scenarios (Tables 2-5), a static and a mixed recording.
 
 #include "core/sim/array_simulator.hpp"
 
@@ -17,7 +17,7 @@ struct Scenario {
 };
 
 // "table2-constant", "table3-sine", "table4-turntable-constant", "table5-turntable-swing",
-// "static".
+// "static", "mixed" (still, swinging, still, held rate: the adaptive model's test record).
 std::vector<std::string> scenarioNames();
 
 // Throws std::invalid_argument listing the valid names when name is unknown.

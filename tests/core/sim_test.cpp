@@ -246,6 +246,23 @@ TEST(RateProfile, TableInterpolatesAndHoldsEnds) {
     EXPECT_EQ(single.rateDps(9.0), 7.0);
 }
 
+TEST(RateProfile, SegmentsRunEachPieceOnItsOwnClock) {
+    const RateProfile segments = RateProfile::segments(
+        {0.0, 10.0, 20.0}, {RateProfile::constant(3.0), RateProfile::sine(2.0, 0.25),
+                            RateProfile::step(-1.0, 5.0, 1.0)});
+    EXPECT_EQ(segments.rateDps(-4.0), 3.0); // the first piece also before its start
+    EXPECT_EQ(segments.rateDps(9.999), 3.0);
+    EXPECT_EQ(segments.rateDps(10.0), 0.0); // sin(0): the sine restarts at its piece's start
+    EXPECT_NEAR(segments.rateDps(11.0), 2.0, 1e-12); // a quarter period later
+    EXPECT_EQ(segments.rateDps(20.5), -1.0);         // the step sits 1 s into its piece
+    EXPECT_EQ(segments.rateDps(21.0), 5.0);
+    EXPECT_EQ(segments.rateDps(1e6), 5.0);
+    const std::string text = segments.describe();
+    EXPECT_NE(text.find("constant 3 deg/s from 0 s; sine 2 deg/s, 0.25 Hz from 10 s"),
+              std::string::npos)
+        << text;
+}
+
 TEST(RateProfile, DescribeNamesKindAndUnits) {
     EXPECT_EQ(RateProfile::constant(25.0).describe(), "constant 25 deg/s");
     EXPECT_EQ(RateProfile::sine(50.0, 0.25).describe(), "sine 50 deg/s, 0.25 Hz");
@@ -278,6 +295,11 @@ TEST(RateProfile, InvalidParametersThrow) {
     EXPECT_THROW(RateProfile::table({0.0, nan}, {1.0, 2.0}), std::invalid_argument);
     EXPECT_THROW(RateProfile::table({0.0, 1.0}, {1.0, inf}), std::invalid_argument);
     EXPECT_THROW(RateProfile(rate::Sine{1.0, 0.0, 0.0, 0.0}), std::invalid_argument);
+    const RateProfile still = RateProfile::constant(0.0);
+    EXPECT_THROW(RateProfile::segments({}, {}), std::invalid_argument);
+    EXPECT_THROW(RateProfile::segments({0.0, 1.0}, {still}), std::invalid_argument);
+    EXPECT_THROW(RateProfile::segments({1.0, 1.0}, {still, still}), std::invalid_argument);
+    EXPECT_THROW(RateProfile::segments({0.0, inf}, {still, still}), std::invalid_argument);
     try {
         RateProfile::sine(1.0, 0.0);
         FAIL() << "expected std::invalid_argument";
@@ -485,9 +507,9 @@ TEST(ArraySimulator, InvalidSpecificationsThrow) {
 // ---------------------------------------------------------------- scenarios
 
 TEST(Scenarios, NamesAreThePaperTablesAndStatic) {
-    EXPECT_EQ(scenarioNames(), (std::vector<std::string>{"table2-constant", "table3-sine",
-                                                         "table4-turntable-constant",
-                                                         "table5-turntable-swing", "static"}));
+    EXPECT_EQ(scenarioNames(), (std::vector<std::string>{
+                                   "table2-constant", "table3-sine", "table4-turntable-constant",
+                                   "table5-turntable-swing", "static", "mixed"}));
 }
 
 TEST(Scenarios, AllConstructAndSimulate) {
@@ -503,6 +525,21 @@ TEST(Scenarios, AllConstructAndSimulate) {
         EXPECT_EQ(r.gyroCount(), 6);
         EXPECT_EQ(static_cast<double>(r.sampleCount()), std::round(s.spec.durationS * r.fsHz));
     }
+}
+
+TEST(Scenarios, MixedIsStillSwingStillHeld) {
+    const Scenario mixed = scenario("mixed", 1);
+    EXPECT_EQ(mixed.spec.durationS, 120.0);
+    EXPECT_EQ(mixed.spec.array.fsHz(), 200.0);
+    EXPECT_NEAR(mixed.spec.array.gyro(0).arwDpsPerSqrtHz, 6.2 / 60.0, 1e-15);
+    const RateProfile& input = mixed.spec.input;
+    EXPECT_EQ(input.rateDps(15.0), 0.0);
+    // Swing 40 deg at 0.25 Hz: rate 40 * 2 pi * 0.25 sin(2 pi 0.25 (t - 30)).
+    EXPECT_NEAR(input.rateDps(31.0), 20.0 * std::numbers::pi, 1e-12);
+    EXPECT_NEAR(input.rateDps(59.999), 0.0, 0.2); // continuous into the still segment
+    EXPECT_EQ(input.rateDps(75.0), 0.0);
+    EXPECT_EQ(input.rateDps(90.0), 40.0);
+    EXPECT_EQ(input.rateDps(119.0), 40.0);
 }
 
 TEST(Scenarios, UnknownNameListsTheValidOnes) {
