@@ -24,4 +24,10 @@ public:
     virtual long long steadySinceSample() const = 0;
 };
 
+// The checks every filter makes on a block: throws std::invalid_argument, naming the model,
+// unless ratesDps has gyroCount rows and estimateCount == its column count.
+void checkFusionBlock(const std::string& modelName, int gyroCount,
+                      const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
+                      Eigen::Index estimateCount);
+
 } // namespace vgyro

@@ -2,7 +2,7 @@
 
 #include "core/filters/kalman_engine.hpp"
 
-#include <stdexcept>
+#include <utility>
 
 namespace vgyro {
 
@@ -16,16 +16,7 @@ KalmanFusionFilter::~KalmanFusionFilter() = default;
 
 void KalmanFusionFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
                                  Eigen::Ref<Eigen::VectorXd> estimateDps) {
-    if (ratesDps.rows() != gyroCount_) {
-        throw std::invalid_argument(modelName_ + " filter: block has " +
-                                    std::to_string(ratesDps.rows()) + " channels, the array has " +
-                                    std::to_string(gyroCount_));
-    }
-    if (estimateDps.size() != ratesDps.cols()) {
-        throw std::invalid_argument(modelName_ + " filter: output has room for " +
-                                    std::to_string(estimateDps.size()) +
-                                    " samples, the block has " + std::to_string(ratesDps.cols()));
-    }
+    checkFusionBlock(modelName_, gyroCount_, ratesDps, estimateDps.size());
     if (ratesDps.cols() == 0) {
         return;
     }

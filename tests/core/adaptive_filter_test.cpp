@@ -1,0 +1,371 @@
+// Tests of the adaptive direct model (docs/adaptive-model.md): the segment targets on
+// the mixed preset against the two fixed models (the best fixed q_omega found here by a grid
+// search over DirectFilter), the theory limit (a one-model bank is the direct model), and the
+// streaming properties: causal, deterministic, reset, the same bits for any block split.
+
+#include "core/filters/adaptive_direct_filter.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/model/gyro_array.hpp"
+#include "core/sim/array_simulator.hpp"
+#include "core/sim/rate_profile.hpp"
+#include "core/sim/scenarios.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <gtest/gtest.h>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace vgyro {
+namespace {
+
+// ---------------------------------------------------------------- segment statistics
+
+constexpr double kSettleS = 1.0; // statistics skip 1 s after each change (the rule)
+
+// Sample ranges [first, end) of the mixed preset's segments, each without its first second.
+struct SampleRange {
+    Eigen::Index first;
+    Eigen::Index end;
+};
+
+std::vector<SampleRange> settledSegments(const Scenario& mixed) {
+    const auto& starts = std::get<rate::Segments>(mixed.spec.input.kind()).startTimesS;
+    const double fsHz = mixed.spec.array.fsHz();
+    std::vector<SampleRange> ranges;
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+        const double endS = i + 1 < starts.size() ? starts[i + 1] : mixed.spec.durationS;
+        ranges.push_back({static_cast<Eigen::Index>(std::lround((starts[i] + kSettleS) * fsHz)),
+                          static_cast<Eigen::Index>(std::lround(endS * fsHz))});
+    }
+    return ranges;
+}
+
+// 1-sigma (standard deviation, mean removed) of the error over the given ranges together.
+double errorSigma(const Eigen::VectorXd& estimateDps, const Eigen::VectorXd& referenceDps,
+                  const std::vector<SampleRange>& ranges) {
+    double sum = 0.0;
+    double count = 0.0;
+    for (const SampleRange& r : ranges) {
+        sum += (estimateDps - referenceDps).segment(r.first, r.end - r.first).sum();
+        count += static_cast<double>(r.end - r.first);
+    }
+    const double mean = sum / count;
+    double squares = 0.0;
+    for (const SampleRange& r : ranges) {
+        squares += ((estimateDps - referenceDps).segment(r.first, r.end - r.first).array() - mean)
+                       .square()
+                       .sum();
+    }
+    return std::sqrt(squares / count);
+}
+
+// Per segment, then over the whole record (the last entry).
+std::vector<double> segmentSigmas(const Eigen::VectorXd& estimateDps,
+                                  const Eigen::VectorXd& referenceDps,
+                                  const std::vector<SampleRange>& ranges) {
+    std::vector<double> sigmas;
+    for (const SampleRange& r : ranges) {
+        sigmas.push_back(errorSigma(estimateDps, referenceDps, {r}));
+    }
+    sigmas.push_back(errorSigma(estimateDps, referenceDps, ranges));
+    return sigmas;
+}
+
+template <class Filter> Eigen::VectorXd run(Filter& filter, const Recording& recording) {
+    Eigen::VectorXd out(recording.sampleCount());
+    filter.process(recording.ratesDps, out);
+    return out;
+}
+
+// The four models' 1-sigma errors on one mixed record, per segment and overall. The best fixed
+// q_omega is searched on a grid of 8 values per decade from 1 to 1e8 deg/h, separately for each
+// segment (bestPerSegment) and for the record as a whole (bestSingle).
+struct MixedFigures {
+    std::vector<double> differencing;
+    std::vector<double> bestPerSegment;
+    std::vector<double> bestPerSegmentQOmega;
+    std::vector<double> bestSingle;
+    double bestSingleQOmega = 0.0;
+    std::vector<double> adaptive;
+};
+
+MixedFigures mixedFigures(std::uint64_t seed, const AdaptiveOptions& options = {}) {
+    const Scenario mixed = scenario("mixed", seed);
+    const Recording recording = simulateArray(mixed.spec);
+    const Eigen::VectorXd& truth = *recording.referenceDps;
+    const std::vector<SampleRange> ranges = settledSegments(mixed);
+    const GyroArrayModel& array = mixed.spec.array;
+
+    MixedFigures f;
+    DifferencingFilter differencing(array);
+    f.differencing = segmentSigmas(run(differencing, recording), truth, ranges);
+    AdaptiveDirectFilter adaptive(array, options);
+    f.adaptive = segmentSigmas(run(adaptive, recording), truth, ranges);
+
+    const std::size_t entries = ranges.size() + 1;
+    f.bestPerSegment.assign(entries, std::numeric_limits<double>::infinity());
+    f.bestPerSegmentQOmega.assign(entries, 0.0);
+    for (int step = 0; step <= 64; ++step) {
+        const double qOmega = std::pow(10.0, step / 8.0);
+        DirectFilter direct(array, qOmega);
+        const std::vector<double> sigmas = segmentSigmas(run(direct, recording), truth, ranges);
+        for (std::size_t i = 0; i < entries; ++i) {
+            if (sigmas[i] < f.bestPerSegment[i]) {
+                f.bestPerSegment[i] = sigmas[i];
+                f.bestPerSegmentQOmega[i] = qOmega;
+            }
+        }
+    }
+    f.bestSingleQOmega = f.bestPerSegmentQOmega.back();
+    DirectFilter bestSingle(array, f.bestSingleQOmega);
+    f.bestSingle = segmentSigmas(run(bestSingle, recording), truth, ranges);
+    return f;
+}
+
+void printRow(const char* name, const std::vector<double>& sigmas) {
+    std::printf("| %-34s |", name);
+    for (const double s : sigmas) {
+        std::printf(" %.4f |", s);
+    }
+    std::printf("\n");
+}
+
+constexpr std::size_t kStill1 = 0;
+constexpr std::size_t kSwing = 1;
+constexpr std::size_t kStill2 = 2;
+constexpr std::size_t kHeld = 3;
+constexpr std::size_t kWhole = 4;
+
+// The targets, on every seed. The table printed is the mean over the seeds (the one in
+// docs/adaptive-model.md).
+TEST(AdaptiveDirectFilter, MeetsTheSegmentTargetsOnTheMixedPreset) {
+    const std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};
+    std::vector<std::vector<double>> sums(5, std::vector<double>(5, 0.0));
+    for (const std::uint64_t seed : seeds) {
+        SCOPED_TRACE("seed " + std::to_string(seed));
+        const MixedFigures f = mixedFigures(seed);
+        for (const std::size_t still : {kStill1, kStill2, kHeld}) {
+            EXPECT_LE(f.adaptive[still], 0.25 * f.differencing[still]) << "segment " << still;
+        }
+        EXPECT_LE(f.adaptive[kSwing], 1.25 * f.bestPerSegment[kSwing]);
+        EXPECT_LE(f.adaptive[kWhole], 0.8 * f.bestSingle[kWhole]);
+        const std::vector<double>* rows[] = {&f.differencing, &f.bestPerSegment,
+                                             &f.bestPerSegmentQOmega, &f.bestSingle, &f.adaptive};
+        for (std::size_t row = 0; row < 5; ++row) {
+            for (std::size_t i = 0; i < 5; ++i) {
+                sums[row][i] += (*rows[row])[i] / static_cast<double>(seeds.size());
+            }
+        }
+        std::printf("seed %llu: best single fixed q_omega %.4g deg/h\n",
+                    static_cast<unsigned long long>(seed), f.bestSingleQOmega);
+    }
+    std::printf("| 1-sigma error [deg/s], mean of 5 seeds | still 1-30 s | swing 31-60 s | still "
+                "61-90 s | held 91-120 s | whole |\n");
+    printRow("differencing", sums[0]);
+    printRow("best fixed q_omega per segment", sums[1]);
+    printRow("  (its q_omega [deg/h], mean)", sums[2]);
+    printRow("best single fixed q_omega", sums[3]);
+    printRow("adaptive (defaults)", sums[4]);
+}
+
+// ---------------------------------------------------------------- theory limit
+
+GyroArrayModel sixAdxrsLike() {
+    return GyroArrayModel::identical(6, 200.0, 6.2, 100.0);
+}
+
+Recording mixedRecording(std::uint64_t seed) {
+    return simulateArray(scenario("mixed", seed).spec);
+}
+
+AdaptiveOptions singleModel(double qOmega) {
+    AdaptiveOptions options;
+    options.minQOmegaDegH = qOmega;
+    options.maxQOmegaDegH = qOmega;
+    return options;
+}
+
+// With one model there is nothing to mix or weigh: the IMM is the Kalman filter of the direct
+// model at that q_omega, for identical gyros exactly (the differences decouple).
+TEST(AdaptiveDirectFilter, OneModelBankIsTheDirectModel) {
+    const GyroArrayModel array = sixAdxrsLike();
+    ASSERT_TRUE(adaptiveBankIsExact(array));
+    const Recording recording = mixedRecording(7);
+    for (const InitialStateMode start : {InitialStateMode::FirstSample, InitialStateMode::Zero}) {
+        for (const double qOmega : {10.0, 1e3, 1e5, 1e7}) {
+            SCOPED_TRACE(qOmega);
+            FilterOptions options;
+            options.initialState = start;
+            options.steadyStateFastPath = false; // the reference: the time-varying filter
+            DirectFilter direct(array, qOmega, options);
+            AdaptiveDirectFilter adaptive(array, singleModel(qOmega), options);
+            ASSERT_EQ(adaptive.bankQOmegaDegH().size(), 1);
+            Eigen::VectorXd qOmegaDegH(recording.sampleCount());
+            Eigen::VectorXd out(recording.sampleCount());
+            adaptive.process(recording.ratesDps, out, qOmegaDegH);
+            const Eigen::VectorXd expected = run(direct, recording);
+            EXPECT_LE((out - expected).cwiseAbs().maxCoeff(), 1e-12);
+            EXPECT_NEAR(qOmegaDegH.minCoeff(), qOmega, 1e-12 * qOmega);
+            EXPECT_NEAR(qOmegaDegH.maxCoeff(), qOmega, 1e-12 * qOmega);
+        }
+    }
+}
+
+TEST(AdaptiveDirectFilter, ExactBankOnlyWhenTheDifferencesDecouple) {
+    EXPECT_TRUE(adaptiveBankIsExact(sixAdxrsLike()));
+    // Unequal ARW: the BLUE weights c are not parallel to 1, so W Q_b c != 0.
+    const GyroArrayModel unequal({{0.1, 1e-4}, {0.2, 1e-4}, {0.1, 1e-4}}, 100.0);
+    EXPECT_FALSE(adaptiveBankIsExact(unequal));
+    // No bias drift at all: nothing to couple.
+    const GyroArrayModel noDrift({{0.1, 0.0}, {0.2, 0.0}, {0.1, 0.0}}, 100.0);
+    EXPECT_TRUE(adaptiveBankIsExact(noDrift));
+}
+
+// ---------------------------------------------------------------- bank and options
+
+TEST(AdaptiveDirectFilter, BankIsLogSpacedWithItsEnds) {
+    const Eigen::VectorXd bank = qOmegaBankDegH({});
+    ASSERT_EQ(bank.size(), 11); // 1e1 .. 1e6, 2 per decade
+    for (Eigen::Index j = 0; j < bank.size(); ++j) {
+        const double expected = std::pow(10.0, 1.0 + 0.5 * static_cast<double>(j));
+        EXPECT_NEAR(bank(j), expected, 1e-12 * expected);
+    }
+    AdaptiveOptions odd;
+    odd.minQOmegaDegH = 3.0;
+    odd.maxQOmegaDegH = 7000.0;
+    odd.modelsPerDecade = 3;
+    const Eigen::VectorXd oddBank = qOmegaBankDegH(odd);
+    EXPECT_EQ(oddBank(0), 3.0);
+    EXPECT_EQ(oddBank(oddBank.size() - 1), 7000.0);
+    EXPECT_EQ(oddBank.size(), 11); // log10(7000/3) = 3.37 decades -> 10 steps
+}
+
+TEST(AdaptiveDirectFilter, InvalidOptionsAndBlocksThrow) {
+    const GyroArrayModel array = sixAdxrsLike();
+    const auto rejects = [&](AdaptiveOptions o) {
+        EXPECT_THROW(AdaptiveDirectFilter(array, o), std::invalid_argument);
+    };
+    AdaptiveOptions o;
+    o.minQOmegaDegH = 0.0;
+    rejects(o);
+    o = {};
+    o.maxQOmegaDegH = 1.0; // below min
+    rejects(o);
+    o = {};
+    o.maxQOmegaDegH = HUGE_VAL;
+    rejects(o);
+    o = {};
+    o.modelsPerDecade = 0;
+    rejects(o);
+    o = {};
+    o.switchRatePerS = 0.0;
+    rejects(o);
+    o = {};
+    o.switchRatePerS = std::nan("");
+    rejects(o);
+
+    AdaptiveDirectFilter filter(array);
+    Eigen::VectorXd out(10);
+    EXPECT_THROW(filter.process(Eigen::MatrixXd::Zero(5, 10), out), std::invalid_argument);
+    EXPECT_THROW(filter.process(Eigen::MatrixXd::Zero(6, 9), out), std::invalid_argument);
+    Eigen::VectorXd shortQ(3);
+    try {
+        filter.process(Eigen::MatrixXd::Zero(6, 10), out, shortQ);
+        FAIL() << "expected std::invalid_argument";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("adaptive q_omega"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(filter.sampleCount(), 0);
+}
+
+// ---------------------------------------------------------------- streaming properties
+
+struct Output {
+    Eigen::VectorXd estimateDps;
+    Eigen::VectorXd qOmegaDegH;
+};
+
+Output runInBlocks(AdaptiveDirectFilter& filter, const Eigen::MatrixXd& ratesDps,
+                   const std::vector<Eigen::Index>& blockSizes) {
+    Output out{Eigen::VectorXd(ratesDps.cols()), Eigen::VectorXd(ratesDps.cols())};
+    Eigen::Index start = 0;
+    std::size_t next = 0;
+    while (start < ratesDps.cols()) {
+        const Eigen::Index size =
+            std::min(next < blockSizes.size() ? blockSizes[next++] : ratesDps.cols(),
+                     ratesDps.cols() - start);
+        filter.process(ratesDps.middleCols(start, size), out.estimateDps.segment(start, size),
+                       out.qOmegaDegH.segment(start, size));
+        start += size;
+    }
+    return out;
+}
+
+TEST(AdaptiveDirectFilter, SameBitsWhateverTheBlockSizes) {
+    const Recording recording = mixedRecording(3);
+    AdaptiveDirectFilter whole(sixAdxrsLike());
+    const Output reference = runInBlocks(whole, recording.ratesDps, {});
+    AdaptiveDirectFilter pieces(sixAdxrsLike());
+    const Output split = runInBlocks(pieces, recording.ratesDps, {1, 7, 0, 1000, 1, 4096, 333});
+    EXPECT_EQ(split.estimateDps, reference.estimateDps);
+    EXPECT_EQ(split.qOmegaDegH, reference.qOmegaDegH);
+    EXPECT_EQ(pieces.sampleCount(), recording.sampleCount());
+    // The estimate-only overload runs the same step.
+    AdaptiveDirectFilter estimateOnly(sixAdxrsLike());
+    EXPECT_EQ(run(estimateOnly, recording), reference.estimateDps);
+}
+
+TEST(AdaptiveDirectFilter, DeterministicAndResetStartsAfresh) {
+    const Recording recording = mixedRecording(4);
+    AdaptiveDirectFilter first(sixAdxrsLike());
+    AdaptiveDirectFilter second(sixAdxrsLike());
+    const Output a = runInBlocks(first, recording.ratesDps, {});
+    const Output b = runInBlocks(second, recording.ratesDps, {});
+    EXPECT_EQ(a.estimateDps, b.estimateDps);
+    EXPECT_EQ(a.qOmegaDegH, b.qOmegaDegH);
+
+    const double priorQOmega = second.bankQOmegaDegH().array().log().mean();
+    second.reset();
+    EXPECT_EQ(second.sampleCount(), 0);
+    EXPECT_NEAR(std::log(second.qOmegaDegH()), priorQOmega, 1e-12); // uniform prior again
+    const Output again = runInBlocks(second, recording.ratesDps, {});
+    EXPECT_EQ(again.estimateDps, a.estimateDps);
+    EXPECT_EQ(again.qOmegaDegH, a.qOmegaDegH);
+}
+
+TEST(AdaptiveDirectFilter, EstimateAtSampleKIgnoresLaterSamples) {
+    const Recording recording = mixedRecording(5);
+    const Eigen::Index changeAt = 7000;
+    Eigen::MatrixXd altered = recording.ratesDps;
+    altered.rightCols(altered.cols() - changeAt).array() += 25.0;
+    AdaptiveDirectFilter original(sixAdxrsLike());
+    AdaptiveDirectFilter changed(sixAdxrsLike());
+    const Output a = runInBlocks(original, recording.ratesDps, {});
+    const Output b = runInBlocks(changed, altered, {});
+    EXPECT_EQ(a.estimateDps.head(changeAt), b.estimateDps.head(changeAt));
+    EXPECT_EQ(a.qOmegaDegH.head(changeAt), b.qOmegaDegH.head(changeAt));
+    EXPECT_NE(a.estimateDps(changeAt), b.estimateDps(changeAt)); // and the change is seen at once
+}
+
+TEST(AdaptiveDirectFilter, ProbabilitiesStayADistribution) {
+    const Recording recording = mixedRecording(6);
+    AdaptiveDirectFilter filter(sixAdxrsLike());
+    Eigen::VectorXd out(1);
+    for (Eigen::Index k = 0; k < recording.sampleCount(); k += 97) {
+        filter.process(recording.ratesDps.col(k), out);
+        const Eigen::VectorXd& mu = filter.modelProbabilities();
+        ASSERT_NEAR(mu.sum(), 1.0, 1e-12);
+        ASSERT_GE(mu.minCoeff(), 0.0);
+        ASSERT_GE(filter.qOmegaDegH(), filter.bankQOmegaDegH()(0) * (1.0 - 1e-12));
+        ASSERT_LE(filter.qOmegaDegH(),
+                  filter.bankQOmegaDegH()(filter.bankQOmegaDegH().size() - 1) * (1.0 + 1e-12));
+    }
+}
+
+} // namespace
+} // namespace vgyro
