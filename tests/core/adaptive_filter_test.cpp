@@ -82,38 +82,44 @@ template <class Filter> Eigen::VectorXd run(Filter& filter, const Recording& rec
     return out;
 }
 
-// The four models' 1-sigma errors on one mixed record, per segment and overall. The best fixed
+// The fixed models' 1-sigma errors on one mixed record, per segment and overall. The best fixed
 // q_omega is searched on a grid of 8 values per decade from 1 to 1e8 deg/h, separately for each
 // segment (bestPerSegment) and for the record as a whole (bestSingle).
-struct MixedFigures {
+struct MixedRecord {
+    explicit MixedRecord(std::uint64_t seed)
+        : preset(scenario("mixed", seed))
+        , recording(simulateArray(preset.spec))
+        , ranges(settledSegments(preset)) {}
+
+    std::vector<double> sigmas(const Eigen::VectorXd& estimateDps) const {
+        return segmentSigmas(estimateDps, *recording.referenceDps, ranges);
+    }
+
+    Scenario preset;
+    Recording recording;
+    std::vector<SampleRange> ranges;
+};
+
+struct FixedModelFigures {
     std::vector<double> differencing;
     std::vector<double> bestPerSegment;
     std::vector<double> bestPerSegmentQOmega;
     std::vector<double> bestSingle;
     double bestSingleQOmega = 0.0;
-    std::vector<double> adaptive;
 };
 
-MixedFigures mixedFigures(std::uint64_t seed, const AdaptiveOptions& options = {}) {
-    const Scenario mixed = scenario("mixed", seed);
-    const Recording recording = simulateArray(mixed.spec);
-    const Eigen::VectorXd& truth = *recording.referenceDps;
-    const std::vector<SampleRange> ranges = settledSegments(mixed);
-    const GyroArrayModel& array = mixed.spec.array;
-
-    MixedFigures f;
+FixedModelFigures fixedModelFigures(const MixedRecord& mixed) {
+    const GyroArrayModel& array = mixed.preset.spec.array;
+    FixedModelFigures f;
     DifferencingFilter differencing(array);
-    f.differencing = segmentSigmas(run(differencing, recording), truth, ranges);
-    AdaptiveDirectFilter adaptive(array, options);
-    f.adaptive = segmentSigmas(run(adaptive, recording), truth, ranges);
-
-    const std::size_t entries = ranges.size() + 1;
+    f.differencing = mixed.sigmas(run(differencing, mixed.recording));
+    const std::size_t entries = mixed.ranges.size() + 1;
     f.bestPerSegment.assign(entries, std::numeric_limits<double>::infinity());
     f.bestPerSegmentQOmega.assign(entries, 0.0);
     for (int step = 0; step <= 64; ++step) {
         const double qOmega = std::pow(10.0, step / 8.0);
         DirectFilter direct(array, qOmega);
-        const std::vector<double> sigmas = segmentSigmas(run(direct, recording), truth, ranges);
+        const std::vector<double> sigmas = mixed.sigmas(run(direct, mixed.recording));
         for (std::size_t i = 0; i < entries; ++i) {
             if (sigmas[i] < f.bestPerSegment[i]) {
                 f.bestPerSegment[i] = sigmas[i];
@@ -123,8 +129,13 @@ MixedFigures mixedFigures(std::uint64_t seed, const AdaptiveOptions& options = {
     }
     f.bestSingleQOmega = f.bestPerSegmentQOmega.back();
     DirectFilter bestSingle(array, f.bestSingleQOmega);
-    f.bestSingle = segmentSigmas(run(bestSingle, recording), truth, ranges);
+    f.bestSingle = mixed.sigmas(run(bestSingle, mixed.recording));
     return f;
+}
+
+std::vector<double> adaptiveFigures(const MixedRecord& mixed, const AdaptiveOptions& options) {
+    AdaptiveDirectFilter adaptive(mixed.preset.spec.array, options);
+    return mixed.sigmas(run(adaptive, mixed.recording));
 }
 
 void printRow(const char* name, const std::vector<double>& sigmas) {
@@ -141,36 +152,86 @@ constexpr std::size_t kStill2 = 2;
 constexpr std::size_t kHeld = 3;
 constexpr std::size_t kWhole = 4;
 
-// The targets, on every seed. The table printed is the mean over the seeds (the one in
-// docs/adaptive-model.md).
+// The targets on one record: still and held segments <= 1/4 of the differencing model,
+// the swing <= 1.25 x its best fixed q_omega, the whole record <= 0.8 x the best single one.
+void expectTargets(const std::vector<double>& adaptive, const FixedModelFigures& fixed) {
+    for (const std::size_t still : {kStill1, kStill2, kHeld}) {
+        EXPECT_LE(adaptive[still], 0.25 * fixed.differencing[still]) << "segment " << still;
+    }
+    EXPECT_LE(adaptive[kSwing], 1.25 * fixed.bestPerSegment[kSwing]);
+    EXPECT_LE(adaptive[kWhole], 0.8 * fixed.bestSingle[kWhole]);
+}
+
+void addMean(std::vector<double>& sums, const std::vector<double>& values, std::size_t count) {
+    for (std::size_t i = 0; i < values.size(); ++i) {
+        sums[i] += values[i] / static_cast<double>(count);
+    }
+}
+
+// On every seed. The table printed is the mean over the seeds (the one in docs/adaptive-model.md).
 TEST(AdaptiveDirectFilter, MeetsTheSegmentTargetsOnTheMixedPreset) {
     const std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};
-    std::vector<std::vector<double>> sums(5, std::vector<double>(5, 0.0));
+    std::vector<std::vector<double>> means(5, std::vector<double>(kWhole + 1, 0.0));
     for (const std::uint64_t seed : seeds) {
         SCOPED_TRACE("seed " + std::to_string(seed));
-        const MixedFigures f = mixedFigures(seed);
-        for (const std::size_t still : {kStill1, kStill2, kHeld}) {
-            EXPECT_LE(f.adaptive[still], 0.25 * f.differencing[still]) << "segment " << still;
-        }
-        EXPECT_LE(f.adaptive[kSwing], 1.25 * f.bestPerSegment[kSwing]);
-        EXPECT_LE(f.adaptive[kWhole], 0.8 * f.bestSingle[kWhole]);
-        const std::vector<double>* rows[] = {&f.differencing, &f.bestPerSegment,
-                                             &f.bestPerSegmentQOmega, &f.bestSingle, &f.adaptive};
-        for (std::size_t row = 0; row < 5; ++row) {
-            for (std::size_t i = 0; i < 5; ++i) {
-                sums[row][i] += (*rows[row])[i] / static_cast<double>(seeds.size());
-            }
-        }
+        const MixedRecord mixed(seed);
+        const FixedModelFigures fixed = fixedModelFigures(mixed);
+        const std::vector<double> adaptive = adaptiveFigures(mixed, {});
+        expectTargets(adaptive, fixed);
+        addMean(means[0], fixed.differencing, seeds.size());
+        addMean(means[1], fixed.bestPerSegment, seeds.size());
+        addMean(means[2], fixed.bestPerSegmentQOmega, seeds.size());
+        addMean(means[3], fixed.bestSingle, seeds.size());
+        addMean(means[4], adaptive, seeds.size());
         std::printf("seed %llu: best single fixed q_omega %.4g deg/h\n",
-                    static_cast<unsigned long long>(seed), f.bestSingleQOmega);
+                    static_cast<unsigned long long>(seed), fixed.bestSingleQOmega);
     }
     std::printf("| 1-sigma error [deg/s], mean of 5 seeds | still 1-30 s | swing 31-60 s | still "
                 "61-90 s | held 91-120 s | whole |\n");
-    printRow("differencing", sums[0]);
-    printRow("best fixed q_omega per segment", sums[1]);
-    printRow("  (its q_omega [deg/h], mean)", sums[2]);
-    printRow("best single fixed q_omega", sums[3]);
-    printRow("adaptive (defaults)", sums[4]);
+    printRow("differencing", means[0]);
+    printRow("best fixed q_omega per segment", means[1]);
+    printRow("  (its q_omega [deg/h], mean)", means[2]);
+    printRow("best single fixed q_omega", means[3]);
+    printRow("adaptive (defaults)", means[4]);
+}
+
+// The defaults are not a knife edge: the targets hold over a decade or more of each parameter.
+TEST(AdaptiveDirectFilter, TargetsHoldAcrossItsParameterRange) {
+    struct Variant {
+        const char* name;
+        AdaptiveOptions options;
+    };
+    const auto with = [](double minQ, double maxQ, int perDecade, double switchRate) {
+        return AdaptiveOptions{minQ, maxQ, perDecade, switchRate};
+    };
+    const std::vector<Variant> variants = {
+        {"bank 1 .. 1e6", with(1.0, 1e6, 2, 0.1)},
+        {"bank 100 .. 1e6", with(100.0, 1e6, 2, 0.1)},
+        {"bank 10 .. 1e7", with(10.0, 1e7, 2, 0.1)},
+        {"1 model per decade", with(10.0, 1e6, 1, 0.1)},
+        {"4 models per decade", with(10.0, 1e6, 4, 0.1)},
+        {"switch rate 0.01 /s", with(10.0, 1e6, 2, 0.01)},
+        {"switch rate 0.03 /s", with(10.0, 1e6, 2, 0.03)},
+        {"switch rate 0.3 /s", with(10.0, 1e6, 2, 0.3)},
+        {"switch rate 1 /s", with(10.0, 1e6, 2, 1.0)},
+    };
+    const std::vector<std::uint64_t> seeds = {1, 2, 3};
+    std::vector<std::vector<double>> means(variants.size(), std::vector<double>(kWhole + 1, 0.0));
+    for (const std::uint64_t seed : seeds) {
+        const MixedRecord mixed(seed);
+        const FixedModelFigures fixed = fixedModelFigures(mixed);
+        for (std::size_t v = 0; v < variants.size(); ++v) {
+            SCOPED_TRACE(std::string(variants[v].name) + ", seed " + std::to_string(seed));
+            const std::vector<double> adaptive = adaptiveFigures(mixed, variants[v].options);
+            expectTargets(adaptive, fixed);
+            addMean(means[v], adaptive, seeds.size());
+        }
+    }
+    std::printf("| adaptive, 1-sigma [deg/s], mean of 3 seeds | still 1 | swing | still 2 | held | "
+                "whole |\n");
+    for (std::size_t v = 0; v < variants.size(); ++v) {
+        printRow(variants[v].name, means[v]);
+    }
 }
 
 // ---------------------------------------------------------------- theory limit
