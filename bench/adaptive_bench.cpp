@@ -1,6 +1,6 @@
 // Throughput of the adaptive direct model: N = 6 gyros, one hour at 200 Hz (720,000 samples),
 // the default bank (11 q_omega models) and others, with and without the effective q_omega per
-// sample, and in live-sized blocks.
+// sample, for unequal gyros, and in live-sized blocks.
 #include "core/filters/adaptive_direct_filter.hpp"
 #include "core/sim/array_simulator.hpp"
 #include "core/sim/scenarios.hpp"
@@ -67,6 +67,25 @@ void BM_AdaptiveDirectWithQOmega(benchmark::State& state) {
     reportSamples(state, rec.sampleCount());
 }
 BENCHMARK(BM_AdaptiveDirectWithQOmega)->Unit(benchmark::kMillisecond);
+
+// Unequal ARW: the relative-bias filter (the differencing model's engine) runs in front of the
+// bank.
+void BM_AdaptiveDirectUnequalGyros(benchmark::State& state) {
+    const Recording& rec = hourOfSixGyros();
+    std::vector<GyroNoise> noise;
+    for (const double scale : {1.0, 1.5, 0.8, 1.2, 1.0, 2.0}) {
+        noise.push_back({scale * 6.2 / 60.0, 100.0 / 216000.0});
+    }
+    const GyroArrayModel unequal(noise, 200.0);
+    Eigen::VectorXd out(rec.sampleCount());
+    for (auto _ : state) {
+        AdaptiveDirectFilter filter(unequal);
+        filter.process(rec.ratesDps, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    reportSamples(state, rec.sampleCount());
+}
+BENCHMARK(BM_AdaptiveDirectUnequalGyros)->Unit(benchmark::kMillisecond);
 
 // Live mode: blocks of 20 samples (0.1 s at 200 Hz).
 void BM_AdaptiveDirectLiveBlocks(benchmark::State& state) {

@@ -1,10 +1,12 @@
 #include "core/filters/adaptive_direct_filter.hpp"
 
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/kalman_engine.hpp"
 #include "core/filters/measurement_split.hpp"
-#include "core/model/units.hpp"
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace vgyro {
@@ -45,137 +47,149 @@ Eigen::VectorXd qOmegaBankDegH(const AdaptiveOptions& options) {
     return Eigen::Map<const Eigen::VectorXd>(bank.data(), count);
 }
 
+namespace {
+
+// The array's rate subsystem (adaptive_direct_filter.hpp): the common-mode weights c and
+// variance, the mean-bias weights g and the mean bias's PSD s_b^2.
+struct RateSubsystem {
+    Eigen::VectorXd commonWeights;
+    double commonVarianceDps2 = 0.0;
+    Eigen::VectorXd meanBiasWeights;
+    double meanBiasPsd = 0.0; // [(deg/s)^2/s]
+
+    explicit RateSubsystem(const GyroArrayModel& array) {
+        const MeasurementSplit split(array.measurementCovariancePerSample());
+        commonWeights = split.commonWeights();
+        commonVarianceDps2 = split.commonVarianceDps2();
+        const Eigen::ArrayXd psd = array.biasPsd().array();
+        if (psd.minCoeff() > 0.0) {
+            const double precision = psd.inverse().sum();
+            meanBiasWeights = (psd.inverse() / precision).matrix();
+            meanBiasPsd = 1.0 / precision;
+        } else {
+            // Gyros without drift pin the mean bias: it is theirs, and it does not move.
+            const Eigen::ArrayXd still = (psd == 0.0).cast<double>();
+            meanBiasWeights = (still / still.sum()).matrix();
+        }
+    }
+
+    // Both weight vectors sum to 1, so an absolute tolerance is a relative one.
+    bool weightsAgree() const {
+        return (commonWeights - meanBiasWeights).cwiseAbs().maxCoeff() <= 1e-12;
+    }
+};
+
+// The differencing model of the array with the output c^T y - (c - g)^T b_hat; none when c = g.
+std::unique_ptr<detail::KalmanEngine> relativeBiasFilter(const GyroArrayModel& array,
+                                                         const FilterOptions& options) {
+    const RateSubsystem rate(array);
+    if (rate.weightsAgree()) {
+        return nullptr;
+    }
+    ScalarMeasurementModel model = differencingModel(array, options);
+    model.outputFromState =
+        -model.toPhysicalState.transpose() * (rate.commonWeights - rate.meanBiasWeights);
+    model.outputFromReading = rate.commonWeights;
+    return detail::makeKalmanEngine(model, options.steadyStateFastPath);
+}
+
+detail::CommonModeModel commonModeModel(const GyroArrayModel& array, const FilterOptions& options) {
+    const RateSubsystem rate(array);
+    // P0 = X diag(P0_b, P0_omega) X^T in the rows of sigma = omega + g^T b and beta = g^T b.
+    const double biasShare = rate.meanBiasWeights.squaredNorm() * options.initialBiasVarianceDps2;
+    detail::CommonModeModel model;
+    model.readingVarianceDps2 = rate.commonVarianceDps2;
+    model.meanBiasIncrementDps2 = rate.meanBiasPsd * array.samplePeriodS();
+    model.samplePeriodS = array.samplePeriodS();
+    model.initialCommonVarianceDps2 = options.initialRateVarianceDps2 + biasShare;
+    model.initialCrossCovarianceDps2 = biasShare;
+    return model;
+}
+
+double switchProbability(const AdaptiveOptions& adaptive, const GyroArrayModel& array) {
+    return -std::expm1(-adaptive.switchRatePerS * array.samplePeriodS());
+}
+
+// validate() first, in the constructor's initialiser list.
+const FilterOptions& validated(const FilterOptions& options) {
+    validate(options);
+    return options;
+}
+
+} // namespace
+
 bool adaptiveBankIsExact(const GyroArrayModel& array) {
-    const MeasurementSplit split(array.measurementCovariancePerSample());
-    const Eigen::VectorXd biasPsd = array.biasPsd();
-    const Eigen::VectorXd coupling =
-        split.differenceWeights() * biasPsd.cwiseProduct(split.commonWeights());
-    const double scale = split.differenceWeights().cwiseAbs().maxCoeff() * biasPsd.maxCoeff() *
-                         split.commonWeights().cwiseAbs().maxCoeff();
-    return coupling.cwiseAbs().maxCoeff() <= 1e-12 * scale;
+    return RateSubsystem(array).weightsAgree();
 }
 
 AdaptiveDirectFilter::AdaptiveDirectFilter(const GyroArrayModel& array,
                                            const AdaptiveOptions& adaptive,
                                            const FilterOptions& options)
-    : bankQOmegaDegH_(qOmegaBankDegH(adaptive))
-    , initialState_(options.initialState) {
-    validate(options);
-    const MeasurementSplit split(array.measurementCovariancePerSample());
-    commonWeights_ = split.commonWeights();
-    commonVarianceDps2_ = split.commonVarianceDps2();
-    const double samplePeriodS = array.samplePeriodS();
-    const Eigen::VectorXd& c = commonWeights_;
-    biasCommonIncrementDps2_ = c.dot(array.biasPsd().cwiseProduct(c)) * samplePeriodS;
+    : gyroCount_(array.gyroCount())
+    , bankQOmegaDegH_(qOmegaBankDegH(adaptive))
+    , initialState_(validated(options).initialState)
+    , commonWeights_(RateSubsystem(array).commonWeights)
+    , relativeBias_(relativeBiasFilter(array, options))
+    , bank_(commonModeModel(array, options), bankQOmegaDegH_, switchProbability(adaptive, array)) {}
 
-    const Eigen::ArrayXd sigmaOmega = bankQOmegaDegH_.array() / units::kSecondsPerHour;
-    commonIncrementDps2_ = biasCommonIncrementDps2_ + sigmaOmega.square() * samplePeriodS;
-    logQOmega_ = bankQOmegaDegH_.array().log();
-    switchProbability_ = -std::expm1(-adaptive.switchRatePerS * samplePeriodS);
-
-    // P0 = X diag(P0_b, P0_omega) X^T in the (s, u) rows, as the direct model has it.
-    const double biasShare = c.squaredNorm() * options.initialBiasVarianceDps2;
-    initialCommonVarianceDps2_ = biasShare + options.initialRateVarianceDps2;
-    initialCrossCovarianceDps2_ = -biasShare;
-
-    const Eigen::Index models = bankQOmegaDegH_.size();
-    for (Eigen::ArrayXd* a : {&commonDps_, &meanBiasDps_, &commonVarianceEstDps2_,
-                              &crossCovarianceDps2_, &commonSpreadDps_, &biasSpreadDps_, &prior_,
-                              &stay_, &innovationDps_, &innovationVarianceDps2_}) {
-        a->resize(models);
-    }
-    probability_.resize(models);
-    reset();
-}
+AdaptiveDirectFilter::~AdaptiveDirectFilter() = default;
 
 void AdaptiveDirectFilter::reset() {
-    commonDps_.setZero();
-    meanBiasDps_.setZero();
-    commonVarianceEstDps2_.setConstant(initialCommonVarianceDps2_);
-    crossCovarianceDps2_.setConstant(initialCrossCovarianceDps2_);
-    probability_.setConstant(1.0 / static_cast<double>(probability_.size()));
+    if (relativeBias_) {
+        relativeBias_->reset();
+    }
+    bank_.reset(0.0);
     samples_ = 0;
-}
-
-double AdaptiveDirectFilter::qOmegaDegH() const {
-    return std::exp((probability_.array() * logQOmega_).sum());
 }
 
 void AdaptiveDirectFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
                                    Eigen::Ref<Eigen::VectorXd> estimateDps) {
-    checkFusionBlock(kModelName, gyroCount(), ratesDps, estimateDps.size());
-    for (Eigen::Index k = 0; k < ratesDps.cols(); ++k) {
-        estimateDps(k) = step(ratesDps.col(k));
+    checkFusionBlock(kModelName, gyroCount_, ratesDps, estimateDps.size());
+    if (!prepareBlock(ratesDps)) {
+        return;
     }
+    for (Eigen::Index k = 0; k < ratesDps.cols(); ++k) {
+        estimateDps(k) = bank_.step(commonReadingDps_(k));
+    }
+    samples_ += ratesDps.cols();
 }
 
 void AdaptiveDirectFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
                                    Eigen::Ref<Eigen::VectorXd> estimateDps,
                                    Eigen::Ref<Eigen::VectorXd> qOmegaDegH) {
-    checkFusionBlock(kModelName, gyroCount(), ratesDps, estimateDps.size());
-    checkFusionBlock(std::string(kModelName) + " q_omega", gyroCount(), ratesDps,
-                     qOmegaDegH.size());
-    for (Eigen::Index k = 0; k < ratesDps.cols(); ++k) {
-        estimateDps(k) = step(ratesDps.col(k));
-        qOmegaDegH(k) = this->qOmegaDegH();
+    checkFusionBlock(kModelName, gyroCount_, ratesDps, estimateDps.size());
+    checkFusionBlock(std::string(kModelName) + " q_omega", gyroCount_, ratesDps, qOmegaDegH.size());
+    if (!prepareBlock(ratesDps)) {
+        return;
     }
+    for (Eigen::Index k = 0; k < ratesDps.cols(); ++k) {
+        estimateDps(k) = bank_.step(commonReadingDps_(k));
+        qOmegaDegH(k) = bank_.qOmegaDegH();
+    }
+    samples_ += ratesDps.cols();
 }
 
-double AdaptiveDirectFilter::step(const Eigen::Ref<const Eigen::VectorXd>& ratesDps) {
+bool AdaptiveDirectFilter::prepareBlock(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps) {
+    const Eigen::Index count = ratesDps.cols();
+    if (count == 0) {
+        return false;
+    }
     if (samples_ == 0 && initialState_ == InitialStateMode::FirstSample) {
         // Biases 0 and omega = the plain mean of the first sample, as the direct model starts.
-        commonDps_.setConstant(ratesDps.mean());
+        bank_.reset(ratesDps.col(0).mean());
     }
-    const double commonReadingDps = commonWeights_.dot(ratesDps);
-    const auto mu = probability_.array();
-    const double p = switchProbability_;
-    const double restart = p / static_cast<double>(mu.size());
-
-    // IMM mixing with the fixed-share transitions pi_ij = (1 - p) delta_ij + p / M: model j
-    // starts from x0_j = xbar + a_j (x_j - xbar), a_j = (1 - p) mu_j / prior_j, and
-    // P0_j = a_j P_j + (1 - a_j) G + a_j (1 - a_j) d_j d_j^T, with xbar and G the whole mix's
-    // mean and covariance and d_j = x_j - xbar. Every term is >= 0: no cancellation, O(M).
-    const double commonMeanDps = (mu * commonDps_).sum();
-    const double biasMeanDps = (mu * meanBiasDps_).sum();
-    commonSpreadDps_ = commonDps_ - commonMeanDps;
-    biasSpreadDps_ = meanBiasDps_ - biasMeanDps;
-    const double mixCommonVariance =
-        (mu * (commonVarianceEstDps2_ + commonSpreadDps_.square())).sum();
-    const double mixCrossCovariance =
-        (mu * (crossCovarianceDps2_ + commonSpreadDps_ * biasSpreadDps_)).sum();
-    prior_ = (1.0 - p) * mu + restart;
-    stay_ = (1.0 - p) * mu / prior_;
-    commonDps_ = commonMeanDps + stay_ * commonSpreadDps_;
-    meanBiasDps_ = biasMeanDps + stay_ * biasSpreadDps_;
-    commonVarianceEstDps2_ = stay_ * commonVarianceEstDps2_ + (1.0 - stay_) * mixCommonVariance +
-                             stay_ * (1.0 - stay_) * commonSpreadDps_.square();
-    crossCovarianceDps2_ = stay_ * crossCovarianceDps2_ + (1.0 - stay_) * mixCrossCovariance +
-                           stay_ * (1.0 - stay_) * commonSpreadDps_ * biasSpreadDps_;
-
-    // Predict: s takes the bias share and the rate's random walk, u the bias share with the
-    // opposite sign (u = -c^T b).
-    commonVarianceEstDps2_ += commonIncrementDps2_;
-    crossCovarianceDps2_ -= biasCommonIncrementDps2_;
-
-    // Update on m = s + v, var(v) = r. Posterior variances as P r / S: no cancellation even
-    // when P is far larger than r.
-    const double r = commonVarianceDps2_;
-    innovationDps_ = commonReadingDps - commonDps_;
-    innovationVarianceDps2_ = commonVarianceEstDps2_ + r;
-    commonDps_ += commonVarianceEstDps2_ / innovationVarianceDps2_ * innovationDps_;
-    meanBiasDps_ += crossCovarianceDps2_ / innovationVarianceDps2_ * innovationDps_;
-    commonVarianceEstDps2_ *= r / innovationVarianceDps2_;
-    crossCovarianceDps2_ *= r / innovationVarianceDps2_;
-
-    // Model probabilities: prior times the Gaussian likelihood of the innovation. The
-    // exponents are shifted by their smallest, so the likeliest model never underflows.
-    // stay_ is free again and holds the squared normalised innovations.
-    stay_ = innovationDps_.square() / innovationVarianceDps2_;
-    const double smallest = stay_.minCoeff();
-    prior_ *= (-0.5 * (stay_ - smallest)).exp() * innovationVarianceDps2_.rsqrt();
-    probability_ = (prior_ / prior_.sum()).matrix();
-    ++samples_;
-    return (probability_.array() * (commonDps_ + meanBiasDps_)).sum();
+    if (commonReadingDps_.size() < count) {
+        commonReadingDps_.resize(count);
+    }
+    if (relativeBias_) {
+        relativeBias_->process(ratesDps, commonReadingDps_.head(count));
+    } else {
+        // Column by column: the same bits whatever the block sizes.
+        for (Eigen::Index k = 0; k < count; ++k) {
+            commonReadingDps_(k) = commonWeights_.dot(ratesDps.col(k));
+        }
+    }
+    return true;
 }
 
 } // namespace vgyro

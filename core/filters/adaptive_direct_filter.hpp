@@ -6,23 +6,32 @@
 // bank's probability-weighted mix. Causal and deterministic; docs/adaptive-model.md says why
 // this method and what each parameter does.
 //
-// Only the common mode needs the bank. In the engine's coordinates (the N-1 whitened
-// differences W b, the common mode s = c^T b + omega, the unobservable mean bias u = -c^T b)
-// q_omega enters s alone, and the rate estimate is s + u. The differences are independent of
-// (s, u) in measurement; in process noise they couple through W Q_b c, which is zero when
-// Q_b c is parallel to 1 (equal RRW and R^-1 1 parallel to 1: identical gyros, every preset).
-// Then each bank model is exactly the direct model at its q_omega and the differences, the same
-// for every model, drop out of the rate and of the model probabilities: each model is a 2-state
-// filter on the common-mode reading m = c^T y. Otherwise the coupling is neglected (see
-// adaptiveBankIsExact).
+// Only the rate subsystem needs the bank. Write the biases as b = 1 beta + (relative part), with
+// beta = g^T b the mean bias weighted by the inverse RRW PSDs (g = Q_b^-1 1 / 1^T Q_b^-1 1):
+// then the increments of beta are independent of those of the relative biases W b, q_omega
+// enters sigma = omega + beta alone, and beta is exactly the direct model's unobservable
+// direction (its DC gain sigma_omega^2 / (sigma_omega^2 + s_b^2), 1/s_b^2 = sum 1/sigma_bi^2).
+// The common-mode reading c^T y (c the BLUE weights of the noise) sees sigma + (c - g)^T b. The
+// relative biases, the same for every bank model, are estimated once by a Kalman filter on the
+// N-1 whitened differences (the differencing model), and each bank model is a 2-state filter on
+// the reading c^T y - (c - g)^T b_hat. When c = g (equal RRW and R^-1 1 parallel to 1: identical
+// gyros, every preset) the correction vanishes and each bank model is exactly the direct model at
+// its q_omega. Otherwise the bank ignores what the common mode tells about the relative biases
+// and treats the error of b_hat as part of the reading noise: see adaptiveBankIsExact.
 
+#include "core/filters/common_mode_imm.hpp"
 #include "core/filters/filter_options.hpp"
 #include "core/filters/fusion_filter.hpp"
 #include "core/model/gyro_array.hpp"
 
 #include <Eigen/Core>
+#include <memory>
 
 namespace vgyro {
+
+namespace detail {
+class KalmanEngine;
+}
 
 struct AdaptiveOptions {
     // The bank: q_omega [deg/h] from min to max, log-spaced with modelsPerDecade per decade
@@ -42,9 +51,8 @@ void validate(const AdaptiveOptions& options);
 // The bank's q_omega values [deg/h], ascending.
 Eigen::VectorXd qOmegaBankDegH(const AdaptiveOptions& options);
 
-// True when the 2-state bank is exactly a bank of direct models for this array: W Q_b c = 0 to
-// rounding (see above). When false, what the differences tell about the biases' drift is not
-// used for the rate (a loss bounded by the RRW; docs/adaptive-model.md).
+// True when the 2-state bank is exactly a bank of direct models for this array: c = g to
+// rounding (see above). When false the bank approximates them (docs/adaptive-model.md).
 bool adaptiveBankIsExact(const GyroArrayModel& array);
 
 class AdaptiveDirectFilter final : public FusionFilter {
@@ -52,6 +60,7 @@ public:
     // Throws std::invalid_argument when the options are invalid.
     explicit AdaptiveDirectFilter(const GyroArrayModel& array, const AdaptiveOptions& adaptive = {},
                                   const FilterOptions& options = {});
+    ~AdaptiveDirectFilter() override;
 
     void process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
                  Eigen::Ref<Eigen::VectorXd> estimateDps) override;
@@ -60,7 +69,7 @@ public:
     void process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
                  Eigen::Ref<Eigen::VectorXd> estimateDps, Eigen::Ref<Eigen::VectorXd> qOmegaDegH);
     void reset() override;
-    int gyroCount() const override { return static_cast<int>(commonWeights_.size()); }
+    int gyroCount() const override { return gyroCount_; }
     // The mix never settles to one constant gain: no steady-state form.
     bool isSteady() const override { return false; }
     long long sampleCount() const override { return samples_; }
@@ -68,41 +77,24 @@ public:
 
     const Eigen::VectorXd& bankQOmegaDegH() const { return bankQOmegaDegH_; }
     // Posterior probability of each bank model after the last sample (sums to 1).
-    const Eigen::VectorXd& modelProbabilities() const { return probability_; }
-    // Effective q_omega [deg/h] after the last sample (before any: the prior's).
-    double qOmegaDegH() const;
+    const Eigen::VectorXd& modelProbabilities() const { return bank_.probabilities(); }
+    // Effective q_omega [deg/h] after the last sample (before any: the uniform prior's).
+    double qOmegaDegH() const { return bank_.qOmegaDegH(); }
 
 private:
-    double step(const Eigen::Ref<const Eigen::VectorXd>& ratesDps);
+    // Fills commonReadingDps_ with the block's bias-corrected common-mode readings; false when
+    // the block is empty.
+    bool prepareBlock(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps);
 
-    // The model.
-    Eigen::VectorXd commonWeights_;      // c, N: m = c^T y
-    double commonVarianceDps2_;          // r = var(m) per sample
-    double biasCommonIncrementDps2_;     // c^T Q_b c T per sample
-    Eigen::VectorXd bankQOmegaDegH_;     // M
-    Eigen::ArrayXd logQOmega_;           // ln q_omega of each model
-    Eigen::ArrayXd commonIncrementDps2_; // c^T Q_b c T + sigma_omega^2 T per model
-    double switchProbability_;           // p
+    int gyroCount_;
+    Eigen::VectorXd bankQOmegaDegH_;
     InitialStateMode initialState_;
-    double initialCommonVarianceDps2_;  // P0 of s
-    double initialCrossCovarianceDps2_; // P0 of (s, u)
-
-    // Per model (structure of arrays): state (s, u) and the two covariance entries that
-    // matter; P_uu grows without bound and never feeds back into anything, so it is not kept.
-    Eigen::ArrayXd commonDps_;
-    Eigen::ArrayXd meanBiasDps_;
-    Eigen::ArrayXd commonVarianceEstDps2_;
-    Eigen::ArrayXd crossCovarianceDps2_;
-    Eigen::VectorXd probability_;
+    Eigen::VectorXd commonWeights_; // c: the common-mode reading is c^T y
+    // The relative biases' filter, whose output is c^T y - (c - g)^T b_hat; null when c = g.
+    std::unique_ptr<detail::KalmanEngine> relativeBias_;
+    detail::CommonModeImm bank_;
+    Eigen::VectorXd commonReadingDps_; // per block, grown as needed
     long long samples_ = 0;
-
-    // Per-sample scratch, sized once.
-    Eigen::ArrayXd commonSpreadDps_; // s_j - mix mean
-    Eigen::ArrayXd biasSpreadDps_;   // u_j - mix mean
-    Eigen::ArrayXd prior_;           // predicted model probability
-    Eigen::ArrayXd stay_;            // share of model j's own past in its mixed start
-    Eigen::ArrayXd innovationDps_;
-    Eigen::ArrayXd innovationVarianceDps2_;
 };
 
 } // namespace vgyro

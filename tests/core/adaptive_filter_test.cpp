@@ -240,6 +240,15 @@ GyroArrayModel sixAdxrsLike() {
     return GyroArrayModel::identical(6, 200.0, 6.2, 100.0);
 }
 
+// A spread of ARW: the bank runs the relative-bias filter (c != g).
+GyroArrayModel unequalSix() {
+    std::vector<GyroNoise> noise;
+    for (const double scale : {1.0, 1.5, 0.8, 1.2, 1.0, 2.0}) {
+        noise.push_back({scale * 6.2 / 60.0, 100.0 / 216000.0});
+    }
+    return GyroArrayModel(noise, 200.0);
+}
+
 Recording mixedRecording(std::uint64_t seed) {
     return simulateArray(scenario("mixed", seed).spec);
 }
@@ -277,14 +286,50 @@ TEST(AdaptiveDirectFilter, OneModelBankIsTheDirectModel) {
     }
 }
 
-TEST(AdaptiveDirectFilter, ExactBankOnlyWhenTheDifferencesDecouple) {
+// Where the bank only approximates the direct models (c != g), the approximation must cost
+// less than 1 % of the fused error: a realistic spread of ARW, and one gyro drifting 50 times
+// faster than the others.
+TEST(AdaptiveDirectFilter, OneModelBankIsCloseToTheDirectModelForUnequalGyros) {
+    const auto gyros = [](const std::vector<double>& arw, const std::vector<double>& rrw) {
+        std::vector<GyroNoise> noise;
+        for (std::size_t i = 0; i < arw.size(); ++i) {
+            noise.push_back({arw[i] / 60.0, rrw[i] / 216000.0});
+        }
+        return GyroArrayModel(noise, 200.0);
+    };
+    const std::vector<GyroArrayModel> arrays = {
+        unequalSix(),
+        gyros(std::vector<double>(6, 6.2), {100.0, 100.0, 100.0, 100.0, 100.0, 5000.0}),
+    };
+    for (std::size_t a = 0; a < arrays.size(); ++a) {
+        ASSERT_FALSE(adaptiveBankIsExact(arrays[a]));
+        const Recording recording =
+            simulateArray({arrays[a], scenario("mixed", 1).spec.input, 120.0, 1, {}});
+        const Eigen::VectorXd& truth = *recording.referenceDps;
+        const auto rms = [&](const Eigen::VectorXd& estimate) {
+            return std::sqrt((estimate - truth).array().square().mean());
+        };
+        for (const double qOmega : {10.0, 1e3, 1e5}) {
+            SCOPED_TRACE("array " + std::to_string(a) + ", q_omega " + std::to_string(qOmega));
+            DirectFilter direct(arrays[a], qOmega);
+            AdaptiveDirectFilter adaptive(arrays[a], singleModel(qOmega));
+            EXPECT_LE(rms(run(adaptive, recording)), 1.01 * rms(run(direct, recording)));
+        }
+    }
+}
+
+TEST(AdaptiveDirectFilter, ExactBankOnlyWhenTheWeightsAgree) {
     EXPECT_TRUE(adaptiveBankIsExact(sixAdxrsLike()));
     // Unequal ARW: the BLUE weights c are not parallel to 1, so W Q_b c != 0.
     const GyroArrayModel unequal({{0.1, 1e-4}, {0.2, 1e-4}, {0.1, 1e-4}}, 100.0);
     EXPECT_FALSE(adaptiveBankIsExact(unequal));
-    // No bias drift at all: nothing to couple.
-    const GyroArrayModel noDrift({{0.1, 0.0}, {0.2, 0.0}, {0.1, 0.0}}, 100.0);
-    EXPECT_TRUE(adaptiveBankIsExact(noDrift));
+    // The noise weights c (1 / ARW^2) and the mean-bias weights g (1 / RRW^2) agree when the RRW
+    // scale with the ARW.
+    const GyroArrayModel proportional({{0.1, 1e-4}, {0.2, 2e-4}, {0.1, 1e-4}}, 100.0);
+    EXPECT_TRUE(adaptiveBankIsExact(proportional));
+    // Drift-free gyros pin the mean bias on themselves.
+    const GyroArrayModel oneDriftFree({{0.1, 0.0}, {0.1, 1e-4}, {0.1, 1e-4}}, 100.0);
+    EXPECT_FALSE(adaptiveBankIsExact(oneDriftFree));
 }
 
 // ---------------------------------------------------------------- bank and options
@@ -367,36 +412,48 @@ Output runInBlocks(AdaptiveDirectFilter& filter, const Eigen::MatrixXd& ratesDps
     return out;
 }
 
+// Both paths: the plain common mode (identical gyros) and the relative-bias filter (unequal).
+const std::vector<GyroArrayModel>& bothPaths() {
+    static const std::vector<GyroArrayModel> arrays = {sixAdxrsLike(), unequalSix()};
+    return arrays;
+}
+
 TEST(AdaptiveDirectFilter, SameBitsWhateverTheBlockSizes) {
     const Recording recording = mixedRecording(3);
-    AdaptiveDirectFilter whole(sixAdxrsLike());
-    const Output reference = runInBlocks(whole, recording.ratesDps, {});
-    AdaptiveDirectFilter pieces(sixAdxrsLike());
-    const Output split = runInBlocks(pieces, recording.ratesDps, {1, 7, 0, 1000, 1, 4096, 333});
-    EXPECT_EQ(split.estimateDps, reference.estimateDps);
-    EXPECT_EQ(split.qOmegaDegH, reference.qOmegaDegH);
-    EXPECT_EQ(pieces.sampleCount(), recording.sampleCount());
-    // The estimate-only overload runs the same step.
-    AdaptiveDirectFilter estimateOnly(sixAdxrsLike());
-    EXPECT_EQ(run(estimateOnly, recording), reference.estimateDps);
+    for (const GyroArrayModel& array : bothPaths()) {
+        SCOPED_TRACE(adaptiveBankIsExact(array) ? "exact" : "relative-bias filter");
+        AdaptiveDirectFilter whole(array);
+        const Output reference = runInBlocks(whole, recording.ratesDps, {});
+        AdaptiveDirectFilter pieces(array);
+        const Output split = runInBlocks(pieces, recording.ratesDps, {1, 7, 0, 1000, 1, 4096, 333});
+        EXPECT_EQ(split.estimateDps, reference.estimateDps);
+        EXPECT_EQ(split.qOmegaDegH, reference.qOmegaDegH);
+        EXPECT_EQ(pieces.sampleCount(), recording.sampleCount());
+        // The estimate-only overload runs the same step.
+        AdaptiveDirectFilter estimateOnly(array);
+        EXPECT_EQ(run(estimateOnly, recording), reference.estimateDps);
+    }
 }
 
 TEST(AdaptiveDirectFilter, DeterministicAndResetStartsAfresh) {
     const Recording recording = mixedRecording(4);
-    AdaptiveDirectFilter first(sixAdxrsLike());
-    AdaptiveDirectFilter second(sixAdxrsLike());
-    const Output a = runInBlocks(first, recording.ratesDps, {});
-    const Output b = runInBlocks(second, recording.ratesDps, {});
-    EXPECT_EQ(a.estimateDps, b.estimateDps);
-    EXPECT_EQ(a.qOmegaDegH, b.qOmegaDegH);
+    for (const GyroArrayModel& array : bothPaths()) {
+        SCOPED_TRACE(adaptiveBankIsExact(array) ? "exact" : "relative-bias filter");
+        AdaptiveDirectFilter first(array);
+        AdaptiveDirectFilter second(array);
+        const Output a = runInBlocks(first, recording.ratesDps, {});
+        const Output b = runInBlocks(second, recording.ratesDps, {});
+        EXPECT_EQ(a.estimateDps, b.estimateDps);
+        EXPECT_EQ(a.qOmegaDegH, b.qOmegaDegH);
 
-    const double priorQOmega = second.bankQOmegaDegH().array().log().mean();
-    second.reset();
-    EXPECT_EQ(second.sampleCount(), 0);
-    EXPECT_NEAR(std::log(second.qOmegaDegH()), priorQOmega, 1e-12); // uniform prior again
-    const Output again = runInBlocks(second, recording.ratesDps, {});
-    EXPECT_EQ(again.estimateDps, a.estimateDps);
-    EXPECT_EQ(again.qOmegaDegH, a.qOmegaDegH);
+        const double priorQOmega = second.bankQOmegaDegH().array().log().mean();
+        second.reset();
+        EXPECT_EQ(second.sampleCount(), 0);
+        EXPECT_NEAR(std::log(second.qOmegaDegH()), priorQOmega, 1e-12); // uniform prior again
+        const Output again = runInBlocks(second, recording.ratesDps, {});
+        EXPECT_EQ(again.estimateDps, a.estimateDps);
+        EXPECT_EQ(again.qOmegaDegH, a.qOmegaDegH);
+    }
 }
 
 TEST(AdaptiveDirectFilter, EstimateAtSampleKIgnoresLaterSamples) {
@@ -404,8 +461,8 @@ TEST(AdaptiveDirectFilter, EstimateAtSampleKIgnoresLaterSamples) {
     const Eigen::Index changeAt = 7000;
     Eigen::MatrixXd altered = recording.ratesDps;
     altered.rightCols(altered.cols() - changeAt).array() += 25.0;
-    AdaptiveDirectFilter original(sixAdxrsLike());
-    AdaptiveDirectFilter changed(sixAdxrsLike());
+    AdaptiveDirectFilter original(unequalSix()); // the relative-bias filter must be causal too
+    AdaptiveDirectFilter changed(unequalSix());
     const Output a = runInBlocks(original, recording.ratesDps, {});
     const Output b = runInBlocks(changed, altered, {});
     EXPECT_EQ(a.estimateDps.head(changeAt), b.estimateDps.head(changeAt));
