@@ -332,6 +332,75 @@ TEST(AdaptiveDirectFilter, ExactBankOnlyWhenTheWeightsAgree) {
     EXPECT_FALSE(adaptiveBankIsExact(oneDriftFree));
 }
 
+// ---------------------------------------------------------------- limits
+
+// The limits docs/adaptive-model.md states. A wrong noise model misleads the bank: with the ARW
+// set to half the true one every innovation looks twice too large (four times the variance), so
+// the bank stays high in the still segments and loses its advantage there; with it set to twice
+// the true one the bank stays low, lags in the swing, and is still better than any fixed q_omega.
+TEST(AdaptiveDirectFilter, AWrongArwMisleadsTheBank) {
+    const MixedRecord mixed(1);
+    const FixedModelFigures fixed = fixedModelFigures(mixed);
+    const auto adaptiveWithArw = [&](double arwDegPerSqrtHour, Eigen::VectorXd& qOmegaDegH) {
+        AdaptiveDirectFilter adaptive(
+            GyroArrayModel::identical(6, 200.0, arwDegPerSqrtHour, 100.0));
+        Eigen::VectorXd out(mixed.recording.sampleCount());
+        qOmegaDegH.resize(mixed.recording.sampleCount());
+        adaptive.process(mixed.recording.ratesDps, out, qOmegaDegH);
+        return mixed.sigmas(out);
+    };
+    Eigen::VectorXd qOmegaDegH;
+    const std::vector<double> understated = adaptiveWithArw(3.1, qOmegaDegH);
+    const SampleRange still = mixed.ranges[kStill2];
+    std::vector<double> stillQ(qOmegaDegH.data() + still.first, qOmegaDegH.data() + still.end);
+    std::nth_element(stillQ.begin(),
+                     stillQ.begin() + static_cast<std::ptrdiff_t>(stillQ.size() / 2), stillQ.end());
+    const double medianStillQ = stillQ[stillQ.size() / 2];
+    EXPECT_GE(medianStillQ, 1e4);
+    for (const std::size_t s : {kStill1, kStill2, kHeld}) {
+        EXPECT_GT(understated[s], 0.5 * fixed.differencing[s]) << "segment " << s;
+    }
+    EXPECT_GT(understated[kWhole], fixed.bestSingle[kWhole]);
+
+    const std::vector<double> overstated = adaptiveWithArw(12.4, qOmegaDegH);
+    const std::vector<double> right = adaptiveWithArw(6.2, qOmegaDegH);
+    EXPECT_GT(overstated[kSwing], 1.25 * right[kSwing]);
+    EXPECT_LT(overstated[kWhole], fixed.bestSingle[kWhole]);
+    std::printf("ARW x 0.5: still %.4f / %.4f / held %.4f, whole %.4f, median q in still 2 %.4g "
+                "deg/h; ARW x 2: swing %.4f, whole %.4f\n",
+                understated[kStill1], understated[kStill2], understated[kHeld], understated[kWhole],
+                medianStillQ, overstated[kSwing], overstated[kWhole]);
+}
+
+// The 1-sigma removes the mean error, so it forgives a fixed filter its constant lag on a ramp
+// and not the bank its varying one; the RMS, which counts the lag, puts them level.
+TEST(AdaptiveDirectFilter, OnARampTheSigmaFavoursALaggingFixedModel) {
+    const GyroArrayModel array = sixAdxrsLike();
+    const Recording recording =
+        simulateArray({array, RateProfile::ramp(0.0, 0.2, 0.0), 120.0, 1, {}});
+    const Eigen::VectorXd& truth = *recording.referenceDps;
+    const std::vector<SampleRange> all = {{200, recording.sampleCount()}};
+    const auto rms = [&](const Eigen::VectorXd& e) {
+        return std::sqrt((e - truth).tail(recording.sampleCount() - 200).array().square().mean());
+    };
+    double bestSigma = HUGE_VAL;
+    double bestRms = HUGE_VAL;
+    for (int step = 0; step <= 64; ++step) {
+        DirectFilter direct(array, std::pow(10.0, step / 8.0));
+        const Eigen::VectorXd e = run(direct, recording);
+        bestSigma = std::min(bestSigma, errorSigma(e, truth, all));
+        bestRms = std::min(bestRms, rms(e));
+    }
+    AdaptiveDirectFilter adaptive(array);
+    const Eigen::VectorXd e = run(adaptive, recording);
+    const double adaptiveSigma = errorSigma(e, truth, all);
+    EXPECT_GT(adaptiveSigma, 2.0 * bestSigma);
+    EXPECT_LE(rms(e), 1.25 * bestRms);
+    std::printf(
+        "ramp 0.2 deg/s^2: adaptive 1-sigma %.4f RMS %.4f; best fixed 1-sigma %.4f RMS %.4f\n",
+        adaptiveSigma, rms(e), bestSigma, bestRms);
+}
+
 // ---------------------------------------------------------------- bank and options
 
 TEST(AdaptiveDirectFilter, BankIsLogSpacedWithItsEnds) {
