@@ -332,6 +332,36 @@ TEST(AdaptiveDirectFilter, ExactBankOnlyWhenTheWeightsAgree) {
     EXPECT_FALSE(adaptiveBankIsExact(oneDriftFree));
 }
 
+// The step to the held rate (90 s): the likelihood of the low-q_omega models collapses on the
+// first sample after it, so the bank jumps to the top at once and settles back within the 1 s the
+// statistics skip; a fixed q_omega good for the held segment (1e3) is still far off by then.
+TEST(AdaptiveDirectFilter, NoticesAStepAtOnce) {
+    const MixedRecord mixed(1);
+    const Eigen::VectorXd& truth = *mixed.recording.referenceDps;
+    const Eigen::Index step = mixed.ranges[kHeld].first - 200; // 90 s
+    ASSERT_EQ(truth(step - 1), 0.0);
+    ASSERT_EQ(truth(step), 40.0);
+    AdaptiveDirectFilter adaptive(mixed.preset.spec.array);
+    Eigen::VectorXd out(mixed.recording.sampleCount());
+    Eigen::VectorXd qOmegaDegH(mixed.recording.sampleCount());
+    adaptive.process(mixed.recording.ratesDps, out, qOmegaDegH);
+    DirectFilter fixed(mixed.preset.spec.array, 1e3);
+    const Eigen::VectorXd fixedOut = run(fixed, mixed.recording);
+    const auto worst = [&](const Eigen::VectorXd& e, Eigen::Index from, Eigen::Index to) {
+        return (e - truth).segment(from, to - from).cwiseAbs().maxCoeff();
+    };
+    EXPECT_LE(qOmegaDegH(step - 1), 1e3);
+    EXPECT_GE(qOmegaDegH(step), 1e5);
+    EXPECT_LE(qOmegaDegH(step + 199), 1e3);
+    // 0.1 s .. 1 s after the step: within 0.5 deg/s, less than the plain mean's 1-sigma (0.6).
+    EXPECT_LE(worst(out, step + 20, step + 200), 0.5);
+    EXPECT_GT(worst(fixedOut, step + 20, step + 200), 10.0);
+    std::printf("step at 90 s: q_omega %.3g -> %.3g -> %.3g deg/h (samples -1, 0, +199); worst "
+                "error 0.1-1 s after: adaptive %.3f, direct q_omega 1e3 %.3f deg/s\n",
+                qOmegaDegH(step - 1), qOmegaDegH(step), qOmegaDegH(step + 199),
+                worst(out, step + 20, step + 200), worst(fixedOut, step + 20, step + 200));
+}
+
 // ---------------------------------------------------------------- limits
 
 // The limits docs/adaptive-model.md states. A wrong noise model misleads the bank: with the ARW
