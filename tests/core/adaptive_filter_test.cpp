@@ -172,12 +172,20 @@ void addMean(std::vector<double>& sums, const std::vector<double>& values, std::
 TEST(AdaptiveDirectFilter, MeetsTheSegmentTargetsOnTheMixedPreset) {
     const std::vector<std::uint64_t> seeds = {1, 2, 3, 4, 5};
     std::vector<std::vector<double>> means(5, std::vector<double>(kWhole + 1, 0.0));
+    double worstStill = 0.0; // adaptive / differencing, still and held segments
+    double worstSwing = 0.0; // adaptive / best fixed q_omega for the swing
+    double worstWhole = 0.0; // adaptive / best single fixed q_omega, whole record
     for (const std::uint64_t seed : seeds) {
         SCOPED_TRACE("seed " + std::to_string(seed));
         const MixedRecord mixed(seed);
         const FixedModelFigures fixed = fixedModelFigures(mixed);
         const std::vector<double> adaptive = adaptiveFigures(mixed, {});
         expectTargets(adaptive, fixed);
+        for (const std::size_t still : {kStill1, kStill2, kHeld}) {
+            worstStill = std::max(worstStill, adaptive[still] / fixed.differencing[still]);
+        }
+        worstSwing = std::max(worstSwing, adaptive[kSwing] / fixed.bestPerSegment[kSwing]);
+        worstWhole = std::max(worstWhole, adaptive[kWhole] / fixed.bestSingle[kWhole]);
         addMean(means[0], fixed.differencing, seeds.size());
         addMean(means[1], fixed.bestPerSegment, seeds.size());
         addMean(means[2], fixed.bestPerSegmentQOmega, seeds.size());
@@ -193,6 +201,9 @@ TEST(AdaptiveDirectFilter, MeetsTheSegmentTargetsOnTheMixedPreset) {
     printRow("  (its q_omega [deg/h], mean)", means[2]);
     printRow("best single fixed q_omega", means[3]);
     printRow("adaptive (defaults)", means[4]);
+    std::printf("worst seed: still/held %.3f x differencing (target 0.25), swing %.3f x best fixed "
+                "(1.25), whole %.3f x best single fixed (0.8)\n",
+                worstStill, worstSwing, worstWhole);
 }
 
 // The defaults are not a knife edge: the targets hold over a decade or more of each parameter.
