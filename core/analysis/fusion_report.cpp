@@ -112,6 +112,11 @@ void FusionReportBuilder::addDifferencing(const Eigen::Ref<const Eigen::VectorXd
     addRow("differencing", std::nullopt, estimateDps, std::nullopt);
 }
 
+void FusionReportBuilder::addAdaptive(const Eigen::Ref<const Eigen::VectorXd>& estimateDps) {
+    addRow("adaptive", std::nullopt, estimateDps, std::nullopt);
+    hasAdaptive_ = true;
+}
+
 FusionReport FusionReportBuilder::finish(const GyroArrayModel& array) const {
     FusionReport report = report_;
     for (const EstimateRow& row : individual_) {
@@ -132,6 +137,11 @@ FusionReport FusionReportBuilder::finish(const GyroArrayModel& array) const {
     }
     report.notes.push_back("bandwidth: -3 dB of the converged discrete filter for a rate common "
                            "to all gyros; '-' = not below Nyquist (differencing: all-pass)");
+    if (hasAdaptive_) {
+        report.notes.push_back("adaptive: the direct model with q_omega following the motion "
+                               "(docs/adaptive-model.md); bandwidth '-' = not applicable, it "
+                               "is not a linear filter");
+    }
     return report;
 }
 
@@ -154,10 +164,9 @@ FusionReport fusionReport(const Recording& recording, const FusionReportSpec& sp
 }
 
 Table fusionTable(const FusionReport& report, const std::string& title,
-                      const std::vector<std::string>& provenance) {
+                  const std::vector<std::string>& provenance) {
     const bool sine = !report.rows.empty() && report.rows.front().sine.has_value();
-    std::vector<Table::Column> columns = {
-        {"model"}, {"q_omega [deg/h]", 3}, {"mean [deg/s]", 6}};
+    std::vector<Table::Column> columns = {{"model"}, {"q_omega [deg/h]", 3}, {"mean [deg/s]", 6}};
     if (sine) {
         columns.push_back({"sine amplitude [deg/s]", 6});
         columns.push_back({"sine phase [deg]", 4});

@@ -66,6 +66,8 @@ public:
     void addDirect(double qOmega, const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
                    const DirectBandwidth& bandwidth);
     void addDifferencing(const Eigen::Ref<const Eigen::VectorXd>& estimateDps);
+    // The adaptive direct model: no q_omega of its own and no bandwidth (not a linear filter).
+    void addAdaptive(const Eigen::Ref<const Eigen::VectorXd>& estimateDps);
     // The rows added, then the individual gyros' rows and the notes for this array.
     FusionReport finish(const GyroArrayModel& array) const;
 
@@ -83,10 +85,11 @@ private:
     NoiseBaseline baseline_;
     FusionReport report_;
     bool bandwidthsConverged_ = true;
+    bool hasAdaptive_ = false;
 };
 
 // The report as a table; provenance lines go in its comments.
 Table fusionTable(const FusionReport& report, const std::string& title,
-                      const std::vector<std::string>& provenance);
+                  const std::vector<std::string>& provenance);
 
 } // namespace vgyro

@@ -42,6 +42,7 @@ struct AdaptiveOptions {
     // Expected motion changes per second: the per-sample probability of leaving the current
     // q_omega is p = 1 - exp(-switchRatePerS / fs).
     double switchRatePerS = 0.1;
+    bool operator==(const AdaptiveOptions&) const = default;
 };
 
 // Throws std::invalid_argument unless min and max are finite, 0 < min <= max,

@@ -30,6 +30,18 @@ std::shared_ptr<const Eigen::VectorXd> errorOf(const Eigen::VectorXd& estimateDp
     return std::make_shared<const Eigen::VectorXd>(estimateDps - referenceDps);
 }
 
+// Calls step(first, count) for consecutive blocks of the recording's samples, asking
+// superseded before each.
+void forEachBlock(const Recording& recording, const FusionComputation::Superseded& superseded,
+                  const auto& step) {
+    for (Eigen::Index first = 0; first < recording.sampleCount(); first += kBlockSamples) {
+        if (superseded && superseded()) {
+            throw FusionSuperseded();
+        }
+        step(first, std::min(kBlockSamples, recording.sampleCount() - first));
+    }
+}
+
 } // namespace
 
 ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording& recording) {
@@ -46,6 +58,9 @@ void attachReference(FusionResult& result, const ReferenceSignal& resolved) {
         result.referenceDps = std::make_shared<const Eigen::VectorXd>(std::move(*reference));
         result.directErrorDps = errorOf(*result.directDps, *result.referenceDps);
         result.differencingErrorDps = errorOf(*result.differencingDps, *result.referenceDps);
+        if (result.adaptiveDps) {
+            result.adaptiveErrorDps = errorOf(*result.adaptiveDps, *result.referenceDps);
+        }
         result.gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
             recording.ratesDps.rowwise() - result.referenceDps->transpose());
     }
@@ -57,20 +72,55 @@ FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& ban
                                 request.statisticsSpan);
     builder.addDirect(request.qOmega, *result.directDps, bandwidth);
     builder.addDifferencing(*result.differencingDps);
+    if (result.adaptiveDps) {
+        builder.addAdaptive(*result.adaptiveDps);
+    }
     return builder.finish(*request.array);
 }
 
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded) {
     Eigen::VectorXd estimate(recording.sampleCount());
-    for (Eigen::Index first = 0; first < recording.sampleCount(); first += kBlockSamples) {
-        if (superseded && superseded()) {
-            throw FusionSuperseded();
-        }
-        const Eigen::Index count = std::min(kBlockSamples, recording.sampleCount() - first);
+    forEachBlock(recording, superseded, [&](Eigen::Index first, Eigen::Index count) {
         filter.process(recording.ratesDps.middleCols(first, count), estimate.segment(first, count));
-    }
+    });
     return estimate;
+}
+
+AdaptiveSeries runAdaptiveInBlocks(AdaptiveDirectFilter& filter, const Recording& recording,
+                                   const FusionComputation::Superseded& superseded) {
+    AdaptiveSeries series{Eigen::VectorXd(recording.sampleCount()),
+                          Eigen::VectorXd(recording.sampleCount())};
+    forEachBlock(recording, superseded, [&](Eigen::Index first, Eigen::Index count) {
+        filter.process(recording.ratesDps.middleCols(first, count),
+                       series.estimateDps.segment(first, count),
+                       series.qOmegaDegH.segment(first, count));
+    });
+    return series;
+}
+
+FusionComputation::AdaptiveRun FusionComputation::runAdaptive(const FusionRequest& request,
+                                                              const Superseded& superseded) {
+    AdaptiveDirectFilter filter(*request.array, *request.adaptive, request.options);
+    AdaptiveSeries series = runAdaptiveInBlocks(filter, *request.recording, superseded);
+    const Eigen::VectorXd& timeS = request.recording->timeS;
+    AdaptiveRun run{
+        *request.adaptive, std::make_shared<const Eigen::VectorXd>(std::move(series.estimateDps)),
+        std::make_shared<const Eigen::VectorXd>(std::move(series.qOmegaDegH)), nullptr, nullptr};
+    run.estimateSummary = summarize(timeS, *run.estimateDps);
+    run.qOmegaSummary = summarize(timeS, *run.qOmegaDegH);
+    return run;
+}
+
+const FusionComputation::EstimateError& FusionComputation::cachedError(
+    std::optional<EstimateError>& cache, const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
+    const std::shared_ptr<const Eigen::VectorXd>& referenceDps, const Eigen::VectorXd& timeS) {
+    if (!cache || cache->estimateDps != estimateDps || cache->referenceDps != referenceDps) {
+        auto errorDps = errorOf(*estimateDps, *referenceDps);
+        SeriesSummaryPtr summary = summarize(timeS, *errorDps);
+        cache = EstimateError{estimateDps, referenceDps, std::move(errorDps), std::move(summary)};
+    }
+    return *cache;
 }
 
 void FusionComputation::resetFor(const FusionRequest& request) {
@@ -92,6 +142,8 @@ void FusionComputation::resetFor(const FusionRequest& request) {
     directResponses_.clear();
     directError_.reset();
     differencingDps_.reset();
+    adaptive_.reset();
+    adaptiveError_.reset();
     dataRevision_ = request.dataRevision;
     bodeFrequenciesHz_ =
         logSpacedFrequencies(kBodeMinHz, 0.5 * request.array->fsHz(), kBodePointsPerDecade);
@@ -182,13 +234,23 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     const Recording& recording = *request.recording;
     validateQOmega(request.qOmega);
     validate(request.options);
+    if (request.adaptive) {
+        validate(*request.adaptive);
+    }
     resetFor(request);
 
     auto result = std::make_shared<FusionResult>();
     result->request = request;
     result->generation = generation;
-    // A new revision needs both models: the differencing one runs on a thread of its own
-    // meanwhile (the future's destructor waits for it if the direct model throws).
+    // A new revision needs every model: the differencing and the adaptive one run on threads
+    // of their own meanwhile (a future's destructor waits for it if another model throws).
+    std::future<AdaptiveRun> adaptive;
+    if (request.adaptive && !(adaptive_ && adaptive_->options == *request.adaptive)) {
+        adaptive = std::async(std::launch::async, [&request, &superseded] {
+            runBehindTheGuiThread();
+            return runAdaptive(request, superseded);
+        });
+    }
     std::future<std::shared_ptr<const Eigen::VectorXd>> differencing;
     if (!differencingDps_) {
         differencing = std::async(std::launch::async, [&request, &superseded] {
@@ -203,9 +265,18 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         differencingDps_ = differencing.get();
         differencingSummary_ = summarize(recording.timeS, *differencingDps_);
     }
+    if (adaptive.valid()) {
+        adaptive_ = adaptive.get();
+    }
     result->differencingDps = differencingDps_;
     result->summaries.differencingDps = differencingSummary_;
     result->summaries.directDps = directSummary_;
+    if (request.adaptive) {
+        result->adaptiveDps = adaptive_->estimateDps;
+        result->adaptiveQOmegaDegH = adaptive_->qOmegaDegH;
+        result->summaries.adaptiveDps = adaptive_->estimateSummary;
+        result->summaries.adaptiveQOmegaDegH = adaptive_->qOmegaSummary;
+    }
 
     const ReferenceSeries& reference = referenceSeries(request);
     result->resolvedReference = reference.resolved;
@@ -213,18 +284,19 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         result->referenceDps = reference.valuesDps;
         result->gyroErrorsDps = reference.gyroErrorsDps;
         result->differencingErrorDps = reference.differencingErrorDps;
-        if (!directError_ || directError_->estimateDps != result->directDps ||
-            directError_->referenceDps != reference.valuesDps) {
-            auto errorDps = errorOf(*result->directDps, *reference.valuesDps);
-            SeriesSummaryPtr summary = summarize(recording.timeS, *errorDps);
-            directError_ = DirectError{result->directDps, reference.valuesDps, std::move(errorDps),
-                                       std::move(summary)};
-        }
-        result->directErrorDps = directError_->errorDps;
+        const EstimateError& directError =
+            cachedError(directError_, result->directDps, reference.valuesDps, recording.timeS);
+        result->directErrorDps = directError.errorDps;
         result->summaries.referenceDps = reference.valuesSummary;
         result->summaries.gyroErrorsDps = reference.gyroErrorSummaries;
         result->summaries.differencingErrorDps = reference.differencingErrorSummary;
-        result->summaries.directErrorDps = directError_->summary;
+        result->summaries.directErrorDps = directError.summary;
+        if (result->adaptiveDps) {
+            const EstimateError& adaptiveError = cachedError(adaptiveError_, result->adaptiveDps,
+                                                             reference.valuesDps, recording.timeS);
+            result->adaptiveErrorDps = adaptiveError.errorDps;
+            result->summaries.adaptiveErrorDps = adaptiveError.summary;
+        }
     }
 
     const DirectResponse& current = directResponse(request, request.qOmega);
@@ -234,6 +306,9 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     FusionReportBuilder builder = statisticsBase(request, reference.resolved);
     builder.addDirect(request.qOmega, *result->directDps, result->bandwidth);
     builder.addDifferencing(*result->differencingDps);
+    if (result->adaptiveDps) {
+        builder.addAdaptive(*result->adaptiveDps);
+    }
     result->report = builder.finish(*request.array);
 
     for (int decade = -kNeighbourDecades; decade <= kNeighbourDecades; ++decade) {

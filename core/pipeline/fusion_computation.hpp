@@ -1,8 +1,8 @@
 #pragma once
-// Both fusion models over a recording, with what a new request leaves valid kept from the
-// last one: moving q_omega re-runs the direct model only (the differencing model has no
-// q_omega), moving the statistics span re-runs nothing but the statistics. Used from one
-// thread at a time (the fusion worker's).
+// The fusion models over a recording, with what a new request leaves valid kept from the
+// last one: moving q_omega re-runs the direct model only (the differencing and the adaptive
+// model have no q_omega), moving the statistics span re-runs nothing but the statistics. Used from
+// one thread at a time (the fusion worker's).
 
 #include "core/pipeline/fusion_result.hpp"
 
@@ -78,15 +78,32 @@ private:
     std::shared_ptr<const Eigen::VectorXd> directDps_;
     SeriesSummaryPtr directSummary_;
     std::map<double, DirectResponse> directResponses_; // by q_omega, this revision only
-    // estimate - reference [deg/s] of the current direct estimate and reference values (a
-    // span change reuses it).
-    struct DirectError {
+    // The adaptive model of this revision, for its options.
+    struct AdaptiveRun {
+        AdaptiveOptions options;
+        std::shared_ptr<const Eigen::VectorXd> estimateDps;
+        std::shared_ptr<const Eigen::VectorXd> qOmegaDegH;
+        SeriesSummaryPtr estimateSummary;
+        SeriesSummaryPtr qOmegaSummary;
+    };
+    static AdaptiveRun runAdaptive(const FusionRequest& request, const Superseded& superseded);
+    std::optional<AdaptiveRun> adaptive_;
+    // estimate - reference [deg/s] of a current estimate and reference values (a span change
+    // reuses it).
+    struct EstimateError {
         std::shared_ptr<const Eigen::VectorXd> estimateDps;
         std::shared_ptr<const Eigen::VectorXd> referenceDps;
         std::shared_ptr<const Eigen::VectorXd> errorDps;
         SeriesSummaryPtr summary;
     };
-    std::optional<DirectError> directError_;
+    // The error of estimateDps, from cache when it holds that estimate's and reference's.
+    static const EstimateError&
+    cachedError(std::optional<EstimateError>& cache,
+                const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
+                const std::shared_ptr<const Eigen::VectorXd>& referenceDps,
+                const Eigen::VectorXd& timeS);
+    std::optional<EstimateError> directError_;
+    std::optional<EstimateError> adaptiveError_;
 };
 
 // The reference as a signal: a FittedSine choice fitted to the recording now. Throws
@@ -103,5 +120,14 @@ FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& ban
 // The filter over the whole recording in blocks, asking superseded between them.
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded);
+
+// The adaptive model's estimate [deg/s] and effective q_omega [deg/h] per sample.
+struct AdaptiveSeries {
+    Eigen::VectorXd estimateDps;
+    Eigen::VectorXd qOmegaDegH;
+};
+// The adaptive filter over the whole recording in blocks, asking superseded between them.
+AdaptiveSeries runAdaptiveInBlocks(AdaptiveDirectFilter& filter, const Recording& recording,
+                                   const FusionComputation::Superseded& superseded);
 
 } // namespace vgyro

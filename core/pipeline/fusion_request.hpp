@@ -1,8 +1,10 @@
 #pragma once
 // What one run of the fusion models needs: the recording, the array model, the filter
-// options, the reference and q_omega, with a revision that says when the data changed.
+// options, the reference, q_omega and whether the adaptive model runs, with a revision that says
+// when the data changed.
 
 #include "core/analysis/statistics.hpp"
+#include "core/filters/adaptive_direct_filter.hpp"
 #include "core/filters/filter_options.hpp"
 #include "core/model/gyro_array.hpp"
 #include "core/model/recording.hpp"
@@ -32,6 +34,9 @@ struct FusionRequest {
     FilterOptions options;
     ReferenceChoice reference;
     double qOmega = 1e4; // direct model's tuning parameter [paper unit, "deg/h"]
+    // The adaptive direct model with these options; none: it does not run. Independent of
+    // qOmega, so a q_omega move never re-runs it.
+    std::optional<AdaptiveOptions> adaptive;
     // Statistics over this span only (the zoomed view); the filters always run over all.
     std::optional<SampleSpan> statisticsSpan;
     // Changes whenever recording, array or options change: the worker keeps the filter

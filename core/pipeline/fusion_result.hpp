@@ -34,6 +34,9 @@ struct FusionSummaries {
     SeriesSummaryPtr referenceDps;
     SeriesSummaryPtr directErrorDps;
     SeriesSummaryPtr differencingErrorDps;
+    SeriesSummaryPtr adaptiveDps;
+    SeriesSummaryPtr adaptiveQOmegaDegH;
+    SeriesSummaryPtr adaptiveErrorDps;
     std::vector<SeriesSummaryPtr> gyroErrorsDps; // one per gyro
 };
 
@@ -44,9 +47,14 @@ struct FusionResult {
     std::shared_ptr<const Eigen::VectorXd> directDps;
     std::shared_ptr<const Eigen::VectorXd> differencingDps;
     std::shared_ptr<const Eigen::VectorXd> referenceDps; // null without a reference
+    // The adaptive model's estimate and its effective q_omega [deg/h] per sample; null when
+    // the request does not run it.
+    std::shared_ptr<const Eigen::VectorXd> adaptiveDps;
+    std::shared_ptr<const Eigen::VectorXd> adaptiveQOmegaDegH;
     // estimate - reference [deg/s]; null without a reference. gyroErrorsDps is N x K.
     std::shared_ptr<const Eigen::VectorXd> directErrorDps;
     std::shared_ptr<const Eigen::VectorXd> differencingErrorDps;
+    std::shared_ptr<const Eigen::VectorXd> adaptiveErrorDps; // also null without the model
     std::shared_ptr<const Eigen::MatrixXd> gyroErrorsDps;
     ReferenceSignal resolvedReference; // FittedSine replaced by the fitted sinusoid
     FusionReport report;               // statistics over request.statisticsSpan

@@ -52,6 +52,12 @@ std::vector<std::string> runProvenance(const FusionRequest& request,
         qList += (qList.empty() ? "" : ",") + shortestNumberText(q);
     }
     lines.push_back("q_omega_deg_per_h=" + qList);
+    if (const auto& adaptive = request.adaptive) {
+        lines.push_back("adaptive: q_omega bank " + shortestNumberText(adaptive->minQOmegaDegH) +
+                        " .. " + shortestNumberText(adaptive->maxQOmegaDegH) + " deg/h, " +
+                        std::to_string(adaptive->modelsPerDecade) + " models per decade, " +
+                        "switch rate " + shortestNumberText(adaptive->switchRatePerS) + " /s");
+    }
     lines.push_back("reference: " + describeReference(resolvedReference));
     if (request.statisticsSpan) {
         const SampleSpan& span = *request.statisticsSpan;

@@ -1,7 +1,8 @@
 #pragma once
 // What it takes to reproduce a fusion run's numbers, as comment lines for the files made from
 // it (the statistics tables and the fused series, from the GUI and from vgyro-cli alike):
-// the source, the array's noise, the filter options, q_omega, the reference and the span.
+// the source, the array's noise, the filter options, q_omega, the adaptive model's options,
+// the reference and the span.
 
 #include "core/pipeline/fusion_result.hpp"
 

@@ -32,6 +32,9 @@ FusionReport combinedReport(const std::vector<FusionResultPtr>& results) {
         builder.addDirect(result->request.qOmega, *result->directDps, result->bandwidth);
     }
     builder.addDifferencing(*first.differencingDps);
+    if (first.adaptiveDps) {
+        builder.addAdaptive(*first.adaptiveDps);
+    }
     return builder.finish(*first.request.array);
 }
 
@@ -85,6 +88,10 @@ void writeFusedCsv(const std::string& path, const std::vector<FusionResultPtr>& 
         data.emplace_back(directName(*result, "_dps"), segment(*result->directDps));
     }
     data.emplace_back("differencing_dps", segment(*first.differencingDps));
+    if (first.adaptiveDps) {
+        data.emplace_back("adaptive_dps", segment(*first.adaptiveDps));
+        data.emplace_back("adaptive_q_omega_deg_h", segment(*first.adaptiveQOmegaDegH));
+    }
     data.emplace_back(
         "mean_of_gyros_dps",
         Eigen::VectorXd(
@@ -94,6 +101,9 @@ void writeFusedCsv(const std::string& path, const std::vector<FusionResultPtr>& 
             data.emplace_back(directName(*result, "_error_dps"), segment(*result->directErrorDps));
         }
         data.emplace_back("differencing_error_dps", segment(*first.differencingErrorDps));
+        if (first.adaptiveErrorDps) {
+            data.emplace_back("adaptive_error_dps", segment(*first.adaptiveErrorDps));
+        }
     }
     std::vector<CsvColumn> columns;
     for (const auto& [header, values] : data) {

@@ -14,8 +14,8 @@
 namespace vgyro {
 
 // The statistics table of results that differ in q_omega only (see resultProvenance): one
-// direct row per result, the differencing model, every gyro, their average and the plain
-// mean, like the paper's Tables 2-5.
+// direct row per result, the differencing model, the adaptive model when it ran, every gyro, their
+// average and the plain mean, like the paper's Tables 2-5.
 Table statisticsTable(const std::vector<FusionResultPtr>& results, const std::string& source);
 
 // Throw std::runtime_error naming the file when it cannot be written.
@@ -24,9 +24,10 @@ void writeTableMarkdown(const std::string& path, const Table& table);
 
 // The fused series of results that differ in q_omega only: time_s, reference_dps (when there
 // is one), the direct estimate (direct_dps, or direct_q<q>_dps for each of several q_omega),
-// differencing_dps and mean_of_gyros_dps, then the errors of each estimate against the
-// reference; only the samples of `span` when given. The first comment line says when the
-// file was written (UTC); the rest is the provenance.
+// differencing_dps, adaptive_dps and adaptive_q_omega_deg_h (when the adaptive model ran),
+// mean_of_gyros_dps, then the errors of each estimate against the reference; only the samples of
+// `span` when given. The first comment line says when the file was written (UTC); the rest is the
+// provenance.
 void writeFusedCsv(const std::string& path, const std::vector<FusionResultPtr>& results,
                    const std::string& source, const std::optional<SampleSpan>& span = std::nullopt);
 

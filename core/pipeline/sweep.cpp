@@ -21,6 +21,11 @@ Table sweepTable(const FusionRequest& request, const std::vector<double>& qOmega
     DifferencingFilter differencing(*request.array, request.options);
     builder.addDifferencing(runFilterInBlocks(differencing, recording, cancelled));
     modelDone();
+    if (request.adaptive) {
+        AdaptiveDirectFilter adaptive(*request.array, *request.adaptive, request.options);
+        builder.addAdaptive(runFilterInBlocks(adaptive, recording, cancelled));
+        modelDone();
+    }
     return fusionTable(builder.finish(*request.array), "q_omega sweep",
                        runProvenance(request, reference, qOmegas, source));
 }

@@ -12,8 +12,9 @@
 namespace vgyro {
 
 // The request's recording, model and span with each q_omega; modelDone is called after each
-// filter run (q_omegas.size() + 1 in all). Throws FusionSuperseded when cancelled() says so
-// (asked between blocks of samples), std::invalid_argument for a bad request.
+// filter run (q_omegas.size() + 1 in all, + 1 more with the adaptive model). Throws
+// FusionSuperseded when cancelled() says so (asked between blocks of samples),
+// std::invalid_argument for a bad request.
 Table sweepTable(const FusionRequest& request, const std::vector<double>& qOmegas,
                  const std::string& source, const FusionComputation::Superseded& cancelled,
                  const std::function<void()>& modelDone);

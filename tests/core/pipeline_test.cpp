@@ -2,9 +2,10 @@
 // ThreadSanitizer: the computation's results against the core's own report, what a q_omega or
 // span move re-runs, the plot summaries, bad requests, runs superseded from another thread
 // while the differencing model runs on a thread of its own; the live computation against the
-// batch filters; the files made from results.
+// batch filters; the files made from results; the adaptive model in each of them.
 
 #include "core/analysis/fusion_report.hpp"
+#include "core/filters/adaptive_direct_filter.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
 #include "core/pipeline/fusion_computation.hpp"
@@ -317,4 +318,126 @@ TEST(ResultFiles, FusedCsvHasEveryColumnAndTheProvenance) {
     EXPECT_EQ(rows[19][4], (*results[0]->differencingDps)(29));
     EXPECT_DOUBLE_EQ(rows[0][5], recording.ratesDps.col(10).mean());
     EXPECT_EQ(rows[7][8], (*results[0]->differencingErrorDps)(17));
+}
+
+namespace {
+
+FusionRequest adaptiveRequest(const Swing& swing, double qOmega) {
+    FusionRequest request = swing.request(qOmega);
+    request.adaptive = AdaptiveOptions{};
+    return request;
+}
+
+// The 1-sigma of estimate - reference, computed here from its definition (population form).
+double errorSigmaDps(const Eigen::VectorXd& estimateDps, const Eigen::VectorXd& referenceDps) {
+    const Eigen::ArrayXd error = (estimateDps - referenceDps).array();
+    return std::sqrt((error - error.mean()).square().mean());
+}
+
+} // namespace
+
+TEST(FusionComputation, TheAdaptiveSeriesIsTheFilterRunDirectly) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    FusionComputation computation;
+    const FusionResultPtr result = computation.run(adaptiveRequest(swing, 1e4), 1, {});
+    ASSERT_NE(result->adaptiveDps, nullptr);
+    ASSERT_NE(result->adaptiveQOmegaDegH, nullptr);
+
+    // The filter in one block: the pipeline's blocks must give the same bits.
+    AdaptiveDirectFilter filter(*swing.array, AdaptiveOptions{}, {});
+    Eigen::VectorXd estimateDps(recording.sampleCount());
+    Eigen::VectorXd qOmegaDegH(recording.sampleCount());
+    filter.process(recording.ratesDps, estimateDps, qOmegaDegH);
+    EXPECT_EQ(maxAbsDifference(*result->adaptiveDps, estimateDps), 0.0);
+    EXPECT_EQ(maxAbsDifference(*result->adaptiveQOmegaDegH, qOmegaDegH), 0.0);
+
+    const Eigen::Index k = recording.sampleCount() / 3;
+    ASSERT_NE(result->adaptiveErrorDps, nullptr);
+    EXPECT_EQ((*result->adaptiveErrorDps)(k), estimateDps(k) - (*recording.referenceDps)(k));
+    const EstimateRow& row = rowLabelled(result->report, "adaptive");
+    EXPECT_FALSE(row.qOmega.has_value());
+    EXPECT_NEAR(row.error->errorStdDps, errorSigmaDps(estimateDps, *recording.referenceDps), 1e-12);
+    // Its row has no bandwidth (not a linear filter), and a note says so.
+    const auto position = std::find_if(result->report.rows.begin(), result->report.rows.end(),
+                                       [](const EstimateRow& r) { return r.label == "adaptive"; });
+    EXPECT_FALSE(
+        result->report.bandwidthHz[static_cast<std::size_t>(position - result->report.rows.begin())]
+            .has_value());
+    EXPECT_TRUE(std::any_of(result->report.notes.begin(), result->report.notes.end(),
+                            [](const std::string& note) { return note.starts_with("adaptive"); }));
+    // Every adaptive series comes with its plot summary.
+    ASSERT_NE(result->summaries.adaptiveQOmegaDegH, nullptr);
+    EXPECT_EQ(result->summaries.adaptiveQOmegaDegH->bounds.maxY, qOmegaDegH.maxCoeff());
+    EXPECT_EQ(result->summaries.adaptiveQOmegaDegH->bounds.minY, qOmegaDegH.minCoeff());
+    EXPECT_NE(result->summaries.adaptiveDps, nullptr);
+    EXPECT_NE(result->summaries.adaptiveErrorDps, nullptr);
+
+    // Without the option the model does not run.
+    const FusionResultPtr without = FusionComputation().run(swing.request(1e4), 1, {});
+    EXPECT_EQ(without->adaptiveDps, nullptr);
+    EXPECT_THROW(rowLabelled(without->report, "adaptive"), std::runtime_error);
+}
+
+TEST(FusionComputation, AQOmegaMoveDoesNotReRunTheAdaptiveModel) {
+    const Swing swing;
+    FusionComputation computation;
+    const FusionResultPtr first = computation.run(adaptiveRequest(swing, 1e4), 1, {});
+    const FusionResultPtr second = computation.run(adaptiveRequest(swing, 1e3), 2, {});
+    EXPECT_TRUE(second->adaptiveDps == first->adaptiveDps); // the same buffer
+    EXPECT_TRUE(second->adaptiveQOmegaDegH == first->adaptiveQOmegaDegH);
+    EXPECT_TRUE(second->adaptiveErrorDps == first->adaptiveErrorDps);
+    EXPECT_TRUE(second->directDps != first->directDps);
+
+    // Other options re-run it, with their own result.
+    FusionRequest other = adaptiveRequest(swing, 1e3);
+    other.adaptive->switchRatePerS = 1.0;
+    const FusionResultPtr third = computation.run(other, 3, {});
+    EXPECT_TRUE(third->adaptiveDps != first->adaptiveDps);
+    AdaptiveDirectFilter filter(*swing.array, *other.adaptive, {});
+    EXPECT_EQ(maxAbsDifference(*third->adaptiveDps, runFilter(filter, *swing.recording)), 0.0);
+
+    // Bad options fail with a reason before anything runs.
+    other.adaptive->modelsPerDecade = 0;
+    EXPECT_THROW(computation.run(other, 4, {}), std::invalid_argument);
+}
+
+TEST(ResultFiles, FusedCsvHasTheAdaptiveColumnsAndOptions) {
+    const Swing swing;
+    FusionComputation computation;
+    const FusionResultPtr result = computation.run(adaptiveRequest(swing, 1e4), 1, {});
+    const std::filesystem::path path =
+        std::filesystem::path(::testing::TempDir()) / "vgyro_fused_adaptive_test.csv";
+    writeFusedCsv(path.string(), {result}, "swing.csv", SampleSpan{40, 5});
+    std::ifstream in(path);
+    std::vector<std::string> comments;
+    std::string header;
+    for (std::string line; std::getline(in, line);) {
+        if (line.starts_with("# ")) {
+            comments.push_back(line);
+        } else {
+            header = line;
+            break;
+        }
+    }
+    EXPECT_NE(std::find(comments.begin(), comments.end(),
+                        "# adaptive: q_omega bank 10 .. 1e+06 deg/h, 2 models per decade, "
+                        "switch rate 0.1 /s"),
+              comments.end());
+    EXPECT_EQ(header, "time_s,reference_dps,direct_dps,differencing_dps,adaptive_dps,"
+                      "adaptive_q_omega_deg_h,mean_of_gyros_dps,direct_error_dps,"
+                      "differencing_error_dps,adaptive_error_dps");
+    std::string line;
+    std::getline(in, line); // sample 40
+    in.close();
+    std::filesystem::remove(path);
+    std::vector<double> row;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) {
+        row.push_back(std::strtod(field.c_str(), nullptr));
+    }
+    ASSERT_EQ(row.size(), 10U);
+    EXPECT_EQ(row[4], (*result->adaptiveDps)(40));
+    EXPECT_EQ(row[5], (*result->adaptiveQOmegaDegH)(40));
+    EXPECT_EQ(row[9], (*result->adaptiveErrorDps)(40));
 }

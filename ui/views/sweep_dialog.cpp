@@ -121,7 +121,7 @@ void SweepDialog::start() {
         status_->setText(QStringLiteral("q_omega list: %1").arg(QString::fromUtf8(error.what())));
         return;
     }
-    total_ = static_cast<int>(qOmegas.size()) + 1;
+    total_ = static_cast<int>(qOmegas.size()) + (request_.adaptive ? 2 : 1);
     progressBar_->setRange(0, total_);
     progressBar_->setValue(0);
     progress_ = std::make_shared<Progress>();
