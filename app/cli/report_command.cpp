@@ -1,4 +1,5 @@
-// fuse and sweep: both models over a recording, tabulated like the paper's Tables 2-5.
+// fuse and sweep: the fusion models over a recording, tabulated like the paper's Tables 2-5.
+#include "app/cli/adaptive_inputs.hpp"
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
 #include "core/filters/direct_filter.hpp"
@@ -27,8 +28,8 @@ std::vector<OptionSpec> reportOptions(bool fuse) {
     if (fuse) {
         own.insert(own.begin(), {"output", "FILE", "write the fused time series as CSV"});
     }
-    return join(
-        {own, inputOptionSpecs(), arrayOptionSpecs(), filterOptionSpecs(), referenceOptionSpecs()});
+    return join({own, adaptiveOptionSpecs(), inputOptionSpecs(), arrayOptionSpecs(),
+                 filterOptionSpecs(), referenceOptionSpecs()});
 }
 
 int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool fuse) {
@@ -38,10 +39,12 @@ int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool 
     if (args.has("help")) {
         out << formatHelp(
             "vgyro-cli " + name + " FILE [options]",
-            fuse ? "Runs the direct model (for each q_omega) and the differencing model over a "
-                   "recording, prints the statistics table and optionally writes the fused rates."
+            fuse ? "Runs the direct model (for each q_omega), the differencing model and, with "
+                   "--adaptive, the adaptive direct model over a recording, prints the statistics "
+                   "table and optionally writes the fused rates."
                  : "Tabulates the direct model over a list of q_omega values against the "
-                   "differencing model and the individual gyros (the paper's Tables 2-5).",
+                   "differencing model (and with --adaptive the adaptive model) and the "
+                   "individual gyros (the paper's Tables 2-5).",
             specs);
         return 0;
     }
@@ -60,14 +63,17 @@ int reportCommand(const std::vector<std::string>& argv, std::ostream& out, bool 
     for (const double q : qOmegas) {
         validateQOmega(q);
     }
+    const std::optional<AdaptiveOptions> adaptive = adaptiveOptions(args);
 
-    // The same pipeline as the GUI's: one run per q_omega, the differencing model once.
+    // The same pipeline as the GUI's: one run per q_omega, the differencing and the adaptive
+    // model once.
     auto shared = std::make_shared<const Recording>(std::move(loaded.recording));
     FusionRequest request{shared,
                           std::make_shared<const GyroArrayModel>(array),
                           options,
                           {referenceSignal(args, *shared)},
                           qOmegas.front(),
+                          adaptive,
                           sampleSpan(args, *shared),
                           1};
     FusionComputation computation;

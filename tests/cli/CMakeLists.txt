@@ -174,3 +174,34 @@ vgyro_cli_error_test(stream_value_does_not_fit "does not fit 16-bit counts at 0.
 vgyro_cli_error_test(stream_unwritable "no-such-dir/x.txt" stream static --duration 1 -o no-such-dir/x.txt)
 vgyro_cli_error_test(stream_bad_baud "--baud: 12345 is not a standard rate"
                      stream static --duration 1 --baud 12345)
+
+# The adaptive direct model: the mixed preset (listed by simulate --help), an 'adaptive' row
+# without bandwidth in fuse and sweep, its columns in -o, and its options checked.
+vgyro_cli_test(simulate_lists_mixed "\n  mixed: Mixed motion" simulate --help)
+vgyro_cli_test(simulate_mixed "wrote mixed.csv: 6 gyros, 24000 samples at 200 Hz \\(120 s\\)"
+               simulate mixed --seed 2 -o mixed.csv)
+set_tests_properties(cli.simulate_mixed PROPERTIES FIXTURES_SETUP mixed_csv)
+vgyro_cli_test(fuse_adaptive_row
+               "# adaptive: q_omega bank 1 \\.\\. 1e\\+07 deg/h, 3 models per decade, switch rate 0\\.05 /s.*\ndifferencing +- .*\nadaptive +- +[-0-9.e]+ +[-0-9.e]+ +[0-9.e]+ +[0-9.e]+ +[0-9.e]+ +[0-9.e]+ +-\ngyro1 "
+               fuse mixed.csv --q 1e4 --adaptive --adaptive-bank 1:1e7 --adaptive-per-decade 3
+               --adaptive-switch-rate 0.05)
+vgyro_cli_test(sweep_adaptive_row "\n\\| adaptive +\\| +- \\|" sweep mixed.csv --q 1e2,1e4 --adaptive --markdown)
+vgyro_cli_test(fuse_adaptive_output "wrote fused rates to mixed_fused.csv"
+               fuse mixed.csv --q 1e4 --adaptive -o mixed_fused.csv)
+add_test(NAME cli.fuse_adaptive_output_header COMMAND ${CMAKE_COMMAND} -E cat mixed_fused.csv
+         WORKING_DIRECTORY "${work}")
+set_tests_properties(cli.fuse_adaptive_output_header PROPERTIES PASS_REGULAR_EXPRESSION
+  "\ntime_s,reference_dps,direct_dps,differencing_dps,adaptive_dps,adaptive_q_omega_deg_h,mean_of_gyros_dps,direct_error_dps,differencing_error_dps,adaptive_error_dps\n"
+  FIXTURES_REQUIRED mixed_fused)
+set_tests_properties(cli.fuse_adaptive_output PROPERTIES FIXTURES_SETUP mixed_fused)
+vgyro_cli_error_test(adaptive_option_without_adaptive "--adaptive-switch-rate: only with --adaptive"
+                     fuse mixed.csv --adaptive-switch-rate 1)
+vgyro_cli_error_test(adaptive_bank_reversed "--adaptive options: .*0 < min <= max"
+                     fuse mixed.csv --adaptive --adaptive-bank 1e4:10)
+vgyro_cli_error_test(adaptive_bank_not_a_range "--adaptive-bank: expected QMIN:QMAX"
+                     sweep mixed.csv --adaptive --adaptive-bank 100)
+set_tests_properties(cli.fuse_adaptive_row cli.sweep_adaptive_row cli.fuse_adaptive_output
+                     cli.adaptive_option_without_adaptive cli.adaptive_option_without_adaptive.exit_code
+                     cli.adaptive_bank_reversed cli.adaptive_bank_reversed.exit_code
+                     cli.adaptive_bank_not_a_range cli.adaptive_bank_not_a_range.exit_code
+                     PROPERTIES FIXTURES_REQUIRED mixed_csv)
