@@ -121,11 +121,6 @@ FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& ban
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded);
 
-// The adaptive model's estimate [deg/s] and effective q_omega [deg/h] per sample.
-struct AdaptiveSeries {
-    Eigen::VectorXd estimateDps;
-    Eigen::VectorXd qOmegaDegH;
-};
 // The adaptive filter over the whole recording in blocks, asking superseded between them.
 AdaptiveSeries runAdaptiveInBlocks(AdaptiveDirectFilter& filter, const Recording& recording,
                                    const FusionComputation::Superseded& superseded);

@@ -67,4 +67,10 @@ struct FusionResult {
 
 using FusionResultPtr = std::shared_ptr<const FusionResult>;
 
+// The adaptive model's estimate [deg/s] and effective q_omega [deg/h] per sample.
+struct AdaptiveSeries {
+    Eigen::VectorXd estimateDps;
+    Eigen::VectorXd qOmegaDegH;
+};
+
 } // namespace vgyro

@@ -25,6 +25,17 @@ void LiveComputation::setQOmega(double qOmega) {
     qOmega_ = qOmega;
 }
 
+void LiveComputation::setAdaptive(const std::optional<AdaptiveOptions>& adaptive) {
+    if (adaptive) {
+        validate(*adaptive);
+    }
+    const std::lock_guard lock(mutex_);
+    if (adaptive != adaptive_) {
+        adaptive_ = adaptive;
+        rebuild_ = true;
+    }
+}
+
 void LiveComputation::setReference(const ReferenceChoice& reference) {
     const std::lock_guard lock(mutex_);
     if (!(reference == reference_)) {
@@ -92,6 +103,11 @@ void LiveComputation::filterPending() {
             if (rebuild) {
                 direct_ = std::make_unique<DirectFilter>(*array_, qOmega_, options_);
                 differencing_ = std::make_unique<DifferencingFilter>(*array_, options_);
+                adaptiveFilter_ =
+                    adaptive_
+                        ? std::make_unique<AdaptiveDirectFilter>(*array_, *adaptive_, options_)
+                        : nullptr;
+                filteredAdaptive_ = adaptive_;
                 directQOmega_ = qOmega_;
                 rebuild_ = false;
             }
@@ -106,6 +122,7 @@ void LiveComputation::filterPending() {
         }
         Eigen::VectorXd direct(pending.sampleCount());
         Eigen::VectorXd differencing(pending.sampleCount());
+        std::optional<AdaptiveSeries> adaptive;
         try {
             if (directQOmega_ != qOmega) {
                 direct_->setQOmega(qOmega); // from this block on
@@ -113,6 +130,12 @@ void LiveComputation::filterPending() {
             }
             direct_->process(pending.ratesDps, direct);
             differencing_->process(pending.ratesDps, differencing);
+            if (adaptiveFilter_) {
+                adaptive = AdaptiveSeries{Eigen::VectorXd(pending.sampleCount()),
+                                          Eigen::VectorXd(pending.sampleCount())};
+                adaptiveFilter_->process(pending.ratesDps, adaptive->estimateDps,
+                                         adaptive->qOmegaDegH);
+            }
         } catch (...) {
             direct_.reset(); // the next call starts over
             throw;
@@ -129,7 +152,13 @@ void LiveComputation::filterPending() {
         const Eigen::Index skip = std::max<Eigen::Index>(0, shift - first);
         const Eigen::Index kept = pending.sampleCount() - skip;
         if (kept > 0) {
-            history_.appendEstimates(direct.tail(kept), differencing.tail(kept));
+            std::optional<AdaptiveSeries> adaptiveKept;
+            if (adaptive) {
+                adaptiveKept = AdaptiveSeries{adaptive->estimateDps.tail(kept),
+                                              adaptive->qOmegaDegH.tail(kept)};
+            }
+            history_.appendEstimates(direct.tail(kept), differencing.tail(kept),
+                                     adaptiveKept ? &*adaptiveKept : nullptr);
             ++filterRuns_;
         }
         if (history_.filtered() >= history_.size()) {
@@ -162,6 +191,7 @@ bool LiveComputation::publishFrame(bool refit) {
     auto frame = std::make_shared<FusionResult>(*tail);
     request.recording = frame->request.recording;
     request.qOmega = directQOmega_; // of the newest estimates
+    request.adaptive = frame->adaptiveDps ? filteredAdaptive_ : std::nullopt;
     frame->request = std::move(request);
     // A new reference choice or window is fitted at once, not at the next statistics.
     refit = refit || !framed_ || framed_->second != revision;

@@ -1,15 +1,16 @@
 #pragma once
-// Both fusion models run incrementally on the blocks of a live stream: each arriving block
-// goes through the direct and the differencing filter once. The same step makes what a window
-// shows, as immutable shared results: a frame of the last windowS seconds (estimates,
-// reference and errors, also decimated to the plots' pixel columns) and the statistics of
-// that window. A q_omega change takes effect from the next block; configure() (a new array
-// model) and refilterHistory() re-run both filters over the buffered history.
+// The fusion models run incrementally on the blocks of a live stream: each arriving block
+// goes through the direct, the differencing and (when chosen) the adaptive filter once. The same
+// step makes what a window shows, as immutable shared results: a frame of the last windowS seconds
+// (estimates, reference and errors, also decimated to the plots' pixel columns) and the statistics
+// of that window. A q_omega change takes effect from the next block; configure() (a new array
+// model), setAdaptive() and refilterHistory() re-run the filters over the buffered history.
 //
 // Threads: the setters and getters may be called from any thread. append(), filterPending(),
 // publishFrame() and makeStatistics() belong to one thread at a time (the live filters'
 // thread); the filters run outside the lock, so a getter never waits for them.
 
+#include "core/filters/adaptive_direct_filter.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
 #include "core/pipeline/fusion_result.hpp"
@@ -48,6 +49,9 @@ public:
     void configure(const GyroArrayModel& array, const FilterOptions& options, double qOmega);
     // From the next block on.
     void setQOmega(double qOmega);
+    // Whether the adaptive model runs, with these options; a change re-filters the history
+    // with it at the next filterPending(). Throws std::invalid_argument for bad options.
+    void setAdaptive(const std::optional<AdaptiveOptions>& adaptive);
     // The next filterPending() runs both filters again over everything buffered.
     void refilterHistory();
     // The reference of the frames and statistics from the next frame on (a column the stream
@@ -89,6 +93,7 @@ private:
     std::shared_ptr<const GyroArrayModel> array_; // guarded by mutex_
     FilterOptions options_;                       // guarded by mutex_
     double qOmega_ = 1e4;                         // guarded by mutex_
+    std::optional<AdaptiveOptions> adaptive_;     // guarded by mutex_
     bool rebuild_ = false;                        // guarded by mutex_
     std::uint64_t received_ = 0;                  // guarded by mutex_
     ReferenceChoice reference_;                   // guarded by mutex_
@@ -100,6 +105,8 @@ private:
     // The live filters' thread only.
     std::unique_ptr<DirectFilter> direct_;
     std::unique_ptr<DifferencingFilter> differencing_;
+    std::unique_ptr<AdaptiveDirectFilter> adaptiveFilter_; // null when it does not run
+    std::optional<AdaptiveOptions> filteredAdaptive_;      // the options adaptiveFilter_ has
     double directQOmega_ = 0.0;
     std::uint64_t filterRuns_ = 0; // estimates appended so far
     // What the last frame showed: filterRuns_ and displayRevision_ when it was made.

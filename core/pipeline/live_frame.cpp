@@ -111,6 +111,9 @@ FusionResultPtr decimateToColumns(const FusionResultPtr& full, int columns) {
     display->referenceDps = decimated(full->referenceDps, spans);
     display->directErrorDps = decimated(full->directErrorDps, spans);
     display->differencingErrorDps = decimated(full->differencingErrorDps, spans);
+    display->adaptiveDps = decimated(full->adaptiveDps, spans);
+    display->adaptiveQOmegaDegH = decimated(full->adaptiveQOmegaDegH, spans);
+    display->adaptiveErrorDps = decimated(full->adaptiveErrorDps, spans);
     if (full->gyroErrorsDps) {
         display->gyroErrorsDps =
             std::make_shared<const Eigen::MatrixXd>(decimateRows(*full->gyroErrorsDps, spans));

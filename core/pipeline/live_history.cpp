@@ -32,15 +32,24 @@ void LiveHistory::append(const LiveBlock& block) {
 }
 
 void LiveHistory::appendEstimates(const Eigen::VectorXd& directDps,
-                                  const Eigen::VectorXd& differencingDps) {
-    directDps_.insert(directDps_.end(), directDps.data(), directDps.data() + directDps.size());
-    differencingDps_.insert(differencingDps_.end(), differencingDps.data(),
-                            differencingDps.data() + differencingDps.size());
+                                  const Eigen::VectorXd& differencingDps,
+                                  const AdaptiveSeries* adaptive) {
+    const auto append = [](std::vector<double>& to, const Eigen::VectorXd& values) {
+        to.insert(to.end(), values.data(), values.data() + values.size());
+    };
+    append(directDps_, directDps);
+    append(differencingDps_, differencingDps);
+    if (adaptive) {
+        append(adaptiveDps_, adaptive->estimateDps);
+        append(adaptiveQOmegaDegH_, adaptive->qOmegaDegH);
+    }
 }
 
 void LiveHistory::clearEstimates() {
     directDps_.clear();
     differencingDps_.clear();
+    adaptiveDps_.clear();
+    adaptiveQOmegaDegH_.clear();
 }
 
 void LiveHistory::trim() {
@@ -57,6 +66,8 @@ void LiveHistory::trim() {
     erase(referenceDps_, hasReference_ ? drop : 0);
     erase(directDps_, drop);
     erase(differencingDps_, drop);
+    erase(adaptiveDps_, drop);
+    erase(adaptiveQOmegaDegH_, drop);
     dropped_ += drop;
 }
 
@@ -85,10 +96,16 @@ FusionResultPtr LiveHistory::tail(double windowS, double fsHz) const {
     const Eigen::Index count = end - first;
     auto result = std::make_shared<FusionResult>();
     result->request.recording = std::make_shared<const Recording>(recording(first, count, fsHz));
-    result->directDps = std::make_shared<const Eigen::VectorXd>(
-        Eigen::Map<const Eigen::VectorXd>(directDps_.data() + first, count));
-    result->differencingDps = std::make_shared<const Eigen::VectorXd>(
-        Eigen::Map<const Eigen::VectorXd>(differencingDps_.data() + first, count));
+    const auto series = [&](const std::vector<double>& values) {
+        return std::make_shared<const Eigen::VectorXd>(
+            Eigen::Map<const Eigen::VectorXd>(values.data() + first, count));
+    };
+    result->directDps = series(directDps_);
+    result->differencingDps = series(differencingDps_);
+    if (adaptiveDps_.size() == directDps_.size()) { // the adaptive model ran on every sample
+        result->adaptiveDps = series(adaptiveDps_);
+        result->adaptiveQOmegaDegH = series(adaptiveQOmegaDegH_);
+    }
     return result;
 }
 

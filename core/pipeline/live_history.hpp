@@ -1,5 +1,5 @@
 #pragma once
-// The samples of a live stream kept for the filters, the frames and re-filtering, with both
+// The samples of a live stream kept for the filters, the frames and re-filtering, with the
 // models' estimates where the filters have run.
 
 #include "core/model/recording.hpp"
@@ -12,14 +12,16 @@
 
 namespace vgyro {
 
-// The samples kept, oldest first (up to a cap), with both models' estimates where the
-// filters have run. Not thread-safe: LiveComputation guards it.
+// The samples kept, oldest first (up to a cap), with the models' estimates where the
+// filters have run (the adaptive model's when it runs). Not thread-safe: LiveComputation guards it.
 class LiveHistory {
 public:
     explicit LiveHistory(Eigen::Index maxSamples);
     void append(const LiveBlock& block);
-    // Appends the estimates of the samples from index filtered() on.
-    void appendEstimates(const Eigen::VectorXd& directDps, const Eigen::VectorXd& differencingDps);
+    // Appends the estimates of the samples from index filtered() on; the adaptive model's
+    // with every block or with none since clearEstimates().
+    void appendEstimates(const Eigen::VectorXd& directDps, const Eigen::VectorXd& differencingDps,
+                         const AdaptiveSeries* adaptive);
     void clearEstimates();
     Eigen::Index size() const { return static_cast<Eigen::Index>(timeS_.size()); }
     Eigen::Index filtered() const { return static_cast<Eigen::Index>(directDps_.size()); }
@@ -42,6 +44,8 @@ private:
     std::vector<double> referenceDps_;
     std::vector<double> directDps_;
     std::vector<double> differencingDps_;
+    std::vector<double> adaptiveDps_;
+    std::vector<double> adaptiveQOmegaDegH_;
     std::uint64_t dropped_ = 0;
 };
 

@@ -199,6 +199,18 @@ double maxAbsDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     return (a - b).cwiseAbs().maxCoeff();
 }
 
+FusionRequest adaptiveRequest(const Swing& swing, double qOmega) {
+    FusionRequest request = swing.request(qOmega);
+    request.adaptive = AdaptiveOptions{};
+    return request;
+}
+
+// The 1-sigma of estimate - reference, computed here from its definition (population form).
+double errorSigmaDps(const Eigen::VectorXd& estimateDps, const Eigen::VectorXd& referenceDps) {
+    const Eigen::ArrayXd error = (estimateDps - referenceDps).array();
+    return std::sqrt((error - error.mean()).square().mean());
+}
+
 } // namespace
 
 TEST(LiveComputation, BlocksGiveTheBatchFiltersEstimates) {
@@ -242,6 +254,46 @@ TEST(LiveComputation, BlocksGiveTheBatchFiltersEstimates) {
     EXPECT_EQ(live.makeStatistics(), nullptr); // the same frame again: nothing new
 }
 
+TEST(LiveComputation, TheAdaptiveModelRunsIncrementallyToo) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    LiveComputation live;
+    live.configure(*swing.array, {}, 1e4);
+    AdaptiveOptions options;
+    options.switchRatePerS = 0.5;
+    live.setAdaptive(options);
+    live.setWindowS(recording.durationS() + 1.0);
+    live.setReference({ReferenceSignal::recordingColumn()});
+    stream(live, recording);
+    ASSERT_TRUE(live.publishFrame(false));
+    const FusionResultPtr frame = live.latestFrame().samples;
+    ASSERT_NE(frame->adaptiveDps, nullptr);
+    ASSERT_EQ(frame->adaptiveDps->size(), recording.sampleCount());
+    AdaptiveDirectFilter batch(*swing.array, options, {});
+    Eigen::VectorXd estimateDps(recording.sampleCount());
+    Eigen::VectorXd qOmegaDegH(recording.sampleCount());
+    batch.process(recording.ratesDps, estimateDps, qOmegaDegH);
+    // Blocks of any size give the filter's bits (docs/adaptive-model.md).
+    EXPECT_EQ(maxAbsDifference(*frame->adaptiveDps, estimateDps), 0.0);
+    EXPECT_EQ(maxAbsDifference(*frame->adaptiveQOmegaDegH, qOmegaDegH), 0.0);
+    ASSERT_NE(frame->adaptiveErrorDps, nullptr);
+    EXPECT_EQ((*frame->adaptiveErrorDps)(50), estimateDps(50) - (*recording.referenceDps)(50));
+    EXPECT_EQ(frame->request.adaptive, options);
+
+    const FusionResultPtr statistics = live.makeStatistics();
+    ASSERT_NE(statistics, nullptr);
+    EXPECT_NEAR(rowLabelled(statistics->report, "adaptive").error->errorStdDps,
+                errorSigmaDps(estimateDps, *recording.referenceDps), 1e-12);
+
+    // Switched off: the history is filtered again without it.
+    live.setAdaptive(std::nullopt);
+    live.filterPending();
+    ASSERT_TRUE(live.publishFrame(false));
+    EXPECT_EQ(live.latestFrame().samples->adaptiveDps, nullptr);
+    EXPECT_FALSE(live.latestFrame().samples->request.adaptive.has_value());
+    EXPECT_THROW(live.setAdaptive(AdaptiveOptions{0.0, 1.0, 2, 0.1}), std::invalid_argument);
+}
+
 TEST(LiveComputation, SettersFromAnotherThreadWhileTheFiltersRun) {
     const Swing swing;
     const Recording& recording = *swing.recording;
@@ -256,6 +308,9 @@ TEST(LiveComputation, SettersFromAnotherThreadWhileTheFiltersRun) {
             (void)live.latestFrame();
             if (i % 64 == 0) {
                 live.refilterHistory();
+            }
+            if (i % 96 == 0) {
+                live.setAdaptive(i % 192 == 0 ? std::optional(AdaptiveOptions{}) : std::nullopt);
             }
             std::this_thread::yield();
         }
@@ -319,22 +374,6 @@ TEST(ResultFiles, FusedCsvHasEveryColumnAndTheProvenance) {
     EXPECT_DOUBLE_EQ(rows[0][5], recording.ratesDps.col(10).mean());
     EXPECT_EQ(rows[7][8], (*results[0]->differencingErrorDps)(17));
 }
-
-namespace {
-
-FusionRequest adaptiveRequest(const Swing& swing, double qOmega) {
-    FusionRequest request = swing.request(qOmega);
-    request.adaptive = AdaptiveOptions{};
-    return request;
-}
-
-// The 1-sigma of estimate - reference, computed here from its definition (population form).
-double errorSigmaDps(const Eigen::VectorXd& estimateDps, const Eigen::VectorXd& referenceDps) {
-    const Eigen::ArrayXd error = (estimateDps - referenceDps).array();
-    return std::sqrt((error - error.mean()).square().mean());
-}
-
-} // namespace
 
 TEST(FusionComputation, TheAdaptiveSeriesIsTheFilterRunDirectly) {
     const Swing swing;
