@@ -88,6 +88,8 @@ void MainWindow::createDocks(QDoubleSpinBox* liveWindow) {
 void MainWindow::connectFlows() {
     // Every panel change goes to the active flow; the flows show their own results.
     connect(filterPanel_, &FilterPanel::qOmegaChanged, this, [this] { flow_->tuningChanged(); });
+    connect(filterPanel_->adaptiveModel(), &AdaptiveModelBox::changed, this,
+            [this] { flow_->tuningChanged(); });
     connect(referencePanel_, &ReferencePanel::changed, this, [this] { flow_->tuningChanged(); });
     connect(arrayPanel_, &ArrayModelPanel::changed, this, [this] { flow_->modelChanged(); });
     connect(timeView(), &TimeSeriesView::timeRangeChanged, this,
@@ -252,6 +254,8 @@ Session MainWindow::session() const {
     }
     s.array = arrayPanel_->parameters();
     s.qOmega = filterPanel_->qOmega();
+    const AdaptiveModelBox& adaptive = *filterPanel_->adaptiveModel();
+    s.adaptive = AdaptiveSession{adaptive.enabled(), adaptive.options()};
     s.referenceMode = referencePanel_->mode();
     s.referenceValues = referencePanel_->values();
     if (offline_->viewedSpan()) {

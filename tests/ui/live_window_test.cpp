@@ -1,9 +1,9 @@
 // Live mode of the main window: a pseudo-terminal plays an array board, the serial source
 // reads its slave side, and the samples show up in the live plots and the statistics.
 
-#include "tests/ui/pty_pair.hpp"
 #include "core/stream/frame_encoder.hpp"
 #include "core/stream/frame_format.hpp"
+#include "tests/ui/pty_pair.hpp"
 #include "ui/fusion/live_fusion.hpp"
 #include "ui/live/serial_live_source.hpp"
 #include "ui/main_window.hpp"
@@ -80,6 +80,11 @@ private slots:
         QCOMPARE(shown->request.recording->fsHz, kFsHz);
         QCOMPARE(window.timeView()->rawPlot()->curveTitles().size(), kGyros);
         QVERIFY(window.timeView()->fusedPlot()->curveTitles().contains(QStringLiteral("direct")));
+        // The adaptive model (on by default) runs live too: its curve and its q_omega plot.
+        QVERIFY(shown->adaptiveDps && shown->adaptiveQOmegaDegH);
+        QVERIFY(window.timeView()->fusedPlot()->curveTitles().contains(QStringLiteral("adaptive")));
+        QCOMPARE(window.timeView()->qOmegaPlot()->curveTitles(),
+                 QStringList{QStringLiteral("adaptive")});
         // The mean bias 0.25 deg/s stays in every fused estimate; the errors are about it.
         QVERIFY(shown->directErrorDps);
         QTRY_VERIFY_WITH_TIMEOUT(window.statisticsModel()->rowCount() > 0, 5000);
@@ -92,6 +97,10 @@ private slots:
         std::thread more(play, kSamples, 200);
         more.join();
         QTRY_VERIFY_WITH_TIMEOUT(window.lastResult()->request.qOmega == 100.0, 5000);
+        // Switched off, the live history is filtered again without it.
+        window.filterPanel()->adaptiveModel()->setChecked(false);
+        QTRY_VERIFY_WITH_TIMEOUT(!window.lastResult()->adaptiveDps, 5000);
+        QVERIFY(window.timeView()->qOmegaPlot()->curveTitles().isEmpty());
 
         pty.closeMaster();
         QTRY_VERIFY_WITH_TIMEOUT(source->state() == LiveSource::State::Failed ||

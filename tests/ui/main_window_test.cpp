@@ -1,7 +1,10 @@
 // The main window driven offscreen as a user would: open a sample file, move the q_omega
-// slider, open a bad file, export, save and reopen a session.
+// slider, open a bad file, export, save and reopen a session, switch the adaptive model.
 
 #include "core/analysis/fusion_report.hpp"
+#include "core/filters/adaptive_direct_filter.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
 #include "core/io/csv_reader.hpp"
 #include "core/io/noise_header.hpp"
 #include "core/model/units.hpp"
@@ -11,11 +14,16 @@
 #include "ui/panels/reference_panel.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
+#include "ui/plots/time_plot.hpp"
+#include "ui/session/session.hpp"
 #include "ui/views/allan_view.hpp"
 #include "ui/views/table_model.hpp"
+#include "ui/views/time_series_view.hpp"
 
 #include <QFile>
 #include <QImage>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QMessageBox>
 #include <QProcess>
 #include <QPushButton>
@@ -27,6 +35,8 @@
 #include <QXmlStreamReader>
 #include <QtTest>
 #include <qwt_plot_curve.h>
+#include <qwt_scale_engine.h>
+#include <qwt_text.h>
 
 using namespace vgyro;
 using namespace vgyro::ui;
@@ -77,13 +87,18 @@ private slots:
             gyros.push_back({units::arwToDpsPerSqrtHz(noise.arwDegPerSqrtHour[i]),
                              units::rrwToDpsPerSqrtS(noise.rrwDegPerHourPerSqrtHour[i])});
         }
-        const FusionReport core =
-            fusionReport(csv.recording, {GyroArrayModel(gyros, csv.recording.fsHz),
-                                         {},
-                                         ReferenceSignal::recordingColumn(),
-                                         {window.filterPanel()->qOmega()},
-                                         {}});
-        const Table expected = fusionTable(core, "", {});
+        // The three models run here directly (the adaptive one is on by default).
+        const GyroArrayModel array(gyros, csv.recording.fsHz);
+        const double qOmega = window.filterPanel()->qOmega();
+        DirectFilter direct(array, qOmega, {});
+        DifferencingFilter differencing(array, {});
+        AdaptiveDirectFilter adaptive(array, AdaptiveOptions{}, {});
+        FusionReportBuilder builder(csv.recording, ReferenceSignal::recordingColumn(), {});
+        builder.addDirect(qOmega, runFilter(direct, csv.recording),
+                          directBandwidth(array, qOmega, {}));
+        builder.addDifferencing(runFilter(differencing, csv.recording));
+        builder.addAdaptive(runFilter(adaptive, csv.recording));
+        const Table expected = fusionTable(builder.finish(array), "", {});
         const TableModel& model = *window.statisticsModel();
         QCOMPARE(model.rowCount(), static_cast<int>(expected.rows().size()));
         QCOMPARE(model.columnCount(), static_cast<int>(expected.columns().size()));
@@ -179,8 +194,9 @@ private slots:
         QTemporaryDir dir;
         window.writeReport(dir.path());
 
-        for (const QString& name : {QStringLiteral("raw"), QStringLiteral("fused"),
-                                    QStringLiteral("errors"), QStringLiteral("bode")}) {
+        for (const QString& name :
+             {QStringLiteral("raw"), QStringLiteral("fused"), QStringLiteral("errors"),
+              QStringLiteral("adaptive_q_omega"), QStringLiteral("bode")}) {
             const QImage png(dir.filePath(name + QStringLiteral(".png")));
             QVERIFY2(!png.isNull() && png.width() > 500, qPrintable(name));
             QFile svg(dir.filePath(name + QStringLiteral(".svg")));
@@ -208,7 +224,8 @@ private slots:
             header.isEmpty() ? void(header = line.trimmed()) : void(++dataLines);
         }
         QCOMPARE(header, QByteArray("time_s,reference_dps,direct_dps,differencing_dps,"
-                                    "mean_of_gyros_dps,direct_error_dps,differencing_error_dps"));
+                                    "adaptive_dps,adaptive_q_omega_deg_h,mean_of_gyros_dps,"
+                                    "direct_error_dps,differencing_error_dps,adaptive_error_dps"));
         QCOMPARE(dataLines, static_cast<int>(window.source()->recording->sampleCount()));
         QFile index(dir.filePath(QStringLiteral("index.md")));
         QVERIFY(index.open(QIODevice::ReadOnly));
@@ -236,8 +253,8 @@ private slots:
         QProcess cli;
         cli.start(QStringLiteral(VGYRO_CLI_PATH),
                   {QStringLiteral("fuse"), kSwingFile, QStringLiteral("--q"),
-                   QString::number(qOmega, 'g', 17), QStringLiteral("-o"),
-                   dir.filePath(QStringLiteral("cli.csv"))});
+                   QString::number(qOmega, 'g', 17), QStringLiteral("--adaptive"),
+                   QStringLiteral("-o"), dir.filePath(QStringLiteral("cli.csv"))});
         QVERIFY(cli.waitForFinished(kTimeoutMs));
         QCOMPARE(cli.exitCode(), 0);
         const auto lines = [](const QString& path) {
@@ -249,6 +266,9 @@ private slots:
         QList<QByteArray> command = lines(dir.filePath(QStringLiteral("cli.csv")));
         QVERIFY(gui.size() > 1000);
         QVERIFY(gui.front().startsWith("# vgyro fused rates [deg/s], written "));
+        QVERIFY(gui.contains("time_s,reference_dps,direct_dps,differencing_dps,adaptive_dps,"
+                             "adaptive_q_omega_deg_h,mean_of_gyros_dps,direct_error_dps,"
+                             "differencing_error_dps,adaptive_error_dps"));
         QVERIFY(command.front().startsWith("# vgyro fused rates [deg/s], written "));
         gui.removeFirst();
         command.removeFirst();
@@ -284,6 +304,98 @@ private slots:
             std::get_if<ReferenceSignal::Constant>(&reopened.lastResult()->resolvedReference.kind);
         QVERIFY(constant && constant->valueDps == 2.5);
         QCOMPARE(reopened.source()->origin.filePath, kSwingFile);
+    }
+
+    void theAdaptiveModelShowsEverywhereAndSwitchesOff() {
+        MainWindow window;
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        const TimeSeriesView& time = *window.timeView();
+        const FusionResultPtr on = window.lastResult();
+        QVERIFY(on->adaptiveDps && on->adaptiveQOmegaDegH);
+        QVERIFY(time.fusedPlot()->curveTitles().contains(QStringLiteral("adaptive")));
+        QVERIFY(time.errorPlot()->curveTitles().contains(QStringLiteral("adaptive")));
+        // The q_omega plot: the effective q_omega per sample, on a log axis.
+        TimePlot& qOmega = *time.qOmegaPlot();
+        QCOMPARE(qOmega.curveTitles(), QStringList{QStringLiteral("adaptive")});
+        QVERIFY(dynamic_cast<const QwtLogScaleEngine*>(qOmega.axisScaleEngine(QwtAxis::YLeft)));
+        QVERIFY(qOmega.axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("[deg/h]")));
+        const QwtPlotCurve* curve = qOmega.curve(QStringLiteral("adaptive"));
+        QVERIFY(curve && curve->dataSize() > 0);
+        QVERIFY(!qOmega.isShowingEmptyText());
+        // It shares the time axis with the other plots.
+        QCOMPARE(qOmega.visibleTimeRange().t1S, time.rawPlot()->visibleTimeRange().t1S);
+        const TableModel& model = *window.statisticsModel();
+        int row = -1;
+        for (int r = 0; r < model.rowCount(); ++r) {
+            row = cell(model, r, QStringLiteral("model")) == QLatin1String("adaptive") ? r : row;
+        }
+        QVERIFY(row >= 0);
+        QCOMPARE(cell(model, row, QStringLiteral("bandwidth [Hz]")), QStringLiteral("-"));
+
+        // Off: no run of the other models' again, and every trace of it gone.
+        window.filterPanel()->adaptiveModel()->setChecked(false);
+        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() != on && !window.isBusy(), kTimeoutMs);
+        const FusionResultPtr off = window.lastResult();
+        QVERIFY(!off->adaptiveDps && !off->request.adaptive);
+        QVERIFY(off->directDps == on->directDps);
+        QVERIFY(!time.fusedPlot()->curveTitles().contains(QStringLiteral("adaptive")));
+        QVERIFY(qOmega.curveTitles().isEmpty());
+        QVERIFY(qOmega.isShowingEmptyText());
+        QCOMPARE(model.rowCount(), static_cast<int>(on->report.rows.size()) - 1);
+    }
+
+    void aSessionStoresTheAdaptiveModel() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("adaptive.vgyro.json"));
+        const AdaptiveOptions options{1.0, 1e7, 3, 0.05};
+        {
+            MainWindow window;
+            window.show();
+            window.openFile(kSwingFile);
+            waitForPicture(window);
+            window.filterPanel()->adaptiveModel()->setChoice(false, options);
+            window.saveSession(path);
+        }
+        MainWindow reopened;
+        reopened.show();
+        reopened.openSession(path);
+        waitForPicture(reopened);
+        const AdaptiveModelBox& box = *reopened.filterPanel()->adaptiveModel();
+        QVERIFY(!box.enabled());
+        QVERIFY(box.options() == options);
+        QVERIFY(!reopened.lastResult()->request.adaptive);
+
+        // On, with the same options: the request carries them.
+        reopened.filterPanel()->adaptiveModel()->setChecked(true);
+        QTRY_VERIFY_WITH_TIMEOUT(reopened.lastResult()->request.adaptive && !reopened.isBusy(),
+                                 kTimeoutMs);
+        QVERIFY(*reopened.lastResult()->request.adaptive == options);
+
+        // A session written before the model (no "adaptive" field) still opens, without it.
+        Session session = sessionFromJson(sessionToJson(reopened.session(), dir.path()),
+                                          QStringLiteral("s.json"), dir.path());
+        QVERIFY(session.adaptive && session.adaptive->enabled &&
+                session.adaptive->options == options);
+        QJsonObject old = QJsonDocument::fromJson(sessionToJson(session, dir.path())).object();
+        old.remove(QStringLiteral("adaptive"));
+        session =
+            sessionFromJson(QJsonDocument(old).toJson(), QStringLiteral("old.json"), dir.path());
+        QVERIFY(!session.adaptive);
+        // A bad field is named.
+        QJsonObject bad =
+            QJsonDocument::fromJson(sessionToJson(reopened.session(), dir.path())).object();
+        QJsonObject adaptive = bad.value(QStringLiteral("adaptive")).toObject();
+        adaptive[QStringLiteral("models_per_decade")] = 2.5;
+        bad[QStringLiteral("adaptive")] = adaptive;
+        try {
+            sessionFromJson(QJsonDocument(bad).toJson(), QStringLiteral("bad.json"), dir.path());
+            QFAIL("a fractional models_per_decade was accepted");
+        } catch (const JsonFieldError& error) {
+            QVERIFY(QString::fromUtf8(error.what())
+                        .contains(QStringLiteral("bad.json: field 'adaptive.models_per_decade'")));
+        }
     }
 
     void aBrokenSessionNamesTheField() {

@@ -80,13 +80,15 @@ void LiveController::modelChanged() {
         return;
     }
     if (const std::optional<GyroArrayModel> array = panelArrayModel()) {
+        live_->setAdaptive(views_.filter->adaptiveModel()->choice());
         live_->configure(*array, views_.array->filterOptions(), views_.filter->qOmega());
     }
 }
 
 void LiveController::tuningChanged() {
     if (live_) {
-        live_->setQOmega(views_.filter->qOmega()); // from the next block
+        live_->setQOmega(views_.filter->qOmega());                    // from the next block
+        live_->setAdaptive(views_.filter->adaptiveModel()->choice()); // re-filters on a change
         live_->setReference(views_.reference->choice());
     }
 }

@@ -107,6 +107,10 @@ void OfflineController::apply(LoadedSource source, const Session* session) {
             if (session) {
                 views_.array->setParameters(session->array);
                 views_.filter->setQOmega(session->qOmega);
+                if (session->adaptive) {
+                    views_.filter->adaptiveModel()->setChoice(session->adaptive->enabled,
+                                                              session->adaptive->options);
+                }
                 views_.reference->setValues(session->referenceValues);
                 views_.reference->setMode(session->referenceMode);
             } else if (source_->noise) {
@@ -154,6 +158,7 @@ void OfflineController::requestFusion() {
     request.options = views_.array->filterOptions();
     request.reference = views_.reference->choice();
     request.qOmega = views_.filter->qOmega();
+    request.adaptive = views_.filter->adaptiveModel()->choice();
     request.statisticsSpan = statisticsSpan_;
     request.dataRevision = dataRevision_;
     views_.statusRun->setText(QStringLiteral("filtering ..."));

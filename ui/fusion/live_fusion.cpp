@@ -46,6 +46,12 @@ void LiveFusion::refilterHistory() {
         worker_, [this] { filterPending(); }, Qt::QueuedConnection);
 }
 
+void LiveFusion::setAdaptive(const std::optional<AdaptiveOptions>& adaptive) {
+    computation_.setAdaptive(adaptive);
+    QMetaObject::invokeMethod(
+        worker_, [this] { filterPending(); }, Qt::QueuedConnection);
+}
+
 void LiveFusion::pull() {
     try {
         if (const auto shape = computation_.append(source_->takeBlocks())) {

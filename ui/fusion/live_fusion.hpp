@@ -32,6 +32,8 @@ public:
     void setQOmega(double qOmega) { computation_.setQOmega(qOmega); }
     // Thread-safe. Both filters again over everything buffered, with the current q_omega.
     void refilterHistory();
+    // Thread-safe. Whether the adaptive model runs: a change re-filters the history.
+    void setAdaptive(const std::optional<AdaptiveOptions>& adaptive);
     // Thread-safe; see LiveComputation.
     void setReference(const ReferenceChoice& reference) { computation_.setReference(reference); }
     void setWindowS(double windowS) { computation_.setWindowS(windowS); }

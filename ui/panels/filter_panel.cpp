@@ -26,7 +26,8 @@ FilterPanel::FilterPanel(QWidget* parent)
     , slider_(new QSlider(Qt::Horizontal))
     , spinBox_(new LogSpinBox(kMinQOmega, kMaxQOmega))
     , bandwidthLabel_(new QLabel)
-    , dcGainLabel_(new QLabel) {
+    , dcGainLabel_(new QLabel)
+    , adaptive_(new AdaptiveModelBox) {
     const int decades = static_cast<int>(std::lround(std::log10(kMaxQOmega / kMinQOmega)));
     slider_->setRange(0, decades * kSliderStepsPerDecade);
     slider_->setTickPosition(QSlider::TicksBelow);
@@ -52,6 +53,7 @@ FilterPanel::FilterPanel(QWidget* parent)
     form->addRow(QStringLiteral("-3 dB bandwidth"), bandwidthLabel_);
     form->addRow(QStringLiteral("DC gain"), dcGainLabel_);
     form->addRow(differencing);
+    form->addRow(adaptive_);
     setLayout(form);
 
     connect(slider_, &QSlider::valueChanged, this, &FilterPanel::fromSlider);

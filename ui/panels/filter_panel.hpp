@@ -1,7 +1,10 @@
 #pragma once
 // The direct model's tuning: q_omega on a logarithmic slider from 1 to 1e10 (the paper's
 // unit) with a spin box for exact values, and what the current value means: the -3 dB
-// bandwidth and the DC gain of the direct filter. The differencing model has no q_omega.
+// bandwidth and the DC gain of the direct filter. The differencing model has no q_omega; the
+// adaptive model (its switch and parameters below) chooses its own.
+
+#include "ui/panels/adaptive_model_box.hpp"
 
 #include <QWidget>
 #include <optional>
@@ -27,6 +30,7 @@ public:
     void showResponse(std::optional<double> bandwidthHz, bool bandwidthConverged, double dcGain,
                       double fsHz);
     void clearResponse();
+    AdaptiveModelBox* adaptiveModel() const { return adaptive_; }
 
     static constexpr double kMinQOmega = 1.0;
     static constexpr double kMaxQOmega = 1e10;
@@ -44,6 +48,7 @@ private:
     LogSpinBox* spinBox_;
     QLabel* bandwidthLabel_;
     QLabel* dcGainLabel_;
+    AdaptiveModelBox* adaptive_;
 };
 
 } // namespace vgyro::ui

@@ -30,6 +30,8 @@ QColor PlotStyle::roleColor(SeriesRole role) {
         return QColor::fromRgb(0xd62728);
     case SeriesRole::Differencing:
         return QColor::fromRgb(0x1f77b4);
+    case SeriesRole::Adaptive:
+        return QColor::fromRgb(0xc000c0); // magenta: far from the models' red and blue
     case SeriesRole::MeanOfGyros:
         return QColor::fromRgb(0x7f7f7f);
     }

@@ -11,7 +11,7 @@ class QwtPlotGrid;
 namespace vgyro::ui {
 
 // Curves that are not one of the gyros.
-enum class SeriesRole { Reference, Direct, Differencing, MeanOfGyros };
+enum class SeriesRole { Reference, Direct, Differencing, Adaptive, MeanOfGyros };
 
 struct PlotStyle {
     // Number of distinguishable channel colours; channelColor wraps around after that.

@@ -216,9 +216,44 @@ LiveSession liveFromJson(const JsonFields& json) {
     f.replayFile = json.text(QStringLiteral("replay_file"));
     f.replaySpeed =
         json.numberIn(QStringLiteral("replay_speed"), 0.0, LiveSourcePanel::kMaxReplaySpeed);
-    live.windowS =
-        json.numberIn(QStringLiteral("window_s"), LiveComputation::kMinWindowS, LiveComputation::kMaxWindowS);
+    live.windowS = json.numberIn(QStringLiteral("window_s"), LiveComputation::kMinWindowS,
+                                 LiveComputation::kMaxWindowS);
     return live;
+}
+
+QJsonObject adaptiveToJson(const AdaptiveSession& adaptive) {
+    const AdaptiveOptions& o = adaptive.options;
+    return {{QStringLiteral("enabled"), adaptive.enabled},
+            {QStringLiteral("min_q_omega_deg_per_h"), o.minQOmegaDegH},
+            {QStringLiteral("max_q_omega_deg_per_h"), o.maxQOmegaDegH},
+            {QStringLiteral("models_per_decade"), o.modelsPerDecade},
+            {QStringLiteral("switch_rate_per_s"), o.switchRatePerS}};
+}
+
+AdaptiveSession adaptiveFromJson(const JsonFields& fields) {
+    AdaptiveSession adaptive;
+    adaptive.enabled = fields.boolean(QStringLiteral("enabled"));
+    AdaptiveOptions& o = adaptive.options;
+    // The ranges of the filter panel's editors.
+    o.minQOmegaDegH =
+        fields.numberIn(QStringLiteral("min_q_omega_deg_per_h"), AdaptiveModelBox::kMinBankQOmega,
+                        AdaptiveModelBox::kMaxBankQOmega);
+    o.maxQOmegaDegH =
+        fields.numberIn(QStringLiteral("max_q_omega_deg_per_h"), AdaptiveModelBox::kMinBankQOmega,
+                        AdaptiveModelBox::kMaxBankQOmega);
+    const double perDecade = fields.numberIn(QStringLiteral("models_per_decade"), 1.0,
+                                             AdaptiveModelBox::kMaxModelsPerDecade);
+    if (perDecade != std::floor(perDecade)) {
+        fields.fail(QStringLiteral("models_per_decade"), QStringLiteral("a whole number"));
+    }
+    o.modelsPerDecade = static_cast<int>(perDecade);
+    o.switchRatePerS = fields.number(QStringLiteral("switch_rate_per_s"));
+    try {
+        validate(o);
+    } catch (const std::invalid_argument& error) {
+        fields.fail(QStringLiteral("max_q_omega_deg_per_h"), QString::fromUtf8(error.what()));
+    }
+    return adaptive;
 }
 
 } // namespace
@@ -248,6 +283,9 @@ QByteArray sessionToJson(const Session& session, const QString& sessionDirectory
     if (session.live) {
         root[QStringLiteral("live")] = liveToJson(*session.live);
     }
+    if (session.adaptive) {
+        root[QStringLiteral("adaptive")] = adaptiveToJson(*session.adaptive);
+    }
     return QJsonDocument(root).toJson(QJsonDocument::Indented);
 }
 
@@ -261,11 +299,11 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
         const qsizetype line = before.count('\n') + 1;
         const qsizetype column = error.offset - (before.lastIndexOf('\n') + 1) + 1;
         throw JsonFieldError(QStringLiteral("%1:%2:%3: not valid JSON: %4")
-                               .arg(fileName)
-                               .arg(line)
-                               .arg(column)
-                               .arg(error.errorString())
-                               .toStdString());
+                                 .arg(fileName)
+                                 .arg(line)
+                                 .arg(column)
+                                 .arg(error.errorString())
+                                 .toStdString());
     }
     if (!document.isObject()) {
         throw JsonFieldError((fileName + QStringLiteral(": expected a JSON object")).toStdString());
@@ -311,6 +349,9 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
     if (root.has(QStringLiteral("live"))) {
         session.live = liveFromJson(root.object(QStringLiteral("live")));
     }
+    if (root.has(QStringLiteral("adaptive"))) {
+        session.adaptive = adaptiveFromJson(root.object(QStringLiteral("adaptive")));
+    }
     return session;
 }
 
@@ -319,8 +360,8 @@ void writeSessionFile(const QString& path, const Session& session) {
     const QByteArray json = sessionToJson(session, QFileInfo(path).absolutePath());
     if (!file.open(QIODevice::WriteOnly) || file.write(json) != json.size() || !file.commit()) {
         throw JsonFieldError(QStringLiteral("%1: cannot write the session: %2")
-                               .arg(path, file.errorString())
-                               .toStdString());
+                                 .arg(path, file.errorString())
+                                 .toStdString());
     }
 }
 
@@ -328,8 +369,8 @@ Session readSessionFile(const QString& path) {
     QFile file(path);
     if (!file.open(QIODevice::ReadOnly)) {
         throw JsonFieldError(QStringLiteral("%1: cannot read the session: %2")
-                               .arg(path, file.errorString())
-                               .toStdString());
+                                 .arg(path, file.errorString())
+                                 .toStdString());
     }
     return sessionFromJson(file.readAll(), path, QFileInfo(path).absolutePath());
 }

@@ -1,13 +1,16 @@
 #pragma once
-// A session file (JSON): the source, the array model, q_omega, the reference, the view and
-// the live settings, so that reopening it gives the same picture. Paths are stored absolute and
-// relative to the session file, and the relative one is tried when the absolute one is gone.
+// A session file (JSON): the source, the array model, q_omega, the adaptive model's switch and
+// options, the reference, the view and the live settings, so that reopening it gives the same
+// picture. Paths are stored absolute and relative to the session file, and the relative one is
+// tried when the absolute one is gone.
 
+#include "core/filters/adaptive_direct_filter.hpp"
+#include "ui/json/json_field_error.hpp"
 #include "ui/live/live_source_panel.hpp"
+#include "ui/panels/adaptive_model_box.hpp"
 #include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
 #include "ui/plots/time_plot.hpp"
-#include "ui/json/json_field_error.hpp"
 #include "ui/source/loaded_source.hpp"
 
 #include <QByteArray>
@@ -23,10 +26,18 @@ struct LiveSession {
     bool operator==(const LiveSession&) const = default;
 };
 
+// The filter panel's adaptive model: on or off, and its options either way.
+struct AdaptiveSession {
+    bool enabled = true;
+    AdaptiveOptions options;
+    bool operator==(const AdaptiveSession&) const = default;
+};
+
 struct Session {
     SourceOrigin origin;
     ArrayParameters array;
     double qOmega = 1e4;
+    std::optional<AdaptiveSession> adaptive; // none in sessions written before the model
     ReferencePanel::Mode referenceMode = ReferencePanel::Mode::Column;
     ReferencePanel::Values referenceValues;
     std::optional<TimeRange> view; // the zoomed time range, none for the whole recording

@@ -11,6 +11,9 @@
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QVBoxLayout>
+#include <qwt_scale_draw.h>
+#include <qwt_scale_engine.h>
+#include <qwt_text.h>
 
 namespace vgyro::ui {
 
@@ -26,6 +29,12 @@ SeriesView vectorOver(const Recording& recording, const std::shared_ptr<const Ei
     return over(recording, v, v->data());
 }
 
+// Decades as "1e+04", not the locale's "10,000": narrow labels keep the axes aligned.
+class DecadeScaleDraw : public QwtScaleDraw {
+public:
+    QwtText label(double value) const override { return QString::number(value, 'g', 3); }
+};
+
 QString channelTitle(const Recording& recording, int gyro) {
     const auto index = static_cast<std::size_t>(gyro);
     return index < recording.channelNames.size()
@@ -40,6 +49,7 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     , raw_(new TimePlot(QStringLiteral("raw gyro rate"), QStringLiteral("deg/s")))
     , fused_(new TimePlot(QStringLiteral("fused rate"), QStringLiteral("deg/s")))
     , errors_(new TimePlot(QStringLiteral("error vs reference"), QStringLiteral("deg/s")))
+    , qOmega_(new TimePlot(QStringLiteral("adaptive q_omega"), QStringLiteral("deg/h")))
     , axes_(new TimeAxisGroup(this))
     , aligner_(new CanvasAligner(this))
     , comparedGyro_(new QComboBox) {
@@ -49,6 +59,11 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     raw_->setEmptyText(QStringLiteral("no data: open a file or simulate an array"));
     fused_->setEmptyText(QStringLiteral("filtering..."));
     errors_->setEmptyText(QStringLiteral("no reference: errors need a reference"));
+    // No title: the axis says what it is, and at 720 px of height the canvas needs the room.
+    qOmega_->setEmptyText(QStringLiteral("adaptive model off (filter panel)"));
+    // The bank is log-spaced over decades: a linear axis would show only its top decade.
+    qOmega_->setAxisScaleEngine(QwtAxis::YLeft, new QwtLogScaleEngine());
+    qOmega_->setAxisScaleDraw(QwtAxis::YLeft, new DecadeScaleDraw());
     for (TimePlot* plot : plots()) {
         axes_->addPlot(plot);
         aligner_->addPlot(plot);
@@ -60,6 +75,12 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     splitter->addWidget(raw_);
     splitter->addWidget(fused_);
     splitter->addWidget(errors_);
+    splitter->addWidget(qOmega_);
+    // The q_omega plot tells when the model switches: less height than the rates need.
+    splitter->setStretchFactor(0, 3);
+    splitter->setStretchFactor(1, 3);
+    splitter->setStretchFactor(2, 3);
+    splitter->setStretchFactor(3, 2);
     auto* bar = new QHBoxLayout;
     bar->addWidget(new QLabel(QStringLiteral("compare with")));
     bar->addWidget(comparedGyro_);
@@ -111,6 +132,7 @@ void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording,
     result_.reset();
     fused_->setCurves({});
     errors_->setCurves({});
+    qOmega_->setCurves({});
     axes_->resetAll();
 }
 
@@ -155,6 +177,11 @@ void TimeSeriesView::showFused() {
     fused.push_back({QStringLiteral("direct"), vectorOver(recording, r.directDps),
                      PlotStyle::roleColor(SeriesRole::Direct), estimateWidthPx_, true,
                      r.summaries.directDps});
+    if (r.adaptiveDps) {
+        fused.push_back({QStringLiteral("adaptive"), vectorOver(recording, r.adaptiveDps),
+                         PlotStyle::roleColor(SeriesRole::Adaptive), estimateWidthPx_, true,
+                         r.summaries.adaptiveDps});
+    }
     fused_->setTitle(QStringLiteral("Fused rates - %1").arg(directTitle));
     fused_->setCurves(std::move(fused));
 
@@ -175,8 +202,21 @@ void TimeSeriesView::showFused() {
         errors.push_back({QStringLiteral("direct"), vectorOver(recording, r.directErrorDps),
                           PlotStyle::roleColor(SeriesRole::Direct), estimateWidthPx_, true,
                           r.summaries.directErrorDps});
+        if (r.adaptiveErrorDps) {
+            errors.push_back({QStringLiteral("adaptive"), vectorOver(recording, r.adaptiveErrorDps),
+                              PlotStyle::roleColor(SeriesRole::Adaptive), estimateWidthPx_, true,
+                              r.summaries.adaptiveErrorDps});
+        }
     }
     errors_->setCurves(std::move(errors));
+
+    std::vector<TimeCurve> qOmega;
+    if (r.adaptiveQOmegaDegH) {
+        qOmega.push_back({QStringLiteral("adaptive"), vectorOver(recording, r.adaptiveQOmegaDegH),
+                          PlotStyle::roleColor(SeriesRole::Adaptive), estimateWidthPx_, true,
+                          r.summaries.adaptiveQOmegaDegH});
+    }
+    qOmega_->setCurves(std::move(qOmega));
 }
 
 void TimeSeriesView::resetZoom() {

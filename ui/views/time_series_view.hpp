@@ -1,7 +1,8 @@
 #pragma once
-// The three time plots, their time axes kept in step: raw gyro channels, fused rates
-// (reference, direct, differencing and one gyro to compare), and errors against the
-// reference. Draws straight from the recording and the published fusion result.
+// The four time plots, their time axes kept in step: raw gyro channels, fused rates
+// (reference, direct, differencing, adaptive and one gyro to compare), errors against the
+// reference, and the adaptive model's effective q_omega (log axis). Draws straight from the
+// recording and the published fusion result.
 
 #include "core/pipeline/fusion_result.hpp"
 
@@ -35,7 +36,8 @@ public:
     TimePlot* rawPlot() const { return raw_; }
     TimePlot* fusedPlot() const { return fused_; }
     TimePlot* errorPlot() const { return errors_; }
-    std::vector<TimePlot*> plots() const { return {raw_, fused_, errors_}; }
+    TimePlot* qOmegaPlot() const { return qOmega_; }
+    std::vector<TimePlot*> plots() const { return {raw_, fused_, errors_, qOmega_}; }
     TimeAxisGroup* axisGroup() const { return axes_; }
     // The gyro drawn beside the fused rates (0-based).
     int comparedGyro() const;
@@ -54,6 +56,7 @@ private:
     TimePlot* raw_;
     TimePlot* fused_;
     TimePlot* errors_;
+    TimePlot* qOmega_;
     TimeAxisGroup* axes_;
     CanvasAligner* aligner_;
     QComboBox* comparedGyro_;

@@ -94,6 +94,9 @@ std::vector<std::pair<QString, QwtPlot*>> PlotTabs::namedPlots() const {
         {QStringLiteral("fused"), timeView_->fusedPlot()},
         {QStringLiteral("errors"), timeView_->errorPlot()},
         {QStringLiteral("bode"), bodePlot_}};
+    if (!timeView_->qOmegaPlot()->curveTitles().isEmpty()) {
+        plots.emplace_back(QStringLiteral("adaptive_q_omega"), timeView_->qOmegaPlot());
+    }
     if (allanView_->plot()->channelCount() > 0) {
         plots.emplace_back(QStringLiteral("allan"), allanView_->plot());
     }

@@ -37,8 +37,8 @@ public:
     bool showsAllan() const;
     // The plot of the tab in view (the fused-rate plot on the Time tab).
     QwtPlot* currentPlot() const;
-    // Every plot with a file-name stem ("raw", "fused", "errors", "bode", "allan" once it has
-    // curves).
+    // Every plot with a file-name stem ("raw", "fused", "errors", "bode", then
+    // "adaptive_q_omega" and "allan" once they have curves).
     std::vector<std::pair<QString, QwtPlot*>> namedPlots() const;
 
 signals:
