@@ -49,7 +49,7 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     , raw_(new TimePlot(QStringLiteral("raw gyro rate"), QStringLiteral("deg/s")))
     , fused_(new TimePlot(QStringLiteral("fused rate"), QStringLiteral("deg/s")))
     , errors_(new TimePlot(QStringLiteral("error vs reference"), QStringLiteral("deg/s")))
-    , qOmega_(new TimePlot(QStringLiteral("adaptive q_omega"), QStringLiteral("deg/h")))
+    , qOmega_(new TimePlot(QStringLiteral("q_omega"), QStringLiteral("deg/h")))
     , axes_(new TimeAxisGroup(this))
     , aligner_(new CanvasAligner(this))
     , comparedGyro_(new QComboBox) {
@@ -59,7 +59,7 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     raw_->setEmptyText(QStringLiteral("no data: open a file or simulate an array"));
     fused_->setEmptyText(QStringLiteral("filtering..."));
     errors_->setEmptyText(QStringLiteral("no reference: errors need a reference"));
-    // No title: the axis says what it is, and at 720 px of height the canvas needs the room.
+    qOmega_->setTitle(QStringLiteral("Adaptive q_omega [deg/h]"));
     qOmega_->setEmptyText(QStringLiteral("adaptive model off (filter panel)"));
     // The bank is log-spaced over decades: a linear axis would show only its top decade.
     qOmega_->setAxisScaleEngine(QwtAxis::YLeft, new QwtLogScaleEngine());
@@ -76,11 +76,6 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     splitter->addWidget(fused_);
     splitter->addWidget(errors_);
     splitter->addWidget(qOmega_);
-    // The q_omega plot tells when the model switches: less height than the rates need.
-    splitter->setStretchFactor(0, 3);
-    splitter->setStretchFactor(1, 3);
-    splitter->setStretchFactor(2, 3);
-    splitter->setStretchFactor(3, 2);
     auto* bar = new QHBoxLayout;
     bar->addWidget(new QLabel(QStringLiteral("compare with")));
     bar->addWidget(comparedGyro_);
