@@ -11,6 +11,7 @@
 #include "core/pipeline/fusion_computation.hpp"
 #include "core/pipeline/live_computation.hpp"
 #include "core/pipeline/result_files.hpp"
+#include "core/pipeline/sweep.hpp"
 #include "tests/core/fusion_fixture.hpp"
 
 #include <algorithm>
@@ -479,4 +480,27 @@ TEST(ResultFiles, FusedCsvHasTheAdaptiveColumnsAndOptions) {
     EXPECT_EQ(row[4], (*result->adaptiveDps)(40));
     EXPECT_EQ(row[5], (*result->adaptiveQOmegaDegH)(40));
     EXPECT_EQ(row[9], (*result->adaptiveErrorDps)(40));
+}
+
+TEST(Sweep, TheAdaptiveModelAddsItsRowAndOneModelRun) {
+    const Swing swing;
+    int runs = 0;
+    const Table table =
+        sweepTable(adaptiveRequest(swing, 1e4), {1e3, 1e5}, "swing.csv", {}, [&runs] { ++runs; });
+    EXPECT_EQ(runs, 4); // two direct, the differencing and the adaptive model
+    std::size_t row = table.rows().size();
+    for (std::size_t r = 0; r < table.rows().size(); ++r) {
+        row = table.displayText(r, 0) == "adaptive" ? r : row;
+    }
+    ASSERT_LT(row, table.rows().size());
+    // Its 1-sigma error is the one of the filter run directly.
+    const std::size_t sigma = static_cast<std::size_t>(
+        std::find_if(table.columns().begin(), table.columns().end(),
+                     [](const Table::Column& c) { return c.header == "1-sigma error [deg/s]"; }) -
+        table.columns().begin());
+    AdaptiveDirectFilter filter(*swing.array, AdaptiveOptions{}, {});
+    const double expected =
+        errorSigmaDps(runFilter(filter, *swing.recording), *swing.recording->referenceDps);
+    EXPECT_NEAR(std::stod(table.displayText(row, sigma)), expected,
+                1e-3 * expected); // the table rounds to 4
 }
