@@ -132,6 +132,11 @@ void FusionReportBuilder::addDifferencing(const Eigen::Ref<const Eigen::VectorXd
     addRow("differencing", std::nullopt, estimateDps, std::nullopt);
 }
 
+void FusionReportBuilder::addAdaptive(const Eigen::Ref<const Eigen::VectorXd>& estimateDps) {
+    addRow("adaptive", std::nullopt, estimateDps, std::nullopt);
+    hasAdaptive_ = true;
+}
+
 FusionReport FusionReportBuilder::finish(const GyroArrayModel& array) const {
     FusionReport report = report_;
     for (const EstimateRow& row : individual_) {
@@ -155,6 +160,11 @@ FusionReport FusionReportBuilder::finish(const GyroArrayModel& array) const {
                            "filter for a rate common to all gyros; '> Nyquist' = |H| stays above "
                            "half power up to Nyquist (differencing: passes a common rate "
                            "unchanged), 'n/a' = not a filter (empty in CSV)");
+    if (hasAdaptive_) {
+        report.notes.push_back("adaptive: the direct model with q_omega following the motion "
+                               "(docs/adaptive-model.md); bandwidth 'n/a': it is not a linear "
+                               "filter");
+    }
     return report;
 }
 

@@ -62,22 +62,26 @@ void validate(const rate::Chirp& p) {
     requirePositive(p.sweepDurationS, "chirp sweep duration");
 }
 
-void validate(const rate::Table& p) {
-    if (p.timesS.empty()) {
-        throw std::invalid_argument("rate profile table needs at least 1 point");
+// Times of a table or a segment list: as many as the values, finite, strictly increasing.
+void validateTimes(const std::vector<double>& timesS, std::size_t valueCount, const char* what,
+                   const char* values) {
+    if (timesS.empty()) {
+        throw std::invalid_argument(std::string("rate profile ") + what +
+                                    " needs at least 1 point");
     }
-    if (p.timesS.size() != p.ratesDps.size()) {
-        throw std::invalid_argument("rate profile table has " + std::to_string(p.timesS.size()) +
-                                    " times but " + std::to_string(p.ratesDps.size()) + " rates");
+    if (timesS.size() != valueCount) {
+        throw std::invalid_argument(std::string("rate profile ") + what + " has " +
+                                    std::to_string(timesS.size()) + " times but " +
+                                    std::to_string(valueCount) + " " + values);
     }
-    for (std::size_t i = 0; i < p.timesS.size(); ++i) {
-        if (!std::isfinite(p.timesS[i]) || !std::isfinite(p.ratesDps[i])) {
-            throw std::invalid_argument("rate profile table: point " + std::to_string(i + 1) +
-                                        " is not finite");
+    for (std::size_t i = 0; i < timesS.size(); ++i) {
+        if (!std::isfinite(timesS[i])) {
+            throw std::invalid_argument(std::string("rate profile ") + what + ": time " +
+                                        std::to_string(i + 1) + " is not finite");
         }
-        if (i > 0 && !(p.timesS[i] > p.timesS[i - 1])) {
-            throw std::invalid_argument("rate profile table: times must be strictly increasing "
-                                        "(point " +
+        if (i > 0 && !(timesS[i] > timesS[i - 1])) {
+            throw std::invalid_argument(std::string("rate profile ") + what +
+                                        ": times must be strictly increasing (point " +
                                         std::to_string(i + 1) + ")");
         }
     }
@@ -87,6 +91,21 @@ void validate(const rate::RandomWalk& p) {
     requirePositive(p.qOmegaDegH, "random walk q_omega");
     requirePositive(p.stepS, "random walk step");
     requireFinite(p.startRateDps, "random walk start rate");
+}
+
+void validate(const rate::Table& p) {
+    validateTimes(p.timesS, p.ratesDps.size(), "table", "rates");
+    for (std::size_t i = 0; i < p.ratesDps.size(); ++i) {
+        if (!std::isfinite(p.ratesDps[i])) {
+            throw std::invalid_argument("rate profile table: point " + std::to_string(i + 1) +
+                                        " is not finite");
+        }
+    }
+}
+
+// Each piece was validated when it was built.
+void validate(const rate::Segments& p) {
+    validateTimes(p.startTimesS, p.pieces.size(), "segment list", "pieces");
 }
 
 double rateAt(const rate::Constant& p, double) {
@@ -143,6 +162,14 @@ double rateAt(const rate::RandomWalk&, double) {
     throw std::logic_error("random walk evaluated without its path");
 }
 
+double rateAt(const rate::Segments& p, double timeS) {
+    const auto upper = std::upper_bound(p.startTimesS.begin(), p.startTimesS.end(), timeS);
+    const auto i = upper == p.startTimesS.begin()
+                       ? std::size_t{0}
+                       : static_cast<std::size_t>(upper - p.startTimesS.begin()) - 1;
+    return p.pieces[i].rateDps(timeS - p.startTimesS[i]);
+}
+
 void describeTo(std::ostream& out, const rate::Constant& p) {
     out << "constant " << p.rateDps << " deg/s";
 }
@@ -186,6 +213,14 @@ void describeTo(std::ostream& out, const rate::RandomWalk& p) {
     out << "random walk q_omega " << p.qOmegaDegH << " deg/h (sigma_omega " << p.qOmegaDegH / 3600.0
         << " (deg/s)/sqrt(s)), step " << p.stepS << " s, seed " << p.seed << ", from "
         << p.startRateDps << " deg/s";
+}
+
+void describeTo(std::ostream& out, const rate::Segments& p) {
+    out << "segments:";
+    for (std::size_t i = 0; i < p.pieces.size(); ++i) {
+        out << (i == 0 ? " " : "; ") << p.pieces[i].describe() << " from " << p.startTimesS[i]
+            << " s";
+    }
 }
 
 } // namespace
@@ -284,6 +319,11 @@ RateProfile RateProfile::table(std::vector<double> timesS, std::vector<double> r
 RateProfile RateProfile::randomWalk(double qOmegaDegH, double stepS, std::uint64_t seed,
                                     double startRateDps) {
     return RateProfile(rate::RandomWalk{qOmegaDegH, stepS, seed, startRateDps});
+}
+
+RateProfile RateProfile::segments(std::vector<double> startTimesS,
+                                  std::vector<RateProfile> pieces) {
+    return RateProfile(rate::Segments{std::move(startTimesS), std::move(pieces)});
 }
 
 double RateProfile::rateDps(double timeS) const {

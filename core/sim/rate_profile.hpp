@@ -9,6 +9,8 @@
 
 namespace vgyro {
 
+class RateProfile;
+
 // The kinds of input, one plain struct each; RateProfile validates them.
 namespace rate {
 
@@ -62,7 +64,7 @@ struct Table {
 };
 
 // The direct model's own assumption: the rate is a random walk of density
-// sigma_omega = qOmegaDegH / 3600 (deg/s)/sqrt(s) (MODEL.md). From startRateDps at t = 0,
+// sigma_omega = qOmegaDegH / 3600 (deg/s)/sqrt(s) (docs/model.md). From startRateDps at t = 0,
 // omega(k dt) = omega((k-1) dt) + sigma_omega sqrt(dt) z_k with z_k the seeded
 // NormalGenerator's variates, linear in between, held at the start before 0. With dt the
 // sample period the samples are the exact discrete random walk.
@@ -71,6 +73,14 @@ struct RandomWalk {
     double stepS = 0.0;
     std::uint64_t seed = 0;
     double startRateDps = 0.0;
+};
+
+// Piecewise: piece i runs from startTimesS[i] to startTimesS[i + 1] (the first also before,
+// the last for ever) and is evaluated on its own clock, t - startTimesS[i], so a swing or a
+// step inside a piece starts where the piece does.
+struct Segments {
+    std::vector<double> startTimesS;
+    std::vector<RateProfile> pieces;
 };
 
 } // namespace rate
@@ -82,11 +92,11 @@ class RandomWalkPath;
 class RateProfile {
 public:
     using Kind = std::variant<rate::Constant, rate::Sine, rate::Swing, rate::Step, rate::Ramp,
-                              rate::Chirp, rate::Table, rate::RandomWalk>;
+                              rate::Chirp, rate::Table, rate::RandomWalk, rate::Segments>;
 
     // Throws std::invalid_argument when a parameter is not finite, a frequency, duration,
-    // random-walk step or q_omega is not > 0, or a table is empty, of unequal lengths or not
-    // strictly increasing in time.
+    // random-walk step or q_omega is not > 0, or a table or a segment list is empty, of
+    // unequal lengths or not strictly increasing in time.
     explicit RateProfile(Kind kind);
 
     static RateProfile constant(double rateDps);
@@ -101,6 +111,7 @@ public:
     static RateProfile table(std::vector<double> timesS, std::vector<double> ratesDps);
     static RateProfile randomWalk(double qOmegaDegH, double stepS, std::uint64_t seed,
                                   double startRateDps = 0.0);
+    static RateProfile segments(std::vector<double> startTimesS, std::vector<RateProfile> pieces);
 
     double rateDps(double timeS) const;
     // Human-readable text with units, e.g. "sine 50 deg/s, 0.159155 Hz".

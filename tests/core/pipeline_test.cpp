@@ -2,14 +2,16 @@
 // ThreadSanitizer: the computation's results against the core's own report, what a q_omega or
 // span move re-runs, the plot summaries, bad requests, runs superseded from another thread
 // while the differencing model runs on a thread of its own; the live computation against the
-// batch filters; the files made from results.
+// batch filters; the files made from results; the adaptive model in each of them.
 
 #include "core/analysis/fusion_report.hpp"
+#include "core/filters/adaptive_direct_filter.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
 #include "core/pipeline/fusion_computation.hpp"
 #include "core/pipeline/live_computation.hpp"
 #include "core/pipeline/result_files.hpp"
+#include "core/pipeline/sweep.hpp"
 #include "tests/core/fusion_fixture.hpp"
 
 #include <algorithm>
@@ -198,6 +200,18 @@ double maxAbsDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     return (a - b).cwiseAbs().maxCoeff();
 }
 
+FusionRequest adaptiveRequest(const Swing& swing, double qOmega) {
+    FusionRequest request = swing.request(qOmega);
+    request.adaptive = AdaptiveOptions{};
+    return request;
+}
+
+// The 1-sigma of estimate - reference, computed here from its definition (population form).
+double errorSigmaDps(const Eigen::VectorXd& estimateDps, const Eigen::VectorXd& referenceDps) {
+    const Eigen::ArrayXd error = (estimateDps - referenceDps).array();
+    return std::sqrt((error - error.mean()).square().mean());
+}
+
 } // namespace
 
 TEST(LiveComputation, BlocksGiveTheBatchFiltersEstimates) {
@@ -241,6 +255,46 @@ TEST(LiveComputation, BlocksGiveTheBatchFiltersEstimates) {
     EXPECT_EQ(live.makeStatistics(), nullptr); // the same frame again: nothing new
 }
 
+TEST(LiveComputation, TheAdaptiveModelRunsIncrementallyToo) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    LiveComputation live;
+    live.configure(*swing.array, {}, 1e4);
+    AdaptiveOptions options;
+    options.switchRatePerS = 0.5;
+    live.setAdaptive(options);
+    live.setWindowS(recording.durationS() + 1.0);
+    live.setReference({ReferenceSignal::recordingColumn()});
+    stream(live, recording);
+    ASSERT_TRUE(live.publishFrame(false));
+    const FusionResultPtr frame = live.latestFrame().samples;
+    ASSERT_NE(frame->adaptiveDps, nullptr);
+    ASSERT_EQ(frame->adaptiveDps->size(), recording.sampleCount());
+    AdaptiveDirectFilter batch(*swing.array, options, {});
+    Eigen::VectorXd estimateDps(recording.sampleCount());
+    Eigen::VectorXd qOmegaDegH(recording.sampleCount());
+    batch.process(recording.ratesDps, estimateDps, qOmegaDegH);
+    // Blocks of any size give the filter's bits (docs/adaptive-model.md).
+    EXPECT_EQ(maxAbsDifference(*frame->adaptiveDps, estimateDps), 0.0);
+    EXPECT_EQ(maxAbsDifference(*frame->adaptiveQOmegaDegH, qOmegaDegH), 0.0);
+    ASSERT_NE(frame->adaptiveErrorDps, nullptr);
+    EXPECT_EQ((*frame->adaptiveErrorDps)(50), estimateDps(50) - (*recording.referenceDps)(50));
+    EXPECT_EQ(frame->request.adaptive, options);
+
+    const FusionResultPtr statistics = live.makeStatistics();
+    ASSERT_NE(statistics, nullptr);
+    EXPECT_NEAR(rowLabelled(statistics->report, "adaptive").error->errorStdDps,
+                errorSigmaDps(estimateDps, *recording.referenceDps), 1e-12);
+
+    // Switched off: the history is filtered again without it.
+    live.setAdaptive(std::nullopt);
+    live.filterPending();
+    ASSERT_TRUE(live.publishFrame(false));
+    EXPECT_EQ(live.latestFrame().samples->adaptiveDps, nullptr);
+    EXPECT_FALSE(live.latestFrame().samples->request.adaptive.has_value());
+    EXPECT_THROW(live.setAdaptive(AdaptiveOptions{0.0, 1.0, 2, 0.1}), std::invalid_argument);
+}
+
 TEST(LiveComputation, SettersFromAnotherThreadWhileTheFiltersRun) {
     const Swing swing;
     const Recording& recording = *swing.recording;
@@ -255,6 +309,9 @@ TEST(LiveComputation, SettersFromAnotherThreadWhileTheFiltersRun) {
             (void)live.latestFrame();
             if (i % 64 == 0) {
                 live.refilterHistory();
+            }
+            if (i % 96 == 0) {
+                live.setAdaptive(i % 192 == 0 ? std::optional(AdaptiveOptions{}) : std::nullopt);
             }
             std::this_thread::yield();
         }
@@ -317,4 +374,133 @@ TEST(ResultFiles, FusedCsvHasEveryColumnAndTheProvenance) {
     EXPECT_EQ(rows[19][4], (*results[0]->differencingDps)(29));
     EXPECT_DOUBLE_EQ(rows[0][5], recording.ratesDps.col(10).mean());
     EXPECT_EQ(rows[7][8], (*results[0]->differencingErrorDps)(17));
+}
+
+TEST(FusionComputation, TheAdaptiveSeriesIsTheFilterRunDirectly) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    FusionComputation computation;
+    const FusionResultPtr result = computation.run(adaptiveRequest(swing, 1e4), 1, {});
+    ASSERT_NE(result->adaptiveDps, nullptr);
+    ASSERT_NE(result->adaptiveQOmegaDegH, nullptr);
+
+    // The filter in one block: the pipeline's blocks must give the same bits.
+    AdaptiveDirectFilter filter(*swing.array, AdaptiveOptions{}, {});
+    Eigen::VectorXd estimateDps(recording.sampleCount());
+    Eigen::VectorXd qOmegaDegH(recording.sampleCount());
+    filter.process(recording.ratesDps, estimateDps, qOmegaDegH);
+    EXPECT_EQ(maxAbsDifference(*result->adaptiveDps, estimateDps), 0.0);
+    EXPECT_EQ(maxAbsDifference(*result->adaptiveQOmegaDegH, qOmegaDegH), 0.0);
+
+    const Eigen::Index k = recording.sampleCount() / 3;
+    ASSERT_NE(result->adaptiveErrorDps, nullptr);
+    EXPECT_EQ((*result->adaptiveErrorDps)(k), estimateDps(k) - (*recording.referenceDps)(k));
+    const EstimateRow& row = rowLabelled(result->report, "adaptive");
+    EXPECT_FALSE(row.qOmega.has_value());
+    EXPECT_NEAR(row.error->errorStdDps, errorSigmaDps(estimateDps, *recording.referenceDps), 1e-12);
+    // Its row has no bandwidth (not a linear filter), and a note says so.
+    const auto position = std::find_if(result->report.rows.begin(), result->report.rows.end(),
+                                       [](const EstimateRow& r) { return r.label == "adaptive"; });
+    EXPECT_FALSE(
+        result->report.bandwidthHz[static_cast<std::size_t>(position - result->report.rows.begin())]
+            .has_value());
+    EXPECT_TRUE(std::any_of(result->report.notes.begin(), result->report.notes.end(),
+                            [](const std::string& note) { return note.starts_with("adaptive"); }));
+    // Every adaptive series comes with its plot summary.
+    ASSERT_NE(result->summaries.adaptiveQOmegaDegH, nullptr);
+    EXPECT_EQ(result->summaries.adaptiveQOmegaDegH->bounds.maxY, qOmegaDegH.maxCoeff());
+    EXPECT_EQ(result->summaries.adaptiveQOmegaDegH->bounds.minY, qOmegaDegH.minCoeff());
+    EXPECT_NE(result->summaries.adaptiveDps, nullptr);
+    EXPECT_NE(result->summaries.adaptiveErrorDps, nullptr);
+
+    // Without the option the model does not run.
+    const FusionResultPtr without = FusionComputation().run(swing.request(1e4), 1, {});
+    EXPECT_EQ(without->adaptiveDps, nullptr);
+    EXPECT_THROW(rowLabelled(without->report, "adaptive"), std::runtime_error);
+}
+
+TEST(FusionComputation, AQOmegaMoveDoesNotReRunTheAdaptiveModel) {
+    const Swing swing;
+    FusionComputation computation;
+    const FusionResultPtr first = computation.run(adaptiveRequest(swing, 1e4), 1, {});
+    const FusionResultPtr second = computation.run(adaptiveRequest(swing, 1e3), 2, {});
+    EXPECT_TRUE(second->adaptiveDps == first->adaptiveDps); // the same buffer
+    EXPECT_TRUE(second->adaptiveQOmegaDegH == first->adaptiveQOmegaDegH);
+    EXPECT_TRUE(second->adaptiveErrorDps == first->adaptiveErrorDps);
+    EXPECT_TRUE(second->directDps != first->directDps);
+
+    // Other options re-run it, with their own result.
+    FusionRequest other = adaptiveRequest(swing, 1e3);
+    other.adaptive->switchRatePerS = 1.0;
+    const FusionResultPtr third = computation.run(other, 3, {});
+    EXPECT_TRUE(third->adaptiveDps != first->adaptiveDps);
+    AdaptiveDirectFilter filter(*swing.array, *other.adaptive, {});
+    EXPECT_EQ(maxAbsDifference(*third->adaptiveDps, runFilter(filter, *swing.recording)), 0.0);
+
+    // Bad options fail with a reason before anything runs.
+    other.adaptive->modelsPerDecade = 0;
+    EXPECT_THROW(computation.run(other, 4, {}), std::invalid_argument);
+}
+
+TEST(ResultFiles, FusedCsvHasTheAdaptiveColumnsAndOptions) {
+    const Swing swing;
+    FusionComputation computation;
+    const FusionResultPtr result = computation.run(adaptiveRequest(swing, 1e4), 1, {});
+    const std::filesystem::path path =
+        std::filesystem::path(::testing::TempDir()) / "vgyro_fused_adaptive_test.csv";
+    writeFusedCsv(path.string(), {result}, "swing.csv", SampleSpan{40, 5});
+    std::ifstream in(path);
+    std::vector<std::string> comments;
+    std::string header;
+    for (std::string line; std::getline(in, line);) {
+        if (line.starts_with("# ")) {
+            comments.push_back(line);
+        } else {
+            header = line;
+            break;
+        }
+    }
+    EXPECT_NE(std::find(comments.begin(), comments.end(),
+                        "# adaptive: q_omega bank 10 .. 1e+06 deg/h, 2 models per decade, "
+                        "switch rate 0.1 /s"),
+              comments.end());
+    EXPECT_EQ(header, "time_s,reference_dps,direct_dps,differencing_dps,adaptive_dps,"
+                      "adaptive_q_omega_deg_h,mean_of_gyros_dps,direct_error_dps,"
+                      "differencing_error_dps,adaptive_error_dps");
+    std::string line;
+    std::getline(in, line); // sample 40
+    in.close();
+    std::filesystem::remove(path);
+    std::vector<double> row;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, ',');) {
+        row.push_back(std::strtod(field.c_str(), nullptr));
+    }
+    ASSERT_EQ(row.size(), 10U);
+    EXPECT_EQ(row[4], (*result->adaptiveDps)(40));
+    EXPECT_EQ(row[5], (*result->adaptiveQOmegaDegH)(40));
+    EXPECT_EQ(row[9], (*result->adaptiveErrorDps)(40));
+}
+
+TEST(Sweep, TheAdaptiveModelAddsItsRowAndOneModelRun) {
+    const Swing swing;
+    int runs = 0;
+    const Table table =
+        sweepTable(adaptiveRequest(swing, 1e4), {1e3, 1e5}, "swing.csv", {}, [&runs] { ++runs; });
+    EXPECT_EQ(runs, 4); // two direct, the differencing and the adaptive model
+    std::size_t row = table.rows().size();
+    for (std::size_t r = 0; r < table.rows().size(); ++r) {
+        row = table.displayText(r, 0) == "adaptive" ? r : row;
+    }
+    ASSERT_LT(row, table.rows().size());
+    // Its 1-sigma error is the one of the filter run directly.
+    const std::size_t sigma = static_cast<std::size_t>(
+        std::find_if(table.columns().begin(), table.columns().end(),
+                     [](const Table::Column& c) { return c.header == "1-sigma error [deg/s]"; }) -
+        table.columns().begin());
+    AdaptiveDirectFilter filter(*swing.array, AdaptiveOptions{}, {});
+    const double expected =
+        errorSigmaDps(runFilter(filter, *swing.recording), *swing.recording->referenceDps);
+    EXPECT_NEAR(std::stod(table.displayText(row, sigma)), expected,
+                1e-3 * expected); // the table rounds to 4
 }
