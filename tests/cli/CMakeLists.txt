@@ -222,7 +222,7 @@ vgyro_cli_test(simulate_mixed "wrote mixed.csv: 6 gyros, 24000 samples at 200 Hz
                simulate mixed --seed 2 -o mixed.csv)
 set_tests_properties(cli.simulate_mixed PROPERTIES FIXTURES_SETUP mixed_csv)
 vgyro_cli_test(fuse_adaptive_row
-               "# adaptive: q_omega bank 1 \\.\\. 1e\\+07 deg/h, 3 models per decade, switch rate 0\\.05 /s.*\ndifferencing +- .*\nadaptive +- +[-0-9.e]+ +[-0-9.e]+ +[0-9.e]+ +[0-9.e]+ +[0-9.e]+ +[0-9.e]+ +-\ngyro1 "
+               "# adaptive: q_omega bank 1 \\.\\. 1e\\+07 deg/h, 3 models per decade, switch rate 0\\.05 /s.*\ndifferencing +- .*\nadaptive +- +[-0-9.e]+ +[-0-9.e]+ +[0-9.e]+ +[0-9.e]+ +[0-9.e]+ +[0-9.e]+ +n/a\ngyro1 "
                fuse mixed.csv --q 1e4 --adaptive --adaptive-bank 1:1e7 --adaptive-per-decade 3
                --adaptive-switch-rate 0.05)
 vgyro_cli_test(sweep_adaptive_row "\n\\| adaptive +\\| +- \\|" sweep mixed.csv --q 1e2,1e4 --adaptive --markdown)

@@ -332,7 +332,8 @@ private slots:
             row = cell(model, r, QStringLiteral("model")) == QLatin1String("adaptive") ? r : row;
         }
         QVERIFY(row >= 0);
-        QCOMPARE(cell(model, row, QStringLiteral("bandwidth [Hz]")), QStringLiteral("-"));
+        QCOMPARE(cell(model, row, QStringLiteral("bandwidth [Hz]")),
+                 QStringLiteral("n/a")); // not a linear filter
 
         // Off: no run of the other models' again, and every trace of it gone.
         window.filterPanel()->adaptiveModel()->setChecked(false);
