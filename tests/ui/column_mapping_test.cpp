@@ -5,10 +5,10 @@
 
 #include "core/io/mat_file.hpp"
 #include "ui/main_window.hpp"
-#include "ui/source/mapping_json.hpp"
 #include "ui/session/session.hpp"
 #include "ui/source/column_mapping_dialog.hpp"
 #include "ui/source/file_layout.hpp"
+#include "ui/source/mapping_json.hpp"
 
 #include <QComboBox>
 #include <QDialogButtonBox>
@@ -252,6 +252,28 @@ private slots:
         const QString message = failures.front().at(0).toString();
         QVERIFY2(message.startsWith(bad + QStringLiteral(":45:3:")), qPrintable(message));
         QVERIFY(window.source()->recording == shown);
+    }
+
+    // A row with one field too many: the roles cover the file's columns only, so the first
+    // message is the reader's own (line 3, field 4), not a role on a column the file lacks.
+    void aLongRowGivesTheReadersFirstError() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("long.csv"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("time_s,gyro1_dps,gyro2_dps\n0,0.1,0.2\n0.01,0.1,0.2,0.3\n0.02,0.1,0.2\n");
+        file.close();
+        ColumnMappingDialog dialog(path, detectedMapping(path));
+        QCOMPARE(dialog.columnCount(), 3);
+        QCOMPARE(dialog.previewModel()->columnCount(), 4); // the extra field stays visible
+        QVERIFY2(
+            dialog.problem().startsWith(path + QStringLiteral(":3:4: expected 3 fields, found 4")),
+            qPrintable(dialog.problem()));
+        const QModelIndex current =
+            dialog.findChild<QTableView*>()->selectionModel()->currentIndex();
+        QCOMPARE(current.row(), 2);    // the preview's second data row is line 3
+        QCOMPARE(current.column(), 3); // its fourth field
+        QVERIFY(!okButton(dialog)->isEnabled());
     }
 
     void aSessionKeepsTheMapping() {

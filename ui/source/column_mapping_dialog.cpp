@@ -31,8 +31,8 @@ namespace {
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr std::array kRoleChoices = {ColumnRole::Time, ColumnRole::Reference, ColumnRole::Gyro,
                                      ColumnRole::Ignore};
-constexpr std::array kDelimiters = {Delimiter::Comma, Delimiter::Semicolon,
-                                    Delimiter::Tab, Delimiter::Whitespace};
+constexpr std::array kDelimiters = {Delimiter::Comma, Delimiter::Semicolon, Delimiter::Tab,
+                                    Delimiter::Whitespace};
 constexpr std::array kOrientations = {MatOrientation::Auto, MatOrientation::SamplesInRows,
                                       MatOrientation::SamplesInColumns};
 
@@ -315,7 +315,11 @@ void ColumnMappingDialog::rebuildPreview() {
         rows.push_back(std::move(fields));
         previewLines_.push_back(line.number);
     }
-    std::size_t columns = names.size();
+    // The reader takes the field count of the header (or of the first data row): only those
+    // columns get a role; a longer row shows its extra fields for the reader's error to point at.
+    const std::size_t fieldCount =
+        !names.empty() ? names.size() : (rows.empty() ? 0 : rows.front().size());
+    std::size_t columns = fieldCount;
     for (const auto& row : rows) {
         columns = std::max(columns, row.size());
     }
@@ -344,8 +348,8 @@ void ColumnMappingDialog::rebuildPreview() {
 
     // The same columns keep their roles; another column count starts from detection.
     std::vector<ColumnRole> roles = current.roles;
-    if (roles.size() != columns) {
-        const CsvLayout layout{delimiter, current.hasHeader, names, columns, 0};
+    if (roles.size() != fieldCount) {
+        const CsvLayout layout{delimiter, current.hasHeader, names, fieldCount, 0};
         roles = detectedRoles(layout);
     }
     setRoleBoxes(roles);
@@ -452,14 +456,13 @@ QString ColumnMappingDialog::checkMat() {
         }
         if (!v.isRealNumeric && v.className != "struct") {
             throw MatError(path_.toStdString(), v.name,
-                               v.className +
-                                   " is not a real numeric matrix or a time/values struct");
+                           v.className + " is not a real numeric matrix or a time/values struct");
         }
         if (v.isRealNumeric &&
             (v.dimensions.size() != 2 || v.dimensions[0] < 2 || v.dimensions[1] < 2)) {
             throw MatError(path_.toStdString(), v.name,
-                               "size " + sizeText(v.dimensions).toStdString() +
-                                   ": expected a 2-D matrix with at least 2 rows and 2 columns");
+                           "size " + sizeText(v.dimensions).toStdString() +
+                               ": expected a 2-D matrix with at least 2 rows and 2 columns");
         }
     }
     return QStringLiteral("Variable '%1' is read.")
