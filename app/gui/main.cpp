@@ -14,23 +14,58 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 namespace {
 
-// Waits until the window shows a fusion result (or a load fails); false on a timeout.
-bool waitForPicture(vgyro::ui::MainWindow& window, int timeoutMs) {
-    QEventLoop loop;
-    bool shown = false;
-    QObject::connect(&window, &vgyro::ui::MainWindow::resultShown, &loop, [&] {
-        if (!window.isBusy()) {
-            shown = true;
-            loop.quit();
+// Listens from before the load starts (a load can fail at once, e.g. a bad session file) until
+// the window shows a fusion result or the load fails.
+class PictureWaiter {
+public:
+    explicit PictureWaiter(vgyro::ui::MainWindow& window) {
+        QObject::connect(&window, &vgyro::ui::MainWindow::resultShown, &loop_, [this, &window] {
+            if (!window.isBusy()) {
+                shown_ = true;
+                loop_.quit();
+            }
+        });
+        QObject::connect(&window, &vgyro::ui::MainWindow::loadFailed, &loop_,
+                         [this](const QString& message) {
+                             failure_ = message;
+                             loop_.quit();
+                         });
+    }
+
+    // True once a result is shown; false on a failure (failure() says why) or a timeout.
+    bool wait(int timeoutMs) {
+        if (!shown_ && failure_.isEmpty()) {
+            QTimer::singleShot(timeoutMs, &loop_, &QEventLoop::quit);
+            loop_.exec();
         }
-    });
-    QObject::connect(&window, &vgyro::ui::MainWindow::loadFailed, &loop, &QEventLoop::quit);
-    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
-    loop.exec();
-    return shown;
+        return shown_;
+    }
+    QString failure() const { return failure_; }
+
+private:
+    QEventLoop loop_;
+    bool shown_ = false;
+    QString failure_;
+};
+
+// QGuiApplication takes "-session ID" / "--session ID" for the X11 session manager and removes
+// it from the arguments: vgyro's own --session would never reach the parser. The copy given
+// to Qt spells it kSessionArgument instead.
+constexpr const char* kSessionArgument = "--vgyro-session";
+
+std::vector<char*> argumentsForQt(int argc, char** argv) {
+    std::vector<char*> arguments(argv, argv + argc);
+    for (int i = 1; i + 1 < argc; ++i) {
+        if (std::strcmp(argv[i], "--session") == 0 || std::strcmp(argv[i], "-session") == 0) {
+            arguments[static_cast<std::size_t>(i)] = const_cast<char*>(kSessionArgument);
+        }
+    }
+    arguments.push_back(nullptr); // argv[argc] is a null pointer
+    return arguments;
 }
 
 } // namespace
@@ -42,7 +77,9 @@ int main(int argc, char** argv) {
             setenv("QT_QPA_PLATFORM", "offscreen", 1);
         }
     }
-    QApplication app(argc, argv);
+    std::vector<char*> qtArguments = argumentsForQt(argc, argv);
+    int qtArgc = argc;
+    QApplication app(qtArgc, qtArguments.data());
     QApplication::setOrganizationName(QStringLiteral("vgyro"));
     QApplication::setApplicationName(QStringLiteral("vgyro"));
     QApplication::setApplicationVersion(QStringLiteral("0.2"));
@@ -76,8 +113,14 @@ int main(int argc, char** argv) {
     const QCommandLineOption tab(QStringLiteral("tab"),
                                  QStringLiteral("tab to show: time, bode or allan"),
                                  QStringLiteral("name"), QStringLiteral("time"));
-    parser.addOptions({simulate, seed, session, qOmega, screenshot, size, tab});
+    QCommandLineOption sessionForQt(QString::fromLatin1(kSessionArgument + 2), QString(),
+                                    QStringLiteral("file"));
+    sessionForQt.setFlags(QCommandLineOption::HiddenFromHelp);
+    parser.addOptions({simulate, seed, session, sessionForQt, qOmega, screenshot, size, tab});
     parser.process(app);
+    const bool hasSession = parser.isSet(session) || parser.isSet(sessionForQt);
+    const QString sessionPath =
+        parser.isSet(sessionForQt) ? parser.value(sessionForQt) : parser.value(session);
 
     vgyro::ui::MainWindow window;
     if (parser.isSet(qOmega)) {
@@ -101,8 +144,9 @@ int main(int argc, char** argv) {
         return 2;
     }
     window.show();
-    if (parser.isSet(session)) {
-        window.openSession(parser.value(session));
+    PictureWaiter picture(window);
+    if (hasSession) {
+        window.openSession(sessionPath);
     } else if (parser.isSet(simulate)) {
         window.simulate(parser.value(simulate), parser.value(seed).toULongLong());
     } else if (!parser.positionalArguments().isEmpty()) {
@@ -113,9 +157,11 @@ int main(int argc, char** argv) {
         return QApplication::exec();
     }
     const bool hasData =
-        parser.isSet(session) || parser.isSet(simulate) || !parser.positionalArguments().isEmpty();
-    if (hasData && !waitForPicture(window, 120000)) {
-        std::fprintf(stderr, "vgyro: --screenshot: no picture (the load failed or timed out)\n");
+        hasSession || parser.isSet(simulate) || !parser.positionalArguments().isEmpty();
+    if (hasData && !picture.wait(120000)) {
+        std::fprintf(stderr, "vgyro: --screenshot: no picture: %s\n",
+                     picture.failure().isEmpty() ? "the load timed out"
+                                                 : qPrintable(picture.failure()));
         return 1;
     }
     if (parser.value(tab) == QLatin1String("allan")) {

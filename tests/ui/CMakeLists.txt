@@ -39,3 +39,9 @@ target_compile_definitions(vgyro_column_mapping_test PRIVATE
   VGYRO_COLUMN_MAPPING_PNG_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 vgyro_add_qt_test(live_fusion_test.cpp vgyro::ui vgyro::sim)
 vgyro_add_qt_test(live_session_test.cpp vgyro::ui)
+# The GUI program in its own process, started as a user starts it.
+vgyro_add_qt_test(gui_start_test.cpp vgyro::ui)
+target_compile_definitions(vgyro_gui_start_test PRIVATE
+  VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data"
+  VGYRO_GUI_PATH="$<TARGET_FILE:vgyro>")
+add_dependencies(vgyro_gui_start_test vgyro)
