@@ -45,3 +45,4 @@ target_compile_definitions(vgyro_gui_start_test PRIVATE
   VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data"
   VGYRO_GUI_PATH="$<TARGET_FILE:vgyro>")
 add_dependencies(vgyro_gui_start_test vgyro)
+vgyro_add_qt_test(log_spin_box_test.cpp vgyro::ui)
