@@ -1,22 +1,28 @@
 #include "ui/plots/interactive_plot.hpp"
 
 #include "ui/plots/plot_style.hpp"
+#include "ui/plots/series_data.hpp"
 
 #include <QColor>
 #include <QEvent>
 #include <QMouseEvent>
 #include <QPalette>
 #include <QPen>
+#include <QSignalBlocker>
+#include <QStack>
 #include <QWheelEvent>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <qwt_legend.h>
 #include <qwt_legend_label.h>
 #include <qwt_plot_canvas.h>
+#include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
 #include <qwt_plot_panner.h>
 #include <qwt_plot_textlabel.h>
 #include <qwt_plot_zoomer.h>
+#include <qwt_scale_engine.h>
 #include <qwt_scale_map.h>
 #include <qwt_scale_widget.h>
 #include <qwt_text.h>
@@ -30,6 +36,63 @@ namespace {
 constexpr double wheelZoomPerNotch = 0.8;
 constexpr double wheelUnitsPerNotch = 120.0;
 constexpr int readoutBackgroundAlpha = 225;
+// Two x ranges this close (relative to their width) are the same zoom step.
+constexpr double sameRangeTolerance = 1e-9;
+
+bool sameXRange(const QRectF& a, const QRectF& b) {
+    const double tolerance =
+        sameRangeTolerance * std::max(std::abs(a.width()), std::abs(b.width()));
+    return std::abs(a.left() - b.left()) <= tolerance &&
+           std::abs(a.right() - b.right()) <= tolerance;
+}
+
+// Qwt's default buttons: right click zooms to the first step, middle click one step back.
+// vgyro's: right click one step back, Ctrl + right click the first step, Shift + right click
+// one step forward (the middle button pans).
+void setZoomButtons(QwtPlotZoomer& zoomer) {
+    zoomer.setMousePattern(QwtEventPattern::MouseSelect2, Qt::RightButton, Qt::ControlModifier);
+    zoomer.setMousePattern(QwtEventPattern::MouseSelect3, Qt::RightButton);
+    zoomer.setMousePattern(QwtEventPattern::MouseSelect6, Qt::RightButton, Qt::ShiftModifier);
+}
+
+// The axes' rectangle of a zoomer, as it stores its steps.
+QRectF scaleRectOf(const QwtPlotZoomer& zoomer) {
+    const QwtPlot& plot = *zoomer.plot();
+    const QwtScaleDiv& x = plot.axisScaleDiv(zoomer.xAxis());
+    const QwtScaleDiv& y = plot.axisScaleDiv(zoomer.yAxis());
+    return QRectF(x.lowerBound(), y.lowerBound(), x.range(), y.range()).normalized();
+}
+
+// The lowest and highest finite y of a curve's samples with x in x0..x1 (an ascending x);
+// from the min/max envelope when the span holds many samples.
+std::optional<std::pair<double, double>> yRangeOver(const QwtPlotCurve& curve, double x0,
+                                                    double x1) {
+    const SeriesView* view = seriesViewOf(curve);
+    if (view == nullptr || view->empty()) {
+        return std::nullopt;
+    }
+    std::optional<std::pair<double, double>> range;
+    const auto take = [&range](double x, double y, double from, double to) {
+        if (x >= from && x <= to && std::isfinite(y)) {
+            range = range ? std::pair{std::min(range->first, y), std::max(range->second, y)}
+                          : std::pair{y, y};
+        }
+    };
+    const double* first = std::lower_bound(view->x, view->x + view->count, x0);
+    const double* last = std::upper_bound(first, view->x + view->count, x1);
+    const SeriesSummary* summary = seriesSummaryOf(curve);
+    constexpr std::ptrdiff_t scanLimit = 64 * SeriesSummary::kEnvelopeBin;
+    if (summary != nullptr && last - first > scanLimit) {
+        for (const SeriesPoint& p : summary->envelope) {
+            take(p.x, p.y, x0, x1);
+        }
+        return range;
+    }
+    for (const double* x = first; x != last; ++x) {
+        take(*x, view->yAt(x - view->x), x0, x1);
+    }
+    return range;
+}
 
 // A legend that can be made wider than its entries (setMinimumWidth), so that plots stacked in
 // a column can give their legends one width: QwtPlotLayout sizes a legend by its size hint.
@@ -48,10 +111,11 @@ public:
 // A zoomer whose tracker shows the plot's readout text.
 class InteractivePlot::ReadoutZoomer final : public QwtPlotZoomer {
 public:
-    ReadoutZoomer(const InteractivePlot& plot, QWidget* canvas)
+    ReadoutZoomer(InteractivePlot& plot, QWidget* canvas)
         : QwtPlotZoomer(QwtAxis::XBottom, QwtAxis::YLeft, canvas, false)
         , plot_(plot) {
         setTrackerMode(AlwaysOn);
+        setZoomButtons(*this);
     }
 
 protected:
@@ -64,8 +128,14 @@ protected:
         return text;
     }
 
+    void rescale() override {
+        const bool before = std::exchange(plot_.zoomerRescaling_, true);
+        QwtPlotZoomer::rescale();
+        plot_.zoomerRescaling_ = before;
+    }
+
 private:
-    const InteractivePlot& plot_;
+    InteractivePlot& plot_;
 };
 
 InteractivePlot::InteractivePlot(QWidget* parent)
@@ -90,7 +160,12 @@ InteractivePlot::InteractivePlot(QWidget* parent)
 
     panner_ = new QwtPlotPanner(canvas());
     panner_->setMouseButton(Qt::MiddleButton);
-    connect(panner_, &QwtPlotPanner::panned, this, [this](int, int) { zoomed_ = true; });
+    connect(panner_, &QwtPlotPanner::panned, this, [this](int, int) {
+        zoomed_ = true;
+        yChosen_ = true;
+    });
+    connect(axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
+            &InteractivePlot::onXScaleChanged);
 
     emptyLabel_ = new QwtPlotTextLabel();
     emptyLabel_->setZ(1000.0); // above every curve and band
@@ -132,15 +207,83 @@ void InteractivePlot::resetZoom() {
 }
 
 void InteractivePlot::fitToData() {
+    const bool before = std::exchange(fitting_, true);
     for (const QwtAxisId axis :
          {QwtAxis::XBottom, QwtAxis::YLeft, QwtAxis::XTop, QwtAxis::YRight}) {
         setAxisAutoScale(axis, true);
     }
+    yChosen_ = false;
     replot();
     for (QwtPlotZoomer* zoomer : zoomers_) {
         zoomer->setZoomBase(false); // the stack restarts at the whole data
     }
+    fitting_ = before;
     zoomed_ = false;
+}
+
+void InteractivePlot::replot() {
+    if (yFollowsX_ && !yChosen_ && !axisAutoScale(QwtAxis::XBottom)) {
+        fitYToVisibleX();
+    }
+    QwtPlot::replot();
+}
+
+void InteractivePlot::fitYToVisibleX() {
+    updateAxes(); // the x scale just set
+    const QwtScaleDiv& x = axisScaleDiv(QwtAxis::XBottom);
+    const double x0 = std::min(x.lowerBound(), x.upperBound());
+    const double x1 = std::max(x.lowerBound(), x.upperBound());
+    for (const QwtAxisId axis : {QwtAxis::YLeft, QwtAxis::YRight}) {
+        std::optional<std::pair<double, double>> range;
+        for (const QwtPlotItem* item : itemList(QwtPlotItem::Rtti_PlotCurve)) {
+            const auto* curve = static_cast<const QwtPlotCurve*>(item);
+            if (!curve->isVisible() || curve->yAxis() != axis ||
+                curve->xAxis() != QwtAxis::XBottom) {
+                continue;
+            }
+            if (const auto r = yRangeOver(*curve, x0, x1)) {
+                range = range ? std::pair{std::min(range->first, r->first),
+                                          std::max(range->second, r->second)}
+                              : *r;
+            }
+        }
+        if (!range) {
+            setAxisAutoScale(axis, true);
+            continue;
+        }
+        // As the autoscale would divide it, over the visible samples only.
+        double low = range->first;
+        double high = range->second;
+        double step = 0.0;
+        QwtScaleEngine* engine = axisScaleEngine(axis);
+        engine->autoScale(axisMaxMajor(axis), low, high, step);
+        setAxisScaleDiv(
+            axis, engine->divideScale(low, high, axisMaxMajor(axis), axisMaxMinor(axis), step));
+    }
+}
+
+void InteractivePlot::onXScaleChanged() {
+    if (zoomerRescaling_ || fitting_) {
+        return; // the rubber band's own step, or the restart of the steps
+    }
+    // Blocked: the zoomer's own signal would take the mirrored step for a user's step.
+    for (QwtPlotZoomer* zoomer : zoomers_) {
+        const QSignalBlocker block(zoomer);
+        const QRectF now = scaleRectOf(*zoomer);
+        QStack<QRectF> stack = zoomer->zoomStack();
+        const auto index = static_cast<qsizetype>(zoomer->zoomRectIndex());
+        if (!hasData_) {
+            stack.clear();
+            stack.push(now); // nothing to step back to yet
+            zoomer->setZoomStack(stack, 0);
+        } else if (index > 0 && sameXRange(stack[index - 1], now)) {
+            zoomer->setZoomStack(stack, static_cast<int>(index - 1)); // a linked step back
+        } else if (!sameXRange(stack[index], now)) {
+            stack.resize(index + 1);
+            stack.push(now);
+            zoomer->setZoomStack(stack, static_cast<int>(stack.size() - 1));
+        }
+    }
 }
 
 void InteractivePlot::addEntry(QwtPlotItem* main, const std::vector<QwtPlotItem*>& companions,
@@ -204,6 +347,7 @@ void InteractivePlot::onLegendChecked(const QVariant& itemInfo, bool on) {
 void InteractivePlot::addAxisZoomer(QwtAxisId xAxis, QwtAxisId yAxis) {
     auto* zoomer = new QwtPlotZoomer(xAxis, yAxis, canvas(), false);
     zoomer->setTrackerMode(QwtPicker::AlwaysOff);
+    setZoomButtons(*zoomer);
     zoomer->setRubberBand(QwtPicker::NoRubberBand); // the first zoomer draws it
     zoomers_.push_back(zoomer);
     // Stay the first filter on the canvas, ahead of the new zoomer.
@@ -212,6 +356,7 @@ void InteractivePlot::addAxisZoomer(QwtAxisId xAxis, QwtAxisId yAxis) {
 }
 
 void InteractivePlot::setHasData(bool hasData) {
+    hasData_ = hasData;
     emptyLabel_->setVisible(!hasData);
     grid_->setVisible(hasData);
     // Numbers of nothing (Qwt's default 0..1000) would mislead: scales are drawn transparent,
@@ -238,6 +383,7 @@ void InteractivePlot::onZoomed() {
         resetZoom(); // back at the first step: the whole (possibly new) data
     } else {
         zoomed_ = true;
+        yChosen_ = true; // a zoom step holds a y range too
     }
 }
 

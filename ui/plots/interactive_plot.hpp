@@ -4,7 +4,9 @@
 // error bars), and the mouse: rubber-band zoom (left drag), one step back (right click; at
 // the first step it shows the whole data), whole data (Ctrl + right click, resetZoom()), pan
 // (middle drag), zoom of the x axis around the cursor (wheel), and a cursor readout whose
-// text each plot writes (readoutText).
+// text each plot writes (readoutText). A change of the x axis from outside the rubber band
+// (a linked plot's zoom, the wheel, a pan) is a zoom step too: right click goes back to the
+// range before it, and a step back made by a linked plot pops the step here as well.
 
 #include <QPalette>
 #include <QPointF>
@@ -44,6 +46,8 @@ public:
 public Q_SLOTS:
     // Rescales every axis to the data of the visible items and forgets the zoom steps.
     void resetZoom();
+    // With setYFollowsVisibleX, fits the y axes to the curves over the visible x range first.
+    void replot() override;
 
 Q_SIGNALS:
     // Emitted by resetZoom() (called directly, by Ctrl + right click, or by stepping back to
@@ -70,6 +74,10 @@ protected:
     void fitToData();
     // Marks the view as zoomed or panned by the user.
     void setZoomed(bool zoomed) { zoomed_ = zoomed; }
+    // The y axes fit the visible part of the curves when only the x range was chosen (a linked
+    // plot's zoom, the wheel), not the whole data: a curve is not flattened by a zoom in
+    // time. A rubber band or a pan chooses y as well and ends it until the next reset.
+    void setYFollowsVisibleX(bool follows) { yFollowsX_ = follows; }
 
     bool eventFilter(QObject* watched, QEvent* event) override;
 
@@ -82,6 +90,8 @@ private:
 
     void onLegendChecked(const QVariant& itemInfo, bool on);
     void onZoomed();
+    void onXScaleChanged();
+    void fitYToVisibleX();
     void zoomXAroundPixel(double pixelX, double factor);
     void refreshLegendCheck(QwtPlotItem* main, bool shown);
     const Entry* findEntry(const QwtPlotItem* main) const;
@@ -94,6 +104,11 @@ private:
     QPalette scalePalette_; // the scales' colours while there is data
     std::vector<Entry> entries_;
     bool zoomed_ = false;
+    bool hasData_ = false;
+    bool zoomerRescaling_ = false; // the rubber band's zoomer sets the axes
+    bool fitting_ = false;         // fitToData sets the axes and restarts the zoom steps
+    bool yFollowsX_ = false;
+    bool yChosen_ = false; // the user chose the y range (rubber band, pan)
 };
 
 } // namespace vgyro::ui

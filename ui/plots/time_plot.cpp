@@ -104,6 +104,7 @@ TimePlot::TimePlot(const QString& yQuantity, const QString& yUnit, QWidget* pare
     , yUnit_(yUnit) {
     setAxisTitle(QwtAxis::XBottom, QStringLiteral("time [s]"));
     setAxisTitle(QwtAxis::YLeft, QStringLiteral("%1 [%2]").arg(yQuantity, yUnit));
+    setYFollowsVisibleX(true); // a linked zoom in time shows the curves, not a flat line
     // The time axis spans exactly the data (no rounding out to whole ticks), so plots of the
     // same recording agree on their whole range.
     axisScaleEngine(QwtAxis::XBottom)->setAttribute(QwtScaleEngine::Floating, true);
