@@ -47,3 +47,4 @@ target_compile_definitions(vgyro_gui_start_test PRIVATE
 add_dependencies(vgyro_gui_start_test vgyro)
 vgyro_add_qt_test(log_spin_box_test.cpp vgyro::ui)
 vgyro_add_qt_test(zoom_test.cpp vgyro::ui)
+vgyro_add_qt_test(bode_plot_test.cpp vgyro::ui)

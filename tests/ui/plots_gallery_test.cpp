@@ -27,9 +27,9 @@
 #include <qwt_plot_marker.h>
 #include <vector>
 
+using vgyro::SeriesView;
 using vgyro::ui::PlotStyle;
 using vgyro::ui::SeriesRole;
-using vgyro::SeriesView;
 using vgyro::ui::TimeCurve;
 
 namespace {
@@ -205,8 +205,7 @@ private Q_SLOTS:
         plot.setTitle(QStringLiteral("Frequency response, common rate to fused estimate"));
         plot.setResponses(specs);
         plot.setBandwidthMarkers(markers);
-        plot.resize(1000, 500);
-        plot.replot();
+        plot.resize(1000, 700);
         QCOMPARE(markers.size(), std::size_t{1});
         // At the marked bandwidth the strong curve is 3 dB below its DC value (nearest grid
         // point, 50 per decade).
@@ -214,7 +213,8 @@ private Q_SLOTS:
         const auto at = static_cast<std::size_t>(
             std::lower_bound(f.begin(), f.end(), markers[0].frequencyHz) - f.begin());
         QVERIFY(std::abs(strong.magnitudeDb[at] - strong.magnitudeDb[0] + 3.0) < 0.3);
-        exportAndCheck(plot, QStringLiteral("bode.png"));
+        exportAndCheck(*plot.magnitudePlot(), QStringLiteral("bode.png"));
+        exportAndCheck(*plot.phasePlot(), QStringLiteral("bode-phase.png"));
     }
 
     void allanOfAStaticRecording() {

@@ -515,20 +515,29 @@ private Q_SLOTS:
         plot.setResponses(specs);
         plot.setBandwidthMarkers({{QStringLiteral("10 Hz"), 10.0, QColor(Qt::red)}});
 
-        QVERIFY(dynamic_cast<const QwtLogScaleEngine*>(plot.axisScaleEngine(QwtAxis::XBottom)));
-        QVERIFY(!dynamic_cast<const QwtLogScaleEngine*>(plot.axisScaleEngine(QwtAxis::YLeft)));
-        QVERIFY(plot.isAxisVisible(QwtAxis::YRight));
-        QCOMPARE(plot.axisTitle(QwtAxis::XBottom).text(), QStringLiteral("frequency [Hz]"));
+        const QwtPlot& magnitudePlot = *plot.magnitudePlot();
+        const QwtPlot& phasePlot = *plot.phasePlot();
+        for (const QwtPlot* p : {&magnitudePlot, &phasePlot}) {
+            QVERIFY(dynamic_cast<const QwtLogScaleEngine*>(p->axisScaleEngine(QwtAxis::XBottom)));
+            QVERIFY(!dynamic_cast<const QwtLogScaleEngine*>(p->axisScaleEngine(QwtAxis::YLeft)));
+            QVERIFY(!p->isAxisVisible(QwtAxis::YRight)); // one quantity per plot
+            QCOMPARE(p->axisTitle(QwtAxis::XBottom).text(), QStringLiteral("frequency [Hz]"));
+        }
+        QCOMPARE(magnitudePlot.axisTitle(QwtAxis::YLeft).text(), QStringLiteral("magnitude [dB]"));
+        QCOMPARE(phasePlot.axisTitle(QwtAxis::YLeft).text(), QStringLiteral("phase [deg]"));
+        QCOMPARE(plot.magnitudeCurve(1)->plot(), &magnitudePlot);
+        QCOMPARE(plot.phaseCurve(1)->plot(), &phasePlot);
         QCOMPARE(plot.responseCount(), 2);
         QCOMPARE(plot.magnitudeCurve(1)->dataSize(), f.size());
         QCOMPARE(plot.magnitudeCurve(1)->sample(5), QPointF(f[5], magnitude[5]));
         QCOMPARE(plot.phaseCurve(1)->sample(5), QPointF(f[5], phase[5]));
-        QCOMPARE(plot.phaseCurve(1)->yAxis(), QwtAxisId(QwtAxis::YRight));
+        QCOMPARE(plot.phaseCurve(1)->yAxis(), QwtAxisId(QwtAxis::YLeft));
         QCOMPARE(plot.magnitudeCurve(1)->pen().widthF(), 2.0); // strong
         QCOMPARE(plot.magnitudeCurve(0)->pen().widthF(), 1.0); // faint
         // The whole decade range is on the axis (log axis: bounds are powers of ten or data).
-        const auto x = bounds(plot, QwtAxis::XBottom);
+        const auto x = bounds(magnitudePlot, QwtAxis::XBottom);
         QVERIFY(x.first <= 1e-3 && x.second >= 100.0);
+        QCOMPARE(bounds(phasePlot, QwtAxis::XBottom), x);
         QCOMPARE(plot.bandwidthMarkers().size(), std::size_t{1});
         QCOMPARE(plot.bandwidthMarkers()[0]->xValue(), 10.0);
 
@@ -539,13 +548,18 @@ private Q_SLOTS:
                                       .arg(phase[30], 0, 'f', 1)),
                  qPrintable(readout));
 
-        // Hiding a response from the legend hides its phase curve too.
-        QwtLegendLabel* label = legendLabel(plot, plot.magnitudeCurve(0));
+        // Hiding a response from either legend hides it in both plots.
+        QwtLegendLabel* label = legendLabel(*plot.magnitudePlot(), plot.magnitudeCurve(0));
         QVERIFY(label != nullptr);
         showAndWait(plot);
         QTest::mouseClick(label, Qt::LeftButton);
         QVERIFY(!plot.magnitudeCurve(0)->isVisible());
         QVERIFY(!plot.phaseCurve(0)->isVisible());
+        QwtLegendLabel* phaseLabel = legendLabel(*plot.phasePlot(), plot.phaseCurve(0));
+        QVERIFY(phaseLabel != nullptr && !phaseLabel->isChecked());
+        QTest::mouseClick(phaseLabel, Qt::LeftButton);
+        QVERIFY(plot.magnitudeCurve(0)->isVisible());
+        QVERIFY(legendChecked(*plot.magnitudePlot(), plot.magnitudeCurve(0)));
 
         specs[0].phaseDeg.pop_back();
         QVERIFY_THROWS_EXCEPTION(std::invalid_argument, plot.setResponses(specs));
@@ -694,7 +708,11 @@ private Q_SLOTS:
                             vgyro::ui::PlotStyle::channelColor(0)}});
         TimePlot empty(QStringLiteral("error"), QStringLiteral("deg/s"));
         const std::vector<std::pair<QwtPlot*, QString>> plots = {
-            {&time, "time.png"}, {&bode, "bode.png"}, {&allan, "allan.png"}, {&empty, "empty.png"}};
+            {&time, "time.png"},
+            {bode.magnitudePlot(), "bode.png"},
+            {bode.phasePlot(), "bode-phase.png"},
+            {&allan, "allan.png"},
+            {&empty, "empty.png"}};
         for (const auto& [plot, name] : plots) {
             const QString path = dir.filePath(name);
             vgyro::ui::exportPlot(*plot, path, {120.0, 80.0, 100});

@@ -1,15 +1,19 @@
 #include "ui/plots/bode_plot.hpp"
 
+#include "ui/plots/canvas_aligner.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/series_data.hpp"
 
 #include <QHash>
 #include <QPen>
+#include <QVBoxLayout>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_marker.h>
 #include <qwt_scale_engine.h>
+#include <qwt_scale_widget.h>
 #include <qwt_text.h>
 #include <stdexcept>
 #include <string>
@@ -22,6 +26,7 @@ namespace {
 constexpr double strongWidthPx = 2.0;
 constexpr double faintWidthPx = 1.0;
 constexpr int faintAlpha = 110;
+constexpr int markerLabelAlpha = 200;
 constexpr double guideLevelDb = -3.0;
 constexpr double magnitudeHeadroomDb = 1.0;
 constexpr double phaseHeadroomDeg = 5.0;
@@ -37,31 +42,106 @@ void checkSpec(const BodeCurveSpec& spec) {
     }
 }
 
-QwtPlotCurve* makeCurve(const BodeCurveSpec& spec, SeriesView view, Qt::PenStyle style) {
+QwtPlotCurve* makeCurve(const BodeCurveSpec& spec, SeriesView view) {
     auto* curve = new QwtPlotCurve(spec.title);
     const QColor color = spec.strong ? spec.color : PlotStyle::withAlpha(spec.color, faintAlpha);
-    curve->setPen(QPen(color, spec.strong ? strongWidthPx : faintWidthPx, style));
+    curve->setPen(QPen(color, spec.strong ? strongWidthPx : faintWidthPx));
     curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
     curve->setZ(spec.strong ? 30.0 : 20.0); // strong curves on top
     curve->setData(new SeriesData(std::move(view)));
     return curve;
 }
 
+QwtPlotMarker* makeBandwidthMarker(const BandwidthMarker& spec, bool labelled) {
+    auto* marker = new QwtPlotMarker(spec.label);
+    marker->setLineStyle(QwtPlotMarker::VLine);
+    marker->setXValue(spec.frequencyHz);
+    marker->setLinePen(spec.color, 1.0, Qt::DotLine);
+    marker->setZ(40.0);
+    if (labelled) {
+        QwtText label(spec.label);
+        label.setColor(spec.color);
+        label.setBackgroundBrush(
+            PlotStyle::withAlpha(PlotStyle::canvasBackground(), markerLabelAlpha));
+        marker->setLabel(label);
+        // Vertical text along the line: markers a little apart do not overprint each other.
+        marker->setLabelOrientation(Qt::Vertical);
+        marker->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
+    }
+    return marker;
+}
+
 } // namespace
 
+// One of the two plots: a log frequency axis and one linear y axis; the readout is the
+// Bode plot's (both quantities at the cursor's frequency).
+class BodeAxisPlot final : public InteractivePlot {
+public:
+    BodeAxisPlot(const BodePlot& owner, const QString& yTitle, double headroom)
+        : owner_(owner) {
+        setAxisTitle(QwtAxis::XBottom, QStringLiteral("frequency [Hz]"));
+        setAxisTitle(QwtAxis::YLeft, yTitle);
+        // Headroom above 0 dB and 0 deg: a flat response at 0 would run along the frame.
+        axisScaleEngine(QwtAxis::YLeft)->setMargins(0.0, headroom);
+        setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine());
+        setYFollowsVisibleX(true);
+        setHasData(false);
+    }
+
+    QString readoutText(const QPointF& position) const override {
+        return owner_.readoutAtFrequency(position.x());
+    }
+
+    void replaceCurves(const std::vector<std::pair<QwtPlotCurve*, bool>>& curves) {
+        clearEntries();
+        bool hasData = false;
+        for (const auto& [curve, shown] : curves) {
+            addEntry(curve, {}, shown);
+            hasData = hasData || curve->dataSize() > 0;
+        }
+        setHasData(hasData);
+        if (isZoomed()) {
+            replot();
+        } else {
+            fitToData();
+        }
+    }
+
+    void showEntry(QwtPlotItem* curve, bool shown) {
+        if (curve->isVisible() != shown) {
+            setEntryShown(curve, shown);
+            replot();
+        }
+    }
+
+    void fitWithoutSignal() { fitToData(); }
+    void markZoomed() { setZoomed(true); }
+
+    std::function<void(const QwtPlotItem*, bool)> onEntryShown;
+
+protected:
+    void entryShownChanged(QwtPlotItem* main, bool shown) override {
+        if (onEntryShown) {
+            onEntryShown(main, shown);
+        }
+    }
+
+private:
+    const BodePlot& owner_;
+};
+
 BodePlot::BodePlot(QWidget* parent)
-    : InteractivePlot(parent) {
-    setAxisTitle(QwtAxis::XBottom, QStringLiteral("frequency [Hz]"));
-    setAxisTitle(QwtAxis::YLeft, QStringLiteral("magnitude [dB] (solid)"));
-    setAxisTitle(QwtAxis::YRight, QStringLiteral("phase [deg] (dashed)"));
-    setAxisVisible(QwtAxis::YRight, true);
-    // Headroom above 0 dB and 0 deg: a flat response at 0 dB would run along the frame.
-    axisScaleEngine(QwtAxis::YLeft)->setMargins(0.0, magnitudeHeadroomDb);
-    axisScaleEngine(QwtAxis::YRight)->setMargins(0.0, phaseHeadroomDeg);
-    setAxisScaleEngine(QwtAxis::XBottom, new QwtLogScaleEngine());
-    // The second zoomer's x axis: hidden, but logarithmic like the visible one.
-    setAxisScaleEngine(QwtAxis::XTop, new QwtLogScaleEngine());
-    addAxisZoomer(QwtAxis::XTop, QwtAxis::YRight);
+    : QWidget(parent)
+    , magnitude_(new BodeAxisPlot(*this, QStringLiteral("magnitude [dB]"), magnitudeHeadroomDb))
+    , phase_(new BodeAxisPlot(*this, QStringLiteral("phase [deg]"), phaseHeadroomDeg))
+    , aligner_(new CanvasAligner(this)) {
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->setSpacing(0);
+    layout->addWidget(magnitude_, 1);
+    layout->addWidget(phase_, 1);
+    aligner_->addPlot(magnitude_);
+    aligner_->addPlot(phase_);
 
     auto* guide = new QwtPlotMarker(QStringLiteral("-3 dB"));
     guide->setLineStyle(QwtPlotMarker::HLine);
@@ -72,10 +152,46 @@ BodePlot::BodePlot(QWidget* parent)
     guide->setLabel(guideLabel);
     guide->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
     guide->setItemAttribute(QwtPlotItem::AutoScale, false);
-    guide->attach(this); // owned by the plot
+    guide->attach(magnitude_); // owned by the plot
 
+    for (auto [from, to] : {std::pair{magnitude_, phase_}, std::pair{phase_, magnitude_}}) {
+        connect(from->axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
+                [this, from, to] { followFrequency(*from, *to); });
+        connect(from, &InteractivePlot::zoomReset, this, [this, to] {
+            if (!syncing_) {
+                syncing_ = true;
+                to->fitWithoutSignal();
+                syncing_ = false;
+            }
+        });
+        from->onEntryShown = [this, from](const QwtPlotItem* curve, bool shown) {
+            followVisibility(*from, curve, shown);
+        };
+    }
     setEmptyText(QStringLiteral("no frequency response"));
-    setHasData(false);
+}
+
+void BodePlot::followFrequency(BodeAxisPlot& from, BodeAxisPlot& to) {
+    if (syncing_ || from.axisAutoScale(QwtAxis::XBottom)) {
+        return; // the other plot's own move, or a fit to the data (both fit together)
+    }
+    syncing_ = true;
+    const QwtScaleDiv& div = from.axisScaleDiv(QwtAxis::XBottom);
+    to.setAxisScale(QwtAxis::XBottom, div.lowerBound(), div.upperBound());
+    to.replot();
+    to.markZoomed();
+    syncing_ = false;
+}
+
+void BodePlot::followVisibility(const BodeAxisPlot& from, const QwtPlotItem* curve, bool shown) {
+    const bool fromMagnitude = &from == magnitude_;
+    const std::vector<QwtPlotCurve*>& own = fromMagnitude ? magnitudeCurves_ : phaseCurves_;
+    const std::vector<QwtPlotCurve*>& other = fromMagnitude ? phaseCurves_ : magnitudeCurves_;
+    for (std::size_t i = 0; i < own.size() && i < other.size(); ++i) {
+        if (own[i] == curve) {
+            (fromMagnitude ? phase_ : magnitude_)->showEntry(other[i], shown);
+        }
+    }
 }
 
 void BodePlot::setResponses(std::vector<BodeCurveSpec> responses) {
@@ -86,32 +202,30 @@ void BodePlot::setResponses(std::vector<BodeCurveSpec> responses) {
     for (const QwtPlotCurve* curve : magnitudeCurves_) {
         shownBefore.insert(curve->title().text(), curve->isVisible());
     }
-    clearEntries();
-    magnitudeCurves_.clear();
-    phaseCurves_.clear();
-    bool hasData = false;
+    std::vector<std::pair<QwtPlotCurve*, bool>> magnitudes;
+    std::vector<std::pair<QwtPlotCurve*, bool>> phases;
     for (BodeCurveSpec& spec : responses) {
-        hasData = hasData || !spec.frequencyHz.empty();
         // The curves read the spec's vectors in place; the spec lives as long as they do.
         const auto owned = std::make_shared<const BodeCurveSpec>(std::move(spec));
         const auto count = static_cast<qsizetype>(owned->frequencyHz.size());
-        auto* magnitude =
-            makeCurve(*owned, {owned, owned->frequencyHz.data(), owned->magnitudeDb.data(), count},
-                      Qt::SolidLine);
-        auto* phase =
-            makeCurve(*owned, {owned, owned->frequencyHz.data(), owned->phaseDeg.data(), count},
-                      Qt::DashLine);
-        phase->setYAxis(QwtAxis::YRight);
-        addEntry(magnitude, {phase}, shownBefore.value(owned->title, true));
-        magnitudeCurves_.push_back(magnitude);
-        phaseCurves_.push_back(phase);
+        const bool shown = shownBefore.value(owned->title, true);
+        magnitudes.emplace_back(
+            makeCurve(*owned, {owned, owned->frequencyHz.data(), owned->magnitudeDb.data(), count}),
+            shown);
+        phases.emplace_back(
+            makeCurve(*owned, {owned, owned->frequencyHz.data(), owned->phaseDeg.data(), count}),
+            shown);
     }
-    setHasData(hasData);
-    if (isZoomed()) {
-        replot();
-    } else {
-        fitToData();
+    magnitudeCurves_.clear();
+    phaseCurves_.clear();
+    for (std::size_t i = 0; i < magnitudes.size(); ++i) {
+        magnitudeCurves_.push_back(magnitudes[i].first);
+        phaseCurves_.push_back(phases[i].first);
     }
+    syncing_ = true; // each plot fits (or keeps) its own view
+    magnitude_->replaceCurves(magnitudes);
+    phase_->replaceCurves(phases);
+    syncing_ = false;
 }
 
 void BodePlot::setBandwidthMarkers(const std::vector<BandwidthMarker>& markers) {
@@ -122,28 +236,21 @@ void BodePlot::setBandwidthMarkers(const std::vector<BandwidthMarker>& markers) 
                                         " Hz cannot be shown on a log axis (expected > 0)");
         }
     }
-    for (QwtPlotMarker* marker : markers_) {
-        marker->detach();
-        delete marker;
+    for (std::vector<QwtPlotMarker*>* list : {&markers_, &phaseMarkers_}) {
+        for (QwtPlotMarker* marker : *list) {
+            marker->detach();
+            delete marker;
+        }
+        list->clear();
     }
-    markers_.clear();
     for (const BandwidthMarker& spec : markers) {
-        auto* marker = new QwtPlotMarker(spec.label);
-        marker->setLineStyle(QwtPlotMarker::VLine);
-        marker->setXValue(spec.frequencyHz);
-        marker->setLinePen(spec.color, 1.0, Qt::DotLine);
-        QwtText label(spec.label);
-        label.setColor(spec.color);
-        label.setBackgroundBrush(PlotStyle::withAlpha(PlotStyle::canvasBackground(), 200));
-        marker->setLabel(label);
-        // Vertical text along the line: markers a little apart do not overprint each other.
-        marker->setLabelOrientation(Qt::Vertical);
-        marker->setLabelAlignment(Qt::AlignLeft | Qt::AlignBottom);
-        marker->setZ(40.0);
-        marker->attach(this);
-        markers_.push_back(marker);
+        markers_.push_back(makeBandwidthMarker(spec, true));
+        markers_.back()->attach(magnitude_);
+        phaseMarkers_.push_back(makeBandwidthMarker(spec, false));
+        phaseMarkers_.back()->attach(phase_);
     }
-    replot();
+    magnitude_->replot();
+    phase_->replot();
 }
 
 const QwtPlotCurve* BodePlot::magnitudeCurve(int index) const {
@@ -158,8 +265,29 @@ std::vector<const QwtPlotMarker*> BodePlot::bandwidthMarkers() const {
     return {markers_.begin(), markers_.end()};
 }
 
-QString BodePlot::readoutText(const QPointF& position) const {
-    return readoutAtFrequency(position.x());
+InteractivePlot* BodePlot::magnitudePlot() const {
+    return magnitude_;
+}
+
+InteractivePlot* BodePlot::phasePlot() const {
+    return phase_;
+}
+
+void BodePlot::setTitle(const QString& title) {
+    magnitude_->setTitle(title);
+}
+
+void BodePlot::setEmptyText(const QString& text) {
+    magnitude_->setEmptyText(text);
+    phase_->setEmptyText(text);
+}
+
+bool BodePlot::isZoomed() const {
+    return magnitude_->isZoomed() || phase_->isZoomed();
+}
+
+void BodePlot::resetZoom() {
+    magnitude_->resetZoom(); // the phase plot follows (zoomReset)
 }
 
 QString BodePlot::readoutAtFrequency(double frequencyHz) const {

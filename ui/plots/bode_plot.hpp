@@ -1,21 +1,25 @@
 #pragma once
-// Bode plot of the fusion filters (common rate -> fused estimate) in one QwtPlot, so it
-// exports like every other plot: log frequency axis, magnitude [dB] on the left axis drawn
-// solid, phase [deg] on the right axis drawn dashed in the same colour, one legend entry per
-// response (it hides both curves). The current q_omega is drawn strong, neighbouring decades
-// faint. Vertical markers label bandwidths; a dashed guide marks -3 dB. The rubber band
-// zooms both y axes.
+// Bode plot of the fusion filters (common rate -> fused estimate): two stacked plots sharing
+// the log frequency axis, magnitude [dB] above with a dashed -3 dB guide, phase [deg] below,
+// each with its own y axis and zero. Zooming, panning or wheel-zooming the frequency of one
+// moves the other; a reset resets both. One legend entry per response in each plot hides the
+// response in both. The current q_omega is drawn strong, neighbouring decades faint.
+// Vertical markers label bandwidths (labelled on the magnitude plot, lines on both). Exports
+// take one QwtPlot each: magnitudePlot() ("bode") and phasePlot() ("bode-phase").
 
 #include "ui/plots/interactive_plot.hpp"
 
 #include <QColor>
 #include <QString>
+#include <QWidget>
 #include <vector>
 
 class QwtPlotCurve;
 class QwtPlotMarker;
 
 namespace vgyro::ui {
+
+class CanvasAligner;
 
 struct BodeCurveSpec {
     QString title;
@@ -32,7 +36,9 @@ struct BandwidthMarker {
     QColor color;
 };
 
-class BodePlot : public InteractivePlot {
+class BodeAxisPlot;
+
+class BodePlot : public QWidget {
     Q_OBJECT
 
 public:
@@ -49,17 +55,35 @@ public:
     int responseCount() const { return static_cast<int>(magnitudeCurves_.size()); }
     const QwtPlotCurve* magnitudeCurve(int index) const;
     const QwtPlotCurve* phaseCurve(int index) const;
+    // The labelled markers of the magnitude plot.
     std::vector<const QwtPlotMarker*> bandwidthMarkers() const;
 
     // "f = 1.234 Hz" and magnitude and phase of every visible response at the nearest
-    // frequency point.
-    QString readoutText(const QPointF& position) const override;
+    // frequency point (the readout of both plots).
     QString readoutAtFrequency(double frequencyHz) const;
 
+    InteractivePlot* magnitudePlot() const;
+    InteractivePlot* phasePlot() const;
+    // The title above the magnitude plot.
+    void setTitle(const QString& title);
+    void setEmptyText(const QString& text);
+    bool isZoomed() const;
+
+public Q_SLOTS:
+    void resetZoom();
+
 private:
+    void followFrequency(BodeAxisPlot& from, BodeAxisPlot& to);
+    void followVisibility(const BodeAxisPlot& from, const QwtPlotItem* curve, bool shown);
+
+    BodeAxisPlot* magnitude_;
+    BodeAxisPlot* phase_;
+    CanvasAligner* aligner_;
     std::vector<QwtPlotCurve*> magnitudeCurves_;
     std::vector<QwtPlotCurve*> phaseCurves_;
-    std::vector<QwtPlotMarker*> markers_;
+    std::vector<QwtPlotMarker*> markers_; // labelled, on the magnitude plot
+    std::vector<QwtPlotMarker*> phaseMarkers_;
+    bool syncing_ = false; // one plot follows the other
 };
 
 } // namespace vgyro::ui

@@ -80,7 +80,7 @@ bool PlotTabs::showsAllan() const {
 
 QwtPlot* PlotTabs::currentPlot() const {
     if (tabs_->currentWidget() == bodePlot_) {
-        return bodePlot_;
+        return bodePlot_->magnitudePlot();
     }
     if (tabs_->currentWidget() == allanView_) {
         return allanView_->plot();
@@ -93,7 +93,8 @@ std::vector<std::pair<QString, QwtPlot*>> PlotTabs::namedPlots() const {
         {QStringLiteral("raw"), timeView_->rawPlot()},
         {QStringLiteral("fused"), timeView_->fusedPlot()},
         {QStringLiteral("errors"), timeView_->errorPlot()},
-        {QStringLiteral("bode"), bodePlot_}};
+        {QStringLiteral("bode"), bodePlot_->magnitudePlot()},
+        {QStringLiteral("bode-phase"), bodePlot_->phasePlot()}};
     if (allanView_->plot()->channelCount() > 0) {
         plots.emplace_back(QStringLiteral("allan"), allanView_->plot());
     }
