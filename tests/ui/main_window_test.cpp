@@ -4,6 +4,7 @@
 #include "core/analysis/fusion_report.hpp"
 #include "core/io/csv_reader.hpp"
 #include "core/io/noise_header.hpp"
+#include "core/io/text_format.hpp"
 #include "core/model/units.hpp"
 #include "ui/main_window.hpp"
 #include "ui/panels/array_model_panel.hpp"
@@ -87,13 +88,38 @@ private slots:
         const TableModel& model = *window.statisticsModel();
         QCOMPARE(model.rowCount(), static_cast<int>(expected.rows().size()));
         QCOMPARE(model.columnCount(), static_cast<int>(expected.columns().size()));
-        for (int r = 0; r < model.rowCount(); ++r) {
-            for (int c = 0; c < model.columnCount(); ++c) {
-                QCOMPARE(
-                    model.data(model.index(r, c)).toString().toStdString(),
-                    expected.displayText(static_cast<std::size_t>(r), static_cast<std::size_t>(c)));
+        // The GUI's digits: 4 significant digits for measured values (the exports keep the
+        // column's 6 or 4), whole-number columns as the table writes them.
+        for (int c = 0; c < model.columnCount(); ++c) {
+            const auto column = static_cast<std::size_t>(c);
+            bool whole = true;
+            for (const auto& row : expected.rows()) {
+                const double* v = std::get_if<double>(&row[column]);
+                whole = whole && (v == nullptr || std::isnan(*v) || std::trunc(*v) == *v);
+            }
+            for (int r = 0; r < model.rowCount(); ++r) {
+                const auto row = static_cast<std::size_t>(r);
+                const double* v = std::get_if<double>(&expected.rows()[row][column]);
+                const std::string text =
+                    v == nullptr || std::isnan(*v) || whole
+                        ? expected.displayText(row, column)
+                        : significantNumberText(
+                              *v, std::min(4, expected.columns()[column].significantDigits));
+                QCOMPARE(model.data(model.index(r, c)).toString().toStdString(), text);
+            }
+            if (expected.isNumericColumn(column) && !whole) {
+                QVERIFY(model.headerData(c, Qt::Horizontal, Qt::ToolTipRole)
+                            .toString()
+                            .startsWith(QStringLiteral("4 significant digits")));
             }
         }
+        // One table, one precision: no measured number has more than 4 significant digits.
+        const int sigma = column(model, QStringLiteral("1-sigma error [deg/s]"));
+        const int mean = column(model, QStringLiteral("mean [deg/s]"));
+        QVERIFY(sigma >= 0 && mean >= 0);
+        QCOMPARE(model.data(model.index(0, mean)).toString().toStdString(),
+                 significantNumberText(
+                     std::get<double>(expected.rows()[0][static_cast<std::size_t>(mean)]), 4));
         QVERIFY(window.windowTitle().contains(QStringLiteral("table5-turntable-swing.csv")));
     }
 
