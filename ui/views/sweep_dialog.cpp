@@ -13,9 +13,12 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QScreen>
+#include <QScrollBar>
 #include <QTableView>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <cmath>
 
 namespace vgyro::ui {
@@ -158,6 +161,7 @@ void SweepDialog::onFinished(Outcome outcome) {
     }
     progressBar_->setValue(total_);
     model_->setTable(std::move(*outcome.table));
+    fitWidthToTable();
     QStringList notes;
     for (const std::string& comment : model_->table()->comments()) {
         if (comment.starts_with("note: ")) {
@@ -166,6 +170,19 @@ void SweepDialog::onFinished(Outcome outcome) {
     }
     status_->setText(notes.join(QLatin1Char('\n')));
     emit finished(true);
+}
+
+void SweepDialog::fitWidthToTable() {
+    view_->resizeColumnsToContents();
+    // Every column in view without scrolling sideways, up to the screen's width.
+    const int tableWidth = view_->horizontalHeader()->length() + 2 * view_->frameWidth() +
+                           view_->verticalScrollBar()->sizeHint().width();
+    const int chrome = width() - view_->width();
+    int wanted = std::max(width(), tableWidth + chrome);
+    if (const QScreen* screen = this->screen()) {
+        wanted = std::min(wanted, screen->availableGeometry().width());
+    }
+    resize(wanted, height());
 }
 
 void SweepDialog::exportTable(bool markdown) {

@@ -1,7 +1,7 @@
 #pragma once
 // The q_omega sweep: the statistics table for a list of q_omega values (the paper's by
 // default), each with its bandwidth, computed in the background with a progress bar and a
-// cancel button; exported as CSV or Markdown.
+// cancel button; exported as CSV or Markdown. The dialog widens to its table's columns.
 
 #include "core/io/table.hpp"
 #include "core/pipeline/fusion_result.hpp"
@@ -54,6 +54,8 @@ private:
     };
     void onFinished(Outcome outcome);
     void exportTable(bool markdown);
+    // Widens the dialog to show every column of the table (up to the screen's width).
+    void fitWidthToTable();
 
     FusionRequest request_;
     QString sourceTitle_;
