@@ -24,6 +24,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 #include <QtTest>
@@ -344,6 +345,26 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(computed.count(), 1, kTimeoutMs);
         // Every gyro, their mean and both fused outputs.
         QCOMPARE(window.allanView()->plot()->channelCount(), n + 3);
+        // Bias instability: min ADEV / 0.664 where the curve has an inner minimum, else a
+        // note whose tool tip says at which end the lowest point lies.
+        const auto* table = window.allanView()->findChild<QTableWidget*>();
+        QVERIFY(table);
+        const auto& curves = window.allanView()->outcome().curves;
+        QCOMPARE(table->rowCount(), static_cast<int>(curves.size()));
+        for (int row = 0; row < table->rowCount(); ++row) {
+            const std::vector<double>& adev = curves[static_cast<std::size_t>(row)].curve.adevDps;
+            const auto lowest = std::min_element(adev.begin(), adev.end());
+            const QTableWidgetItem* cell = table->item(row, AllanView::kBiasInstabilityColumn);
+            if (lowest == adev.begin() || lowest == adev.end() - 1) {
+                QCOMPARE(cell->text(), QString::fromLatin1(AllanView::kNoFlatRegion));
+                QVERIFY2(cell->toolTip().contains(lowest == adev.begin()
+                                                      ? QStringLiteral("shortest tau")
+                                                      : QStringLiteral("longest tau")),
+                         qPrintable(cell->toolTip()));
+            } else {
+                QCOMPARE(cell->text(), QString::number(*lowest / 0.664 * 3600.0, 'g', 4));
+            }
+        }
         for (QPushButton* button : window.allanView()->findChildren<QPushButton*>()) {
             if (button->text().startsWith(QStringLiteral("Apply"))) {
                 button->click();

@@ -12,6 +12,7 @@
 #include <QSplitter>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <algorithm>
 
 namespace vgyro::ui {
 
@@ -54,6 +55,23 @@ AllanOutcome computeAllan(const FusionRequest& request) {
 
 QString figure(const std::optional<double>& value, int digits = 4) {
     return value ? QString::number(*value, 'g', digits) : QStringLiteral("-");
+}
+
+// Why a curve gives no bias instability: its lowest point is at an end of the tau range, so
+// the flat region (the minimum) is not inside the curve.
+QString noFlatRegionReason(const AllanCurve& curve) {
+    if (curve.adevDps.size() < 3) {
+        return QStringLiteral("too few tau points for a minimum");
+    }
+    const auto lowest = std::min_element(curve.adevDps.begin(), curve.adevDps.end());
+    const auto at = static_cast<std::size_t>(lowest - curve.adevDps.begin());
+    return at + 1 == curve.adevDps.size()
+               ? QStringLiteral("still falling at the longest tau (%1 s): the record is too "
+                                "short to reach the flat region")
+                     .arg(curve.tauS[at], 0, 'g', 3)
+               : QStringLiteral("rising from the shortest tau (%1 s): the flat region lies "
+                                "at shorter tau")
+                     .arg(curve.tauS[at], 0, 'g', 3);
 }
 
 } // namespace
@@ -167,9 +185,8 @@ void AllanView::fillTable() {
             QString::fromStdString(outcome_.curves[i].label),
             figure(fit.arw ? std::optional(fit.arw->arwDegPerSqrtHour) : std::nullopt),
             figure(fit.rrw ? std::optional(fit.rrw->rrwDegPerHourPerSqrtHour) : std::nullopt),
-            figure(fit.biasInstability
-                       ? std::optional(fit.biasInstability->biasInstabilityDegPerHour)
-                       : std::nullopt),
+            fit.biasInstability ? figure(fit.biasInstability->biasInstabilityDegPerHour)
+                                : QString::fromLatin1(kNoFlatRegion),
             region(fit.arw),
             region(fit.rrw)};
         for (int c = 0; c < cells.size(); ++c) {
@@ -177,6 +194,10 @@ void AllanView::fillTable() {
             item->setTextAlignment(c == 0 ? Qt::AlignLeft | Qt::AlignVCenter
                                           : Qt::AlignRight | Qt::AlignVCenter);
             table_->setItem(row, c, item);
+        }
+        if (!fit.biasInstability) {
+            table_->item(row, kBiasInstabilityColumn)
+                ->setToolTip(noFlatRegionReason(outcome_.curves[i].curve));
         }
     }
 }

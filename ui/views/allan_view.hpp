@@ -42,6 +42,10 @@ public:
     void compute(const FusionRequest& request);
     bool isComputing() const;
     AllanPlot* plot() const { return plot_; }
+    // The table's bias instability cell of a curve without an inner minimum; its tool tip
+    // says at which end of the tau range the curve's lowest point lies.
+    static constexpr const char* kNoFlatRegion = "no flat region";
+    static constexpr int kBiasInstabilityColumn = 3;
     const AllanOutcome& outcome() const { return outcome_; }
 
 signals:
