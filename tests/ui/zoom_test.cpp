@@ -19,23 +19,22 @@ using vgyro::ui::TimePlot;
 namespace {
 
 constexpr double kDurationS = 100.0;
-constexpr double kFsHz = 10.0;
 
-// y = offset + slope * t over 0..100 s at 10 Hz.
-SeriesView line(double slope, double offset) {
-    const auto n = static_cast<std::size_t>(kDurationS * kFsHz) + 1;
+// y = offset + slope * t over 0..100 s at fsHz.
+SeriesView line(double slope, double offset, double fsHz) {
+    const auto n = static_cast<std::size_t>(kDurationS * fsHz) + 1;
     std::vector<double> t(n);
     std::vector<double> y(n);
     for (std::size_t k = 0; k < n; ++k) {
-        t[k] = static_cast<double>(k) / kFsHz;
+        t[k] = static_cast<double>(k) / fsHz;
         y[k] = offset + slope * t[k];
     }
     return SeriesView::owning(std::move(t), std::move(y));
 }
 
-std::vector<TimeCurve> curves(double slope, double offset) {
-    return {{QStringLiteral("line"), line(slope, offset), vgyro::ui::PlotStyle::channelColor(0),
-             1.0, true, nullptr}};
+std::vector<TimeCurve> curves(double slope, double offset, double fsHz) {
+    return {{QStringLiteral("line"), line(slope, offset, fsHz),
+             vgyro::ui::PlotStyle::channelColor(0), 1.0, true, nullptr}};
 }
 
 QwtInterval shown(const TimePlot& plot, QwtAxisId axis) {
@@ -66,7 +65,8 @@ void rightClick(TimePlot& plot) {
 
 // Three linked plots (the time view's raw, fused and error plots) of y = a t + b lines.
 struct LinkedPlots {
-    LinkedPlots() {
+    explicit LinkedPlots(double fsHz = 10.0)
+        : fsHz_(fsHz) {
         for (TimePlot* plot : {&raw, &fused, &errors}) {
             plot->resize(800, 300);
             plot->show();
@@ -77,15 +77,16 @@ struct LinkedPlots {
     }
     // What a re-filter after a zoom does: the same curves over new data.
     void refilter() {
-        raw.setCurves(curves(1.0, 0.0));
-        fused.setCurves(curves(-2.0, 50.0));
-        errors.setCurves(curves(0.01, -0.5));
+        raw.setCurves(curves(1.0, 0.0, fsHz_));
+        fused.setCurves(curves(-2.0, 50.0, fsHz_));
+        errors.setCurves(curves(0.01, -0.5, fsHz_));
     }
     TimePlot raw{QStringLiteral("rate"), QStringLiteral("deg/s")};
     TimePlot fused{QStringLiteral("rate"), QStringLiteral("deg/s")};
     TimePlot errors{QStringLiteral("error"), QStringLiteral("deg/s")};
     TimeAxisGroup group;
     bool exposed = true;
+    double fsHz_;
 };
 
 } // namespace
@@ -125,8 +126,14 @@ private slots:
 
     // The plots that follow the zoomed one show their curves over the visible time, not
     // flattened into the y range of the whole record.
+    void linkedPlotsFitTheirYToTheVisibleTime_data() {
+        QTest::addColumn<double>("fsHz");
+        QTest::newRow("1001 samples, scanned") << 10.0;
+        QTest::newRow("100001 samples, from the envelope") << 1000.0;
+    }
     void linkedPlotsFitTheirYToTheVisibleTime() {
-        LinkedPlots plots;
+        QFETCH(double, fsHz);
+        LinkedPlots plots(fsHz);
         QVERIFY(plots.exposed);
         dragZoom(plots.fused, 0.1, 0.2, 0.3, 0.6);
         plots.refilter();

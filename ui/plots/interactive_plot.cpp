@@ -83,8 +83,11 @@ std::optional<std::pair<double, double>> yRangeOver(const QwtPlotCurve& curve, d
     const SeriesSummary* summary = seriesSummaryOf(curve);
     constexpr std::ptrdiff_t scanLimit = 64 * SeriesSummary::kEnvelopeBin;
     if (summary != nullptr && last - first > scanLimit) {
-        for (const SeriesPoint& p : summary->envelope) {
-            take(p.x, p.y, x0, x1);
+        const auto byX = [](const SeriesPoint& p, double x) { return p.x < x; };
+        const auto& envelope = summary->envelope;
+        for (auto p = std::lower_bound(envelope.begin(), envelope.end(), x0, byX);
+             p != envelope.end() && p->x <= x1; ++p) {
+            take(p->x, p->y, x0, x1);
         }
         return range;
     }
