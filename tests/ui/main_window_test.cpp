@@ -7,6 +7,7 @@
 #include "core/filters/direct_filter.hpp"
 #include "core/io/csv_reader.hpp"
 #include "core/io/noise_header.hpp"
+#include "core/io/text_format.hpp"
 #include "core/model/units.hpp"
 #include "ui/main_window.hpp"
 #include "ui/panels/array_model_panel.hpp"
@@ -31,6 +32,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QXmlStreamReader>
 #include <QtTest>
@@ -102,13 +104,38 @@ private slots:
         const TableModel& model = *window.statisticsModel();
         QCOMPARE(model.rowCount(), static_cast<int>(expected.rows().size()));
         QCOMPARE(model.columnCount(), static_cast<int>(expected.columns().size()));
-        for (int r = 0; r < model.rowCount(); ++r) {
-            for (int c = 0; c < model.columnCount(); ++c) {
-                QCOMPARE(
-                    model.data(model.index(r, c)).toString().toStdString(),
-                    expected.displayText(static_cast<std::size_t>(r), static_cast<std::size_t>(c)));
+        // The GUI's digits: 4 significant digits for measured values (the exports keep the
+        // column's 6 or 4), whole-number columns as the table writes them.
+        for (int c = 0; c < model.columnCount(); ++c) {
+            const auto column = static_cast<std::size_t>(c);
+            bool whole = true;
+            for (const auto& row : expected.rows()) {
+                const double* v = std::get_if<double>(&row[column]);
+                whole = whole && (v == nullptr || std::isnan(*v) || std::trunc(*v) == *v);
+            }
+            for (int r = 0; r < model.rowCount(); ++r) {
+                const auto row = static_cast<std::size_t>(r);
+                const double* v = std::get_if<double>(&expected.rows()[row][column]);
+                const std::string text =
+                    v == nullptr || std::isnan(*v) || whole
+                        ? expected.displayText(row, column)
+                        : significantNumberText(
+                              *v, std::min(4, expected.columns()[column].significantDigits));
+                QCOMPARE(model.data(model.index(r, c)).toString().toStdString(), text);
+            }
+            if (expected.isNumericColumn(column) && !whole) {
+                QVERIFY(model.headerData(c, Qt::Horizontal, Qt::ToolTipRole)
+                            .toString()
+                            .startsWith(QStringLiteral("4 significant digits")));
             }
         }
+        // One table, one precision: no measured number has more than 4 significant digits.
+        const int sigma = column(model, QStringLiteral("1-sigma error [deg/s]"));
+        const int mean = column(model, QStringLiteral("mean [deg/s]"));
+        QVERIFY(sigma >= 0 && mean >= 0);
+        QCOMPARE(model.data(model.index(0, mean)).toString().toStdString(),
+                 significantNumberText(
+                     std::get<double>(expected.rows()[0][static_cast<std::size_t>(mean)]), 4));
         QVERIFY(window.windowTitle().contains(QStringLiteral("table5-turntable-swing.csv")));
     }
 
@@ -431,6 +458,26 @@ private slots:
         QTRY_COMPARE_WITH_TIMEOUT(computed.count(), 1, kTimeoutMs);
         // Every gyro, their mean and both fused outputs.
         QCOMPARE(window.allanView()->plot()->channelCount(), n + 3);
+        // Bias instability: min ADEV / 0.664 where the curve has an inner minimum, else a
+        // note whose tool tip says at which end the lowest point lies.
+        const auto* table = window.allanView()->findChild<QTableWidget*>();
+        QVERIFY(table);
+        const auto& curves = window.allanView()->outcome().curves;
+        QCOMPARE(table->rowCount(), static_cast<int>(curves.size()));
+        for (int row = 0; row < table->rowCount(); ++row) {
+            const std::vector<double>& adev = curves[static_cast<std::size_t>(row)].curve.adevDps;
+            const auto lowest = std::min_element(adev.begin(), adev.end());
+            const QTableWidgetItem* cell = table->item(row, AllanView::kBiasInstabilityColumn);
+            if (lowest == adev.begin() || lowest == adev.end() - 1) {
+                QCOMPARE(cell->text(), QString::fromLatin1(AllanView::kNoFlatRegion));
+                QVERIFY2(cell->toolTip().contains(lowest == adev.begin()
+                                                      ? QStringLiteral("shortest tau")
+                                                      : QStringLiteral("longest tau")),
+                         qPrintable(cell->toolTip()));
+            } else {
+                QCOMPARE(cell->text(), QString::number(*lowest / 0.664 * 3600.0, 'g', 4));
+            }
+        }
         for (QPushButton* button : window.allanView()->findChildren<QPushButton*>()) {
             if (button->text().startsWith(QStringLiteral("Apply"))) {
                 button->click();
