@@ -17,6 +17,7 @@
 #include "ui/views/sweep_dialog.hpp"
 #include "ui/views/table_model.hpp"
 #include "ui/views/time_series_view.hpp"
+#include "ui/views/tuning_view.hpp"
 #include "ui/window/dock_column.hpp"
 #include "ui/window/main_menus.hpp"
 #include "ui/window/plot_tabs.hpp"
@@ -35,8 +36,6 @@
 #include <QTimer>
 
 namespace vgyro::ui {
-
-namespace {} // namespace
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent)
@@ -87,7 +86,10 @@ void MainWindow::createDocks(QDoubleSpinBox* liveWindow) {
 
 void MainWindow::connectFlows() {
     // Every panel change goes to the active flow; the flows show their own results.
-    connect(filterPanel_, &FilterPanel::qOmegaChanged, this, [this] { flow_->tuningChanged(); });
+    connect(filterPanel_, &FilterPanel::qOmegaChanged, this, [this](double qOmega) {
+        flow_->tuningChanged();
+        tuningView()->setCurrentQOmega(qOmega);
+    });
     connect(referencePanel_, &ReferencePanel::changed, this, [this] { flow_->tuningChanged(); });
     connect(arrayPanel_, &ArrayModelPanel::changed, this, [this] { flow_->modelChanged(); });
     connect(timeView(), &TimeSeriesView::timeRangeChanged, this,
@@ -100,6 +102,9 @@ void MainWindow::connectFlows() {
     connect(offline_, &OfflineController::resultShown, this, [this] {
         if (plots_->showsAllan()) {
             computeAllan();
+        }
+        if (plots_->showsTuning()) {
+            tuningView()->follow(offline_->lastResult());
         }
         emit resultShown();
     });
@@ -146,6 +151,12 @@ void MainWindow::connectFlows() {
             });
     // The Allan curves cost a second on long records: computed when the tab is looked at.
     connect(plots_, &PlotTabs::allanShown, this, &MainWindow::computeAllan);
+    // So is the tuning (seconds on long records), over the zoomed span of the offline data.
+    connect(plots_, &PlotTabs::tuningShown, this,
+            [this] { tuningView()->follow(offline_->lastResult()); });
+    connect(tuningView(), &TuningView::qOmegaChosen, filterPanel_, &FilterPanel::chooseQOmega);
+    connect(tuningView(), &TuningView::computed, this,
+            [this] { offline_->setStatisticsNote(tuningView()->note()); });
 }
 
 void MainWindow::createMenus() {
@@ -199,6 +210,10 @@ BodePlot* MainWindow::bodePlot() const {
 
 AllanView* MainWindow::allanView() const {
     return plots_->allanView();
+}
+
+TuningView* MainWindow::tuningView() const {
+    return plots_->tuningView();
 }
 
 TableModel* MainWindow::statisticsModel() const {

@@ -22,6 +22,7 @@ class QwtPlot;
 namespace vgyro::ui {
 
 class AllanView;
+class TuningView;
 class ArrayModelPanel;
 class BodePlot;
 class ExportActions;
@@ -82,10 +83,11 @@ public:
     TimeSeriesView* timeView() const;
     BodePlot* bodePlot() const;
     AllanView* allanView() const;
+    TuningView* tuningView() const;
     TableModel* statisticsModel() const;
     // Computes the Allan tab for the current data and parameters (also from the menu).
     void computeAllan();
-    // Shows the tab "time", "bode" or "allan"; false for another name.
+    // Shows the tab "time", "bode", "allan" or "tuning"; false for another name.
     bool showTab(const QString& name);
     // Every plot with a file-name stem ("raw", "fused", "errors", "bode", "allan").
     std::vector<std::pair<QString, QwtPlot*>> namedPlots() const;

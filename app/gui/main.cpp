@@ -4,6 +4,7 @@
 #include "ui/main_window.hpp"
 #include "ui/panels/filter_panel.hpp"
 #include "ui/views/allan_view.hpp"
+#include "ui/views/tuning_view.hpp"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -31,6 +32,17 @@ bool waitForPicture(vgyro::ui::MainWindow& window, int timeoutMs) {
     QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
     loop.exec();
     return shown;
+}
+
+// Waits while a tab computed in the background (Allan, Tuning) is still at work.
+template <typename View>
+void waitForView(const View& view, void (View::*computed)(), int timeoutMs) {
+    QEventLoop loop;
+    QObject::connect(&view, computed, &loop, &QEventLoop::quit);
+    QTimer::singleShot(timeoutMs, &loop, &QEventLoop::quit);
+    if (view.isComputing()) {
+        loop.exec();
+    }
 }
 
 } // namespace
@@ -74,7 +86,7 @@ int main(int argc, char** argv) {
                                   QStringLiteral("window size for --screenshot"),
                                   QStringLiteral("WxH"), QStringLiteral("1600x1000"));
     const QCommandLineOption tab(QStringLiteral("tab"),
-                                 QStringLiteral("tab to show: time, bode or allan"),
+                                 QStringLiteral("tab to show: time, bode, allan or tuning"),
                                  QStringLiteral("name"), QStringLiteral("time"));
     parser.addOptions({simulate, seed, session, qOmega, screenshot, size, tab});
     parser.process(app);
@@ -96,7 +108,7 @@ int main(int argc, char** argv) {
                       wh.value(1).toInt() > 0 ? wh.value(1).toInt() : 1000);
     }
     if (!window.showTab(parser.value(tab))) {
-        std::fprintf(stderr, "vgyro: --tab: expected time, bode or allan, got '%s'\n",
+        std::fprintf(stderr, "vgyro: --tab: expected time, bode, allan or tuning, got '%s'\n",
                      qPrintable(parser.value(tab)));
         return 2;
     }
@@ -119,13 +131,10 @@ int main(int argc, char** argv) {
         return 1;
     }
     if (parser.value(tab) == QLatin1String("allan")) {
-        QEventLoop loop;
-        QObject::connect(window.allanView(), &vgyro::ui::AllanView::computed, &loop,
-                         &QEventLoop::quit);
-        QTimer::singleShot(120000, &loop, &QEventLoop::quit);
-        if (window.allanView()->isComputing()) {
-            loop.exec();
-        }
+        waitForView(*window.allanView(), &vgyro::ui::AllanView::computed, 120000);
+    }
+    if (parser.value(tab) == QLatin1String("tuning")) {
+        waitForView(*window.tuningView(), &vgyro::ui::TuningView::computed, 120000);
     }
     QApplication::processEvents();
     const QString path = parser.value(screenshot);

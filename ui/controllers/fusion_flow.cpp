@@ -6,6 +6,7 @@
 #include "ui/views/table_model.hpp"
 
 #include <QLabel>
+#include <utility>
 
 namespace vgyro::ui {
 
@@ -24,8 +25,23 @@ std::optional<GyroArrayModel> FusionFlow::panelArrayModel() const {
     }
 }
 
+Table FusionFlow::statistics(const FusionResultPtr& result) const {
+    Table table = statisticsTable({result}, sourceTitle().toStdString());
+    if (note_ && note_->appliesTo(*result)) {
+        table.addComment("note: " + note_->text);
+    }
+    return table;
+}
+
+void FusionFlow::setStatisticsNote(std::optional<StatisticsNote> note) {
+    note_ = std::move(note);
+    if (const FusionResultPtr result = lastResult()) {
+        views_.statistics->setTable(statistics(result));
+    }
+}
+
 void FusionFlow::showStatistics(const FusionResultPtr& result, const QString& spanText) const {
-    views_.statistics->setTable(statisticsTable({result}, sourceTitle().toStdString()));
+    views_.statistics->setTable(statistics(result));
     views_.statisticsSpan->setText(spanText);
     views_.filter->showResponse(result->bandwidth.hz, result->bandwidth.converged, result->dcGain,
                                 result->request.recording->fsHz);

@@ -4,7 +4,9 @@
 // window routes every panel change to the active flow and never asks which one it is; each
 // flow shows its own results in the views it is given.
 
+#include "core/io/table.hpp"
 #include "core/pipeline/fusion_result.hpp"
+#include "core/pipeline/statistics_note.hpp"
 
 #include <QObject>
 #include <QString>
@@ -53,6 +55,12 @@ public:
     virtual QString sourceTitle() const = 0;
     virtual std::optional<SampleSpan> viewedSpan() const = 0;
 
+    // The statistics table of a result, as shown and exported: with the note (the Tuning
+    // tab's best q_omega) when it was made for the result's data, reference and span.
+    Table statistics(const FusionResultPtr& result) const;
+    // Replaces the note and shows the last result's table again.
+    void setStatisticsNote(std::optional<StatisticsNote> note);
+
 signals:
     // A result is on screen.
     void resultShown();
@@ -65,6 +73,9 @@ protected:
     void showStatistics(const FusionResultPtr& result, const QString& spanText) const;
 
     FlowViews views_;
+
+private:
+    std::optional<StatisticsNote> note_;
 };
 
 } // namespace vgyro::ui

@@ -84,7 +84,7 @@ void ExportActions::exportStatistics() {
     }
     attempt(QStringLiteral("Cannot export the statistics"),
             QStringLiteral("statistics written to %1").arg(path), [&] {
-                const Table table = statisticsTable({result}, flow_().sourceTitle().toStdString());
+                const Table table = flow_().statistics(result);
                 if (path.endsWith(QStringLiteral(".md"), Qt::CaseInsensitive)) {
                     writeTableMarkdown(path.toStdString(), table);
                 } else {
@@ -134,7 +134,7 @@ void ExportActions::writeReport(const QString& folder) const {
             QStringLiteral("cannot create the folder %1").arg(folder).toStdString());
     }
     const std::string sourceTitle = flow_().sourceTitle().toStdString();
-    const Table table = statisticsTable({result}, sourceTitle);
+    const Table table = flow_().statistics(result);
     std::ostringstream index;
     index << "# vgyro report: " << sourceTitle << "\n\n";
     for (const std::string& line : resultProvenance({result}, sourceTitle)) {

@@ -77,6 +77,11 @@ void FilterPanel::stepDecades(double decades) {
                       static_cast<int>(std::lround(decades * kSliderStepsPerDecade)));
 }
 
+void FilterPanel::chooseQOmega(double qOmega) {
+    setQOmega(qOmega);
+    emit qOmegaChanged(spinBox_->value());
+}
+
 void FilterPanel::fromSlider(int position) {
     const double qOmega =
         kMinQOmega * std::pow(10.0, static_cast<double>(position) / kSliderStepsPerDecade);

@@ -23,6 +23,9 @@ public:
     void setQOmega(double qOmega);
     // Moves the slider by `decades` (to the nearest tick, within the range), as a user would.
     void stepDecades(double decades);
+    // Sets q_omega and emits qOmegaChanged, as the user's slider move does (a click on the
+    // Tuning tab's curve, "Use best q_omega").
+    void chooseQOmega(double qOmega);
     // The figures of the current q_omega, once the worker has them.
     void showResponse(std::optional<double> bandwidthHz, bool bandwidthConverged, double dcGain,
                       double fsHz);

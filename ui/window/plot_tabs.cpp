@@ -3,9 +3,11 @@
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
 #include "ui/plots/time_plot.hpp"
+#include "ui/plots/tuning_plot.hpp"
 #include "ui/views/allan_view.hpp"
 #include "ui/views/table_model.hpp"
 #include "ui/views/time_series_view.hpp"
+#include "ui/views/tuning_view.hpp"
 
 #include <QHeaderView>
 #include <QLabel>
@@ -21,6 +23,7 @@ PlotTabs::PlotTabs(QWidget* parent)
     , timeView_(new TimeSeriesView)
     , bodePlot_(new BodePlot)
     , allanView_(new AllanView)
+    , tuningView_(new TuningView)
     , statisticsModel_(new TableModel(this))
     , statisticsSpan_(new QLabel(QStringLiteral("statistics over the whole recording"))) {
     bodePlot_->setTitle(QStringLiteral("Frequency response: common rate to fused rate"));
@@ -28,6 +31,7 @@ PlotTabs::PlotTabs(QWidget* parent)
     tabs_->addTab(timeView_, QStringLiteral("Time"));
     tabs_->addTab(bodePlot_, QStringLiteral("Bode"));
     tabs_->addTab(allanView_, QStringLiteral("Allan"));
+    tabs_->addTab(tuningView_, QStringLiteral("Tuning"));
     auto* table = new QTableView;
     table->setModel(statisticsModel_);
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -48,13 +52,17 @@ PlotTabs::PlotTabs(QWidget* parent)
         if (showsAllan()) {
             emit allanShown();
         }
+        if (showsTuning()) {
+            emit tuningShown();
+        }
     });
 }
 
 std::vector<std::pair<QString, QWidget*>> PlotTabs::tabs() const {
     return {{QStringLiteral("&Time plots"), timeView_},
             {QStringLiteral("&Bode plot"), bodePlot_},
-            {QStringLiteral("&Allan deviation"), allanView_}};
+            {QStringLiteral("&Allan deviation"), allanView_},
+            {QStringLiteral("T&uning (which q_omega?)"), tuningView_}};
 }
 
 void PlotTabs::showTab(QWidget* tab) {
@@ -64,7 +72,8 @@ void PlotTabs::showTab(QWidget* tab) {
 bool PlotTabs::showTab(const QString& name) {
     const std::pair<QString, QWidget*> byName[] = {{QStringLiteral("time"), timeView_},
                                                    {QStringLiteral("bode"), bodePlot_},
-                                                   {QStringLiteral("allan"), allanView_}};
+                                                   {QStringLiteral("allan"), allanView_},
+                                                   {QStringLiteral("tuning"), tuningView_}};
     for (const auto& [tabName, widget] : byName) {
         if (tabName == name) {
             tabs_->setCurrentWidget(widget);
@@ -78,12 +87,19 @@ bool PlotTabs::showsAllan() const {
     return tabs_->currentWidget() == allanView_;
 }
 
+bool PlotTabs::showsTuning() const {
+    return tabs_->currentWidget() == tuningView_;
+}
+
 QwtPlot* PlotTabs::currentPlot() const {
     if (tabs_->currentWidget() == bodePlot_) {
         return bodePlot_;
     }
     if (tabs_->currentWidget() == allanView_) {
         return allanView_->plot();
+    }
+    if (tabs_->currentWidget() == tuningView_) {
+        return tuningView_->plot();
     }
     return timeView_->fusedPlot();
 }
@@ -96,6 +112,9 @@ std::vector<std::pair<QString, QwtPlot*>> PlotTabs::namedPlots() const {
         {QStringLiteral("bode"), bodePlot_}};
     if (allanView_->plot()->channelCount() > 0) {
         plots.emplace_back(QStringLiteral("allan"), allanView_->plot());
+    }
+    if (tuningView_->plot()->hasCurve()) {
+        plots.emplace_back(QStringLiteral("tuning"), tuningView_->plot());
     }
     return plots;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The centre of the main window: the Time, Bode and Allan tabs above the statistics table
+// The centre of the main window: the Time, Bode, Allan and Tuning tabs above the statistics table
 // (with a line saying what the statistics cover).
 
 #include <QSplitter>
@@ -17,6 +17,7 @@ class AllanView;
 class BodePlot;
 class TableModel;
 class TimeSeriesView;
+class TuningView;
 
 class PlotTabs : public QSplitter {
     Q_OBJECT
@@ -26,29 +27,33 @@ public:
     TimeSeriesView* timeView() const { return timeView_; }
     BodePlot* bodePlot() const { return bodePlot_; }
     AllanView* allanView() const { return allanView_; }
+    TuningView* tuningView() const { return tuningView_; }
     TableModel* statisticsModel() const { return statisticsModel_; }
     QLabel* statisticsSpan() const { return statisticsSpan_; }
 
     // The tabs with their menu titles, in order.
     std::vector<std::pair<QString, QWidget*>> tabs() const;
     void showTab(QWidget* tab);
-    // Shows the tab "time", "bode" or "allan"; false for another name.
+    // Shows the tab "time", "bode", "allan" or "tuning"; false for another name.
     bool showTab(const QString& name);
     bool showsAllan() const;
+    bool showsTuning() const;
     // The plot of the tab in view (the fused-rate plot on the Time tab).
     QwtPlot* currentPlot() const;
-    // Every plot with a file-name stem ("raw", "fused", "errors", "bode", "allan" once it has
-    // curves).
+    // Every plot with a file-name stem ("raw", "fused", "errors", "bode", "allan" and "tuning"
+    // once they have curves).
     std::vector<std::pair<QString, QwtPlot*>> namedPlots() const;
 
 signals:
     void allanShown();
+    void tuningShown();
 
 private:
     QTabWidget* tabs_;
     TimeSeriesView* timeView_;
     BodePlot* bodePlot_;
     AllanView* allanView_;
+    TuningView* tuningView_;
     TableModel* statisticsModel_;
     QLabel* statisticsSpan_;
 };
