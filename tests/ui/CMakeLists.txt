@@ -39,3 +39,6 @@ target_compile_definitions(vgyro_column_mapping_test PRIVATE
   VGYRO_COLUMN_MAPPING_PNG_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 vgyro_add_qt_test(live_fusion_test.cpp vgyro::ui vgyro::sim)
 vgyro_add_qt_test(live_session_test.cpp vgyro::ui)
+vgyro_add_qt_test(tuning_view_test.cpp vgyro::ui vgyro::sim)
+target_compile_definitions(vgyro_tuning_view_test
+  PRIVATE VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")
