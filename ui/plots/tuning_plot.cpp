@@ -62,7 +62,8 @@ TuningPlot::TuningPlot(QWidget* parent)
     const QColor direct = PlotStyle::roleColor(SeriesRole::Direct);
     best_->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(direct), QPen(Qt::black, 1.0),
                                    QSize(bestSymbolPx, bestSymbolPx)));
-    best_->setLabelAlignment(Qt::AlignRight | Qt::AlignTop);
+    // Below the point: the curve has its minimum there, so nothing else is below it.
+    best_->setLabelAlignment(Qt::AlignRight | Qt::AlignBottom);
     best_->setItemAttribute(QwtPlotItem::AutoScale, false);
     best_->setZ(50.0);
     current_->setLineStyle(QwtPlotMarker::VLine);
