@@ -1,6 +1,7 @@
 // The real main window driven offscreen, for issue 4's targets on one hour of six gyros at
 // 200 Hz (720,000 samples): opening the file to a first full picture, and moving the q_omega
-// slider to an updated plot and table, while a 1 ms timer measures how long the GUI thread's
+// slider to an updated plot and table, the Tuning tab's 41 points plus the refined optimum
+// (issue 11: <= 3 s), while a 1 ms timer measures how long the GUI thread's
 // event loop was blocked (counter gui_max_block_ms). Wall time (UseManualTime).
 #include "bench/qt_benchmark_main.hpp"
 #include "core/io/csv_writer.hpp"
@@ -9,6 +10,7 @@
 #include "core/sim/rate_profile.hpp"
 #include "ui/main_window.hpp"
 #include "ui/panels/filter_panel.hpp"
+#include "ui/views/tuning_view.hpp"
 
 #include <QDir>
 #include <QElapsedTimer>
@@ -123,6 +125,42 @@ BENCHMARK(BM_SliderStepToUpdatedPicture)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(20);
+
+void BM_TuningTabToBestQOmega(benchmark::State& state) {
+    ui::MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    window.openFile(hourFile());
+    waitForPicture(window);
+    ui::TuningView* tuning = window.tuningView();
+    double worstBlockMs = 0.0;
+    int run = 0;
+    for (auto _ : state) {
+        EventLoopMonitor monitor;
+        QEventLoop loop;
+        QObject::connect(tuning, &ui::TuningView::computed, &loop, &QEventLoop::quit);
+        QElapsedTimer clock;
+        clock.start();
+        // The first run by showing the tab, then by switching the criterion: each a new tuning.
+        if (run++ == 0) {
+            window.showTab(QStringLiteral("tuning"));
+        } else {
+            tuning->setErrorCriterion(run % 2 == 0 ? TuningCriterion::ErrorRms
+                                                   : TuningCriterion::ErrorStd);
+        }
+        loop.exec();
+        state.SetIterationTime(static_cast<double>(clock.nsecsElapsed()) * 1e-9);
+        worstBlockMs = std::max(worstBlockMs, monitor.maxGapMs());
+        if (!tuning->tuning()) {
+            state.SkipWithError("no tuning");
+            return;
+        }
+    }
+    state.counters["gui_max_block_ms"] = worstBlockMs;
+    state.counters["filter_runs"] =
+        static_cast<double>(tuning->tuning()->grid.size() + tuning->tuning()->refinement.size());
+}
+BENCHMARK(BM_TuningTabToBestQOmega)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
 } // namespace
 
