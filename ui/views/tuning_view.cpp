@@ -70,6 +70,8 @@ TuningView::TuningView(QWidget* parent)
     useBest_->setEnabled(false);
     useBest_->setToolTip(QStringLiteral("set the filter panel's q_omega to the best one"));
     status_->setWordWrap(true);
+    // Two lines whatever it says: a new text then never resizes (and replots) the plot.
+    status_->setFixedHeight(2 * status_->fontMetrics().lineSpacing() + 2);
     meaning_->setWordWrap(true);
 
     auto* bar = new QHBoxLayout;
@@ -139,6 +141,7 @@ void TuningView::start(const FusionResultPtr& result, const Key& key) {
     const std::uint64_t run = ++run_;
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     runningKey_ = key;
+    progressShown_.invalidate();
     status_->setText(
         QStringLiteral("tuning q_omega over %1 samples ...")
             .arg(key.span ? key.span->count : result->request.recording->sampleCount()));

@@ -10,6 +10,7 @@
 #include "core/pipeline/statistics_note.hpp"
 #include "ui/threads/task_thread.hpp"
 
+#include <QElapsedTimer>
 #include <QWidget>
 #include <atomic>
 #include <cstdint>
@@ -50,7 +51,7 @@ public:
     // The tuning on screen and the note it makes for the statistics of its data.
     const std::optional<QOmegaTuning>& tuning() const { return shown_; }
     const std::optional<StatisticsNote>& note() const { return note_; }
-    // The status line (progress, what the curve means, errors).
+    // The status line (progress, the best q_omega, errors).
     QString statusText() const;
 
 signals:
@@ -79,6 +80,9 @@ private:
     TuningPlot* plot_;
     QComboBox* criterion_;
     QLabel* status_;
+    // When the status line last showed the progress: a few times a second, since a new
+    // text lays the window out again (a progress bar costs more: its style animates it).
+    QElapsedTimer progressShown_;
     QLabel* meaning_;
     QPushButton* useBest_;
     FusionResultPtr followed_;                  // the last result asked for
