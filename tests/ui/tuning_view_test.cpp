@@ -12,6 +12,7 @@
 #include "ui/panels/reference_panel.hpp"
 #include "ui/plots/tuning_plot.hpp"
 #include "ui/views/table_model.hpp"
+#include "ui/views/time_series_view.hpp"
 #include "ui/views/tuning_view.hpp"
 
 #include <QElapsedTimer>
@@ -123,6 +124,33 @@ private slots:
         QVERIFY(computed.wait(kTimeoutMs));
         QCOMPARE(window.tuningView()->tuning()->best.qOmegaDegH,
                  coreTuning(window, TuningCriterion::ErrorRms).best.qOmegaDegH);
+    }
+
+    void theTuningFollowsTheZoomedSpan() {
+        MainWindow window;
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        tuningOf(window);
+        QSignalSpy computed(window.tuningView(), &TuningView::computed);
+        emit window.timeView()->timeRangeChanged(10.0, 30.0); // as a zoom of the time plots
+        QVERIFY(computed.wait(kTimeoutMs));
+        const SampleSpan span = sampleSpanForTime(window.source()->recording->timeS, 10.0, 30.0);
+        QCOMPARE(window.lastResult()->request.statisticsSpan, std::optional(span));
+        const QOmegaTuning& shown = *window.tuningView()->tuning();
+        QCOMPARE(shown.span, span);
+        QCOMPARE(shown.best.qOmegaDegH,
+                 coreTuning(window, TuningCriterion::ErrorStd).best.qOmegaDegH);
+        // The table's note is the new span's, and only that one.
+        int notes = 0;
+        for (const std::string& line : window.statisticsModel()->table()->comments()) {
+            notes += QString::fromStdString(line).startsWith(QStringLiteral("note: best q_omega"));
+        }
+        QCOMPARE(notes, 1);
+        QVERIFY(hasComment(
+            window, QStringLiteral("note: best q_omega by 1-sigma error: %1 deg/h "
+                                   "(%2 deg/s)")
+                        .arg(shortNumber(shown.best.qOmegaDegH), shortNumber(shown.best.value))));
     }
 
     void aClickOnTheCurveSetsQOmega() {
