@@ -184,7 +184,10 @@ void TuningView::start(const FusionResultPtr& result, const Key& key) {
 }
 
 void TuningView::showProgress(std::uint64_t run, int done, int total) {
-    if (run == run_ && runningKey_) {
+    constexpr qint64 kProgressIntervalMs = 250;
+    if (run == run_ && runningKey_ &&
+        (!progressShown_.isValid() || progressShown_.elapsed() >= kProgressIntervalMs)) {
+        progressShown_.start();
         status_->setText(
             QStringLiteral("tuning q_omega: %1 of %2 filter runs ...").arg(done).arg(total));
     }
