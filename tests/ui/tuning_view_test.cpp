@@ -246,7 +246,10 @@ private slots:
         {
             TuningView view;
             view.follow(resultOf(hour, ReferenceSignal::constant(0.0)));
-            QTest::qWait(100);
+            // The progress shows in the status line ("tuning q_omega: 3 of 52 filter runs").
+            QTRY_VERIFY_WITH_TIMEOUT(view.statusText().contains(QStringLiteral(" filter runs")),
+                                     kTimeoutMs);
+            QVERIFY(view.isComputing());
             clock.start();
         }
         // Stopped at the next batch of filter runs: well under the whole tuning.

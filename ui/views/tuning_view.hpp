@@ -81,7 +81,7 @@ private:
     QComboBox* criterion_;
     QLabel* status_;
     // When the status line last showed the progress: a few times a second, since a new
-    // text lays the window out again (a progress bar costs more: its style animates it).
+    // text lays the tab out again.
     QElapsedTimer progressShown_;
     QLabel* meaning_;
     QPushButton* useBest_;
