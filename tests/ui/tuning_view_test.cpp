@@ -225,6 +225,26 @@ private slots:
                         .arg(shortNumber(core.best.qOmegaDegH), shortNumber(core.best.value))));
     }
 
+    void thePlotRefusesCurvesItCannotShow() {
+        TuningPlot plot;
+        TuningCurveSpec lengths;
+        lengths.qOmegaDegH = {1.0, 10.0};
+        lengths.values = {0.5};
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, plot.setCurve(lengths));
+        TuningCurveSpec zeroQ;
+        zeroQ.qOmegaDegH = {0.0, 10.0};
+        zeroQ.values = {0.5, 0.4};
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, plot.setCurve(zeroQ));
+        TuningCurveSpec zeroError; // a log y axis cannot show an error of 0
+        zeroError.logValues = true;
+        zeroError.qOmegaDegH = {1.0, 10.0};
+        zeroError.values = {0.0, 0.4};
+        QVERIFY_THROWS_EXCEPTION(std::invalid_argument, plot.setCurve(zeroError));
+        zeroError.logValues = false; // a log-likelihood of 0 is fine on a linear axis
+        plot.setCurve(zeroError);
+        QVERIFY(plot.hasCurve());
+    }
+
     void aNewerRequestCancelsARunningOne() {
         const FusionRequest hour = vgyro::test::longStaticRequest();
         const vgyro::test::Swing swing;
