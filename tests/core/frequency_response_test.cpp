@@ -206,7 +206,7 @@ TEST(ContinuousResponse, IdenticalGyrosAreFirstOrder) {
         }
         const std::optional<double> bandwidth = bandwidthHz(response);
         ASSERT_TRUE(bandwidth.has_value());
-        // MODEL.md: f = k / (2 pi), k = sqrt((N q_w + q_b) / r).
+        // docs/model.md: f = k / (2 pi), k = sqrt((N q_w + q_b) / r).
         const double expectedBandwidth = expected.poleRadPerS / (2.0 * kPi);
         EXPECT_NEAR(*bandwidth, expectedBandwidth, 1e-9 * expectedBandwidth);
     }

@@ -51,3 +51,6 @@ vgyro_add_qt_test(bode_plot_test.cpp vgyro::ui)
 vgyro_add_qt_test(sweep_dialog_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_sweep_dialog_test PRIVATE
   VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")
+vgyro_add_qt_test(tuning_view_test.cpp vgyro::ui vgyro::sim)
+target_compile_definitions(vgyro_tuning_view_test
+  PRIVATE VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")
