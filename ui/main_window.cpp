@@ -315,15 +315,7 @@ void MainWindow::openSession(const QString& path) {
 // ------------------------------------------------------------------------- views, exports
 
 void MainWindow::computeAllan() {
-    const FusionResultPtr result = lastResult();
-    if (!result) {
-        return;
-    }
-    const std::pair key{result->request.dataRevision, result->request.qOmega};
-    if (allanShows_ != key) {
-        allanShows_ = key;
-        allanView()->compute(result->request);
-    }
+    allanView()->follow(lastResult());
 }
 
 void MainWindow::writeReport(const QString& folder) const {

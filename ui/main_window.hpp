@@ -134,8 +134,6 @@ private:
     FusionFlow* flow_ = nullptr; // the active one of the two
     ExportActions* exports_ = nullptr;
     RecentFiles* recentFiles_ = nullptr;
-    // The data revision and q_omega the Allan tab shows, to recompute only when they change.
-    std::optional<std::pair<std::uint64_t, double>> allanShows_;
     // Sizes the dock column on the first show, unless a saved layout was restored.
     std::function<void()> defaultDockSizes_;
 };

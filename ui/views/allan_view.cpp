@@ -146,6 +146,17 @@ void AllanView::compute(const FusionRequest& request) {
                });
 }
 
+void AllanView::follow(const FusionResultPtr& result) {
+    if (!result) {
+        return;
+    }
+    const std::pair key{result->request.dataRevision, result->request.qOmega};
+    if (follows_ != key) {
+        follows_ = key;
+        compute(result->request);
+    }
+}
+
 bool AllanView::isComputing() const {
     return tasks_.busy() || pending_.has_value();
 }

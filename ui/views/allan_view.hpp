@@ -10,7 +10,9 @@
 #include "ui/threads/task_thread.hpp"
 
 #include <QWidget>
+#include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 class QCheckBox;
@@ -40,6 +42,9 @@ public:
     // Computes the curves of the request's recording, fused with its array, options and
     // q_omega (the last request the window made).
     void compute(const FusionRequest& request);
+    // compute() for the result's request when its data or q_omega differ from the last one
+    // followed (the curves cost a second on long records); nothing for a null result.
+    void follow(const FusionResultPtr& result);
     bool isComputing() const;
     AllanPlot* plot() const { return plot_; }
     // The table's bias instability cell of a curve without an inner minimum; its tool tip
@@ -58,6 +63,8 @@ signals:
     void computed();
 
 private:
+    // The data revision and q_omega of the last result followed.
+    std::optional<std::pair<std::uint64_t, double>> follows_;
     void showOutcome();
     void fillTable();
     void refit(int channel, int term, const TauBounds& bounds);
