@@ -303,14 +303,17 @@ TEST(LiveComputation, SettersFromAnotherThreadWhileTheFiltersRun) {
     live.configure(*swing.array, {}, 1e4);
     std::atomic<bool> done{false};
     std::thread gui([&] {
+        // A few re-filters only: each one restarts the filtering of the whole history, so a
+        // request in every pass would never let the stream finish (on a slow, sanitized build).
+        constexpr int kRefilters = 4 * 96;
         for (int i = 0; !done.load(); ++i) {
             live.setQOmega(i % 2 ? 1e3 : 1e5);
             live.setPlotColumns(100 + i % 50);
             (void)live.latestFrame();
-            if (i % 64 == 0) {
+            if (i < kRefilters && i % 64 == 0) {
                 live.refilterHistory();
             }
-            if (i % 96 == 0) {
+            if (i < kRefilters && i % 96 == 0) {
                 live.setAdaptive(i % 192 == 0 ? std::optional(AdaptiveOptions{}) : std::nullopt);
             }
             std::this_thread::yield();
