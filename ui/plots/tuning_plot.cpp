@@ -117,6 +117,14 @@ void TuningPlot::setCurve(TuningCurveSpec spec) {
     fitToData();
 }
 
+TuningPlot::~TuningPlot() {
+    for (QwtPlotMarker* marker : {best_, current_}) {
+        if (marker->plot() == nullptr) {
+            delete marker; // attached ones go with the plot
+        }
+    }
+}
+
 void TuningPlot::clear() {
     clearEntries();
     direct_ = nullptr;

@@ -31,6 +31,8 @@ class TuningPlot : public InteractivePlot {
     Q_OBJECT
 public:
     explicit TuningPlot(QWidget* parent = nullptr);
+    // The markers while no curve is shown (detached: the plot does not own them then).
+    ~TuningPlot() override;
 
     // Throws std::invalid_argument when the vectors differ in length, a q_omega is not > 0,
     // or a log y axis gets a value that is not > 0.
