@@ -196,6 +196,18 @@ void stream(LiveComputation& live, const Recording& recording) {
     }
 }
 
+// The "# " comment lines of a CSV file and its header line; `in` is left at the data.
+std::pair<std::vector<std::string>, std::string> readCsvHead(std::ifstream& in) {
+    std::vector<std::string> comments;
+    for (std::string line; std::getline(in, line);) {
+        if (!line.starts_with("# ")) {
+            return {comments, line};
+        }
+        comments.push_back(line);
+    }
+    return {comments, {}};
+}
+
 double maxAbsDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
     return (a - b).cwiseAbs().maxCoeff();
 }
@@ -340,16 +352,7 @@ TEST(ResultFiles, FusedCsvHasEveryColumnAndTheProvenance) {
         std::filesystem::path(::testing::TempDir()) / "vgyro_fused_test.csv";
     writeFusedCsv(path.string(), results, "swing.csv", SampleSpan{10, 20});
     std::ifstream in(path);
-    std::vector<std::string> comments;
-    std::string header;
-    for (std::string line; std::getline(in, line);) {
-        if (line.starts_with("# ")) {
-            comments.push_back(line);
-        } else {
-            header = line;
-            break;
-        }
-    }
+    const auto [comments, header] = readCsvHead(in);
     EXPECT_TRUE(comments.front().starts_with("# vgyro fused rates [deg/s], written 20"));
     EXPECT_NE(std::find(comments.begin(), comments.end(), "# q_omega_deg_per_h=10000,1e+06"),
               comments.end());
@@ -453,16 +456,7 @@ TEST(ResultFiles, FusedCsvHasTheAdaptiveColumnsAndOptions) {
         std::filesystem::path(::testing::TempDir()) / "vgyro_fused_adaptive_test.csv";
     writeFusedCsv(path.string(), {result}, "swing.csv", SampleSpan{40, 5});
     std::ifstream in(path);
-    std::vector<std::string> comments;
-    std::string header;
-    for (std::string line; std::getline(in, line);) {
-        if (line.starts_with("# ")) {
-            comments.push_back(line);
-        } else {
-            header = line;
-            break;
-        }
-    }
+    const auto [comments, header] = readCsvHead(in);
     EXPECT_NE(std::find(comments.begin(), comments.end(),
                         "# adaptive: q_omega bank 10 .. 1e+06 deg/h, 2 models per decade, "
                         "switch rate 0.1 /s"),
