@@ -52,27 +52,56 @@ void validateSpec(const Recording& recording, const QOmegaTuningSpec& spec) {
     }
 }
 
+void throwIfCancelled(const TuningControl& control) {
+    if (control.cancelled && control.cancelled()) {
+        throw TuningCancelled();
+    }
+}
+
+// filterBlock(first, count) over samples [first, first + count), in blocks of
+// control.samplesPerCheck, asking the control before each: a filter state carries over from
+// block to block, so the result is the one of a single call.
+template <class FilterBlock>
+void inCancellableBlocks(Eigen::Index first, Eigen::Index count, const TuningControl& control,
+                         FilterBlock&& filterBlock) {
+    const Eigen::Index block = std::max<Eigen::Index>(1, control.samplesPerCheck);
+    for (Eigen::Index done = 0; done < count; done += block) {
+        throwIfCancelled(control);
+        filterBlock(first + done, std::min(block, count - done));
+    }
+}
+
 // The direct model over samples 0 .. end of the span; its figure over the span.
 double directValue(const Recording& recording, const QOmegaTuningSpec& spec, const SampleSpan& span,
-                   const std::optional<Eigen::VectorXd>& referenceDps, double qOmegaDegH) {
+                   const std::optional<Eigen::VectorXd>& referenceDps, double qOmegaDegH,
+                   const TuningControl& control) {
     DirectFilter filter(spec.array, qOmegaDegH, spec.options);
     Eigen::VectorXd estimate(span.first + span.count);
+    const auto plain = [&](Eigen::Index first, Eigen::Index count) {
+        filter.process(recording.ratesDps.middleCols(first, count), estimate.segment(first, count));
+    };
     if (spec.criterion == TuningCriterion::LogLikelihood) {
-        filter.process(recording.ratesDps.leftCols(span.first), estimate.head(span.first));
-        filter.processWithLikelihood(recording.ratesDps.middleCols(span.first, span.count),
-                                     estimate.tail(span.count));
+        inCancellableBlocks(0, span.first, control, plain);
+        inCancellableBlocks(
+            span.first, span.count, control, [&](Eigen::Index first, Eigen::Index count) {
+                filter.processWithLikelihood(recording.ratesDps.middleCols(first, count),
+                                             estimate.segment(first, count));
+            });
         return filter.logLikelihood();
     }
-    filter.process(recording.ratesDps.leftCols(estimate.size()), estimate);
+    inCancellableBlocks(0, estimate.size(), control, plain);
     const ErrorStatistics error = errorStatistics(estimate.tail(span.count), *referenceDps);
     return spec.criterion == TuningCriterion::ErrorStd ? error.errorStdDps : error.rmsErrorDps;
 }
 
 double differencingValue(const Recording& recording, const QOmegaTuningSpec& spec,
-                         const SampleSpan& span, const Eigen::VectorXd& referenceDps) {
+                         const SampleSpan& span, const Eigen::VectorXd& referenceDps,
+                         const TuningControl& control) {
     DifferencingFilter filter(spec.array, spec.options);
     Eigen::VectorXd estimate(span.first + span.count);
-    filter.process(recording.ratesDps.leftCols(estimate.size()), estimate);
+    inCancellableBlocks(0, estimate.size(), control, [&](Eigen::Index first, Eigen::Index count) {
+        filter.process(recording.ratesDps.middleCols(first, count), estimate.segment(first, count));
+    });
     const ErrorStatistics error = errorStatistics(estimate.tail(span.count), referenceDps);
     return spec.criterion == TuningCriterion::ErrorStd ? error.errorStdDps : error.rmsErrorDps;
 }
@@ -104,9 +133,7 @@ public:
 private:
     void runBatch(const std::vector<std::function<double()>>& jobs, std::size_t first,
                   std::size_t end, std::vector<double>& results) {
-        if (control_.cancelled && control_.cancelled()) {
-            throw TuningCancelled();
-        }
+        throwIfCancelled(control_);
         std::vector<std::exception_ptr> errors(end - first);
         const auto runJob = [&](std::size_t i) {
             try {
@@ -227,7 +254,7 @@ QOmegaTuning tuneQOmega(const Recording& recording, const ReferenceSignal& refer
     // Minimised: the error, or minus the log-likelihood.
     const double sign = criterionNeedsReference(spec.criterion) ? 1.0 : -1.0;
     const auto value = [&](double log10Q) {
-        return directValue(recording, spec, span, referenceDps, std::pow(10.0, log10Q));
+        return directValue(recording, spec, span, referenceDps, std::pow(10.0, log10Q), control);
     };
 
     const std::vector<double> grid =
@@ -245,7 +272,8 @@ QOmegaTuning tuneQOmega(const Recording& recording, const ReferenceSignal& refer
         jobs.emplace_back([&value, log10Q] { return value(log10Q); });
     }
     if (referenceDps) {
-        jobs.emplace_back([&] { return differencingValue(recording, spec, span, *referenceDps); });
+        jobs.emplace_back(
+            [&] { return differencingValue(recording, spec, span, *referenceDps, control); });
     }
     const std::vector<double> results = runner.run(jobs);
 

@@ -81,8 +81,11 @@ public:
 };
 
 struct TuningControl {
-    // Asked before each batch of filter runs; true stops the tuning (TuningCancelled).
+    // Asked from every running filter, before each block of samplesPerCheck samples; true
+    // stops the tuning (TuningCancelled) within one block, not one whole filter run. May be
+    // called from several threads at once.
     std::function<bool()> cancelled;
+    long long samplesPerCheck = 16384;
     // Filter runs done and the expected total (grid, refinement and differencing).
     std::function<void(int done, int total)> progress;
 };

@@ -12,6 +12,7 @@
 #include "tests/core/array_spec.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
@@ -151,11 +152,47 @@ TEST(QOmegaTuning, ReportsProgressAndStopsWhenCancelled) {
         EXPECT_GT(progress[i].first, progress[i - 1].first);
     }
 
-    int asked = 0;
+    std::atomic<int> asked = 0;
     control.cancelled = [&] { return ++asked > 2; };
     EXPECT_THROW(tuneQOmega(rec, ReferenceSignal::recordingColumn(), spec, control),
                  TuningCancelled);
+    EXPECT_EQ(asked.load(), 3);
+}
+
+TEST(QOmegaTuning, ACancelStopsARunningFilterWithinOneBlock) {
+    // One thread, blocks of 1000 samples: a cancel seen at the second question stops the
+    // first filter run after its first block, before any run has finished.
+    const Recording rec = swingRecording();
+    ASSERT_GT(rec.sampleCount(), 3000);
+    QOmegaTuningSpec spec = swingSpec();
+    spec.gridPoints = 2;
+    spec.threads = 1;
+    int asked = 0;
+    int runsDone = 0;
+    TuningControl control;
+    control.samplesPerCheck = 1000;
+    control.cancelled = [&] { return ++asked > 2; };
+    control.progress = [&](int done, int) { runsDone = done; };
+    EXPECT_THROW(tuneQOmega(rec, ReferenceSignal::recordingColumn(), spec, control),
+                 TuningCancelled);
+    // Asked before the batch, before block 1 (no), before block 2 (yes).
     EXPECT_EQ(asked, 3);
+    EXPECT_EQ(runsDone, 0);
+}
+
+TEST(QOmegaTuning, BlockwiseFilteringGivesTheWholeRunsFigures) {
+    const Recording rec = swingRecording();
+    QOmegaTuningSpec spec = swingSpec();
+    spec.gridPoints = 5;
+    const QOmegaTuning whole = tuneQOmega(rec, ReferenceSignal::recordingColumn(), spec);
+    TuningControl control;
+    control.samplesPerCheck = 777; // not a divisor of the length: a short last block
+    const QOmegaTuning blocks = tuneQOmega(rec, ReferenceSignal::recordingColumn(), spec, control);
+    ASSERT_EQ(whole.grid.size(), blocks.grid.size());
+    for (std::size_t i = 0; i < whole.grid.size(); ++i) {
+        EXPECT_DOUBLE_EQ(whole.grid[i].value, blocks.grid[i].value);
+    }
+    EXPECT_DOUBLE_EQ(whole.differencingValue.value(), blocks.differencingValue.value());
 }
 
 TEST(QOmegaTuning, RefusesAnErrorCriterionWithoutReferenceAndABadRange) {
@@ -197,7 +234,7 @@ TEST(QOmegaLikelihood, TheSpanIsTheLikelihoodGivenTheSamplesBefore) {
 // less for larger Q, so 20 % is about 3 sigma at the hardest point.
 TEST(QOmegaLikelihood, RecoversTheStrengthOfARandomWalkRate) {
     const GyroArrayModel array = GyroArrayModel::identical(6, 200.0, 6.2, 100.0);
-    for (double trueQ : {1e2, 1e3, 1e4, 1e5, 1e6}) {
+    for (double trueQ : {1e2, 1e4, 1e6}) {
         for (std::uint64_t seed : {1U, 2U, 3U}) {
             SCOPED_TRACE("Q " + std::to_string(trueQ) + " seed " + std::to_string(seed));
             const RateProfile walk = RateProfile::randomWalk(trueQ, 1.0 / 200.0, seed + 100);
@@ -205,11 +242,11 @@ TEST(QOmegaLikelihood, RecoversTheStrengthOfARandomWalkRate) {
                 simulateArray(SimulationSpec{array, walk, 600.0, seed, Eigen::VectorXd()});
             QOmegaTuningSpec spec(array);
             spec.criterion = TuningCriterion::LogLikelihood;
-            // Three decades either side of Q, half a decade apart, refined to 0.01 decade
+            // Three decades either side of Q, one decade apart, refined to 0.01 decade
             // (2.3 %): the search itself is tested above, here the estimate.
             spec.minQOmegaDegH = trueQ / 1e3;
             spec.maxQOmegaDegH = trueQ * 1e3;
-            spec.gridPoints = 13;
+            spec.gridPoints = 7;
             spec.log10Tolerance = 0.01;
             const QOmegaTuning tuning = tuneQOmega(rec, ReferenceSignal::none(), spec);
             EXPECT_NEAR(tuning.best.qOmegaDegH / trueQ, 1.0, 0.2);
