@@ -343,12 +343,6 @@ AllanCurve allanDeviation(const Eigen::Ref<const Eigen::VectorXd>& rateDps, doub
     return maker.curve([&](Eigen::Index k) { return rateDps(k); }, spread);
 }
 
-std::string channelLabel(const Recording& recording, int channel) {
-    return recording.channelNames.empty()
-               ? "gyro " + std::to_string(channel + 1)
-               : recording.channelNames[static_cast<std::size_t>(channel)];
-}
-
 } // namespace
 
 long long maxClusterSize(long long sampleCount) {
@@ -451,8 +445,8 @@ std::vector<ChannelAllanCurve> recordingAllanCurves(const Recording& recording,
     std::vector<ChannelAllanCurve> curves;
     for (int g = 0; g < gyros; ++g) {
         curves.push_back(
-            {channelLabel(recording, g), maker.curve([&](Eigen::Index k) { return rates(g, k); },
-                                                     spreads[static_cast<std::size_t>(g)])});
+            {recording.channelLabel(g), maker.curve([&](Eigen::Index k) { return rates(g, k); },
+                                                    spreads[static_cast<std::size_t>(g)])});
     }
     curves.push_back({std::string(kMeanOfGyrosLabel), maker.curve(meanOfGyrosAt, spreads.back())});
     return curves;

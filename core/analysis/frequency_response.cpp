@@ -16,7 +16,6 @@ namespace vgyro {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // Samples the covariance recursion may take to converge where the doubling does not: 1e8
 // is hours at any fs in use and a few seconds of computation.
 constexpr long long kMaxConvergenceSamples = 100'000'000;
@@ -118,7 +117,7 @@ ContinuousDirectResponse::ContinuousDirectResponse(const GyroArrayModel& array, 
 }
 
 std::complex<double> ContinuousDirectResponse::at(double frequencyHz) const {
-    const std::complex<double> s(0.0, kTwoPi * frequencyHz);
+    const std::complex<double> s(0.0, units::kRadPerCycle * frequencyHz);
     std::complex<double> h = 0.0;
     for (Eigen::Index j = 0; j < polesRadPerS_.size(); ++j) {
         h += residues_(j) / (s + polesRadPerS_(j));
@@ -128,7 +127,7 @@ std::complex<double> ContinuousDirectResponse::at(double frequencyHz) const {
 
 double ContinuousDirectResponse::maxFrequencyHz() const {
     // Two decades above the fastest pole: the response has rolled off long before.
-    return 100.0 * polesRadPerS_.maxCoeff() / kTwoPi;
+    return 100.0 * polesRadPerS_.maxCoeff() / units::kRadPerCycle;
 }
 
 DiscreteResponse::DiscreteResponse(const ModalForm& form, double fsHz)
@@ -138,7 +137,7 @@ DiscreteResponse::DiscreteResponse(const ModalForm& form, double fsHz)
     , fsHz_(fsHz) {}
 
 std::complex<double> DiscreteResponse::at(double frequencyHz) const {
-    const std::complex<double> zInv = std::polar(1.0, -kTwoPi * frequencyHz / fsHz_);
+    const std::complex<double> zInv = std::polar(1.0, -units::kRadPerCycle * frequencyHz / fsHz_);
     std::complex<double> h = directGain_;
     for (Eigen::Index j = 0; j < eigenvalues_.size(); ++j) {
         if (commonGain_(j) != 0.0) {

@@ -1,5 +1,7 @@
 #include "core/analysis/sine_fit.hpp"
 
+#include "core/model/units.hpp"
+
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
@@ -11,7 +13,6 @@
 namespace vgyro {
 namespace {
 
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 // Grid steps per 1 / span: a spectral peak is about 1 / span wide, so its top falls at most
 // 1/16 of that from a grid point and loses under 2 % of its depth there.
 constexpr double kGridStepsPerPeakWidth = 8.0;
@@ -53,7 +54,7 @@ struct LinearFit {
 LinearFit solveAt(const Eigen::Ref<const Eigen::VectorXd>& timeS,
                   const Eigen::Ref<const Eigen::VectorXd>& valueDps, double centreS,
                   double frequencyHz) {
-    const Eigen::ArrayXd angleRad = (timeS.array() - centreS) * (kTwoPi * frequencyHz);
+    const Eigen::ArrayXd angleRad = (timeS.array() - centreS) * (units::kRadPerCycle * frequencyHz);
     Eigen::ArrayXd sine = angleRad.sin();
     Eigen::ArrayXd cosine = angleRad.cos();
     const double meanSine = sine.mean();
@@ -86,8 +87,8 @@ SineFit toSineFit(const LinearFit& fit, double frequencyHz, double centreS,
                   Eigen::Index sampleCount) {
     SineFit sine;
     sine.amplitudeDps = std::hypot(fit.sineDps, fit.cosineDps);
-    sine.phaseRad =
-        wrapPhaseRad(std::atan2(fit.cosineDps, fit.sineDps) - kTwoPi * frequencyHz * centreS);
+    sine.phaseRad = wrapPhaseRad(std::atan2(fit.cosineDps, fit.sineDps) -
+                                 units::kRadPerCycle * frequencyHz * centreS);
     sine.offsetDps = fit.offsetDps;
     sine.frequencyHz = frequencyHz;
     sine.residualRmsDps = std::sqrt(fit.residualSumSquares / static_cast<double>(sampleCount));
@@ -139,8 +140,8 @@ std::vector<std::size_t> deepestValleys(const std::vector<double>& cost, std::si
 } // namespace
 
 double wrapPhaseRad(double phaseRad) {
-    const double wrappedRad = std::remainder(phaseRad, kTwoPi); // in [-pi, pi]
-    return wrappedRad <= -std::numbers::pi ? wrappedRad + kTwoPi : wrappedRad;
+    const double wrappedRad = std::remainder(phaseRad, units::kRadPerCycle); // in [-pi, pi]
+    return wrappedRad <= -std::numbers::pi ? wrappedRad + units::kRadPerCycle : wrappedRad;
 }
 
 SineFit fitSine(const Eigen::Ref<const Eigen::VectorXd>& timeS,

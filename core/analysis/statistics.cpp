@@ -134,12 +134,6 @@ EstimateRow averageRow(const std::vector<EstimateRow>& gyroRows) {
     return average;
 }
 
-std::string channelLabel(const Recording& recording, int channel) {
-    return recording.channelNames.empty()
-               ? "gyro " + std::to_string(channel + 1)
-               : recording.channelNames[static_cast<std::size_t>(channel)];
-}
-
 } // namespace
 
 ErrorStatistics errorStatistics(const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
@@ -223,7 +217,7 @@ std::vector<EstimateRow> individualGyroRows(const Recording& recording,
     recording.validate();
     std::vector<EstimateRow> rows;
     for (int channel = 0; channel < recording.gyroCount(); ++channel) {
-        rows.push_back(measureEstimate(channelLabel(recording, channel), std::nullopt,
+        rows.push_back(measureEstimate(recording.channelLabel(channel), std::nullopt,
                                        recording.ratesDps.row(channel).transpose(), recording.timeS,
                                        referenceDps, reference));
     }

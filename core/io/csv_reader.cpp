@@ -177,13 +177,6 @@ FileLayout detectLayout(const Prelude& prelude, const std::string& source,
     return layout;
 }
 
-// Which field plays which role, 0-based.
-struct ColumnSelection {
-    std::optional<std::size_t> time;
-    std::optional<std::size_t> reference;
-    std::vector<std::size_t> gyros;
-};
-
 // Resolves the options' column choices against the file, each column used once.
 class ColumnResolver {
 public:

@@ -504,12 +504,6 @@ bool strictlyIncreasing(const Eigen::VectorXd& values) {
     return values.size() >= 2;
 }
 
-struct ColumnSelection {
-    std::optional<std::size_t> time; // 0-based
-    std::optional<std::size_t> reference;
-    std::vector<std::size_t> gyros;
-};
-
 // Assigns the table's columns to time, reference and gyros, as ColumnResolver does for CSV.
 class ColumnPicker {
 public:

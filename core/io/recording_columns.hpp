@@ -62,6 +62,13 @@ private:
     Fail fail_;
 };
 
+// Which column of a file plays which role, 0-based.
+struct ColumnSelection {
+    std::optional<std::size_t> time;
+    std::optional<std::size_t> reference;
+    std::vector<std::size_t> gyros;
+};
+
 // 0-based column indices as 1-based ones, for reports.
 std::vector<std::size_t> oneBased(const std::vector<std::size_t>& columns);
 std::optional<std::size_t> oneBased(std::optional<std::size_t> column);

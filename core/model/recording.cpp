@@ -50,6 +50,11 @@ void Recording::validate() const {
     }
 }
 
+std::string Recording::channelLabel(int channel) const {
+    return channelNames.empty() ? "gyro " + std::to_string(channel + 1)
+                                : channelNames[static_cast<std::size_t>(channel)];
+}
+
 Eigen::VectorXd Recording::uniformTimeS(Eigen::Index sampleCount, double fsHz) {
     return Eigen::VectorXd::NullaryExpr(
         sampleCount, [fsHz](Eigen::Index k) { return static_cast<double>(k) / fsHz; });

@@ -32,6 +32,8 @@ struct Recording {
     int gyroCount() const { return static_cast<int>(ratesDps.rows()); }
     Eigen::Index sampleCount() const { return ratesDps.cols(); }
     double durationS() const { return static_cast<double>(sampleCount()) / fsHz; }
+    // The channel's name, or "gyro <channel + 1>" when the recording has no names.
+    std::string channelLabel(int channel) const;
 
     // Throws std::invalid_argument when sizes disagree, gyroCountProblem(N), fs <= 0 or a
     // value is not finite or over kMaxValueMagnitude.

@@ -1,5 +1,6 @@
 #include "core/sim/rate_profile.hpp"
 
+#include "core/model/units.hpp"
 #include "core/sim/normal_generator.hpp"
 
 #include <algorithm>
@@ -11,8 +12,6 @@
 
 namespace vgyro {
 namespace {
-
-constexpr double kTwoPi = 2.0 * std::numbers::pi;
 
 void requireFinite(double value, const char* what) {
     if (!std::isfinite(value)) {
@@ -113,11 +112,12 @@ double rateAt(const rate::Constant& p, double) {
 }
 
 double rateAt(const rate::Sine& p, double timeS) {
-    return p.offsetDps + p.amplitudeDps * std::sin(kTwoPi * p.frequencyHz * timeS + p.phaseRad);
+    return p.offsetDps +
+           p.amplitudeDps * std::sin(units::kRadPerCycle * p.frequencyHz * timeS + p.phaseRad);
 }
 
 double rateAt(const rate::Swing& p, double timeS) {
-    return p.rateAmplitudeDps() * std::sin(kTwoPi * p.frequencyHz * timeS);
+    return p.rateAmplitudeDps() * std::sin(units::kRadPerCycle * p.frequencyHz * timeS);
 }
 
 double rateAt(const rate::Step& p, double timeS) {
@@ -141,7 +141,7 @@ double rateAt(const rate::Chirp& p, double timeS) {
     } else {
         cycles = (f0 + f1) * d / 2.0 + f1 * (timeS - d);
     }
-    return p.amplitudeDps * std::sin(kTwoPi * cycles);
+    return p.amplitudeDps * std::sin(units::kRadPerCycle * cycles);
 }
 
 double rateAt(const rate::Table& p, double timeS) {
@@ -269,7 +269,7 @@ private:
 } // namespace detail
 
 double rate::Swing::rateAmplitudeDps() const {
-    return angleAmplitudeDeg * kTwoPi * frequencyHz;
+    return angleAmplitudeDeg * units::kRadPerCycle * frequencyHz;
 }
 
 RateProfile::RateProfile(Kind kind)
@@ -296,7 +296,7 @@ RateProfile RateProfile::swingFromAngle(double angleAmplitudeDeg, double frequen
 RateProfile RateProfile::swingFromRate(double rateAmplitudeDps, double frequencyHz) {
     // Checked before it becomes a divisor.
     requirePositive(frequencyHz, "swing frequency");
-    return swingFromAngle(rateAmplitudeDps / (kTwoPi * frequencyHz), frequencyHz);
+    return swingFromAngle(rateAmplitudeDps / (units::kRadPerCycle * frequencyHz), frequencyHz);
 }
 
 RateProfile RateProfile::step(double rateBeforeDps, double rateAfterDps, double stepTimeS) {
