@@ -2,6 +2,12 @@
 # Imported targets are directory-scoped: find Qt's test module here as well.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
 
+# The Qt tests' precompiled header, built once in this object library and reused by every
+# test (same compiler flags: the same libraries, Qt6::Test and the build options).
+add_library(vgyro_qt_test_pch OBJECT precompiled_header_owner.cpp)
+target_link_libraries(vgyro_qt_test_pch PRIVATE vgyro::ui Qt6::Test vgyro_build_options)
+target_precompile_headers(vgyro_qt_test_pch PRIVATE precompiled.hpp)
+
 # vgyro_add_qt_test(<source> [libraries...]): tests/ui/<name>.cpp -> vgyro_<name>, one ctest
 # entry of the same name, run with QT_QPA_PLATFORM=offscreen.
 function(vgyro_add_qt_test source)
@@ -9,6 +15,7 @@ function(vgyro_add_qt_test source)
   add_executable(vgyro_${name} "${source}")
   set_target_properties(vgyro_${name} PROPERTIES AUTOMOC ON)
   target_link_libraries(vgyro_${name} PRIVATE ${ARGN} Qt6::Test vgyro_build_options)
+  target_precompile_headers(vgyro_${name} REUSE_FROM vgyro_qt_test_pch)
   add_test(NAME ui.${name} COMMAND vgyro_${name})
   set_tests_properties(ui.${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
