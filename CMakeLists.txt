@@ -36,3 +36,5 @@ endif()
 if(VGYRO_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
+
+include(VgyroPackaging)

@@ -26,7 +26,8 @@ const char* const kUsage =
     "  stream     a simulated array board: live ASCII or binary frames, real-time paced\n"
     "  record     a live stream (serial device or replayed capture) -> raw bytes + CSV\n"
     "\n"
-    "'vgyro-cli COMMAND --help' describes each command.\n";
+    "'vgyro-cli COMMAND --help' describes each command; 'vgyro-cli --version' prints the\n"
+    "version.\n";
 
 } // namespace
 
@@ -42,6 +43,10 @@ int main(int argc, char** argv) {
     if (args.empty() || args.front() == "--help" || args.front() == "-h") {
         std::cout << kUsage;
         return args.empty() ? 2 : 0;
+    }
+    if (args.front() == "--version") {
+        std::cout << "vgyro-cli " VGYRO_VERSION "\n";
+        return 0;
     }
     const auto command = commands.find(args.front());
     if (command == commands.end()) {

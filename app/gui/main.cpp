@@ -94,7 +94,7 @@ int main(int argc, char** argv) {
     QApplication app(qtArgc, qtArguments.data());
     QApplication::setOrganizationName(QStringLiteral("vgyro"));
     QApplication::setApplicationName(QStringLiteral("vgyro"));
-    QApplication::setApplicationVersion(QStringLiteral("0.2"));
+    QApplication::setApplicationVersion(QStringLiteral(VGYRO_VERSION));
     QApplication::setWindowIcon(QIcon(QStringLiteral(":/vgyro/vgyro.svg")));
 
     QCommandLineParser parser;

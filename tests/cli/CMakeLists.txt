@@ -245,3 +245,6 @@ set_tests_properties(cli.fuse_adaptive_row cli.sweep_adaptive_row cli.fuse_adapt
                      cli.adaptive_bank_reversed cli.adaptive_bank_reversed.exit_code
                      cli.adaptive_bank_not_a_range cli.adaptive_bank_not_a_range.exit_code
                      PROPERTIES FIXTURES_REQUIRED mixed_csv)
+
+# The version printed (and read by help2man for the man page) is the project's.
+vgyro_cli_test(version "^vgyro-cli ${PROJECT_VERSION}\n$" --version)
