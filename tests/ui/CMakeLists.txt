@@ -54,3 +54,10 @@ target_compile_definitions(vgyro_sweep_dialog_test PRIVATE
 vgyro_add_qt_test(tuning_view_test.cpp vgyro::ui vgyro::sim)
 target_compile_definitions(vgyro_tuning_view_test
   PRIVATE VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")
+# On a real X server with a window manager only (scripts/test-xcb runs it with xdotool): built
+# with the other tests, but no ctest entry, since ctest runs on the offscreen platform.
+add_executable(vgyro_desktop_xcb_test desktop_xcb_test.cpp)
+set_target_properties(vgyro_desktop_xcb_test PROPERTIES AUTOMOC ON)
+target_link_libraries(vgyro_desktop_xcb_test PRIVATE vgyro::ui Qt6::Test vgyro_build_options)
+target_compile_definitions(vgyro_desktop_xcb_test PRIVATE
+  VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")

@@ -37,7 +37,10 @@ int runVgyro(const QStringList& arguments, QString& errors) {
     QTemporaryDir config;
     QProcess vgyro;
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
-    environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    // The test's own platform (xcb under scripts/test-xcb), offscreen when none is set.
+    if (!environment.contains(QStringLiteral("QT_QPA_PLATFORM"))) {
+        environment.insert(QStringLiteral("QT_QPA_PLATFORM"), QStringLiteral("offscreen"));
+    }
     environment.insert(QStringLiteral("XDG_CONFIG_HOME"), config.path());
     vgyro.setProcessEnvironment(environment);
     vgyro.start(QStringLiteral(VGYRO_GUI_PATH), arguments);
