@@ -6,8 +6,9 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
-# Installed programs keep the RUNPATH to libraries outside the system directories (Qwt in
-# /usr/local/qwt-<v>/lib); the build tree gets it anyway.
+# Installed programs keep the RUNPATH to libraries outside the system directories; the build
+# tree gets it anyway. A private Qwt build (/usr/local/qwt-<v>) is installed next to the
+# program instead, with a RUNPATH relative to it (app/gui/CMakeLists.txt).
 set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
 
 option(VGYRO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
