@@ -3,11 +3,11 @@
 #include "ui/controllers/live_controller.hpp"
 #include "ui/controllers/offline_controller.hpp"
 #include "ui/export/export_actions.hpp"
+#include "ui/export/export_notice.hpp"
 #include "ui/live/live_source_panel.hpp"
 #include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/filter_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
-#include "ui/panels/source_panel.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
 #include "ui/session/session.hpp"
@@ -21,8 +21,10 @@
 #include "ui/window/dock_column.hpp"
 #include "ui/window/main_menus.hpp"
 #include "ui/window/plot_tabs.hpp"
+#include "ui/window/source_toolbar.hpp"
 #include "ui/window/window_settings.hpp"
 
+#include <QAction>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
@@ -39,7 +41,6 @@ namespace vgyro::ui {
 
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent)
-    , sourcePanel_(new SourcePanel)
     , arrayPanel_(new ArrayModelPanel)
     , filterPanel_(new FilterPanel)
     , referencePanel_(new ReferencePanel)
@@ -48,6 +49,7 @@ MainWindow::MainWindow(QWidget* parent)
     , statusSource_(new QLabel(QStringLiteral("no data")))
     , statusFrames_(new QLabel)
     , statusRun_(new QLabel)
+    , exportNotice_(new ExportNotice)
     , opener_(new SourceOpener(this)) {
     setWindowTitle(QStringLiteral("vgyro - virtual gyroscope"));
     setCentralWidget(plots_);
@@ -56,7 +58,7 @@ MainWindow::MainWindow(QWidget* parent)
     const FlowViews views{arrayPanel_,   filterPanel_,      referencePanel_,          timeView(),
                           bodePlot(),    statisticsModel(), plots_->statisticsSpan(), statusSource_,
                           statusFrames_, statusRun_};
-    offline_ = new OfflineController(views, sourcePanel_, this);
+    offline_ = new OfflineController(views, this);
     live_ = new LiveController(views, liveWindow, this);
     flow_ = offline_;
     exports_ = new ExportActions(
@@ -65,6 +67,7 @@ MainWindow::MainWindow(QWidget* parent)
     createDocks(liveWindow);
     createMenus();
     statusBar()->addWidget(statusSource_, 1);
+    statusBar()->addWidget(exportNotice_);
     statusBar()->addPermanentWidget(statusFrames_);
     statusBar()->addPermanentWidget(statusRun_);
     restoreSettings();
@@ -79,9 +82,15 @@ void MainWindow::createDocks(QDoubleSpinBox* liveWindow) {
     liveLayout->setContentsMargins(0, 0, 0, 0);
     liveLayout->addRow(livePanel_);
     liveLayout->addRow(QStringLiteral("plot window"), liveWindow);
-    sourcePanel_->addSection(QStringLiteral("Live (serial port or replay)"), live);
-    defaultDockSizes_ =
-        createDockColumn(*this, {filterPanel_, referencePanel_, sourcePanel_, arrayPanel_});
+    DockColumn column = createDockColumn(*this, {filterPanel_, referencePanel_, arrayPanel_, live});
+    defaultDockSizes_ = std::move(column.defaultSizes);
+    auto* showLive = new QAction(this);
+    connect(showLive, &QAction::triggered, this, [dock = column.live] {
+        dock->show();
+        dock->raise();
+    });
+    sourceBar_ = new SourceToolBar(showLive, this);
+    addToolBar(Qt::TopToolBarArea, sourceBar_);
 }
 
 void MainWindow::connectFlows() {
@@ -125,10 +134,9 @@ void MainWindow::connectFlows() {
         emit loadFailed(message);
     });
     connect(offline_, &OfflineController::problem, this, &MainWindow::showError);
-    connect(exports_, &ExportActions::written, this,
-            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+    connect(exports_, &ExportActions::written, exportNotice_, &ExportNotice::showWritten);
     connect(exports_, &ExportActions::failed, this, &MainWindow::showError);
-    connect(sourcePanel_, &SourcePanel::openFileRequested, opener_, &SourceOpener::chooseFile);
+    connect(sourceBar_, &SourceToolBar::openFileRequested, opener_, &SourceOpener::chooseFile);
     connect(opener_, &SourceOpener::fileChosen, this,
             [this](const QString& path, const std::optional<ColumnMapping>& mapping) {
                 loadOffline({SourceOrigin::Kind::File, path, mapping, {}, 0}, path, std::nullopt);
@@ -141,9 +149,9 @@ void MainWindow::connectFlows() {
                 showError(title, text);
                 emit loadFailed(text);
             });
-    connect(sourcePanel_, &SourcePanel::columnMappingRequested, this,
+    connect(sourceBar_, &SourceToolBar::columnMappingRequested, this,
             &MainWindow::editColumnMapping);
-    connect(sourcePanel_, &SourcePanel::simulateRequested, this, &MainWindow::simulate);
+    connect(sourceBar_, &SourceToolBar::simulateRequested, this, &MainWindow::simulate);
     connect(allanView(), &AllanView::applyRequested, this,
             [this](const auto& arw, const auto& rrw, const auto& correlation) {
                 try {
@@ -170,7 +178,7 @@ void MainWindow::createMenus() {
     targets.live = live_;
     targets.filter = filterPanel_;
     targets.editColumnMapping = [this] { editColumnMapping(); };
-    targets.simulate = [this](const QString& preset) { simulate(preset, sourcePanel_->seed()); };
+    targets.simulate = [this](const QString& preset) { simulate(preset, sourceBar_->seed()); };
     targets.saveSession = [this] { chooseSessionToSave(); };
     targets.showSweep = [this] { showSweepDialog(); };
     targets.resetZoom = [this] {

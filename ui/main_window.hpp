@@ -26,6 +26,7 @@ class TuningView;
 class ArrayModelPanel;
 class BodePlot;
 class ExportActions;
+class ExportNotice;
 class FilterPanel;
 class FusionFlow;
 class LiveController;
@@ -37,7 +38,7 @@ class PlotTabs;
 class RecentFiles;
 class ReferencePanel;
 class SourceOpener;
-class SourcePanel;
+class SourceToolBar;
 class TableModel;
 class TimeSeriesView;
 struct Session;
@@ -93,6 +94,9 @@ public:
     std::vector<std::pair<QString, QwtPlot*>> namedPlots() const;
     // See ExportActions::writeReport.
     void writeReport(const QString& folder) const;
+    ExportActions* exports() const { return exports_; }
+    // Where the last export went, in the status bar.
+    ExportNotice* exportNotice() const { return exportNotice_; }
 
 signals:
     // A new source is shown (its raw channels), or a load failed.
@@ -119,7 +123,6 @@ private:
     void chooseSessionToSave();
     void showSweepDialog();
 
-    SourcePanel* sourcePanel_;
     ArrayModelPanel* arrayPanel_;
     FilterPanel* filterPanel_;
     ReferencePanel* referencePanel_;
@@ -128,11 +131,13 @@ private:
     QLabel* statusSource_;
     QLabel* statusFrames_;
     QLabel* statusRun_;
+    ExportNotice* exportNotice_;
     SourceOpener* opener_;
     OfflineController* offline_ = nullptr;
     LiveController* live_ = nullptr;
     FusionFlow* flow_ = nullptr; // the active one of the two
     ExportActions* exports_ = nullptr;
+    SourceToolBar* sourceBar_ = nullptr;
     RecentFiles* recentFiles_ = nullptr;
     // Sizes the dock column on the first show, unless a saved layout was restored.
     std::function<void()> defaultDockSizes_;

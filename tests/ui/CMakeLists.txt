@@ -48,6 +48,8 @@ add_dependencies(vgyro_gui_start_test vgyro)
 vgyro_add_qt_test(log_spin_box_test.cpp vgyro::ui)
 vgyro_add_qt_test(zoom_test.cpp vgyro::ui)
 vgyro_add_qt_test(bode_plot_test.cpp vgyro::ui)
+vgyro_add_qt_test(small_screen_test.cpp vgyro::ui)
+vgyro_add_qt_test(export_actions_test.cpp vgyro::ui)
 vgyro_add_qt_test(sweep_dialog_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_sweep_dialog_test PRIVATE
   VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")

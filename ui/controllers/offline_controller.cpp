@@ -4,7 +4,6 @@
 #include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/filter_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
-#include "ui/panels/source_panel.hpp"
 #include "ui/plots/bode_plot.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/time_axis_group.hpp"
@@ -27,10 +26,8 @@ QString wholeRecordingText() {
 
 } // namespace
 
-OfflineController::OfflineController(const FlowViews& views, SourcePanel* sourcePanel,
-                                     QObject* parent)
+OfflineController::OfflineController(const FlowViews& views, QObject* parent)
     : FusionFlow(views, parent)
-    , sourcePanel_(sourcePanel)
     , fusion_(new FusionController(this))
     , loader_(QStringLiteral("loader")) {
     connect(fusion_, &FusionController::resultReady, this, &OfflineController::showResult);
@@ -95,7 +92,6 @@ void OfflineController::apply(LoadedSource source, const Session* session) {
     const Recording& recording = *source_->recording;
     views_.statusSource->setText(describeSource());
     views_.statusFrames->setText(source_->warnings.join(QStringLiteral("; ")));
-    sourcePanel_->showSource(describeSource());
     views_.array->setArrayShape(recording.gyroCount(), recording.fsHz);
     views_.reference->setSource(recording.referenceDps.has_value(), recording.fsHz);
     {

@@ -15,12 +15,11 @@
 namespace vgyro::ui {
 
 class FusionController;
-class SourcePanel;
 
 class OfflineController : public FusionFlow {
     Q_OBJECT
 public:
-    OfflineController(const FlowViews& views, SourcePanel* sourcePanel, QObject* parent);
+    OfflineController(const FlowViews& views, QObject* parent);
     ~OfflineController() override;
 
     // Brings the origin in off the GUI thread (a newer load supersedes a running one); then
@@ -54,7 +53,6 @@ private:
     void showResult(const FusionResultPtr& result);
     QString describeSource() const;
 
-    SourcePanel* sourcePanel_;
     FusionController* fusion_;
     TaskThread loader_;
     std::optional<LoadedSource> source_;

@@ -6,15 +6,25 @@
 #include "ui/controllers/fusion_flow.hpp"
 #include "ui/export/export_settings_dialog.hpp"
 #include "ui/export/plot_export.hpp"
+#include "ui/source/remembered_folder.hpp"
 
 #include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
 #include <qwt_plot.h>
 #include <qwt_text.h>
 #include <sstream>
 #include <stdexcept>
 
 namespace vgyro::ui {
+
+namespace {
+
+QString folderOf(const QString& path) {
+    return QFileInfo(path).absolutePath();
+}
+
+} // namespace
 
 ExportActions::ExportActions(QWidget* window, std::function<const FusionFlow&()> flow,
                              NamedPlots plots, std::function<QwtPlot*()> currentPlot)
@@ -24,44 +34,50 @@ ExportActions::ExportActions(QWidget* window, std::function<const FusionFlow&()>
     , plots_(std::move(plots))
     , currentPlot_(std::move(currentPlot)) {}
 
-void ExportActions::attempt(const QString& title, const QString& done,
+void ExportActions::attempt(const QString& title, const QString& done, const QString& folder,
                             const std::function<void()>& write) {
     try {
         write();
-        emit written(done);
+        emit written(done, folder);
     } catch (const std::exception& error) {
         emit failed(title, QString::fromUtf8(error.what()));
     }
 }
 
 void ExportActions::exportCurrentPlot() {
-    const QString path =
-        QFileDialog::getSaveFileName(window_, QStringLiteral("Export the plot"),
-                                     QStringLiteral("plot.png"), plotExportFileFilter());
+    const QString path = QFileDialog::getSaveFileName(
+        window_, QStringLiteral("Export the plot"),
+        exportFolder().pathFor(QStringLiteral("plot.png")), plotExportFileFilter());
     if (path.isEmpty()) {
         return;
     }
+    exportFolder().remember(path);
     const auto settings = ExportSettingsDialog::ask(window_);
     if (!settings) {
         return;
     }
+    writeCurrentPlot(path, *settings);
+}
+
+void ExportActions::writeCurrentPlot(const QString& path, const PlotExportSettings& settings) {
     attempt(QStringLiteral("Cannot export the plot"),
-            QStringLiteral("plot written to %1").arg(path),
-            [&] { exportPlot(*currentPlot_(), path, *settings); });
+            QStringLiteral("plot written to %1").arg(path), folderOf(path),
+            [&] { exportPlot(*currentPlot_(), path, settings); });
 }
 
 void ExportActions::exportAllPlots() {
-    const QString folder =
-        QFileDialog::getExistingDirectory(window_, QStringLiteral("Folder for the plots"));
+    const QString folder = QFileDialog::getExistingDirectory(
+        window_, QStringLiteral("Folder for the plots"), exportFolder().folder());
     if (folder.isEmpty()) {
         return;
     }
+    exportFolder().remember(folder);
     const auto settings = ExportSettingsDialog::ask(window_);
     if (!settings) {
         return;
     }
     attempt(QStringLiteral("Cannot export the plots"),
-            QStringLiteral("plots written to %1").arg(folder), [&] {
+            QStringLiteral("plots written to %1").arg(folder), folder, [&] {
                 for (const auto& [name, plot] : plots_()) {
                     for (const QString& suffix : plotExportSuffixes()) {
                         exportPlot(*plot, QDir(folder).filePath(name + QLatin1Char('.') + suffix),
@@ -76,14 +92,16 @@ void ExportActions::exportStatistics() {
     if (!result) {
         return;
     }
-    const QString path = QFileDialog::getSaveFileName(
-        window_, QStringLiteral("Export the statistics"), QStringLiteral("statistics.csv"),
-        QStringLiteral("CSV (*.csv);;Markdown (*.md)"));
+    const QString path =
+        QFileDialog::getSaveFileName(window_, QStringLiteral("Export the statistics"),
+                                     exportFolder().pathFor(QStringLiteral("statistics.csv")),
+                                     QStringLiteral("CSV (*.csv);;Markdown (*.md)"));
     if (path.isEmpty()) {
         return;
     }
+    exportFolder().remember(path);
     attempt(QStringLiteral("Cannot export the statistics"),
-            QStringLiteral("statistics written to %1").arg(path), [&] {
+            QStringLiteral("statistics written to %1").arg(path), folderOf(path), [&] {
                 const Table table = flow_().statistics(result);
                 if (path.endsWith(QStringLiteral(".md"), Qt::CaseInsensitive)) {
                     writeTableMarkdown(path.toStdString(), table);
@@ -98,28 +116,30 @@ void ExportActions::exportFusedSeries() {
     if (!result) {
         return;
     }
-    const QString path =
-        QFileDialog::getSaveFileName(window_, QStringLiteral("Export the fused rates"),
-                                     QStringLiteral("fused.csv"), QStringLiteral("CSV (*.csv)"));
+    const QString path = QFileDialog::getSaveFileName(
+        window_, QStringLiteral("Export the fused rates"),
+        exportFolder().pathFor(QStringLiteral("fused.csv")), QStringLiteral("CSV (*.csv)"));
     if (path.isEmpty()) {
         return;
     }
+    exportFolder().remember(path);
     // The zoomed span when there is one: what the user is looking at.
     attempt(QStringLiteral("Cannot export the fused rates"),
-            QStringLiteral("fused rates written to %1").arg(path), [&] {
+            QStringLiteral("fused rates written to %1").arg(path), folderOf(path), [&] {
                 writeFusedCsv(path.toStdString(), {result}, flow_().sourceTitle().toStdString(),
                               flow_().viewedSpan());
             });
 }
 
 void ExportActions::chooseReportFolder() {
-    const QString folder =
-        QFileDialog::getExistingDirectory(window_, QStringLiteral("Folder for the report"));
+    const QString folder = QFileDialog::getExistingDirectory(
+        window_, QStringLiteral("Folder for the report"), exportFolder().folder());
     if (folder.isEmpty()) {
         return;
     }
+    exportFolder().remember(folder);
     attempt(QStringLiteral("Cannot write the report"),
-            QStringLiteral("report written to %1/index.md").arg(folder),
+            QStringLiteral("report written to %1/index.md").arg(folder), folder,
             [&] { writeReport(folder); });
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // File > Export and File > Write report: the plots as PNG/SVG/PDF, the statistics and the
 // fused series of the active flow's last result, and a report folder with all of them. Every
-// file goes through a temporary file and a rename; each export says where it went.
+// file goes through a temporary file and a rename; each export says where it went. The
+// dialogs start in the folder the last export went to.
 
 #include <QObject>
 #include <QString>
@@ -15,6 +16,7 @@ class QwtPlot;
 namespace vgyro::ui {
 
 class FusionFlow;
+struct PlotExportSettings;
 
 class ExportActions : public QObject {
     Q_OBJECT
@@ -27,6 +29,8 @@ public:
                   std::function<QwtPlot*()> currentPlot);
 
     void exportCurrentPlot();
+    // What exportCurrentPlot does once the path and the settings are chosen.
+    void writeCurrentPlot(const QString& path, const PlotExportSettings& settings);
     void exportAllPlots();
     void exportStatistics();
     void exportFusedSeries();
@@ -36,13 +40,14 @@ public:
     void writeReport(const QString& folder) const;
 
 signals:
-    // Where an export went, for the status bar.
-    void written(const QString& message);
+    // Where an export went ("plot written to /a/b.png") and its folder, for the status bar.
+    void written(const QString& message, const QString& folder);
     void failed(const QString& title, const QString& text);
 
 private:
     // Runs write(), reporting success as `done` or the error under `title`.
-    void attempt(const QString& title, const QString& done, const std::function<void()>& write);
+    void attempt(const QString& title, const QString& done, const QString& folder,
+                 const std::function<void()>& write);
 
     QWidget* window_;
     std::function<const FusionFlow&()> flow_;

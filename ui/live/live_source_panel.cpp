@@ -200,7 +200,7 @@ void LiveSourcePanel::buildSerialFields(QFormLayout* form) {
     reconnect_ = named(new QCheckBox(QStringLiteral("Reconnect automatically")), "reconnect",
                        QStringLiteral("After an unplug, find the same device again (by its "
                                       "serial number when it has one) and carry on"));
-    form->addRow(QString(), reconnect_);
+    form->addRow(reconnect_);
 
     auto* recordRow = new QHBoxLayout;
     record_ = named(new QCheckBox(QStringLiteral("Record to")), "record",
@@ -227,6 +227,9 @@ void LiveSourcePanel::buildSerialFields(QFormLayout* form) {
 void LiveSourcePanel::buildFormatFields(QFormLayout* form) {
     preset_ = named(new QComboBox, "formatPreset",
                     QStringLiteral("Common frame formats; pick one to fill the spec field"));
+    // Its labels are long: the combo is as narrow as the dock, the list as wide as they are.
+    preset_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    preset_->setMinimumContentsLength(12);
     preset_->addItem(QStringLiteral("(presets)"), QString());
     for (const FormatPreset& preset : formatPresets()) {
         preset_->addItem(preset.label, preset.spec);
@@ -446,8 +449,7 @@ void LiveSourcePanel::refreshPorts() {
 
 void LiveSourcePanel::checkFormatField() {
     try {
-        const FrameFormat format =
-            FrameFormat::parse(formatSpec_->text().toStdString());
+        const FrameFormat format = FrameFormat::parse(formatSpec_->text().toStdString());
         QString text = QStringLiteral("%1 gyros").arg(format.gyroCount);
         if (format.encoding == FrameEncoding::Binary) {
             text += QStringLiteral(", %1 bytes per frame").arg(format.binaryFrameBytes());

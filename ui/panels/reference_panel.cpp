@@ -81,8 +81,9 @@ ReferencePanel::ReferencePanel(QWidget* parent)
     form->addRow(fields_);
     setLayout(form);
 
+    showFields(0);
     connect(mode_, &QComboBox::currentIndexChanged, this, [this](int index) {
-        fields_->setCurrentIndex(index);
+        showFields(index);
         fitted_->clear();
         emit changed();
     });
@@ -90,6 +91,17 @@ ReferencePanel::ReferencePanel(QWidget* parent)
          {constant_, amplitude_, frequency_, phase_, offset_, fitMin_, fitMax_}) {
         connect(box, &QDoubleSpinBox::valueChanged, this, &ReferencePanel::changed);
     }
+}
+
+void ReferencePanel::showFields(int index) {
+    // The panel as tall as the fields of this mode, not of the mode with the most fields:
+    // a stacked widget sizes itself by the pages whose size policy is not Ignored.
+    for (int page = 0; page < fields_->count(); ++page) {
+        const auto policy = page == index ? QSizePolicy::Preferred : QSizePolicy::Ignored;
+        fields_->widget(page)->setSizePolicy(policy, policy);
+    }
+    fields_->setCurrentIndex(index);
+    fields_->updateGeometry();
 }
 
 void ReferencePanel::setSource(bool hasReferenceColumn, double fsHz) {

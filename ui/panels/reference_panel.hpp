@@ -51,6 +51,7 @@ signals:
     void changed();
 
 private:
+    void showFields(int index);
     QComboBox* mode_;
     QStackedWidget* fields_;
     QDoubleSpinBox* constant_;

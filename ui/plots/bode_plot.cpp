@@ -1,6 +1,7 @@
 #include "ui/plots/bode_plot.hpp"
 
 #include "ui/plots/canvas_aligner.hpp"
+#include "ui/plots/last_clicked_plot.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/series_data.hpp"
 
@@ -142,6 +143,7 @@ BodePlot::BodePlot(QWidget* parent)
     layout->addWidget(phase_, 1);
     aligner_->addPlot(magnitude_);
     aligner_->addPlot(phase_);
+    clicked_ = new LastClickedPlot({magnitude_, phase_}, magnitude_, this);
 
     auto* guide = new QwtPlotMarker(QStringLiteral("-3 dB"));
     guide->setLineStyle(QwtPlotMarker::HLine);
@@ -271,6 +273,10 @@ InteractivePlot* BodePlot::magnitudePlot() const {
 
 InteractivePlot* BodePlot::phasePlot() const {
     return phase_;
+}
+
+InteractivePlot* BodePlot::currentPlot() const {
+    return static_cast<InteractivePlot*>(clicked_->current()); // it watches only these two
 }
 
 void BodePlot::setTitle(const QString& title) {

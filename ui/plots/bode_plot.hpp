@@ -20,6 +20,7 @@ class QwtPlotMarker;
 namespace vgyro::ui {
 
 class CanvasAligner;
+class LastClickedPlot;
 
 struct BodeCurveSpec {
     QString title;
@@ -64,6 +65,9 @@ public:
 
     InteractivePlot* magnitudePlot() const;
     InteractivePlot* phasePlot() const;
+    // The one of the two clicked last, the magnitude plot until then (File > Export >
+    // Current plot).
+    InteractivePlot* currentPlot() const;
     // The title above the magnitude plot.
     void setTitle(const QString& title);
     void setEmptyText(const QString& text);
@@ -79,6 +83,7 @@ private:
     BodeAxisPlot* magnitude_;
     BodeAxisPlot* phase_;
     CanvasAligner* aligner_;
+    LastClickedPlot* clicked_;
     std::vector<QwtPlotCurve*> magnitudeCurves_;
     std::vector<QwtPlotCurve*> phaseCurves_;
     std::vector<QwtPlotMarker*> markers_; // labelled, on the magnitude plot

@@ -144,6 +144,9 @@ private:
 InteractivePlot::InteractivePlot(QWidget* parent)
     : QwtPlot(parent) {
     grid_ = PlotStyle::apply(*this);
+    // Qwt asks for room for every legend entry: with many gyros that alone would make the
+    // window taller than a laptop screen. The legend scrolls instead.
+    setMinimumSize(kMinimumSize);
     scalePalette_ = axisWidget(QwtAxis::XBottom)->palette();
     // A replot schedules one repaint instead of painting at once: new data, the axes that
     // follow it and linked plots replot several times per frame, and paint once.

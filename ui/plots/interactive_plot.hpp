@@ -28,6 +28,10 @@ class InteractivePlot : public QwtPlot {
     Q_OBJECT
 
 public:
+    // The smallest a plot gets in a layout [px]: four stacked time plots, the tab bar and the
+    // statistics table fit a 640 px high window.
+    static constexpr QSize kMinimumSize{200, 80};
+
     explicit InteractivePlot(QWidget* parent = nullptr);
     ~InteractivePlot() override;
 

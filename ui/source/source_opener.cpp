@@ -2,29 +2,18 @@
 
 #include "ui/source/column_mapping_dialog.hpp"
 #include "ui/source/file_layout.hpp"
+#include "ui/source/remembered_folder.hpp"
 
-#include <QDir>
 #include <QFileDialog>
-#include <QFileInfo>
-#include <QSettings>
 
 namespace vgyro::ui {
 
 namespace {
 
-const QString kLastDirectoryKey = QStringLiteral("lastDirectory");
 const char* const kDataFileFilter =
     "Recordings (*.csv *.tsv *.txt *.dat *.mat);;CSV/TSV/text (*.csv *.tsv *.txt *.dat);;"
     "MATLAB (*.mat);;All files (*)";
 const char* const kSessionFilter = "vgyro session (*.vgyro.json *.json)";
-
-QString lastDirectory() {
-    return QSettings().value(kLastDirectoryKey).toString();
-}
-
-void rememberDirectory(const QString& path) {
-    QSettings().setValue(kLastDirectoryKey, QFileInfo(path).absolutePath());
-}
 
 } // namespace
 
@@ -85,31 +74,31 @@ void SourceOpener::askColumnMapping(const QString& path,
 
 void SourceOpener::chooseFile() {
     const QString path =
-        QFileDialog::getOpenFileName(window_, QStringLiteral("Open a recording"), lastDirectory(),
-                                     QString::fromUtf8(kDataFileFilter));
+        QFileDialog::getOpenFileName(window_, QStringLiteral("Open a recording"),
+                                     openFolder().folder(), QString::fromUtf8(kDataFileFilter));
     if (!path.isEmpty()) {
-        rememberDirectory(path);
+        openFolder().remember(path);
         openFileAskingMapping(path);
     }
 }
 
 void SourceOpener::chooseSessionToOpen() {
     const QString path =
-        QFileDialog::getOpenFileName(window_, QStringLiteral("Open a session"), lastDirectory(),
-                                     QString::fromUtf8(kSessionFilter));
+        QFileDialog::getOpenFileName(window_, QStringLiteral("Open a session"),
+                                     openFolder().folder(), QString::fromUtf8(kSessionFilter));
     if (!path.isEmpty()) {
-        rememberDirectory(path);
+        openFolder().remember(path);
         emit sessionChosen(path);
     }
 }
 
 QString SourceOpener::chooseSessionToSave() {
-    const QString path = QFileDialog::getSaveFileName(
-        window_, QStringLiteral("Save the session"),
-        QDir(lastDirectory()).filePath(QStringLiteral("session.vgyro.json")),
-        QString::fromUtf8(kSessionFilter));
+    const QString path =
+        QFileDialog::getSaveFileName(window_, QStringLiteral("Save the session"),
+                                     openFolder().pathFor(QStringLiteral("session.vgyro.json")),
+                                     QString::fromUtf8(kSessionFilter));
     if (!path.isEmpty()) {
-        rememberDirectory(path);
+        openFolder().remember(path);
     }
     return path;
 }

@@ -1,6 +1,7 @@
 #include "ui/views/time_series_view.hpp"
 
 #include "ui/plots/canvas_aligner.hpp"
+#include "ui/plots/last_clicked_plot.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/time_axis_group.hpp"
 #include "ui/plots/time_plot.hpp"
@@ -14,6 +15,7 @@
 #include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
 #include <qwt_text.h>
+#include <qwt_text_label.h>
 
 namespace vgyro::ui {
 
@@ -46,9 +48,9 @@ QString channelTitle(const Recording& recording, int gyro) {
 
 TimeSeriesView::TimeSeriesView(QWidget* parent)
     : QWidget(parent)
-    , raw_(new TimePlot(QStringLiteral("raw gyro rate"), QStringLiteral("deg/s")))
-    , fused_(new TimePlot(QStringLiteral("fused rate"), QStringLiteral("deg/s")))
-    , errors_(new TimePlot(QStringLiteral("error vs reference"), QStringLiteral("deg/s")))
+    , raw_(new TimePlot(QStringLiteral("rate"), QStringLiteral("deg/s")))
+    , fused_(new TimePlot(QStringLiteral("rate"), QStringLiteral("deg/s")))
+    , errors_(new TimePlot(QStringLiteral("error"), QStringLiteral("deg/s")))
     , qOmega_(new TimePlot(QStringLiteral("q_omega"), QStringLiteral("deg/h")))
     , axes_(new TimeAxisGroup(this))
     , aligner_(new CanvasAligner(this))
@@ -67,8 +69,19 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     for (TimePlot* plot : plots()) {
         axes_->addPlot(plot);
         aligner_->addPlot(plot);
-        plot->setMinimumSize(300, 150);
+        // Four plots share the tab's height: titles in the text size leave their canvases
+        // room on a 720 px screen (Qwt's default title is much larger).
+        QFont title = font();
+        title.setBold(true);
+        plot->titleLabel()->setFont(title);
+        for (const QwtAxisId axis : {QwtAxis::XBottom, QwtAxis::YLeft}) {
+            QwtText axisTitle = plot->axisTitle(axis);
+            axisTitle.setFont(font());
+            plot->setAxisTitle(axis, axisTitle);
+        }
+        plot->setAxisMaxMajor(QwtAxis::YLeft, 4); // readable tick labels on a short canvas
     }
+    clicked_ = new LastClickedPlot({raw_, fused_, errors_, qOmega_}, fused_, this);
     comparedGyro_->setToolTip(QStringLiteral("the raw gyro drawn beside the fused rates"));
 
     auto* splitter = new QSplitter(Qt::Vertical);
@@ -79,11 +92,12 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     auto* bar = new QHBoxLayout;
     bar->addWidget(new QLabel(QStringLiteral("compare with")));
     bar->addWidget(comparedGyro_);
-    bar->addStretch();
     auto* hint = new QLabel(QStringLiteral("drag: zoom - right click: back - Ctrl+right click: all "
                                            "- middle drag: pan - wheel: time zoom"));
     hint->setEnabled(false);
-    bar->addWidget(hint);
+    hint->setWordWrap(true); // on two lines in a narrow window
+    hint->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    bar->addWidget(hint, 1);
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->addLayout(bar);
@@ -112,6 +126,10 @@ void TimeSeriesView::setRecording(std::shared_ptr<const Recording> recording,
                           PlotStyle::channelColor(i), 1.0, true, channelSummary(i)});
     }
     raw_->setCurves(std::move(curves));
+}
+
+TimePlot* TimeSeriesView::currentPlot() const {
+    return static_cast<TimePlot*>(clicked_->current()); // it watches only time plots
 }
 
 SeriesSummaryPtr TimeSeriesView::channelSummary(int gyro) const {

@@ -15,6 +15,7 @@ class QComboBox;
 namespace vgyro::ui {
 
 class CanvasAligner;
+class LastClickedPlot;
 class TimeAxisGroup;
 class TimePlot;
 
@@ -38,6 +39,9 @@ public:
     TimePlot* errorPlot() const { return errors_; }
     TimePlot* qOmegaPlot() const { return qOmega_; }
     std::vector<TimePlot*> plots() const { return {raw_, fused_, errors_, qOmega_}; }
+    // The plot clicked last, the fused one until then (what File > Export > Current plot
+    // writes).
+    TimePlot* currentPlot() const;
     TimeAxisGroup* axisGroup() const { return axes_; }
     // The gyro drawn beside the fused rates (0-based).
     int comparedGyro() const;
@@ -59,6 +63,7 @@ private:
     TimePlot* qOmega_;
     TimeAxisGroup* axes_;
     CanvasAligner* aligner_;
+    LastClickedPlot* clicked_;
     QComboBox* comparedGyro_;
     std::shared_ptr<const Recording> recording_;
     std::vector<SeriesSummaryPtr> channelSummaries_; // of recording_, or empty

@@ -17,6 +17,11 @@
 
 namespace vgyro::ui {
 
+namespace {
+// Three rows of the statistics table; the splitter gives it more when the window has room.
+constexpr int kTableMinimumHeightPx = 90;
+} // namespace
+
 PlotTabs::PlotTabs(QWidget* parent)
     : QSplitter(Qt::Vertical, parent)
     , tabs_(new QTabWidget)
@@ -37,7 +42,7 @@ PlotTabs::PlotTabs(QWidget* parent)
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table->verticalHeader()->hide();
     table->setAlternatingRowColors(true);
-    table->setMinimumHeight(120);
+    table->setMinimumHeight(kTableMinimumHeightPx);
     auto* statistics = new QWidget;
     auto* layout = new QVBoxLayout(statistics);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -47,7 +52,7 @@ PlotTabs::PlotTabs(QWidget* parent)
     addWidget(statistics);
     setStretchFactor(0, 3);
     setStretchFactor(1, 1);
-    setSizes({700, 260});
+    setSizes({800, 200});
     connect(tabs_, &QTabWidget::currentChanged, this, [this] {
         if (showsAllan()) {
             emit allanShown();
@@ -93,7 +98,7 @@ bool PlotTabs::showsTuning() const {
 
 QwtPlot* PlotTabs::currentPlot() const {
     if (tabs_->currentWidget() == bodePlot_) {
-        return bodePlot_->magnitudePlot();
+        return bodePlot_->currentPlot();
     }
     if (tabs_->currentWidget() == allanView_) {
         return allanView_->plot();
@@ -101,7 +106,7 @@ QwtPlot* PlotTabs::currentPlot() const {
     if (tabs_->currentWidget() == tuningView_) {
         return tuningView_->plot();
     }
-    return timeView_->fusedPlot();
+    return timeView_->currentPlot();
 }
 
 std::vector<std::pair<QString, QwtPlot*>> PlotTabs::namedPlots() const {

@@ -38,7 +38,7 @@ public:
     bool showTab(const QString& name);
     bool showsAllan() const;
     bool showsTuning() const;
-    // The plot of the tab in view (the fused-rate plot on the Time tab).
+    // The plot of the tab in view; on the Time and Bode tabs the one clicked last.
     QwtPlot* currentPlot() const;
     // Every plot with a file-name stem ("raw", "fused", "errors", "bode", "bode-phase", then
     // "adaptive_q_omega", "allan" and "tuning" once they have curves).
