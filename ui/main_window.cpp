@@ -109,7 +109,10 @@ void MainWindow::connectFlows() {
     connect(livePanel_, &LiveSourcePanel::sourceDisconnected, this, &MainWindow::stopLive);
     // The flow whose picture is on screen is the active one: a stopped stream's last frame
     // stays (and exports) until a recording is loaded.
-    connect(live_, &LiveController::started, this, [this] { flow_ = live_; });
+    connect(live_, &LiveController::started, this, [this] {
+        flow_ = live_;
+        setWindowTitle(QStringLiteral("vgyro - live: %1").arg(live_->sourceTitle()));
+    });
     connect(live_, &LiveController::statisticsShown, this, &MainWindow::liveStatisticsShown);
     connect(offline_, &OfflineController::resultShown, this, [this] {
         if (plots_->showsAllan()) {

@@ -123,9 +123,11 @@ void LiveComputation::filterPending() {
         Eigen::VectorXd direct(pending.sampleCount());
         Eigen::VectorXd differencing(pending.sampleCount());
         std::optional<AdaptiveSeries> adaptive;
+        std::optional<LiveQOmegaChange> change;
         try {
             if (directQOmega_ != qOmega) {
                 direct_->setQOmega(qOmega); // from this block on
+                change = LiveQOmegaChange{pending.timeS[0], directQOmega_};
                 directQOmega_ = qOmega;
             }
             direct_->process(pending.ratesDps, direct);
@@ -146,6 +148,10 @@ void LiveComputation::filterPending() {
         }
         if (rebuild) {
             history_.clearEstimates();
+            qOmegaChange_.reset(); // all of the history with one q_omega
+        }
+        if (change) {
+            qOmegaChange_ = change;
         }
         // Samples the history dropped from its front while the filters ran.
         const auto shift = static_cast<Eigen::Index>(history_.droppedFromFront() - droppedBefore);
@@ -251,6 +257,16 @@ FusionResultPtr LiveComputation::makeStatistics() {
 void LiveComputation::setPlotColumns(int columns) {
     const std::lock_guard lock(mutex_);
     plotColumns_ = std::max(0, columns);
+}
+
+std::optional<LiveQOmegaChange> LiveComputation::qOmegaChangeWithin(const Recording& window) const {
+    const std::lock_guard lock(mutex_);
+    // A change after the window's last sample (made after the window was) is not in it.
+    if (!qOmegaChange_ || window.sampleCount() == 0 || window.timeS[0] >= qOmegaChange_->sinceS ||
+        window.timeS[window.sampleCount() - 1] < qOmegaChange_->sinceS) {
+        return std::nullopt;
+    }
+    return qOmegaChange_;
 }
 
 LiveFrame LiveComputation::latestFrame() const {

@@ -32,6 +32,14 @@ struct LiveShape {
     double fsHz = 0.0; // 1 / median time step of the first samples
 };
 
+// The last q_omega change of the direct filter: the estimates from sinceS on are filtered
+// with the current q_omega, those before with previousQOmegaDegH.
+struct LiveQOmegaChange {
+    double sinceS = 0.0;
+    double previousQOmegaDegH = 0.0;
+    bool operator==(const LiveQOmegaChange&) const = default;
+};
+
 class LiveComputation {
 public:
     // An hour at 1 kHz.
@@ -67,6 +75,10 @@ public:
     LiveFrame latestFrame() const;
     std::optional<LiveShape> shape() const;
     std::uint64_t samplesReceived() const;
+    // The last q_omega change when `window` (a frame's recording) starts before it: the
+    // window then holds estimates of two q_omega values. Nullopt once the history was
+    // filtered again as a whole (configure, refilterHistory) or the change left the window.
+    std::optional<LiveQOmegaChange> qOmegaChangeWithin(const Recording& window) const;
 
     // The live filters' thread. Appends the blocks to the history; returns the shape when
     // these blocks made it known. Throws std::invalid_argument (a block of another N).
@@ -100,8 +112,9 @@ private:
     double windowS_ = kDefaultWindowS;            // guarded by mutex_
     int plotColumns_ = 0;                         // guarded by mutex_
     // Bumped by every change of what a frame shows besides new samples.
-    std::uint64_t displayRevision_ = 0; // guarded by mutex_
-    LiveFrame frame_;                   // guarded by mutex_
+    std::uint64_t displayRevision_ = 0;            // guarded by mutex_
+    std::optional<LiveQOmegaChange> qOmegaChange_; // guarded by mutex_
+    LiveFrame frame_;                              // guarded by mutex_
     // The live filters' thread only.
     std::unique_ptr<DirectFilter> direct_;
     std::unique_ptr<DifferencingFilter> differencing_;

@@ -267,6 +267,32 @@ TEST(LiveComputation, BlocksGiveTheBatchFiltersEstimates) {
     EXPECT_EQ(live.makeStatistics(), nullptr); // the same frame again: nothing new
 }
 
+TEST(LiveComputation, AQOmegaChangeIsKnownWhileTheWindowHoldsOlderEstimates) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    const Eigen::Index half = recording.sampleCount() / 2;
+    LiveComputation live;
+    live.append({blockOf(recording, 0, half)});
+    live.configure(*swing.array, {}, 1e4);
+    live.filterPending();
+    EXPECT_EQ(live.qOmegaChangeWithin(recording), std::nullopt); // one q_omega so far
+
+    live.setQOmega(100.0);
+    live.append({blockOf(recording, half, recording.sampleCount() - half)});
+    live.filterPending();
+    // The first sample filtered with 100 deg/h is the second block's first.
+    const LiveQOmegaChange change{recording.timeS[half], 1e4};
+    EXPECT_EQ(live.qOmegaChangeWithin(recording), change);
+    // A window that starts at or after that sample holds one q_omega only.
+    EXPECT_EQ(live.qOmegaChangeWithin(slice(recording, {half, 10})), std::nullopt);
+    EXPECT_EQ(live.qOmegaChangeWithin(slice(recording, {half - 1, 10})), change);
+
+    // Re-filtered as a whole: one q_omega again.
+    live.refilterHistory();
+    live.filterPending();
+    EXPECT_EQ(live.qOmegaChangeWithin(recording), std::nullopt);
+}
+
 TEST(LiveComputation, TheAdaptiveModelRunsIncrementallyToo) {
     const Swing swing;
     const Recording& recording = *swing.recording;

@@ -12,6 +12,7 @@
 #include "ui/views/table_model.hpp"
 #include "ui/views/time_series_view.hpp"
 
+#include <QLabel>
 #include <QStandardPaths>
 #include <QtTest>
 #include <cmath>
@@ -41,7 +42,13 @@ private slots:
 
         MainWindow window;
         window.show();
+        // A recording first: live, the title names the stream, not the recording.
+        window.simulate(QStringLiteral("table2-constant"), 1);
+        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() && !window.isBusy(), 60000);
+        QVERIFY(window.windowTitle().contains(QStringLiteral("table2-constant")));
         window.startLive(source);
+        QCOMPARE(window.windowTitle(),
+                 QStringLiteral("vgyro - live: %1").arg(source->description()));
         source->start();
         QTRY_COMPARE_WITH_TIMEOUT(source->state(), LiveSource::State::Running, 10000);
 
@@ -92,15 +99,31 @@ private slots:
                  QStringLiteral("direct"));
 
         // A q_omega change reaches the live filters with the next block.
+        const double before = shown->request.qOmega;
+        QVERIFY(before != 100.0);
         window.filterPanel()->setQOmega(100.0);
         emit window.filterPanel()->qOmegaChanged(100.0);
         std::thread more(play, kSamples, 200);
         more.join();
         QTRY_VERIFY_WITH_TIMEOUT(window.lastResult()->request.qOmega == 100.0, 5000);
+        // The statistics of the 10 s window (1 s .. 11 s) say that the direct model's
+        // estimates before sample 2000 (10.0 s at 200 Hz) have the old q_omega.
+        auto* span = window.findChild<QLabel*>(QStringLiteral("statisticsSpan"));
+        QVERIFY(span != nullptr);
+        const QString mixed = QStringLiteral("window mixed: direct with q_omega 100 deg/h since "
+                                             "10.0 s, %1 deg/h before")
+                                  .arg(before, 0, 'g', 4);
+        QTRY_VERIFY2_WITH_TIMEOUT(span->text().contains(mixed), qPrintable(span->text()), 5000);
         // Switched off, the live history is filtered again without it.
         window.filterPanel()->adaptiveModel()->setChecked(false);
         QTRY_VERIFY_WITH_TIMEOUT(!window.lastResult()->adaptiveDps, 5000);
         QVERIFY(window.timeView()->qOmegaPlot()->curveTitles().isEmpty());
+        // That re-filtered the whole history with 100 deg/h: the window is one q_omega again.
+        std::thread after(play, kSamples + 200, 200);
+        after.join();
+        QTRY_VERIFY2_WITH_TIMEOUT(!span->text().contains(QStringLiteral("mixed")) &&
+                                      span->text().contains(QStringLiteral("live stream")),
+                                  qPrintable(span->text()), 5000);
 
         pty.closeMaster();
         QTRY_VERIFY_WITH_TIMEOUT(source->state() == LiveSource::State::Failed ||

@@ -208,6 +208,39 @@ private Q_SLOTS:
         QVERIFY(blocks.size() >= 10);
     }
 
+    void framesCountTheSamplesPlayed() {
+        // 10 s at 1x: the frame counter follows the samples handed on, it does not jump to
+        // the file's 10000 samples when the file is read.
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("ten-seconds.csv"));
+        vgyro::writeRecordingCsv(path.toStdString(), makeRecording(2, 10000, 1000.0), {});
+        ReplaySettings settings;
+        settings.filePath = path;
+        settings.speed = 1.0;
+        ReplayLiveSource source(settings);
+        source.start();
+        QTRY_VERIFY_WITH_TIMEOUT(source.state() == State::Running, 5000);
+        std::uint64_t taken = 0;
+        bool sawPartial = false;
+        const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+        while (std::chrono::steady_clock::now() < until) {
+            QCoreApplication::processEvents();
+            // The counter first: samples are published before they are counted.
+            const std::uint64_t frames = source.counters().frames;
+            for (const LiveBlock& block : source.takeBlocks()) {
+                taken += static_cast<std::uint64_t>(block.sampleCount());
+            }
+            // Everything published before the counter was read is taken by now.
+            QVERIFY2(
+                frames <= taken,
+                qPrintable(QStringLiteral("%1 frames, %2 samples played").arg(frames).arg(taken)));
+            sawPartial = sawPartial || (frames > 0 && frames < 10000);
+            std::this_thread::sleep_for(std::chrono::milliseconds(5));
+        }
+        QVERIFY(sawPartial);
+        source.stop();
+    }
+
     void problemsAreReported() {
         ReplaySettings settings;
         settings.filePath = QStringLiteral("/nonexistent/run.csv");

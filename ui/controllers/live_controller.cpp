@@ -12,6 +12,27 @@
 
 namespace vgyro::ui {
 
+namespace {
+
+// What the live statistics cover; says so when the window holds estimates of two q_omega.
+QString liveSpanText(double windowS, const FusionResult& result,
+                     const std::optional<LiveQOmegaChange>& change) {
+    QString text = QStringLiteral("statistics over the last %1 s of the live stream (%2 samples)")
+                       .arg(windowS)
+                       .arg(result.request.recording->sampleCount());
+    if (change) {
+        // The direct row's q_omega holds for the newest estimates only.
+        text += QStringLiteral("; window mixed: direct with q_omega %1 deg/h since %2 s, %3 "
+                               "deg/h before (Analysis > Re-filter the live history)")
+                    .arg(result.request.qOmega, 0, 'g', 4)
+                    .arg(change->sinceS, 0, 'f', 1)
+                    .arg(change->previousQOmegaDegH, 0, 'g', 4);
+    }
+    return text;
+}
+
+} // namespace
+
 LiveController::LiveController(const FlowViews& views, QDoubleSpinBox* windowS, QObject* parent)
     : FusionFlow(views, parent)
     , windowS_(windowS) {
@@ -112,10 +133,8 @@ void LiveController::showLiveStatistics(const FusionResultPtr& result) {
         return;
     }
     // Made in the live filters' thread: here only the table is filled.
-    showStatistics(result,
-                   QStringLiteral("statistics over the last %1 s of the live stream (%2 samples)")
-                       .arg(windowS_->value())
-                       .arg(result->request.recording->sampleCount()));
+    showStatistics(result, liveSpanText(windowS_->value(), *result,
+                                        live_->qOmegaChangeWithin(*result->request.recording)));
     // The status line with the statistics: a once-a-second figure needs no 30 relayouts/s.
     const LiveCounters counters = live_->source()->counters();
     views_.statusFrames->setText(QStringLiteral("frames %1, bad %2, checksum %3, dropped %4")

@@ -41,6 +41,9 @@ public:
     LiveFrame latestFrame() const { return computation_.latestFrame(); }
     std::optional<LiveShape> shape() const { return computation_.shape(); }
     std::uint64_t samplesReceived() const { return computation_.samplesReceived(); }
+    std::optional<LiveQOmegaChange> qOmegaChangeWithin(const Recording& window) const {
+        return computation_.qOmegaChangeWithin(window);
+    }
     const std::shared_ptr<LiveSource>& source() const { return source_; }
 
 signals:

@@ -78,7 +78,6 @@ public:
         block_->ratesDps = std::move(recording.ratesDps);
         block_->referenceDps = std::move(recording.referenceDps);
         pendingCounts_.bytes = static_cast<std::uint64_t>(QFileInfo(path).size());
-        pendingCounts_.frames = static_cast<std::uint64_t>(block_->sampleCount());
     }
 
     std::optional<LiveBlock> next() override {
@@ -87,7 +86,7 @@ public:
         return block;
     }
 
-    // The whole file is decoded when it is read: its bytes and samples count then.
+    // The whole file is read at once: its bytes count then.
     LiveCounters takeCountIncrements() override { return std::exchange(pendingCounts_, {}); }
 
 private:
@@ -159,7 +158,12 @@ void ReplayWorker::tick() {
             const double limitS = firstTimeS_.value_or(0.0) + elapsedS * settings_.speed;
             more = release(limitS, std::numeric_limits<Eigen::Index>::max());
         }
-        source_.addCounts(feed_->takeCountIncrements());
+        // Frames count as they are played, like the samples: a recording is decoded whole
+        // when it is read, a capture a chunk ahead.
+        LiveCounters counts = feed_->takeCountIncrements();
+        counts.frames = samplesReleased_ - samplesCounted_;
+        samplesCounted_ = samplesReleased_;
+        source_.addCounts(counts);
         if (!more) {
             finish();
         }

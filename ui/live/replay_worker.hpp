@@ -48,6 +48,7 @@ private:
     Eigen::Index position_ = 0; // next sample of current_
     std::optional<double> firstTimeS_;
     std::uint64_t samplesReleased_ = 0;
+    std::uint64_t samplesCounted_ = 0; // of samplesReleased_, in the frame counter
     std::chrono::steady_clock::time_point startedAt_;
     QTimer timer_;
 };

@@ -37,6 +37,8 @@ PlotTabs::PlotTabs(QWidget* parent)
     tabs_->addTab(bodePlot_, QStringLiteral("Bode"));
     tabs_->addTab(allanView_, QStringLiteral("Allan"));
     tabs_->addTab(tuningView_, QStringLiteral("Tuning"));
+    statisticsSpan_->setObjectName(QStringLiteral("statisticsSpan"));
+    statisticsSpan_->setWordWrap(true); // a mixed live window says so at length
     auto* table = new QTableView;
     table->setModel(statisticsModel_);
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
