@@ -30,6 +30,7 @@
 #include <qwt_plot_intervalcurve.h>
 #include <qwt_plot_marker.h>
 #include <qwt_plot_zoneitem.h>
+#include <qwt_plot_zoomer.h>
 #include <qwt_point_mapper.h>
 #include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
@@ -259,6 +260,67 @@ private Q_SLOTS:
         QCOMPARE(plot.visibleCurveTitles(), (QStringList{"b"}));
         QTest::mouseClick(label, Qt::LeftButton);
         QCOMPARE(plot.visibleCurveTitles(), (QStringList{"a", "b"}));
+    }
+
+    void aHiddenLegendEntryIsGreyedAndStruckOut() {
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        plot.setCurves({curveOf("a", ramp(1, 10, 1)), curveOf("b", ramp(2, 10, 1))});
+        QwtLegendLabel* a = legendLabel(plot, plot.curve("a"));
+        QwtLegendLabel* b = legendLabel(plot, plot.curve("b"));
+        QVERIFY(a != nullptr && b != nullptr);
+        const auto textColor = [](const QwtLegendLabel* label) {
+            return label->palette().color(QPalette::Text);
+        };
+        QVERIFY(!a->font().strikeOut());
+        QTest::mouseClick(a, Qt::LeftButton);
+        QVERIFY(a->font().strikeOut());
+        QVERIFY(!b->font().strikeOut());
+        // Greyed: the palette's disabled text colour, not the shown entries' one.
+        QCOMPARE(textColor(a), plot.legend()->palette().color(QPalette::Disabled, QPalette::Text));
+        QVERIFY(textColor(a) != textColor(b));
+        QTest::mouseClick(a, Qt::LeftButton);
+        QVERIFY(!a->font().strikeOut());
+        QCOMPARE(textColor(a), textColor(b));
+        // Hidden from the start (a re-filter keeps the flag): struck out as well.
+        plot.setCurves({curveOf("a", ramp(1, 10, 1)), curveOf("c", ramp(3, 10, 1), false)});
+        QVERIFY(legendLabel(plot, plot.curve("c"))->font().strikeOut());
+    }
+
+    void theCursorReadoutBoxHoldsItsWholeText() {
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        plot.resize(500, 300);
+        showAndWait(plot);
+        plot.setCurves({curveOf("direct", ramp(2.0, 100.0, 10.0)),
+                        curveOf("differencing", ramp(-1.5, 100.0, 10.0))});
+        plot.replot();
+        QWidget* canvas = plot.canvas();
+        auto* zoomer = canvas->findChild<QwtPlotZoomer*>();
+        QVERIFY(zoomer != nullptr);
+        // At 5 s, and at 9.9 s near the right edge, where the box is pushed back into the canvas.
+        const QwtScaleMap timeMap = plot.canvasMap(QwtAxis::XBottom);
+        for (const double atS : {5.0, 9.9}) {
+            const QPoint at(static_cast<int>(std::lround(timeMap.transform(atS))),
+                            canvas->height() / 2);
+            QTest::mouseMove(canvas, at);
+            QCoreApplication::processEvents();
+            const QRect box = zoomer->trackerRect(zoomer->trackerFont());
+            const double timeS = timeMap.invTransform(at.x());
+            const QStringList lines = plot.readoutAtTime(timeS).split(QLatin1Char('\n'));
+            QCOMPARE(lines.size(), 3); // time, direct, differencing
+            QVERIFY(lines.last().endsWith(QStringLiteral(" deg/s")));
+            const QFontMetrics metrics(zoomer->trackerFont());
+            for (const QString& line : lines) {
+                // Each line and a border pixel on either side.
+                QVERIFY2(metrics.horizontalAdvance(line) + 2 <= box.width(),
+                         qPrintable(QStringLiteral("'%1' %2 px in a %3 px box")
+                                        .arg(line)
+                                        .arg(metrics.horizontalAdvance(line))
+                                        .arg(box.width())));
+            }
+            QVERIFY(lines.size() * metrics.lineSpacing() + 2 <= box.height());
+            QVERIFY(canvas->rect().contains(box));
+        }
     }
 
     void emptyStateTextShowsWithoutData() {

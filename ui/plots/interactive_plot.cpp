@@ -6,6 +6,8 @@
 #include <QColor>
 #include <QEvent>
 #include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
 #include <QPalette>
 #include <QPen>
 #include <QSignalBlocker>
@@ -36,6 +38,8 @@ namespace {
 constexpr double wheelZoomPerNotch = 0.8;
 constexpr double wheelUnitsPerNotch = 120.0;
 constexpr int readoutBackgroundAlpha = 225;
+// Between the readout's text and its border [px].
+constexpr int kReadoutPaddingPx = 4;
 // Two x ranges this close (relative to their width) are the same zoom step.
 constexpr double sameRangeTolerance = 1e-9;
 
@@ -121,13 +125,42 @@ public:
         setZoomButtons(*this);
     }
 
+    // The text's box: as large as the text in the tracker font plus a padding on every
+    // side, inside the canvas. Qwt's box is exactly the text's bounding size, and its border
+    // drawn over the last glyphs clipped the readout ("deg/").
+    QRect trackerRect(const QFont& font) const override {
+        QRect box = QwtPlotZoomer::trackerRect(font);
+        if (box.isEmpty()) {
+            return box;
+        }
+        box.adjust(0, 0, 2 * kReadoutPaddingPx, 2 * kReadoutPaddingPx);
+        const QRect area = pickArea().boundingRect().toRect();
+        box.moveRight(std::min(box.right(), area.right()));
+        box.moveBottom(std::min(box.bottom(), area.bottom()));
+        box.moveLeft(std::max(box.left(), area.left()));
+        box.moveTop(std::max(box.top(), area.top()));
+        return box;
+    }
+
+    void drawTracker(QPainter* painter) const override {
+        const QRect box = trackerRect(trackerFont());
+        if (box.isEmpty()) {
+            return;
+        }
+        painter->setPen(QPen(PlotStyle::guideColor()));
+        painter->setBrush(
+            PlotStyle::withAlpha(PlotStyle::canvasBackground(), readoutBackgroundAlpha));
+        painter->drawRect(box.adjusted(0, 0, -1, -1));
+        trackerText(trackerPosition())
+            .draw(painter, box.adjusted(kReadoutPaddingPx, kReadoutPaddingPx, -kReadoutPaddingPx,
+                                        -kReadoutPaddingPx));
+    }
+
 protected:
     QwtText trackerTextF(const QPointF& position) const override {
         QwtText text(plot_.readoutText(position));
         text.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
-        text.setBackgroundBrush(
-            PlotStyle::withAlpha(PlotStyle::canvasBackground(), readoutBackgroundAlpha));
-        text.setBorderPen(QPen(PlotStyle::guideColor()));
+        text.setFont(trackerFont()); // measured and drawn in the same font
         return text;
     }
 
@@ -340,6 +373,16 @@ void InteractivePlot::entryShownChanged(QwtPlotItem*, bool) {}
 void InteractivePlot::refreshLegendCheck(QwtPlotItem* main, bool shown) {
     if (auto* label = qobject_cast<QwtLegendLabel*>(legend_->legendWidget(itemToInfo(main)))) {
         label->setChecked(shown);
+        // A hidden curve's entry greyed and struck out: a sunken frame alone reads as shown.
+        QFont font = label->font();
+        font.setStrikeOut(!shown);
+        label->setFont(font);
+        QPalette palette = label->palette();
+        const QColor text = shown ? legend_->palette().color(QPalette::Text)
+                                  : legend_->palette().color(QPalette::Disabled, QPalette::Text);
+        palette.setColor(QPalette::Text, text);
+        palette.setColor(QPalette::WindowText, text);
+        label->setPalette(palette);
     }
 }
 
