@@ -84,33 +84,29 @@ private slots:
         window.simulate(QStringLiteral("table5-turntable-swing"), 1);
         QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() && !window.isBusy(), kTimeoutMs);
 
+        // What "current plot" writes, as SVG text.
+        const auto exported = [&](const char* name) {
+            const QString path = dir.filePath(QString::fromLatin1(name));
+            window.exports()->writeCurrentPlot(path, kSmall);
+            return readAll(path);
+        };
         // Before any click: the fused rates.
-        const QString fused = dir.filePath(QStringLiteral("before-click.svg"));
-        window.exports()->writeCurrentPlot(fused, kSmall);
-        QVERIFY(readAll(fused).contains("Fused rates"));
-
+        QVERIFY(exported("before-click.svg").contains("Fused rates"));
         click(*window.timeView()->rawPlot());
-        const QString raw = dir.filePath(QStringLiteral("raw.svg"));
-        window.exports()->writeCurrentPlot(raw, kSmall);
-        QVERIFY(readAll(raw).contains("Raw gyro channels"));
-        QVERIFY(!readAll(raw).contains("Fused rates"));
-
+        const QByteArray raw = exported("raw.svg");
+        QVERIFY(raw.contains("Raw gyro channels"));
+        QVERIFY(!raw.contains("Fused rates"));
         click(*window.timeView()->errorPlot());
-        const QString errors = dir.filePath(QStringLiteral("errors.svg"));
-        window.exports()->writeCurrentPlot(errors, kSmall);
-        QVERIFY(readAll(errors).contains("Errors against the reference"));
+        QVERIFY(exported("errors.svg").contains("Errors against the reference"));
 
-        // The Bode tab: its phase plot once clicked.
+        // The Bode tab: the magnitude, its phase plot once clicked.
         QVERIFY(window.showTab(QStringLiteral("bode")));
         QCoreApplication::processEvents();
-        const QString magnitude = dir.filePath(QStringLiteral("magnitude.svg"));
-        window.exports()->writeCurrentPlot(magnitude, kSmall);
-        QVERIFY(readAll(magnitude).contains("magnitude [dB]"));
+        QVERIFY(exported("magnitude.svg").contains("magnitude [dB]"));
         click(*window.bodePlot()->phasePlot());
-        const QString phase = dir.filePath(QStringLiteral("phase.svg"));
-        window.exports()->writeCurrentPlot(phase, kSmall);
-        QVERIFY(readAll(phase).contains("phase [deg]"));
-        QVERIFY(!readAll(phase).contains("magnitude [dB]"));
+        const QByteArray phase = exported("phase.svg");
+        QVERIFY(phase.contains("phase [deg]"));
+        QVERIFY(!phase.contains("magnitude [dB]"));
     }
 
     void theStatusBarSaysWhereAndOpensTheFolder() {
