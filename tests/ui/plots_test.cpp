@@ -323,6 +323,42 @@ private Q_SLOTS:
         }
     }
 
+    void yTickLabelsNeverOverlap() {
+        // A +-100 deg/s swing on canvases from three to thirty label lines high: adjacent
+        // major ticks at least one label height apart (QFontMetrics of the axis font).
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        std::vector<double> t(1001);
+        std::vector<double> y(1001);
+        for (std::size_t k = 0; k < t.size(); ++k) {
+            t[k] = static_cast<double>(k) / 100.0;
+            y[k] = 100.0 * std::sin(static_cast<double>(k) / 50.0);
+        }
+        plot.setCurves({{QStringLiteral("swing"), SeriesView::owning(std::move(t), std::move(y)),
+                         vgyro::ui::PlotStyle::channelColor(0), 1.0, true, nullptr}});
+        const int lineHeightPx = plot.axisWidget(QwtAxis::YLeft)->fontMetrics().height();
+        int tallTicks = 0;
+        for (const int heightPx : {110, 160, 260, 600}) {
+            plot.resize(500, heightPx);
+            QCoreApplication::processEvents();
+            const QList<double> ticks =
+                plot.axisScaleDiv(QwtAxis::YLeft).ticks(QwtScaleDiv::MajorTick);
+            const QwtScaleMap map = plot.canvasMap(QwtAxis::YLeft);
+            QVERIFY(ticks.size() >= 2);
+            for (qsizetype i = 1; i < ticks.size(); ++i) {
+                const double gapPx =
+                    std::abs(map.transform(ticks[i]) - map.transform(ticks[i - 1]));
+                QVERIFY2(gapPx >= lineHeightPx,
+                         qPrintable(QStringLiteral("%1 px between ticks, labels %2 px, canvas %3")
+                                        .arg(gapPx)
+                                        .arg(lineHeightPx)
+                                        .arg(plot.canvas()->height())));
+            }
+            tallTicks = static_cast<int>(ticks.size());
+        }
+        QVERIFY(tallTicks >= 5); // a tall canvas keeps a fine scale
+    }
+
     void emptyStateTextShowsWithoutData() {
         TimePlot plot(QStringLiteral("error"), QStringLiteral("deg/s"));
         plot.setEmptyText(QStringLiteral("no reference: errors need a reference"));

@@ -6,6 +6,7 @@
 #include <QPainter>
 #include <QPen>
 #include <QPolygonF>
+#include <QResizeEvent>
 #include <algorithm>
 #include <cmath>
 #include <qwt_painter.h>
@@ -18,6 +19,12 @@
 namespace vgyro::ui {
 
 namespace {
+
+// The y axis' major ticks about this many label lines apart; at least 2 steps (with one, the
+// axis rounds out to twice the data's range), at most Qwt's default of 8.
+constexpr double kYTickSpacingLines = 1.5;
+constexpr int kMinYSteps = 2;
+constexpr int kMaxYSteps = 8;
 
 // A curve over an ascending time axis that maps only the samples inside the visible time
 // range (and one beyond each end, so the line reaches the canvas edges): a zoom into a few
@@ -248,6 +255,19 @@ void TimePlot::onTimeScaleChanged() {
     }
     const TimeRange range = visibleTimeRange();
     Q_EMIT timeRangeChanged(range.t0S, range.t1S);
+}
+
+void TimePlot::resizeEvent(QResizeEvent* event) {
+    InteractivePlot::resizeEvent(event);
+    // Qwt's default of 8 major steps overlaps the labels on a canvas of a few lines.
+    const int lineHeightPx = axisWidget(QwtAxis::YLeft)->fontMetrics().height();
+    const auto roomSteps =
+        static_cast<int>(canvas()->height() / (kYTickSpacingLines * lineHeightPx));
+    const int steps = std::clamp(roomSteps, kMinYSteps, kMaxYSteps);
+    if (steps != axisMaxMajor(QwtAxis::YLeft)) {
+        setAxisMaxMajor(QwtAxis::YLeft, steps);
+        replot();
+    }
 }
 
 QString TimePlot::readoutText(const QPointF& position) const {

@@ -74,6 +74,10 @@ Q_SIGNALS:
     // setTimeRange.
     void timeRangeChanged(double t0S, double t1S);
 
+protected:
+    // As many y ticks as the canvas has room for, so that their labels never overlap.
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
     void onTimeScaleChanged();
     QwtPlotCurve* findCurve(const QString& title) const;

@@ -79,7 +79,6 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
             axisTitle.setFont(font());
             plot->setAxisTitle(axis, axisTitle);
         }
-        plot->setAxisMaxMajor(QwtAxis::YLeft, 4); // readable tick labels on a short canvas
     }
     clicked_ = new LastClickedPlot({raw_, fused_, errors_, qOmega_}, fused_, this);
     comparedGyro_->setToolTip(QStringLiteral("the raw gyro drawn beside the fused rates"));
