@@ -1,7 +1,8 @@
 #pragma once
-// The virtual gyroscope's main window. It composes: the panels in one dock column, the time,
-// Bode and Allan tabs with the statistics table below, the menus; the offline and the live
-// controllers own their flows, and every panel change goes to whichever of them is active.
+// The virtual gyroscope's main window. It composes: the source toolbar, the panels in one dock
+// column, the time, Bode, Allan and tuning tabs with the statistics table below, the menus,
+// the status bar with the export notice; the offline and the live controllers own their
+// flows, and every panel change goes to whichever of them is active.
 
 #include "core/pipeline/fusion_result.hpp"
 #include "ui/source/loaded_source.hpp"

@@ -2,6 +2,7 @@
 
 #include "core/pipeline/result_files.hpp"
 #include "core/pipeline/sweep.hpp"
+#include "ui/source/remembered_folder.hpp"
 #include "ui/views/table_model.hpp"
 
 #include <QFileDialog>
@@ -191,11 +192,12 @@ void SweepDialog::exportTable(bool markdown) {
     }
     const QString path = QFileDialog::getSaveFileName(
         this, QStringLiteral("Export the sweep"),
-        markdown ? QStringLiteral("sweep.md") : QStringLiteral("sweep.csv"),
+        exportFolder().pathFor(markdown ? QStringLiteral("sweep.md") : QStringLiteral("sweep.csv")),
         markdown ? QStringLiteral("Markdown (*.md)") : QStringLiteral("CSV (*.csv)"));
     if (path.isEmpty()) {
         return;
     }
+    exportFolder().remember(path);
     try {
         markdown ? writeTableMarkdown(path.toStdString(), *model_->table())
                  : writeTableCsv(path.toStdString(), *model_->table());
