@@ -4,6 +4,7 @@
 #include "ui/main_window.hpp"
 
 #include <QAbstractButton>
+#include <QAction>
 #include <QDockWidget>
 #include <QLabel>
 #include <QScrollArea>
@@ -82,6 +83,14 @@ QStringList cutOffInWindow(MainWindow& window) {
     for (QToolBar* bar : window.findChildren<QToolBar*>()) {
         for (const QString& problem : cutOff(*bar, nullptr)) {
             found << bar->windowTitle() + QStringLiteral(": ") + problem;
+        }
+        // Nothing pushed into the overflow menu either.
+        for (QAction* action : bar->actions()) {
+            const QWidget* shown = bar->widgetForAction(action);
+            if (!action->isSeparator() && (shown == nullptr || !shown->isVisible())) {
+                found << bar->windowTitle() +
+                             QStringLiteral(": '%1' not on the bar").arg(action->text());
+            }
         }
     }
     return found;
