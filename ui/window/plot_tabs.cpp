@@ -17,6 +17,11 @@
 
 namespace vgyro::ui {
 
+namespace {
+// Three rows of the statistics table; the splitter gives it more when the window has room.
+constexpr int kTableMinimumHeightPx = 90;
+} // namespace
+
 PlotTabs::PlotTabs(QWidget* parent)
     : QSplitter(Qt::Vertical, parent)
     , tabs_(new QTabWidget)
@@ -32,12 +37,14 @@ PlotTabs::PlotTabs(QWidget* parent)
     tabs_->addTab(bodePlot_, QStringLiteral("Bode"));
     tabs_->addTab(allanView_, QStringLiteral("Allan"));
     tabs_->addTab(tuningView_, QStringLiteral("Tuning"));
+    statisticsSpan_->setObjectName(QStringLiteral("statisticsSpan"));
+    statisticsSpan_->setWordWrap(true); // a mixed live window says so at length
     auto* table = new QTableView;
     table->setModel(statisticsModel_);
     table->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table->verticalHeader()->hide();
     table->setAlternatingRowColors(true);
-    table->setMinimumHeight(120);
+    table->setMinimumHeight(kTableMinimumHeightPx);
     auto* statistics = new QWidget;
     auto* layout = new QVBoxLayout(statistics);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -47,7 +54,7 @@ PlotTabs::PlotTabs(QWidget* parent)
     addWidget(statistics);
     setStretchFactor(0, 3);
     setStretchFactor(1, 1);
-    setSizes({700, 260});
+    setSizes({800, 200});
     connect(tabs_, &QTabWidget::currentChanged, this, [this] {
         if (showsAllan()) {
             emit allanShown();
@@ -93,7 +100,7 @@ bool PlotTabs::showsTuning() const {
 
 QwtPlot* PlotTabs::currentPlot() const {
     if (tabs_->currentWidget() == bodePlot_) {
-        return bodePlot_->magnitudePlot();
+        return bodePlot_->currentPlot();
     }
     if (tabs_->currentWidget() == allanView_) {
         return allanView_->plot();
@@ -101,7 +108,7 @@ QwtPlot* PlotTabs::currentPlot() const {
     if (tabs_->currentWidget() == tuningView_) {
         return tuningView_->plot();
     }
-    return timeView_->fusedPlot();
+    return timeView_->currentPlot();
 }
 
 std::vector<std::pair<QString, QwtPlot*>> PlotTabs::namedPlots() const {
