@@ -63,7 +63,8 @@ std::string describeParserStats(const FrameParserStats& stats) {
            std::to_string(stats.overlongLines) + " overlong lines, " +
            std::to_string(stats.resyncBytesSkipped) + " bytes skipped, " +
            std::to_string(stats.droppedSamples) + " dropped samples, " +
-           std::to_string(stats.counterRestarts) + " counter restarts";
+           std::to_string(stats.counterRestarts) + " counter restarts, " +
+           std::to_string(stats.boardResets) + " board resets";
 }
 
 CaptureReadResult readCapture(const std::string& path, const FrameFormat& format,

@@ -35,7 +35,7 @@ CaptureReadResult readCapture(const std::string& path, const FrameFormat& format
                               std::optional<double> fsHz);
 
 // "1000 frames ok, 3 bad, 1 checksum failures, 0 overlong lines, 12 bytes skipped, 4
-// dropped samples, 0 counter restarts": the counters in one line.
+// dropped samples, 0 counter restarts, 0 board resets": the counters in one line.
 std::string describeParserStats(const FrameParserStats& stats);
 
 } // namespace vgyro

@@ -203,6 +203,8 @@ void FrameParser::reset() {
     discardingLine_ = false;
     haveLastCounter_ = false;
     lastCounter_ = 0;
+    haveLastTime_ = false;
+    lastTimeS_ = 0.0;
     nextSampleIndex_ = 0;
 }
 
@@ -412,20 +414,40 @@ bool FrameParser::decodeBinaryFrame(const std::uint8_t* frame, std::uint64_t fra
     return true;
 }
 
+bool FrameParser::counterSaysReset(std::uint32_t counter, std::uint64_t gap) const {
+    const std::uint64_t modulus = counterModulus(format_.counterBits);
+    if (gap >= modulus / 2) { // backwards: by more than a repeat, or to 0
+        const std::uint64_t back = (std::uint64_t{lastCounter_} - counter) & (modulus - 1);
+        return back > kRepeatSpan || counter == 0;
+    }
+    // Forward to 0 by more than a few lost frames: with no time field to tell, a restart
+    // (a wrap, with or without losses, ends just before 0).
+    return !format_.hasTime && counter == 0 && gap > kRepeatSpan;
+}
+
 void FrameParser::acceptSample(const double* ratesDps, std::uint32_t counter, double timeS,
                                double referenceDps, SampleBlock& block) {
     std::uint64_t index = nextSampleIndex_;
-    if (format_.hasCounter) {
-        if (haveLastCounter_) {
-            const std::uint64_t modulus = counterModulus(format_.counterBits);
-            const std::uint64_t gap = (std::uint64_t{counter} - lastCounter_ - 1) & (modulus - 1);
-            if (gap >= modulus / 2) {
-                ++stats_.counterRestarts;
-            } else {
-                stats_.droppedSamples += gap;
-                index += gap;
-            }
+    bool reset = format_.hasTime && haveLastTime_ && timeS < lastTimeS_;
+    std::uint64_t gap = 0;
+    if (format_.hasCounter && haveLastCounter_) {
+        const std::uint64_t modulus = counterModulus(format_.counterBits);
+        gap = (std::uint64_t{counter} - lastCounter_ - 1) & (modulus - 1);
+        if (gap >= modulus / 2) {
+            ++stats_.counterRestarts;
         }
+        reset = reset || counterSaysReset(counter, gap);
+    }
+    if (reset) {
+        ++stats_.boardResets;
+        block.segmentStarts.push_back(block.sampleIndex.size());
+        index = 0;
+    } else if (format_.hasCounter && haveLastCounter_ &&
+               gap < counterModulus(format_.counterBits) / 2) {
+        stats_.droppedSamples += gap;
+        index += gap;
+    }
+    if (format_.hasCounter) {
         haveLastCounter_ = true;
         lastCounter_ = counter;
         block.counters.push_back(counter);
@@ -434,6 +456,8 @@ void FrameParser::acceptSample(const double* ratesDps, std::uint32_t counter, do
     block.sampleIndex.push_back(index);
     block.ratesDpsValues.insert(block.ratesDpsValues.end(), ratesDps, ratesDps + format_.gyroCount);
     if (format_.hasTime) {
+        haveLastTime_ = true;
+        lastTimeS_ = timeS;
         block.deviceTimeS.push_back(timeS);
     }
     if (format_.hasReference) {

@@ -39,6 +39,11 @@ struct FrameParserStats {
     // Times the counter went backwards (a device restart or a repeated frame): a jump of
     // half the counter range or more is taken as a restart, not as dropped samples.
     std::uint64_t counterRestarts = 0;
+    // New segments begun because the board reset (see FrameParser::kRepeatSpan): the counter
+    // went back by more than a repeated frame does, or back to 0; or, without a time field,
+    // it jumped forward to 0 by more than kRepeatSpan (not a wrap: that ends at the last
+    // value); or the device time went backwards. A counter wrap is never a reset.
+    std::uint64_t boardResets = 0;
 };
 
 struct FrameParserOptions {
@@ -48,6 +53,10 @@ struct FrameParserOptions {
 
 class FrameParser {
 public:
+    // A counter that goes back by at most this many values (and not to 0) is a repeated or
+    // swapped frame, not a board reset.
+    static constexpr std::uint32_t kRepeatSpan = 16;
+
     // Throws FrameFormatError when the format is not valid.
     explicit FrameParser(FrameFormat format, FrameParserOptions options = {});
 
@@ -59,7 +68,7 @@ public:
     // End of stream: an ASCII line without a final line break is parsed; an incomplete
     // binary frame is counted as skipped bytes.
     void finish(SampleBlock& block);
-    // Forgets buffered bytes, counter continuity and the statistics.
+    // Forgets buffered bytes, counter and time continuity and the statistics.
     void reset();
 
     const FrameFormat& format() const { return format_; }
@@ -77,6 +86,7 @@ private:
                            SampleBlock& block);
     void acceptSample(const double* ratesDps, std::uint32_t counter, double timeS,
                       double referenceDps, SampleBlock& block);
+    bool counterSaysReset(std::uint32_t counter, std::uint64_t gap) const;
     void noteProblem(std::uint64_t offset, std::string_view what);
 
     FrameFormat format_;
@@ -90,6 +100,8 @@ private:
     std::vector<double> fieldValues_;  // one frame's gyro rates [deg/s]
     bool haveLastCounter_ = false;
     std::uint32_t lastCounter_ = 0;
+    bool haveLastTime_ = false;
+    double lastTimeS_ = 0.0;
     std::uint64_t nextSampleIndex_ = 0;
 };
 

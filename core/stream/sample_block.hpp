@@ -5,6 +5,7 @@
 // feed() allocates nothing once it has grown to the usual block size.
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -19,6 +20,10 @@ struct SampleBlock {
     std::vector<std::uint32_t> counters; // K raw counter fields, empty without a counter
     std::vector<double> deviceTimeS;     // K device time stamps [s], empty without time
     std::vector<double> referenceDps;    // K reference rates [deg/s], empty without one
+    // Positions (0 .. K-1) of the samples that begin a new segment: the board reset (its
+    // counter or time went back), so these samples do not continue the ones before them.
+    // Their sampleIndex starts again at 0. Empty for a stream without resets.
+    std::vector<std::size_t> segmentStarts;
 
     Eigen::Index sampleCount() const { return static_cast<Eigen::Index>(sampleIndex.size()); }
     bool empty() const { return sampleIndex.empty(); }
@@ -33,6 +38,7 @@ struct SampleBlock {
         counters.clear();
         deviceTimeS.clear();
         referenceDps.clear();
+        segmentStarts.clear();
     }
 };
 

@@ -74,7 +74,7 @@ TEST_F(Capture, AsciiFramesWithTimeAndReference) {
     EXPECT_EQ((*result.recording.referenceDps)[3], 7.0);
     EXPECT_EQ(describeParserStats(result.stats),
               "100 frames ok, 0 bad, 0 checksum failures, 0 overlong lines, 0 bytes skipped, 0 "
-              "dropped samples, 0 counter restarts");
+              "dropped samples, 0 counter restarts, 0 board resets");
 }
 
 TEST_F(Capture, NoGoodFrameOrNoTimeAxisIsAnError) {

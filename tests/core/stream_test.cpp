@@ -82,9 +82,10 @@ bool sameResult(const Parsed& a, const Parsed& b) {
     const auto statsTuple = [](const FrameParserStats& stats) {
         return std::tuple(stats.bytesIn, stats.framesOk, stats.badFrames, stats.checksumFailures,
                           stats.overlongLines, stats.resyncBytesSkipped, stats.droppedSamples,
-                          stats.counterRestarts);
+                          stats.counterRestarts, stats.boardResets);
     };
     return a.block.ratesDpsValues == b.block.ratesDpsValues &&
+           a.block.segmentStarts == b.block.segmentStarts &&
            a.block.sampleIndex == b.block.sampleIndex && a.block.counters == b.block.counters &&
            a.block.deviceTimeS == b.block.deviceTimeS &&
            a.block.referenceDps == b.block.referenceDps &&
@@ -106,6 +107,8 @@ void expectSameResult(const Parsed& expected, const Parsed& actual, const std::s
     EXPECT_EQ(actual.stats.resyncBytesSkipped, expected.stats.resyncBytesSkipped);
     EXPECT_EQ(actual.stats.droppedSamples, expected.stats.droppedSamples);
     EXPECT_EQ(actual.stats.counterRestarts, expected.stats.counterRestarts);
+    EXPECT_EQ(actual.block.segmentStarts, expected.block.segmentStarts);
+    EXPECT_EQ(actual.stats.boardResets, expected.stats.boardResets);
 }
 
 // Every split into two or three pieces (a cut at 0 or at the end gives the two-piece splits)
@@ -541,14 +544,107 @@ TEST(AsciiLines, OverlongLineWithoutEndIsBoundedWhileItStreams) {
 
 TEST(AsciiLines, EightBitCounterWrapsDropsAndRestarts) {
     const std::string spec = "ascii:gyros=1,counter=8";
-    // 254, 255, 0 (wrap), 3 (1 and 2 lost), 3 again (repeat), 0 (restart)
+    // 254, 255, 0 (wrap), 3 (1 and 2 lost), 3 again (repeat), 0 (restart: a new segment)
     const Bytes stream = text("254,1\n255,2\n0,3\n3,4\n3,5\n0,6\n");
     const Parsed parsed = parseAll(spec, stream);
     EXPECT_EQ(parsed.block.counters, (std::vector<std::uint32_t>{254, 255, 0, 3, 3, 0}));
-    EXPECT_EQ(parsed.block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 2, 5, 6, 7}));
+    EXPECT_EQ(parsed.block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 2, 5, 6, 0}));
     EXPECT_EQ(parsed.stats.droppedSamples, 2U);
     EXPECT_EQ(parsed.stats.counterRestarts, 2U);
+    EXPECT_EQ(parsed.stats.boardResets, 1U);
+    EXPECT_EQ(parsed.block.segmentStarts, std::vector<std::size_t>{5});
     expectChunkingIndependent(spec, stream);
+}
+
+// Counter lines "c,rate" for the counter values given, the rate being the line's position.
+Bytes counterLines(const std::vector<std::uint32_t>& counters) {
+    std::string lines;
+    for (std::size_t k = 0; k < counters.size(); ++k) {
+        lines += std::to_string(counters[k]) + "," + std::to_string(k) + "\n";
+    }
+    return text(lines);
+}
+
+TEST(BoardReset, SixteenBitWrapGoesOnUnbroken) {
+    const std::string spec = "ascii:gyros=1,counter=16";
+    // 65533 .. 65535, 0, 1: the counter wraps at 2^16 with nothing lost.
+    const Parsed clean = parseAll(spec, counterLines({65533, 65534, 65535, 0, 1}));
+    EXPECT_EQ(clean.block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 2, 3, 4}));
+    EXPECT_TRUE(clean.block.segmentStarts.empty());
+    EXPECT_EQ(clean.stats.boardResets, 0U);
+    EXPECT_EQ(clean.stats.droppedSamples, 0U);
+    // 65534, then 1: 65535 and 0 were lost across the wrap, still one segment.
+    const Parsed lossy = parseAll(spec, counterLines({65533, 65534, 1, 2}));
+    EXPECT_EQ(lossy.block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 4, 5}));
+    EXPECT_EQ(lossy.stats.droppedSamples, 2U);
+    EXPECT_EQ(lossy.stats.boardResets, 0U);
+    // 65530, then 0: five frames lost just before the wrap (5 <= kRepeatSpan), not a reset.
+    const Parsed lostAtWrap = parseAll(spec, counterLines({65529, 65530, 0}));
+    EXPECT_EQ(lostAtWrap.block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 7}));
+    EXPECT_EQ(lostAtWrap.stats.droppedSamples, 5U);
+    EXPECT_EQ(lostAtWrap.stats.boardResets, 0U);
+}
+
+TEST(BoardReset, CounterBackToZeroStartsASegment) {
+    const std::string spec = "ascii:gyros=1,counter=16";
+    // 40000, 40001, then 0, 1: forward by 25534 to 0, far from the wrap: the board restarted.
+    const Bytes stream = counterLines({40000, 40001, 0, 1, 2});
+    const Parsed parsed = parseAll(spec, stream);
+    EXPECT_EQ(parsed.block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 0, 1, 2}));
+    EXPECT_EQ(parsed.block.segmentStarts, std::vector<std::size_t>{2});
+    EXPECT_EQ(parsed.stats.boardResets, 1U);
+    EXPECT_EQ(parsed.stats.droppedSamples, 0U); // not 25534 lost samples
+    EXPECT_EQ(parsed.stats.framesOk, 5U);
+    expectChunkingIndependent(spec, stream);
+    // 32-bit: 1000 -> 0 goes backwards to 0; 501 -> 480 back by 21, more than a repeat.
+    const std::string wide = "ascii:gyros=1,counter";
+    EXPECT_EQ(parseAll(wide, counterLines({999, 1000, 0, 1})).block.segmentStarts,
+              std::vector<std::size_t>{2});
+    EXPECT_EQ(parseAll(wide, counterLines({500, 501, 480, 481})).block.segmentStarts,
+              std::vector<std::size_t>{2});
+    // 501 -> 490 back by 11: a repeated or swapped frame, the segment goes on.
+    const Parsed swapped = parseAll(wide, counterLines({500, 501, 490, 491}));
+    EXPECT_TRUE(swapped.block.segmentStarts.empty());
+    EXPECT_EQ(swapped.block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 2, 3}));
+    EXPECT_EQ(swapped.stats.counterRestarts, 1U);
+    EXPECT_EQ(swapped.stats.boardResets, 0U);
+}
+
+TEST(BoardReset, DeviceTimeGoingBackStartsASegment) {
+    const std::string spec = "ascii:gyros=1,time";
+    const Bytes stream = text("100,1\n100.01,2\n0,3\n0.01,4\n0.01,5\n");
+    const Parsed parsed = parseAll(spec, stream);
+    EXPECT_EQ(parsed.block.segmentStarts, std::vector<std::size_t>{2});
+    EXPECT_EQ(parsed.block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 0, 1, 2}));
+    EXPECT_EQ(parsed.stats.boardResets, 1U); // an equal time stamp is no reset
+    expectChunkingIndependent(spec, stream);
+}
+
+TEST(BoardReset, BinaryCounterResetAndWrapInEveryChunking) {
+    const std::string spec = "binary:gyros=2,type=int16,sync=AA55,counter=8,checksum=crc16";
+    const FrameFormat format = FrameFormat::parse(spec);
+    FrameEncoder encoder(format);
+    Bytes bytes;
+    // 250 .. 255, 0 .. 9 (a wrap), then a reset to 0 after 9 (by 9 back, to 0) and 0 .. 4.
+    std::vector<std::uint64_t> counters;
+    for (std::uint64_t c = 250; c < 266; ++c) {
+        counters.push_back(c % 256);
+    }
+    for (std::uint64_t c = 0; c < 5; ++c) {
+        counters.push_back(c);
+    }
+    for (std::size_t k = 0; k < counters.size(); ++k) {
+        const std::vector<double> rates{static_cast<double>(k), -static_cast<double>(k)};
+        encoder.append({rates, counters[k], 0.0, 0.0}, bytes);
+    }
+    const Parsed parsed = parseAll(spec, bytes);
+    EXPECT_EQ(parsed.stats.framesOk, counters.size());
+    EXPECT_EQ(parsed.block.segmentStarts, std::vector<std::size_t>{16});
+    EXPECT_EQ(parsed.block.sampleIndex[15], 15U);
+    EXPECT_EQ(parsed.block.sampleIndex[16], 0U);
+    EXPECT_EQ(parsed.stats.droppedSamples, 0U);
+    EXPECT_EQ(parsed.stats.boardResets, 1U);
+    expectChunkingIndependent(spec, bytes);
 }
 
 TEST(AsciiLines, ThirtyTwoBitCounterWraps) {
