@@ -5,6 +5,7 @@
 #include "app/cli/cli_inputs.hpp"
 #include "app/cli/commands.hpp"
 #include "app/cli/serial_device.hpp"
+#include "core/io/text_format.hpp"
 #include "core/stream/capture_reader.hpp"
 #include "core/stream/frame_parser.hpp"
 #include "core/stream/stream_recorder.hpp"
@@ -210,6 +211,14 @@ int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
         << "recorded " << recorder.samplesWritten() << " samples to " << recorder.csvPath()
         << " and the raw bytes to " << recorder.rawPath() << "\n"
         << "frames: " << describeParserStats(parser.stats()) << "\n";
+    if (recorder.segmentCount() > 1) {
+        out << "segments: " << recorder.segmentCount()
+            << " (marked '# segment N' in the CSV; each starts its time again)\n";
+        for (std::size_t i = 0; i < recorder.resetsAfterS().size(); ++i) {
+            out << "board reset at " << shortestNumberText(recorder.resetsAfterS()[i])
+                << " s: new segment " << i + 2 << "\n";
+        }
+    }
     if (!parser.lastProblem().empty()) {
         out << "last problem at " << parser.lastProblem() << "\n";
     }

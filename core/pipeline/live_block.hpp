@@ -10,6 +10,14 @@
 
 namespace vgyro {
 
+// Where a board reset begins a new segment inside a block.
+struct LiveSegmentStart {
+    Eigen::Index sample = 0; // the new segment's first sample in the block
+    // The old segment's last time stamp [s] (NaN when the stream had no sample before).
+    double resetAfterS = 0.0;
+    bool operator==(const LiveSegmentStart&) const = default;
+};
+
 // Consecutive samples of an array of N gyros, as they arrived.
 struct LiveBlock {
     Eigen::VectorXd timeS;                       // K time stamps [s], see the source's time base
@@ -18,6 +26,9 @@ struct LiveBlock {
     // K stream positions: consecutive samples differ by 1 plus the samples the frame
     // counter says were dropped between them (the first sample of a stream is 0).
     std::vector<std::uint64_t> sampleIndex;
+    // Board resets inside the block, in order: samples from one on do not continue the ones
+    // before it (their time and sampleIndex start again).
+    std::vector<LiveSegmentStart> segmentStarts;
     // When the newest bytes of this block were read (for latency displays).
     std::chrono::steady_clock::time_point arrival;
 

@@ -63,9 +63,19 @@ void LiveComputation::refilterHistory() {
 
 std::optional<LiveShape> LiveComputation::append(const std::vector<LiveBlock>& blocks) {
     const std::lock_guard lock(mutex_);
+    const int segmentBefore = history_.segment();
     for (const LiveBlock& block : blocks) {
         history_.append(block);
         received_ += static_cast<std::uint64_t>(block.sampleCount());
+    }
+    if (history_.segment() != segmentBefore) {
+        // A board reset: the filters start again on the new segment alone, and the old
+        // segment's frame is not shown as if it were the new one's.
+        rebuild_ = true;
+        frame_ = {};
+        framed_.reset();
+        statisticsOf_ = nullptr;
+        lastFit_.reset();
     }
     if (shape_ || history_.size() < kShapeSamples) {
         return std::nullopt;
@@ -261,6 +271,11 @@ LiveFrame LiveComputation::latestFrame() const {
 std::optional<LiveShape> LiveComputation::shape() const {
     const std::lock_guard lock(mutex_);
     return shape_;
+}
+
+LiveSegment LiveComputation::segment() const {
+    const std::lock_guard lock(mutex_);
+    return {history_.segment(), history_.previousSegmentEndS()};
 }
 
 std::uint64_t LiveComputation::samplesReceived() const {

@@ -32,6 +32,12 @@ struct LiveShape {
     double fsHz = 0.0; // 1 / median time step of the first samples
 };
 
+// The segment of the stream the history holds (a board reset begins a new one).
+struct LiveSegment {
+    int number = 1;
+    double resetAfterS = 0.0; // the previous segment's last time stamp [s]; NaN in segment 1
+};
+
 class LiveComputation {
 public:
     // An hour at 1 kHz.
@@ -66,10 +72,13 @@ public:
     // model, the q_omega of the newest estimates and the reference choice.
     LiveFrame latestFrame() const;
     std::optional<LiveShape> shape() const;
+    LiveSegment segment() const;
     std::uint64_t samplesReceived() const;
 
     // The live filters' thread. Appends the blocks to the history; returns the shape when
-    // these blocks made it known. Throws std::invalid_argument (a block of another N).
+    // these blocks made it known. A board reset in a block empties the history and the
+    // frame: the filters start over on the new segment. Throws std::invalid_argument (a
+    // block of another N).
     std::optional<LiveShape> append(const std::vector<LiveBlock>& blocks);
     // Filters what is new (or everything after configure/refilterHistory). Throws what the
     // filters throw; the next call then starts over.

@@ -19,16 +19,44 @@ void LiveHistory::append(const LiveBlock& block) {
         throw std::invalid_argument("a block of " + std::to_string(block.gyroCount()) +
                                     " gyros in a stream of " + std::to_string(gyroCount_));
     }
-    const Eigen::Index k = block.sampleCount();
-    timeS_.insert(timeS_.end(), block.timeS.data(), block.timeS.data() + k);
-    ratesDps_.insert(ratesDps_.end(), block.ratesDps.data(),
-                     block.ratesDps.data() + k * gyroCount_);
-    if (hasReference_) {
-        const Eigen::VectorXd none = Eigen::VectorXd::Constant(k, std::nan(""));
-        const Eigen::VectorXd& reference = block.referenceDps ? *block.referenceDps : none;
-        referenceDps_.insert(referenceDps_.end(), reference.data(), reference.data() + k);
+    Eigen::Index first = 0;
+    for (const LiveSegmentStart& start : block.segmentStarts) {
+        if (start.sample < first || start.sample > block.sampleCount()) {
+            throw std::invalid_argument("a segment start at sample " +
+                                        std::to_string(start.sample) + " of a block of " +
+                                        std::to_string(block.sampleCount()));
+        }
+        appendSamples(block, first, start.sample - first);
+        startSegment(start.resetAfterS);
+        first = start.sample;
     }
+    appendSamples(block, first, block.sampleCount() - first);
     trim();
+}
+
+void LiveHistory::appendSamples(const LiveBlock& block, Eigen::Index first, Eigen::Index count) {
+    timeS_.insert(timeS_.end(), block.timeS.data() + first, block.timeS.data() + first + count);
+    const double* rates = block.ratesDps.data() + first * gyroCount_;
+    ratesDps_.insert(ratesDps_.end(), rates, rates + count * gyroCount_);
+    if (hasReference_) {
+        if (block.referenceDps) {
+            const double* reference = block.referenceDps->data() + first;
+            referenceDps_.insert(referenceDps_.end(), reference, reference + count);
+        } else {
+            referenceDps_.insert(referenceDps_.end(), static_cast<std::size_t>(count),
+                                 std::nan(""));
+        }
+    }
+}
+
+void LiveHistory::startSegment(double resetAfterS) {
+    previousSegmentEndS_ = resetAfterS;
+    ++segment_;
+    dropped_ += timeS_.size();
+    timeS_.clear();
+    ratesDps_.clear();
+    referenceDps_.clear();
+    clearEstimates();
 }
 
 void LiveHistory::appendEstimates(const Eigen::VectorXd& directDps,

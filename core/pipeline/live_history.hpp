@@ -7,17 +7,26 @@
 #include "core/pipeline/live_block.hpp"
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 namespace vgyro {
 
 // The samples kept, oldest first (up to a cap), with the models' estimates where the
-// filters have run (the adaptive model's when it runs). Not thread-safe: LiveComputation guards it.
+// filters have run (the adaptive model's when it runs). Only the newest segment is kept: a
+// board reset in a block (LiveBlock::segmentStarts) empties the history, so samples of two
+// segments never meet in the filters, frames or statistics. Not thread-safe:
+// LiveComputation guards it.
 class LiveHistory {
 public:
     explicit LiveHistory(Eigen::Index maxSamples);
     void append(const LiveBlock& block);
+    // The segment the samples belong to: 1 until the first board reset.
+    int segment() const { return segment_; }
+    // The last time stamp [s] of the segment before this one (NaN in segment 1 or when that
+    // segment had no sample).
+    double previousSegmentEndS() const { return previousSegmentEndS_; }
     // Appends the estimates of the samples from index filtered() on; the adaptive model's
     // with every block or with none since clearEstimates().
     void appendEstimates(const Eigen::VectorXd& directDps, const Eigen::VectorXd& differencingDps,
@@ -34,6 +43,8 @@ public:
     std::uint64_t droppedFromFront() const { return dropped_; }
 
 private:
+    void appendSamples(const LiveBlock& block, Eigen::Index first, Eigen::Index count);
+    void startSegment(double resetAfterS);
     void trim();
 
     Eigen::Index maxSamples_;
@@ -47,6 +58,8 @@ private:
     std::vector<double> adaptiveDps_;
     std::vector<double> adaptiveQOmegaDegH_;
     std::uint64_t dropped_ = 0;
+    int segment_ = 1;
+    double previousSegmentEndS_ = std::nan("");
 };
 
 } // namespace vgyro

@@ -51,6 +51,12 @@ int createNew(const std::string& path) {
 
 } // namespace
 
+std::string segmentMarkerLine(int segment, double resetAfterS) {
+    return "# segment " + std::to_string(segment) +
+           ": board reset after time_s=" + shortestNumberText(resetAfterS) +
+           " s, the samples below start again\n";
+}
+
 StreamRecorder::StreamRecorder(const std::string& folder, const StreamRecordingHeader& header)
     : hasReference_(header.hasReference) {
     const std::string stem =
@@ -96,7 +102,13 @@ void StreamRecorder::appendRaw(std::span<const std::uint8_t> bytes) {
 
 void StreamRecorder::appendSamples(const SampleBlock& block, const std::vector<double>& timeS) {
     const auto gyros = static_cast<std::size_t>(block.gyroCount);
+    auto nextStart = block.segmentStarts.begin();
     for (std::size_t k = 0; k < block.sampleIndex.size(); ++k) {
+        if (nextStart != block.segmentStarts.end() && *nextStart == k) {
+            resetsAfterS_.push_back(k > 0 ? timeS[k - 1] : lastTimeS_);
+            appendText(csvBuffer_, segmentMarkerLine(segmentCount(), resetsAfterS_.back()));
+            ++nextStart;
+        }
         std::string line = shortestNumberText(timeS[k]);
         for (std::size_t i = 0; i < gyros; ++i) {
             line += "," + shortestNumberText(block.ratesDpsValues[k * gyros + i]);
@@ -105,6 +117,9 @@ void StreamRecorder::appendSamples(const SampleBlock& block, const std::vector<d
             line += "," + shortestNumberText(block.referenceDps[k]);
         }
         appendText(csvBuffer_, line + "\n");
+    }
+    if (!timeS.empty()) {
+        lastTimeS_ = timeS.back();
     }
     samplesBuffered_ += block.sampleIndex.size();
 }

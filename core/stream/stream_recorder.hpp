@@ -23,6 +23,11 @@ struct StreamRecordingHeader {
     bool hasReference = false;
 };
 
+// The CSV line that marks a board reset before the first sample of the new segment:
+// "# segment 2: board reset after time_s=12.345 s, the samples below start again". A reader
+// skips it as a comment; the time axis goes back there (a segment is read on its own).
+std::string segmentMarkerLine(int segment, double resetAfterS);
+
 class StreamRecorder {
 public:
     // Creates <folder>/<stem>.bin and .csv (O_EXCL), stem "vgyro-record-<UTC date-time>"
@@ -34,7 +39,8 @@ public:
     StreamRecorder& operator=(const StreamRecorder&) = delete;
 
     void appendRaw(std::span<const std::uint8_t> bytes);
-    // timeS: one time stamp [s] per sample of the block.
+    // timeS: one time stamp [s] per sample of the block. A board reset in the block
+    // (segmentStarts) writes segmentMarkerLine() before the new segment's first sample.
     void appendSamples(const SampleBlock& block, const std::vector<double>& timeS);
     // Appends what is buffered and syncs both files. Throws std::system_error.
     void flush();
@@ -42,6 +48,9 @@ public:
     const std::string& rawPath() const { return rawPath_; }
     const std::string& csvPath() const { return csvPath_; }
     std::uint64_t samplesWritten() const { return samplesWritten_; }
+    // 1 until a board reset; the old segments' last time stamps [s], one per reset.
+    int segmentCount() const { return static_cast<int>(resetsAfterS_.size()) + 1; }
+    const std::vector<double>& resetsAfterS() const { return resetsAfterS_; }
 
 private:
     void writeAll(int fd, const std::string& path, std::vector<char>& buffer);
@@ -55,6 +64,8 @@ private:
     std::vector<char> csvBuffer_; // whole lines only
     std::uint64_t samplesBuffered_ = 0;
     std::uint64_t samplesWritten_ = 0;
+    std::vector<double> resetsAfterS_;
+    double lastTimeS_ = 0.0; // of the newest sample appended
 };
 
 } // namespace vgyro

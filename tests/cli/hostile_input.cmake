@@ -81,6 +81,16 @@ file(MAKE_DIRECTORY "${work}/recordings")
 vgyro_cli_test(record_replay "the source ended: recorded 400 samples to recordings/vgyro-record-[0-9-]+\\.csv and the raw bytes to recordings/vgyro-record-[0-9-]+\\.bin\nframes: 400 frames ok, 0 bad"
                record --replay capture.bin --format ${capture_format} --fs 100 -o recordings)
 set_tests_properties(cli.record_replay PROPERTIES FIXTURES_REQUIRED capture_bin)
+# A board reset in the stream: the 16-bit counter wraps (65535 -> 0, not a reset), then
+# counter and time go back to 0 (a reset): two segments, none of it counted as lost.
+file(WRITE "${work}/reset_capture.txt"
+     "65534,0,1,2\n65535,0.01,1,2\n0,0.02,1,2\n1,0.03,1,2\n0,0,3,4\n1,0.01,3,4\n2,0.02,3,4\n")
+file(MAKE_DIRECTORY "${work}/reset_recordings")
+vgyro_cli_test(record_board_reset "frames: 7 frames ok, 0 bad, 0 checksum failures, 0 overlong lines, 0 bytes skipped, 0 dropped samples, 1 counter restarts, 1 board resets
+segments: 2 \\(marked '# segment N' in the CSV; each starts its time again\\)
+board reset at 0.03 s: new segment 2
+"
+               record --replay reset_capture.txt --format ascii:gyros=2,counter=16,time -o reset_recordings)
 vgyro_cli_error_test(record_missing_port "/dev/ttyVGYRO_MISSING: cannot open: No such file or directory"
                      record --port /dev/ttyVGYRO_MISSING --format ${capture_format} -o recordings)
 vgyro_cli_error_test(record_needs_format "record: give --format SPEC and -o DIR"

@@ -4,10 +4,12 @@
 
 #include "core/stream/capture_reader.hpp"
 #include "core/stream/frame_encoder.hpp"
+#include "core/stream/stream_recorder.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <sstream>
 #include <unistd.h>
 
 namespace vgyro {
@@ -90,6 +92,49 @@ TEST_F(Capture, NoGoodFrameOrNoTimeAxisIsAnError) {
         EXPECT_EQ(std::string(error.what()),
                   path_ + ": the frames carry no time stamps: give the sample rate (fs)");
     }
+}
+
+TEST(StreamRecorderSegments, ABoardResetIsMarkedInTheCsvBeforeTheNewSegment) {
+    const fs::path folder =
+        fs::temp_directory_path() / ("vgyro_segments_" + std::to_string(::getpid()));
+    fs::create_directories(folder);
+    std::string csvPath;
+    {
+        // 16-bit counter with time: 65535 -> 0 is a wrap, then time and counter go back.
+        FrameParser parser(FrameFormat::parse("ascii:gyros=1,counter=16,time"));
+        SampleBlock block;
+        parser.feed(std::string_view("65534,0.5,1\n65535,0.51,2\n0,0.52,3\n0,0,4\n1,0.01,5\n"),
+                    block);
+        ASSERT_EQ(block.segmentStarts, std::vector<std::size_t>{3});
+        StreamRecorder recorder(folder.string(), {"test", "ascii:gyros=1,counter=16,time",
+                                                  "device time", 0.0, 1, false});
+        // Two appends, the reset in the second one's first sample: the marker still comes
+        // with the first segment's last time.
+        SampleBlock first = block;
+        first.sampleIndex.resize(3);
+        first.ratesDpsValues.resize(3);
+        first.segmentStarts.clear();
+        recorder.appendSamples(first, {0.5, 0.51, 0.52});
+        SampleBlock second;
+        second.gyroCount = 1;
+        second.sampleIndex = {0, 1};
+        second.ratesDpsValues = {4, 5};
+        second.segmentStarts = {0};
+        recorder.appendSamples(second, {0, 0.01});
+        recorder.flush();
+        EXPECT_EQ(recorder.segmentCount(), 2);
+        EXPECT_EQ(recorder.resetsAfterS(), std::vector<double>{0.52});
+        csvPath = recorder.csvPath();
+    }
+    std::ifstream in(csvPath);
+    std::stringstream text;
+    text << in.rdbuf();
+    const std::string csv = text.str();
+    const std::string data = csv.substr(csv.find("time_s,gyro1_dps\n"));
+    EXPECT_EQ(data, "time_s,gyro1_dps\n0.5,1\n0.51,2\n0.52,3\n"
+                    "# segment 2: board reset after time_s=0.52 s, the samples below start again\n"
+                    "0,4\n0.01,5\n");
+    fs::remove_all(folder);
 }
 
 } // namespace

@@ -267,6 +267,66 @@ TEST(LiveComputation, BlocksGiveTheBatchFiltersEstimates) {
     EXPECT_EQ(live.makeStatistics(), nullptr); // the same frame again: nothing new
 }
 
+TEST(LiveComputation, ABoardResetStartsANewSegmentWithFreshFilters) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    LiveComputation live;
+    live.append({blockOf(recording, 0, LiveComputation::kShapeSamples)});
+    live.configure(*swing.array, {}, 1e4);
+    live.setWindowS(recording.durationS() + 1.0);
+    live.setReference({ReferenceSignal::recordingColumn()});
+    // Segment 1: the first 3000 samples, then a block of 500 more in which the board resets
+    // after 200: the rest of that block is the recording again from its start (time 0).
+    const Eigen::Index before = 3000;
+    stream(live, slice(recording,
+                       {LiveComputation::kShapeSamples, before - LiveComputation::kShapeSamples}));
+    ASSERT_TRUE(live.publishFrame(false));
+    EXPECT_EQ(live.segment().number, 1);
+    const LiveBlock tailOfOld = blockOf(recording, before, 200);
+    const LiveBlock headOfNew = blockOf(recording, 0, 300);
+    LiveBlock block;
+    block.timeS.resize(500);
+    block.timeS << tailOfOld.timeS, headOfNew.timeS;
+    block.ratesDps.resize(recording.gyroCount(), 500);
+    block.ratesDps << tailOfOld.ratesDps, headOfNew.ratesDps;
+    block.referenceDps = Eigen::VectorXd(500);
+    *block.referenceDps << *tailOfOld.referenceDps, *headOfNew.referenceDps;
+    block.sampleIndex = tailOfOld.sampleIndex;
+    block.sampleIndex.insert(block.sampleIndex.end(), headOfNew.sampleIndex.begin(),
+                             headOfNew.sampleIndex.end());
+    const double resetAfterS = recording.timeS(before + 199);
+    block.segmentStarts = {{200, resetAfterS}};
+    live.append({block});
+    EXPECT_EQ(live.latestFrame().samples, nullptr); // the old segment's frame is gone
+    EXPECT_EQ(live.segment().number, 2);
+    EXPECT_EQ(live.segment().resetAfterS, resetAfterS);
+    live.filterPending();
+    const Eigen::Index newCount = 4000;
+    stream(live, slice(recording, {300, newCount - 300}));
+    ASSERT_TRUE(live.publishFrame(false));
+
+    // The frame holds segment 2 alone, filtered from a fresh start: the batch filters over
+    // the recording's first 4000 samples, not a continuation of segment 1.
+    const FusionResultPtr frame = live.latestFrame().samples;
+    ASSERT_NE(frame, nullptr);
+    ASSERT_EQ(frame->directDps->size(), newCount);
+    EXPECT_EQ(frame->request.recording->timeS(0), 0.0);
+    const Recording segment2 = slice(recording, {0, newCount});
+    DirectFilter direct(*swing.array, 1e4, {});
+    DifferencingFilter differencing(*swing.array, {});
+    EXPECT_LE(maxAbsDifference(*frame->directDps, runFilter(direct, segment2)), 1e-9);
+    EXPECT_LE(maxAbsDifference(*frame->differencingDps, runFilter(differencing, segment2)), 1e-9);
+    // The statistics are those of segment 2 alone.
+    const FusionResultPtr statistics = live.makeStatistics();
+    ASSERT_NE(statistics, nullptr);
+    EXPECT_EQ(statistics->request.recording->sampleCount(), newCount);
+    FusionReportSpec spec{*swing.array, {}, ReferenceSignal::recordingColumn(), {1e4}, {}};
+    const FusionReport batch = fusionReport(segment2, spec);
+    EXPECT_NEAR(rowLabelled(statistics->report, "direct").error->errorStdDps,
+                rowLabelled(batch, "direct").error->errorStdDps, 1e-9);
+    EXPECT_EQ(live.samplesReceived(), static_cast<std::uint64_t>(before + 200 + newCount));
+}
+
 TEST(LiveComputation, TheAdaptiveModelRunsIncrementallyToo) {
     const Swing swing;
     const Recording& recording = *swing.recording;

@@ -33,6 +33,7 @@ vgyro_add_qt_test(replay_live_source_test.cpp vgyro::ui)
 vgyro_add_qt_test(live_source_panel_test.cpp vgyro::ui)
 vgyro_add_qt_test(live_pipeline_test.cpp vgyro::ui)
 vgyro_add_qt_test(live_window_test.cpp vgyro::ui util)
+vgyro_add_qt_test(live_faults_test.cpp vgyro::ui util)
 # The dialog's pictures stay in the build tree for review.
 vgyro_add_qt_test(column_mapping_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_column_mapping_test PRIVATE

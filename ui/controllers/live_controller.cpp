@@ -124,11 +124,14 @@ void LiveController::showLiveStatistics(const FusionResultPtr& result) {
                                      .arg(counters.checksumFailures)
                                      .arg(counters.droppedSamples));
     const Recording& recording = *result->request.recording;
-    views_.statusSource->setText(QStringLiteral("live: %1, %2 gyros at %3 Hz, %4 samples")
-                                     .arg(live_->source()->description())
-                                     .arg(recording.gyroCount())
-                                     .arg(recording.fsHz, 0, 'g', 6)
-                                     .arg(live_->samplesReceived()));
+    const QString reset = boardResetNote(live_->source()->activity());
+    views_.statusSource->setText(
+        QStringLiteral("live: %1, %2 gyros at %3 Hz, %4 samples%5")
+            .arg(live_->source()->description())
+            .arg(recording.gyroCount())
+            .arg(recording.fsHz, 0, 'g', 6)
+            .arg(live_->samplesReceived())
+            .arg(reset.isEmpty() ? QString() : QStringLiteral("; ") + reset));
     emit statisticsShown();
 }
 

@@ -3,6 +3,7 @@
 #include "core/io/recording_columns.hpp"
 #include "core/io/text_format.hpp"
 #include "core/model/recording.hpp"
+#include "core/stream/stream_recorder.hpp"
 
 #include <QDateTime>
 #include <QDir>
@@ -111,7 +112,13 @@ void LiveRecorder::appendSamples(const LiveBlock& block) {
     }
     const std::size_t columns = static_cast<std::size_t>(gyroCount_) + (hasReference_ ? 2U : 1U);
     const std::size_t rowBytesMax = columns * (kMaxShortestNumberChars + 1);
+    auto nextStart = block.segmentStarts.begin();
     for (Eigen::Index k = 0; k < block.sampleCount(); ++k) {
+        if (nextStart != block.segmentStarts.end() && nextStart->sample == k) {
+            ++segments_;
+            appendText(csvBuffer_, segmentMarkerLine(segments_, nextStart->resetAfterS));
+            ++nextStart;
+        }
         const std::size_t used = csvBuffer_.size();
         csvBuffer_.resize(used + rowBytesMax);
         char* p = csvBuffer_.data() + used;

@@ -47,6 +47,8 @@ public:
 
     void appendRaw(std::span<const std::uint8_t> bytes);
     // Throws std::invalid_argument for a block of another gyro count or reference layout.
+    // A board reset in the block writes segmentMarkerLine() (core/stream/stream_recorder)
+    // before the new segment's first sample.
     void appendSamples(const LiveBlock& block);
     // Appends the buffered bytes and lines and syncs them to the device. Throws
     // RecordingError when a write fails (the files keep every complete line before it).
@@ -57,6 +59,7 @@ public:
     QString rawPath() const { return raw_.fileName(); }
     QString csvPath() const { return csv_.fileName(); }
     std::uint64_t samplesWritten() const { return samplesWritten_; }
+    int segmentCount() const { return segments_; } // 1 until a board reset
 
 private:
     static void writeAll(QFile& file, std::vector<char>& buffer);
@@ -70,6 +73,7 @@ private:
     std::uint64_t samplesBuffered_ = 0;
     std::uint64_t samplesWritten_ = 0;
     bool closed_ = false;
+    int segments_ = 1;
 };
 
 } // namespace vgyro::ui

@@ -1,5 +1,8 @@
 #include "ui/live/live_source.hpp"
 
+#include <QStringList>
+#include <algorithm>
+
 namespace vgyro::ui {
 
 LiveSource::LiveSource(QObject* parent)
@@ -24,6 +27,11 @@ LiveCounters LiveSource::counters() const {
     return counters_;
 }
 
+LiveActivity LiveSource::activity() const {
+    const std::lock_guard lock(mutex_);
+    return activity_;
+}
+
 LiveSource::State LiveSource::state() const {
     const std::lock_guard lock(mutex_);
     return state_;
@@ -43,6 +51,12 @@ void LiveSource::publish(LiveBlock block) {
         const std::lock_guard lock(mutex_);
         becameNonEmpty = queue_.empty();
         queuedSamples_ += block.sampleCount();
+        activity_.segment += static_cast<int>(block.segmentStarts.size());
+        if (!block.segmentStarts.empty()) {
+            activity_.lastResetAfterS = block.segmentStarts.back().resetAfterS;
+        }
+        activity_.lastDataAt =
+            std::max(activity_.lastDataAt.value_or(block.arrival), block.arrival);
         queue_.push_back(std::move(block));
         // The oldest blocks go first; the newest block always stays.
         while (queuedSamples_ > maxQueuedSamples() && queue_.size() > 1) {
@@ -72,6 +86,9 @@ void LiveSource::setState(State state, const QString& message) {
         const std::lock_guard lock(mutex_);
         state_ = state;
         stateMessage_ = message;
+        if (state == State::Running) { // "no data" counts from here until a sample comes
+            activity_.lastDataAt = LiveActivity::Clock::now();
+        }
     }
     Q_EMIT stateChanged(state, message);
 }
@@ -90,6 +107,33 @@ void LiveSource::resetForStart() {
     queue_.clear();
     queuedSamples_ = 0;
     counters_ = LiveCounters{};
+    activity_ = LiveActivity{};
+}
+
+QString boardResetNote(const LiveActivity& activity) {
+    if (activity.segment <= 1) {
+        return {};
+    }
+    const QString at =
+        std::isnan(activity.lastResetAfterS)
+            ? QStringLiteral("board reset")
+            : QStringLiteral("board reset at %1 s").arg(activity.lastResetAfterS, 0, 'g', 10);
+    return QStringLiteral("%1: new segment %2").arg(at).arg(activity.segment);
+}
+
+QString liveStreamNotes(const LiveActivity& activity, LiveSource::State state,
+                        LiveActivity::Clock::time_point now) {
+    QStringList notes;
+    if (state == LiveSource::State::Running && activity.lastDataAt) {
+        const double silentS = std::chrono::duration<double>(now - *activity.lastDataAt).count();
+        if (silentS >= kNoDataNoteS) {
+            notes << QStringLiteral("no data for %1 s").arg(static_cast<long long>(silentS));
+        }
+    }
+    if (const QString reset = boardResetNote(activity); !reset.isEmpty()) {
+        notes << reset;
+    }
+    return notes.join(QStringLiteral("; "));
 }
 
 } // namespace vgyro::ui

@@ -18,6 +18,7 @@
 #include <QObject>
 #include <QString>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <mutex>
@@ -36,6 +37,17 @@ struct LiveCounters {
     // Samples thrown away because nobody called takeBlocks() for a long time (the queue
     // holds at most maxQueuedSamples()).
     std::uint64_t discardedSamples = 0;
+};
+
+// How the stream has been flowing, for the status line.
+struct LiveActivity {
+    using Clock = std::chrono::steady_clock;
+    int segment = 1; // 1 until the first board reset, then 2, 3, ...
+    // The time stamp [s] after which the board reset last (the old segment's last sample;
+    // NaN when unknown).
+    double lastResetAfterS = std::nan("");
+    // When the newest sample arrived, or when the source last began running if later.
+    std::optional<Clock::time_point> lastDataAt;
 };
 
 class LiveSource : public QObject {
@@ -69,6 +81,7 @@ public:
     // All blocks that arrived since the previous call, oldest first.
     std::vector<LiveBlock> takeBlocks();
     LiveCounters counters() const;
+    LiveActivity activity() const;
     State state() const;
     // The last state message ("" when none).
     QString stateMessage() const;
@@ -101,8 +114,19 @@ private:
     std::deque<LiveBlock> queue_;
     Eigen::Index queuedSamples_ = 0;
     LiveCounters counters_;
+    LiveActivity activity_;
     State state_ = State::Idle;
     QString stateMessage_;
 };
+
+// Status notes on the stream, "" when it flows normally: "no data for N s" (whole seconds,
+// from kNoDataNoteS on) while running without samples, and "board reset at T s: new segment
+// S" after a reset; joined by "; ".
+QString liveStreamNotes(const LiveActivity& activity, LiveSource::State state,
+                        LiveActivity::Clock::time_point now);
+// "board reset at 12.345 s: new segment 2"; "" in segment 1.
+QString boardResetNote(const LiveActivity& activity);
+// A pause shorter than this is the stream's own rhythm, not a stop [s].
+inline constexpr double kNoDataNoteS = 2.0;
 
 } // namespace vgyro::ui

@@ -446,8 +446,7 @@ void LiveSourcePanel::refreshPorts() {
 
 void LiveSourcePanel::checkFormatField() {
     try {
-        const FrameFormat format =
-            FrameFormat::parse(formatSpec_->text().toStdString());
+        const FrameFormat format = FrameFormat::parse(formatSpec_->text().toStdString());
         QString text = QStringLiteral("%1 gyros").arg(format.gyroCount);
         if (format.encoding == FrameEncoding::Binary) {
             text += QStringLiteral(", %1 bytes per frame").arg(format.binaryFrameBytes());
@@ -532,13 +531,25 @@ void LiveSourcePanel::showCounters() {
                                 locale.toString(static_cast<qulonglong>(counters.checksumFailures)),
                                 locale.toString(static_cast<qulonglong>(counters.droppedSamples)),
                                 locale.toString(static_cast<qulonglong>(counters.bytes))));
+    showStatus();
 }
 
 void LiveSourcePanel::showState(LiveSource::State state, const QString& message) {
-    status_->setText(stateName(state) +
-                     (message.isEmpty() ? QString() : QStringLiteral(": ") + message));
-    const bool problem =
+    stateText_ =
+        stateName(state) + (message.isEmpty() ? QString() : QStringLiteral(": ") + message);
+    stateIsProblem_ =
         state == LiveSource::State::Failed || state == LiveSource::State::Reconnecting;
+    showStatus();
+}
+
+void LiveSourcePanel::showStatus() {
+    // A stopped stream or a board reset is said under the state, from the source's own
+    // bookkeeping (read here on the counters' timer, so "no data for N s" counts up).
+    const QString notes =
+        source_ ? liveStreamNotes(source_->activity(), source_->state(), LiveActivity::Clock::now())
+                : QString();
+    status_->setText(notes.isEmpty() ? stateText_ : stateText_ + QStringLiteral("\n") + notes);
+    const bool problem = stateIsProblem_ || notes.contains(QStringLiteral("no data"));
     status_->setStyleSheet(problem ? QStringLiteral("color: #c62828") : QString());
 }
 

@@ -93,6 +93,7 @@ private:
     void updateEnabled();
     void showCounters();
     void showState(LiveSource::State state, const QString& message);
+    void showStatus();
     QString chosenPortName() const;
     // The port, baud rate, framing, nominal rate, reconnect and record folder fields.
     void setPortFields(const SerialSettings& settings);
@@ -120,6 +121,8 @@ private:
     QPushButton* connect_;
     QPushButton* disconnect_;
     QLabel* status_;
+    QString stateText_; // the source's state and its message
+    bool stateIsProblem_ = false;
     QLabel* counters_;
     QTimer counterTimer_;
     std::shared_ptr<LiveSource> source_;

@@ -23,8 +23,7 @@ TimeBase chooseTimeBase(const FrameFormat& format, double nominalFsHz) {
 
 } // namespace
 
-StreamDecoder::StreamDecoder(const FrameFormat& format, double nominalFsHz,
-                             Clock::time_point start)
+StreamDecoder::StreamDecoder(const FrameFormat& format, double nominalFsHz, Clock::time_point start)
     : parser_(format)
     , nominalFsHz_(nominalFsHz)
     , timeBase_(chooseTimeBase(format, nominalFsHz))
@@ -94,6 +93,13 @@ LiveBlock StreamDecoder::takeBlock() {
         block.referenceDps = Eigen::Map<const Eigen::VectorXd>(pending_.referenceDps.data(), count);
     }
     block.sampleIndex = pending_.sampleIndex;
+    for (const std::size_t start : pending_.segmentStarts) {
+        block.segmentStarts.push_back({static_cast<Eigen::Index>(start),
+                                       start > 0 ? pendingTimeS_[start - 1] : lastTakenTimeS_});
+    }
+    if (count > 0) {
+        lastTakenTimeS_ = pendingTimeS_.back();
+    }
     pending_.clear();
     pendingTimeS_.clear();
     return block;

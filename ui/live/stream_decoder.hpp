@@ -9,6 +9,7 @@
 #include "ui/live/live_source.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <string>
@@ -44,7 +45,8 @@ public:
     void finish(Clock::time_point arrival);
 
     Eigen::Index pendingSampleCount() const { return pending_.sampleCount(); }
-    // The samples decoded since the last call (an empty block when there are none).
+    // The samples decoded since the last call (an empty block when there are none), with
+    // the board resets among them.
     LiveBlock takeBlock();
     // What the counters grew by since the last call.
     LiveCounters takeCountIncrements();
@@ -61,7 +63,8 @@ private:
     Clock::time_point newestArrival_;
     SampleBlock pending_;
     std::vector<double> pendingTimeS_;
-    FrameParserStats countedStats_; // the stats at the last takeCountIncrements()
+    double lastTakenTimeS_ = std::nan(""); // of the newest sample taken
+    FrameParserStats countedStats_;        // the stats at the last takeCountIncrements()
 };
 
 } // namespace vgyro::ui
