@@ -272,7 +272,7 @@ void MainWindow::simulate(const QString& scenarioName, std::uint64_t seed) {
 
 Session MainWindow::session() const {
     Session s;
-    if (source()) {
+    if (source() && !isLive()) {
         s.origin = source()->origin;
     }
     s.array = arrayPanel_->parameters();
@@ -290,9 +290,7 @@ Session MainWindow::session() const {
 }
 
 void MainWindow::saveSession(const QString& path) const {
-    if (!source()) {
-        throw JsonFieldError("nothing to save: no data loaded");
-    }
+    // Without data it is a live-only session: the live settings and the model, no source.
     writeSessionFile(path, session());
 }
 
@@ -309,7 +307,28 @@ void MainWindow::openSession(const QString& path) {
         livePanel_->setFields(session.live->fields);
         live_->setWindowS(session.live->windowS);
     }
-    loadOffline(session.origin, QFileInfo(path).fileName(), session);
+    if (session.origin) {
+        loadOffline(*session.origin, QFileInfo(path).fileName(), session);
+        return;
+    }
+    applyLiveOnlySession(session);
+    statusBar()->showMessage(
+        QStringLiteral("live session %1: Connect in the Source panel's live tab to start")
+            .arg(QFileInfo(path).fileName()),
+        8000);
+}
+
+void MainWindow::applyLiveOnlySession(const Session& session) {
+    // What needs no data now; the per-gyro noise waits for the stream's gyro count.
+    filterPanel_->setQOmega(session.qOmega);
+    if (session.adaptive) {
+        filterPanel_->adaptiveModel()->setChoice(session.adaptive->enabled,
+                                                 session.adaptive->options);
+    }
+    referencePanel_->setValues(session.referenceValues);
+    referencePanel_->setMode(session.referenceMode);
+    arrayPanel_->setFilterOptions(session.array.options);
+    live_->setPendingArray(session.array);
 }
 
 // ------------------------------------------------------------------------- views, exports

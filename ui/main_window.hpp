@@ -114,6 +114,7 @@ private:
     void restoreSettings();
     void saveSettings() const;
     void showError(const QString& title, const QString& text);
+    void applyLiveOnlySession(const Session& session);
     void loadOffline(const SourceOrigin& origin, const QString& what,
                      std::optional<Session> session);
     void chooseSessionToSave();

@@ -302,7 +302,8 @@ private slots:
 
     void mappingsRoundTripThroughSessionJson() {
         Session session;
-        session.origin.filePath = QStringLiteral("/data/a.csv");
+        session.origin = SourceOrigin{};
+        session.origin->filePath = QStringLiteral("/data/a.csv");
         ColumnMapping csv;
         csv.delimiter = Delimiter::Tab;
         csv.hasHeader = false;
@@ -312,10 +313,10 @@ private slots:
         csv.skipBadLines = true;
         csv.scale = {0.5, 0.25};
         csv.offset = {1.0};
-        session.origin.mapping = csv;
+        session.origin->mapping = csv;
         const Session back = sessionFromJson(sessionToJson(session, QStringLiteral("/data")),
                                              QStringLiteral("s.json"), QStringLiteral("/data"));
-        QCOMPARE(back.origin.mapping, session.origin.mapping);
+        QCOMPARE(back.origin->mapping, session.origin->mapping);
 
         ColumnMapping mat;
         mat.format = ColumnMapping::Format::Mat;

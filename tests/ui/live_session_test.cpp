@@ -1,9 +1,16 @@
 // The live settings in the session file: the live panel's fields and the plots' window
 // survive a save and reopen (also through the main window), sessions written before live
-// mode still load, and a bad live field is named in the error.
+// mode still load, a bad live field is named in the error, and a live-only session (no
+// recording loaded) saves without a source and reopens with its settings.
 
+#include "core/io/csv_writer.hpp"
+#include "core/model/recording.hpp"
+#include "ui/fusion/live_fusion.hpp"
 #include "ui/live/live_source_panel.hpp"
+#include "ui/live/replay_live_source.hpp"
 #include "ui/main_window.hpp"
+#include "ui/panels/array_model_panel.hpp"
+#include "ui/panels/filter_panel.hpp"
 #include "ui/session/session.hpp"
 
 #include <QDoubleSpinBox>
@@ -121,6 +128,68 @@ private Q_SLOTS:
         QCOMPARE(reopened.findChild<QDoubleSpinBox*>(QStringLiteral("liveWindow"))->value(),
                  expected.windowS);
         QTRY_VERIFY_WITH_TIMEOUT(reopened.lastResult() && !reopened.isBusy(), 30000);
+    }
+
+    void aLiveOnlySessionSavesAndReopens() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("live-only.vgyro.json"));
+        // A 3-gyro stream to give the array model its size, as a replay at full speed.
+        const QString board = dir.filePath(QStringLiteral("board.csv"));
+        vgyro::Recording recording;
+        recording.fsHz = 100.0;
+        recording.timeS = Eigen::VectorXd::LinSpaced(200, 0.0, 1.99);
+        recording.ratesDps = Eigen::MatrixXd::Constant(3, 200, 1.5);
+        vgyro::writeRecordingCsv(board.toStdString(), recording, {});
+        const auto replay = [&board] {
+            return std::make_shared<ReplayLiveSource>(
+                ReplaySettings{board, ReplaySettings::FileKind::Auto, {}, 0.0, 0.0});
+        };
+        const LiveSession expected = someLiveSettings();
+        const std::vector<double> arw{2.5, 3.5, 4.5};
+        {
+            MainWindow window;
+            window.show();
+            QVERIFY(!window.source()); // nothing loaded: only live
+            const auto source = replay();
+            window.startLive(source);
+            source->start();
+            QTRY_VERIFY_WITH_TIMEOUT(window.liveFusion() && window.liveFusion()->shape(), 10000);
+            QTRY_COMPARE_WITH_TIMEOUT(window.arrayPanel()->parameters().arwDegPerSqrtHour.size(),
+                                      std::size_t{3}, 5000);
+            window.arrayPanel()->setNoise(arw, {10.0, 20.0, 30.0}, std::nullopt);
+            window.filterPanel()->setQOmega(321.0);
+            window.livePanel()->setFields(expected.fields);
+            window.findChild<QDoubleSpinBox*>(QStringLiteral("liveWindow"))
+                ->setValue(expected.windowS);
+            window.saveSession(path); // used to refuse: "nothing to save: no data loaded"
+            window.stopLive();
+            source->stop();
+        }
+        const Session saved = readSessionFile(path);
+        QVERIFY(!saved.origin); // no "source" in the file
+        QVERIFY(saved.live == expected);
+        QCOMPARE(saved.array.arwDegPerSqrtHour, arw);
+
+        MainWindow reopened;
+        reopened.show();
+        QSignalSpy failed(&reopened, &MainWindow::loadFailed);
+        reopened.openSession(path);
+        QVERIFY(reopened.livePanel()->fields() == expected.fields);
+        QCOMPARE(reopened.findChild<QDoubleSpinBox*>(QStringLiteral("liveWindow"))->value(),
+                 expected.windowS);
+        QCOMPARE(reopened.filterPanel()->qOmega(), 321.0);
+        QVERIFY(!reopened.source());
+        // The per-gyro noise waits for the stream: a 3-gyro stream gets the session's.
+        const auto source = replay();
+        reopened.startLive(source);
+        source->start();
+        QTRY_VERIFY_WITH_TIMEOUT(reopened.liveFusion() && reopened.liveFusion()->shape(), 10000);
+        QTRY_COMPARE_WITH_TIMEOUT(reopened.arrayPanel()->parameters().arwDegPerSqrtHour, arw, 5000);
+        QCOMPARE(reopened.arrayPanel()->parameters().rrwDegPerHourPerSqrtHour,
+                 (std::vector<double>{10.0, 20.0, 30.0}));
+        QCOMPARE(failed.size(), 0);
+        reopened.stopLive();
+        source->stop();
     }
 };
 

@@ -9,6 +9,7 @@
 
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QSignalBlocker>
 
 namespace vgyro::ui {
 
@@ -37,6 +38,17 @@ void LiveController::start(std::shared_ptr<LiveSource> source) {
     live_ = std::make_unique<LiveFusion>(std::move(source));
     connect(live_.get(), &LiveFusion::shapeKnown, this, [this](const LiveShape& shape) {
         views_.array->setArrayShape(shape.gyroCount, shape.fsHz);
+        if (pendingArray_ &&
+            pendingArray_->arwDegPerSqrtHour.size() == static_cast<std::size_t>(shape.gyroCount)) {
+            try {
+                const QSignalBlocker block(views_.array);
+                views_.array->setParameters(*pendingArray_);
+            } catch (const std::invalid_argument& error) {
+                views_.statusRun->setText(QStringLiteral("session's array model: %1")
+                                              .arg(QString::fromUtf8(error.what())));
+            }
+            pendingArray_.reset();
+        }
         // No reference column in a stream unless its frames carry one; the panel decides.
         modelChanged();
     });

@@ -4,8 +4,10 @@
 // the window's statistics to the table once a second; panel changes reconfigure the filters.
 
 #include "ui/controllers/fusion_flow.hpp"
+#include "ui/panels/array_model_panel.hpp"
 
 #include <memory>
+#include <optional>
 
 class QDoubleSpinBox;
 
@@ -33,6 +35,10 @@ public:
     double windowS() const;
     void setWindowS(double seconds);
 
+    // The array model to put in the panel once a stream shows its gyro count (a live-only
+    // session's, saved without data); used for the next stream with that many gyros.
+    void setPendingArray(const ArrayParameters& parameters) { pendingArray_ = parameters; }
+
     void modelChanged() override;
     void tuningChanged() override;
     void timeRangeChanged(double, double) override {} // the statistics cover the window
@@ -52,6 +58,7 @@ private:
     QDoubleSpinBox* windowS_;
     std::unique_ptr<LiveFusion> live_;
     FusionResultPtr lastFrame_;
+    std::optional<ArrayParameters> pendingArray_;
 };
 
 } // namespace vgyro::ui

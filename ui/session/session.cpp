@@ -275,11 +275,13 @@ QByteArray sessionToJson(const Session& session, const QString& sessionDirectory
     }
     QJsonObject root{{QStringLiteral("format"), QStringLiteral("vgyro-session")},
                      {QStringLiteral("version"), kSessionFormatVersion},
-                     {QStringLiteral("source"), originToJson(session.origin, sessionDirectory)},
                      {QStringLiteral("array"), arrayToJson(session.array)},
                      {QStringLiteral("q_omega_deg_per_h"), session.qOmega},
                      {QStringLiteral("reference"), reference},
                      {QStringLiteral("view"), view}};
+    if (session.origin) { // a live-only session has none
+        root[QStringLiteral("source")] = originToJson(*session.origin, sessionDirectory);
+    }
     if (session.live) {
         root[QStringLiteral("live")] = liveToJson(*session.live);
     }
@@ -317,7 +319,9 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
         root.fail(QStringLiteral("version"), QString::number(kSessionFormatVersion));
     }
     Session session;
-    session.origin = originFromJson(root.object(QStringLiteral("source")), sessionDirectory);
+    if (root.has(QStringLiteral("source"))) {
+        session.origin = originFromJson(root.object(QStringLiteral("source")), sessionDirectory);
+    }
     session.array = arrayFromJson(root.object(QStringLiteral("array")));
     session.qOmega = root.number(QStringLiteral("q_omega_deg_per_h"));
     if (!(session.qOmega > 0.0)) {

@@ -1,8 +1,8 @@
 #pragma once
-// A session file (JSON): the source, the array model, q_omega, the adaptive model's switch and
-// options, the reference, the view and the live settings, so that reopening it gives the same
-// picture. Paths are stored absolute and relative to the session file, and the relative one is
-// tried when the absolute one is gone.
+// A session file (JSON): the source (none for a live-only session), the array model, q_omega, the
+// adaptive model's switch and options, the reference, the view and the live settings, so that
+// reopening it gives the same picture. Paths are stored absolute and relative to the session file,
+// and the relative one is tried when the absolute one is gone.
 
 #include "core/filters/adaptive_direct_filter.hpp"
 #include "ui/json/json_field_error.hpp"
@@ -34,7 +34,8 @@ struct AdaptiveSession {
 };
 
 struct Session {
-    SourceOrigin origin;
+    // The recording; none in a live-only session (only the live settings and the model).
+    std::optional<SourceOrigin> origin;
     ArrayParameters array;
     double qOmega = 1e4;
     std::optional<AdaptiveSession> adaptive; // none in sessions written before the model
