@@ -10,6 +10,7 @@
 #include "ui/panels/source_panel.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
+#include "ui/plots/time_plot.hpp"
 #include "ui/session/session.hpp"
 #include "ui/source/recent_files.hpp"
 #include "ui/source/source_opener.hpp"

@@ -4,6 +4,7 @@
 // fields describe, hands it over (sourceConnected) and starts it; the panel then shows its
 // state and counters until Disconnect. The panel only configures: it never reads data.
 
+#include "ui/live/live_fields.hpp"
 #include "ui/live/live_source.hpp"
 #include "ui/live/replay_live_source.hpp"
 #include "ui/live/serial_settings.hpp"
@@ -27,7 +28,7 @@ class LiveSourcePanel : public QWidget {
     Q_OBJECT
 
 public:
-    enum class Mode { Serial, Replay };
+    using Mode = LiveMode;
 
     // Frame format presets offered next to the spec field: label and spec.
     struct FormatPreset {
@@ -37,8 +38,8 @@ public:
     static QList<FormatPreset> formatPresets();
 
     // The ranges of the nominal rate [Hz] and replay speed fields.
-    static constexpr double kMaxNominalFsHz = 1.0e6;
-    static constexpr double kMaxReplaySpeed = 1000.0;
+    static constexpr double kMaxNominalFsHz = kLiveMaxNominalFsHz;
+    static constexpr double kMaxReplaySpeed = kLiveMaxReplaySpeed;
 
     explicit LiveSourcePanel(QWidget* parent = nullptr);
     ~LiveSourcePanel() override;
@@ -55,17 +56,7 @@ public:
 
     // What every field holds, sensible or not (a session stores them; serialSettings() and
     // replaySettings() are where they are checked).
-    struct Fields {
-        Mode mode = Mode::Serial;
-        // Port, baud rate (0 when the field holds no number), framing, nominal rate (also the
-        // replay's), reconnect and the record folder field; its frameFormat is not used.
-        SerialSettings serial;
-        bool record = false;
-        QString frameFormatSpec;
-        QString replayFile;
-        double replaySpeed = 1.0;
-        bool operator==(const Fields&) const = default;
-    };
+    using Fields = LiveFields;
     Fields fields() const;
     void setFields(const Fields& fields);
 

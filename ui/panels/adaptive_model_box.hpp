@@ -5,6 +5,7 @@
 // session stores them either way.
 
 #include "core/filters/adaptive_direct_filter.hpp"
+#include "ui/panels/adaptive_limits.hpp"
 
 #include <QGroupBox>
 #include <optional>
@@ -22,9 +23,9 @@ public:
     explicit AdaptiveModelBox(QWidget* parent = nullptr);
 
     // The editors' ranges.
-    static constexpr double kMinBankQOmega = 1e-3; // [deg/h]
-    static constexpr double kMaxBankQOmega = 1e12; // [deg/h]
-    static constexpr int kMaxModelsPerDecade = 100;
+    static constexpr double kMinBankQOmega = adaptive_limits::kMinBankQOmega; // [deg/h]
+    static constexpr double kMaxBankQOmega = adaptive_limits::kMaxBankQOmega; // [deg/h]
+    static constexpr int kMaxModelsPerDecade = adaptive_limits::kMaxModelsPerDecade;
 
     bool enabled() const;
     AdaptiveOptions options() const;

@@ -4,6 +4,7 @@
 
 #include "core/filters/filter_options.hpp"
 #include "core/model/gyro_array.hpp"
+#include "ui/panels/array_parameters.hpp"
 
 #include <Eigen/Core>
 #include <QWidget>
@@ -22,15 +23,6 @@ namespace vgyro::ui {
 class LogSpinBox;
 
 // The panel's contents in data-sheet units, as stored in a session.
-struct ArrayParameters {
-    std::vector<double> arwDegPerSqrtHour;        // one per gyro
-    std::vector<double> rrwDegPerHourPerSqrtHour; // one per gyro
-    // Off-diagonal ARW correlation: none, one value for all pairs, or a full matrix.
-    std::optional<double> equalCorrelation;
-    std::optional<Eigen::MatrixXd> correlationMatrix;
-    FilterOptions options;
-};
-
 class ArrayModelPanel : public QWidget {
     Q_OBJECT
 public:

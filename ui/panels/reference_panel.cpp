@@ -36,10 +36,6 @@ QWidget* page(std::initializer_list<std::pair<QString, QWidget*>> rows) {
     return widget;
 }
 
-const QStringList kModeNames = {QStringLiteral("column"), QStringLiteral("none"),
-                                QStringLiteral("constant"), QStringLiteral("sine"),
-                                QStringLiteral("fitted-sine")};
-
 } // namespace
 
 ReferencePanel::ReferencePanel(QWidget* parent)
@@ -156,20 +152,6 @@ void ReferencePanel::setValues(const Values& values) {
         const QSignalBlocker block(box);
         box->setValue(value);
     }
-}
-
-QString ReferencePanel::modeName(Mode mode) {
-    return kModeNames.at(static_cast<int>(mode));
-}
-
-ReferencePanel::Mode ReferencePanel::modeFromName(const QString& name) {
-    const qsizetype index = kModeNames.indexOf(name);
-    if (index < 0) {
-        throw std::invalid_argument("unknown reference mode '" + name.toStdString() +
-                                    "', expected one of " +
-                                    kModeNames.join(QStringLiteral(", ")).toStdString());
-    }
-    return static_cast<Mode>(index);
 }
 
 } // namespace vgyro::ui

@@ -3,6 +3,7 @@
 // fitted to the data), or none (then there are no error plots and no error statistics).
 
 #include "core/pipeline/fusion_result.hpp"
+#include "ui/panels/reference_settings.hpp"
 
 #include <QWidget>
 
@@ -16,7 +17,7 @@ namespace vgyro::ui {
 class ReferencePanel : public QWidget {
     Q_OBJECT
 public:
-    enum class Mode { Column, None, Constant, Sine, FittedSine };
+    using Mode = ReferenceMode;
 
     explicit ReferencePanel(QWidget* parent = nullptr);
 
@@ -29,23 +30,13 @@ public:
     // The sinusoid the worker fitted, shown under the fit's range.
     void showResolved(const ReferenceSignal& resolved);
 
-    // Fields of a mode for a session file: constant [deg/s]; sine amplitude [deg/s],
-    // frequency [Hz], phase [deg], offset [deg/s]; fit range [Hz].
-    struct Values {
-        double constantDps = 0.0;
-        double amplitudeDps = 100.0;
-        double frequencyHz = 0.5;
-        double phaseDeg = 0.0;
-        double offsetDps = 0.0;
-        double fitMinHz = 0.01;
-        double fitMaxHz = 10.0;
-    };
+    using Values = ReferenceValues;
     Values values() const;
     void setValues(const Values& values);
 
-    static QString modeName(Mode mode);
+    static QString modeName(Mode mode) { return referenceModeName(mode); }
     // Throws std::invalid_argument for an unknown name.
-    static Mode modeFromName(const QString& name);
+    static Mode modeFromName(const QString& name) { return referenceModeFromName(name); }
 
 signals:
     void changed();

@@ -11,6 +11,7 @@
 #include "core/pipeline/series_summary.hpp"
 #include "core/pipeline/series_view.hpp"
 #include "ui/plots/interactive_plot.hpp"
+#include "ui/plots/time_range.hpp"
 
 #include <QColor>
 #include <QString>
@@ -32,12 +33,6 @@ struct TimeCurve {
     // The series' bounds and envelope, computed where the series was made; null: setCurves
     // computes it (fine for short series, a scan of every sample on the GUI thread otherwise).
     SeriesSummaryPtr summary;
-};
-
-// A closed time interval t0S..t1S [s].
-struct TimeRange {
-    double t0S = 0.0;
-    double t1S = 0.0;
 };
 
 class TimePlot : public InteractivePlot {

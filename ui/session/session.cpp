@@ -2,6 +2,7 @@
 
 #include "core/pipeline/live_computation.hpp"
 #include "ui/json/json_fields.hpp"
+#include "ui/panels/adaptive_limits.hpp"
 #include "ui/source/mapping_json.hpp"
 
 #include <QDir>
@@ -126,10 +127,9 @@ ArrayParameters arrayFromJson(const JsonFields& json) {
 }
 
 // The names the session file gives the live panel's choices.
-const std::vector<std::pair<QString, LiveSourcePanel::Mode>>& liveModeNames() {
-    static const std::vector<std::pair<QString, LiveSourcePanel::Mode>> names = {
-        {QStringLiteral("serial"), LiveSourcePanel::Mode::Serial},
-        {QStringLiteral("replay"), LiveSourcePanel::Mode::Replay}};
+const std::vector<std::pair<QString, LiveMode>>& liveModeNames() {
+    static const std::vector<std::pair<QString, LiveMode>> names = {
+        {QStringLiteral("serial"), LiveMode::Serial}, {QStringLiteral("replay"), LiveMode::Replay}};
     return names;
 }
 const std::vector<std::pair<QString, QSerialPort::DataBits>>& dataBitsNames() {
@@ -175,7 +175,7 @@ QString nameOf(const std::vector<std::pair<QString, Value>>& names, Value value)
 }
 
 QJsonObject liveToJson(const LiveSession& live) {
-    const LiveSourcePanel::Fields& f = live.fields;
+    const LiveFields& f = live.fields;
     return {{QStringLiteral("mode"), nameOf(liveModeNames(), f.mode)},
             {QStringLiteral("port"), f.serial.portName},
             {QStringLiteral("baud_bd"), f.serial.baudRateBd},
@@ -195,7 +195,7 @@ QJsonObject liveToJson(const LiveSession& live) {
 
 LiveSession liveFromJson(const JsonFields& json) {
     LiveSession live;
-    LiveSourcePanel::Fields& f = live.fields;
+    LiveFields& f = live.fields;
     f.mode = json.choice(QStringLiteral("mode"), liveModeNames());
     f.serial.portName = json.text(QStringLiteral("port"));
     const double baud = json.numberIn(QStringLiteral("baud_bd"), 0.0, 1e9);
@@ -208,14 +208,12 @@ LiveSession liveFromJson(const JsonFields& json) {
     f.serial.stopBits = json.choice(QStringLiteral("stop_bits"), stopBitsNames());
     f.serial.flowControl = json.choice(QStringLiteral("flow_control"), flowControlNames());
     f.frameFormatSpec = json.text(QStringLiteral("frame_format"));
-    f.serial.nominalFsHz =
-        json.numberIn(QStringLiteral("nominal_fs_hz"), 0.0, LiveSourcePanel::kMaxNominalFsHz);
+    f.serial.nominalFsHz = json.numberIn(QStringLiteral("nominal_fs_hz"), 0.0, kLiveMaxNominalFsHz);
     f.serial.autoReconnect = json.boolean(QStringLiteral("auto_reconnect"));
     f.record = json.boolean(QStringLiteral("record"));
     f.serial.recordFolder = json.text(QStringLiteral("record_folder"));
     f.replayFile = json.text(QStringLiteral("replay_file"));
-    f.replaySpeed =
-        json.numberIn(QStringLiteral("replay_speed"), 0.0, LiveSourcePanel::kMaxReplaySpeed);
+    f.replaySpeed = json.numberIn(QStringLiteral("replay_speed"), 0.0, kLiveMaxReplaySpeed);
     live.windowS = json.numberIn(QStringLiteral("window_s"), LiveComputation::kMinWindowS,
                                  LiveComputation::kMaxWindowS);
     return live;
@@ -236,13 +234,13 @@ AdaptiveSession adaptiveFromJson(const JsonFields& fields) {
     AdaptiveOptions& o = adaptive.options;
     // The ranges of the filter panel's editors.
     o.minQOmegaDegH =
-        fields.numberIn(QStringLiteral("min_q_omega_deg_per_h"), AdaptiveModelBox::kMinBankQOmega,
-                        AdaptiveModelBox::kMaxBankQOmega);
+        fields.numberIn(QStringLiteral("min_q_omega_deg_per_h"), adaptive_limits::kMinBankQOmega,
+                        adaptive_limits::kMaxBankQOmega);
     o.maxQOmegaDegH =
-        fields.numberIn(QStringLiteral("max_q_omega_deg_per_h"), AdaptiveModelBox::kMinBankQOmega,
-                        AdaptiveModelBox::kMaxBankQOmega);
+        fields.numberIn(QStringLiteral("max_q_omega_deg_per_h"), adaptive_limits::kMinBankQOmega,
+                        adaptive_limits::kMaxBankQOmega);
     const double perDecade = fields.numberIn(QStringLiteral("models_per_decade"), 1.0,
-                                             AdaptiveModelBox::kMaxModelsPerDecade);
+                                             adaptive_limits::kMaxModelsPerDecade);
     if (perDecade != std::floor(perDecade)) {
         fields.fail(QStringLiteral("models_per_decade"), QStringLiteral("a whole number"));
     }
@@ -259,8 +257,8 @@ AdaptiveSession adaptiveFromJson(const JsonFields& fields) {
 } // namespace
 
 QByteArray sessionToJson(const Session& session, const QString& sessionDirectory) {
-    const ReferencePanel::Values& r = session.referenceValues;
-    QJsonObject reference{{QStringLiteral("mode"), ReferencePanel::modeName(session.referenceMode)},
+    const ReferenceValues& r = session.referenceValues;
+    QJsonObject reference{{QStringLiteral("mode"), referenceModeName(session.referenceMode)},
                           {QStringLiteral("constant_dps"), r.constantDps},
                           {QStringLiteral("amplitude_dps"), r.amplitudeDps},
                           {QStringLiteral("frequency_hz"), r.frequencyHz},
@@ -329,8 +327,7 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
     }
     const JsonFields reference = root.object(QStringLiteral("reference"));
     try {
-        session.referenceMode =
-            ReferencePanel::modeFromName(reference.text(QStringLiteral("mode")));
+        session.referenceMode = referenceModeFromName(reference.text(QStringLiteral("mode")));
     } catch (const std::invalid_argument& e) {
         reference.fail(QStringLiteral("mode"), QString::fromStdString(e.what()));
     }

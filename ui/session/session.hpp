@@ -4,13 +4,13 @@
 // reopening it gives the same picture. Paths are stored absolute and relative to the session file,
 // and the relative one is tried when the absolute one is gone.
 
+// Plain values only (no widget, no plot): the reader links Qt Core alone (fuzz/).
 #include "core/filters/adaptive_direct_filter.hpp"
 #include "ui/json/json_field_error.hpp"
-#include "ui/live/live_source_panel.hpp"
-#include "ui/panels/adaptive_model_box.hpp"
-#include "ui/panels/array_model_panel.hpp"
-#include "ui/panels/reference_panel.hpp"
-#include "ui/plots/time_plot.hpp"
+#include "ui/live/live_fields.hpp"
+#include "ui/panels/array_parameters.hpp"
+#include "ui/panels/reference_settings.hpp"
+#include "ui/plots/time_range.hpp"
 #include "ui/source/loaded_source.hpp"
 
 #include <QByteArray>
@@ -21,7 +21,7 @@ namespace vgyro::ui {
 
 // The live panel's fields and the live plots' time window.
 struct LiveSession {
-    LiveSourcePanel::Fields fields;
+    LiveFields fields;
     double windowS = 10.0;
     bool operator==(const LiveSession&) const = default;
 };
@@ -39,8 +39,8 @@ struct Session {
     ArrayParameters array;
     double qOmega = 1e4;
     std::optional<AdaptiveSession> adaptive; // none in sessions written before the model
-    ReferencePanel::Mode referenceMode = ReferencePanel::Mode::Column;
-    ReferencePanel::Values referenceValues;
+    ReferenceMode referenceMode = ReferenceMode::Column;
+    ReferenceValues referenceValues;
     std::optional<TimeRange> view; // the zoomed time range, none for the whole recording
     int comparedGyro = 0;
     std::optional<LiveSession> live; // none in sessions written before live mode
