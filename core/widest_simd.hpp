@@ -6,8 +6,18 @@
 // ThreadSanitizer the loader runs the clones' resolver before the sanitizer's runtime is up
 // (and the instrumented resolver crashes), and the checks need one version, not three.
 
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__SANITIZE_THREAD__) &&                   \
-    !defined(__SANITIZE_ADDRESS__)
+// Clang says so with __has_feature, GCC with __SANITIZE_*__ (clang also refuses flatten on
+// target clones, which the fuzz preset met).
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
+#define VGYRO_SANITIZED_BUILD 1
+#endif
+#endif
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+#define VGYRO_SANITIZED_BUILD 1
+#endif
+
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(VGYRO_SANITIZED_BUILD)
 #define VGYRO_WIDEST_SIMD __attribute__((target_clones("avx512f", "avx2", "default")))
 // With everything the function calls inlined into each version (else the callees would be
 // baseline code).

@@ -40,6 +40,8 @@ target_compile_definitions(vgyro_column_mapping_test PRIVATE
   VGYRO_COLUMN_MAPPING_PNG_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 vgyro_add_qt_test(live_fusion_test.cpp vgyro::ui vgyro::sim)
 vgyro_add_qt_test(live_session_test.cpp vgyro::ui)
+target_compile_definitions(vgyro_live_session_test PRIVATE
+  VGYRO_FUZZ_CORPUS="${PROJECT_SOURCE_DIR}/fuzz/corpus")
 # The GUI program in its own process, started as a user starts it.
 vgyro_add_qt_test(gui_start_test.cpp vgyro::ui)
 target_compile_definitions(vgyro_gui_start_test PRIVATE

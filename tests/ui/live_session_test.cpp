@@ -13,6 +13,7 @@
 #include "ui/panels/filter_panel.hpp"
 #include "ui/session/session.hpp"
 
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -190,6 +191,24 @@ private Q_SLOTS:
         QCOMPARE(failed.size(), 0);
         reopened.stopLive();
         source->stop();
+    }
+
+    // The session fuzzer's seeds (fuzz/corpus/session_json) are sessions the reader takes,
+    // so fuzzing starts from real files, not from inputs rejected at the first field.
+    void theFuzzSeedsAreSessions() {
+        const QDir corpus(QStringLiteral(VGYRO_FUZZ_CORPUS "/session_json"));
+        const QStringList seeds = corpus.entryList({QStringLiteral("*.json")}, QDir::Files);
+        QVERIFY(seeds.size() >= 4);
+        bool sawLiveOnly = false;
+        for (const QString& seed : seeds) {
+            try {
+                const Session session = readSessionFile(corpus.filePath(seed));
+                sawLiveOnly = sawLiveOnly || (!session.origin && session.live);
+            } catch (const JsonFieldError& error) {
+                QFAIL(error.what());
+            }
+        }
+        QVERIFY(sawLiveOnly);
     }
 };
 
