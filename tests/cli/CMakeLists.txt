@@ -245,3 +245,9 @@ set_tests_properties(cli.fuse_adaptive_row cli.sweep_adaptive_row cli.fuse_adapt
                      cli.adaptive_bank_reversed cli.adaptive_bank_reversed.exit_code
                      cli.adaptive_bank_not_a_range cli.adaptive_bank_not_a_range.exit_code
                      PROPERTIES FIXTURES_REQUIRED mixed_csv)
+
+# vgyro-cli record over a pseudo-terminal with serial faults injected, counts checked.
+vgyro_add_test(record_faults_test.cpp vgyro::stream)
+target_compile_definitions(vgyro_record_faults_test PRIVATE VGYRO_CLI="$<TARGET_FILE:vgyro-cli>")
+add_dependencies(vgyro_record_faults_test vgyro-cli)
+target_link_libraries(vgyro_record_faults_test PRIVATE util)

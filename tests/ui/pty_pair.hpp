@@ -31,6 +31,8 @@ public:
         ::cfmakeraw(&mode);
         ::tcsetattr(slave, TCSANOW, &mode);
         ::close(slave);
+        // A program the test starts must not hold the master open: closing it is the unplug.
+        ::fcntl(master_, F_SETFD, FD_CLOEXEC);
         slavePath_ = name.data();
     }
     ~PtyPair() { closeMaster(); }
