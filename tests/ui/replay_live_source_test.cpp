@@ -208,6 +208,55 @@ private Q_SLOTS:
         QVERIFY(blocks.size() >= 10);
     }
 
+    void aBoardResetInACaptureIsASegmentPacedOnItsOwn() {
+        // 0.5 s at 100 Hz, the board resets (counter and time back to 0), 0.5 s more: at 1x
+        // the replay takes the 1 s the board took, and the blocks mark the reset once.
+        const auto format = vgyro::FrameFormat::parse("ascii:gyros=1,counter=16,time");
+        const vgyro::FrameEncoder encoder(format);
+        std::vector<std::uint8_t> bytes;
+        for (int segment = 0; segment < 2; ++segment) {
+            for (int k = 0; k < 50; ++k) {
+                const std::vector<double> rates{static_cast<double>(segment * 100 + k)};
+                encoder.append({rates, static_cast<std::uint64_t>(k), k / 100.0, 0.0}, bytes);
+            }
+        }
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("reset.bin"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
+        file.close();
+        ReplaySettings settings;
+        settings.filePath = path;
+        settings.frameFormat = format;
+        settings.speed = 1.0;
+        ReplayLiveSource source(settings);
+        const auto started = std::chrono::steady_clock::now();
+        source.start();
+        const std::vector<LiveBlock> blocks = collectToEnd(source);
+        const double elapsedS =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+        QCOMPARE(source.state(), State::Finished);
+        std::vector<Eigen::Index> starts;
+        std::vector<double> rates;
+        for (const LiveBlock& block : blocks) {
+            for (const vgyro::LiveSegmentStart& start : block.segmentStarts) {
+                starts.push_back(static_cast<Eigen::Index>(rates.size()) + start.sample);
+                QCOMPARE(start.resetAfterS, 0.49);
+            }
+            for (Eigen::Index j = 0; j < block.sampleCount(); ++j) {
+                rates.push_back(block.ratesDps(0, j));
+            }
+        }
+        QCOMPARE(rates.size(), std::size_t{100});
+        QCOMPARE(rates[50], 100.0);
+        QCOMPARE(starts, std::vector<Eigen::Index>{50});
+        // Segment 2 is paced from its own start: 0.49 s + 0.49 s of recorded time, not
+        // released at once when its time 0 came after segment 1's 0.49 s.
+        QVERIFY2(elapsedS >= 0.98, qPrintable(QString::number(elapsedS)));
+        QVERIFY2(elapsedS < 5.0, qPrintable(QString::number(elapsedS)));
+    }
+
     void problemsAreReported() {
         ReplaySettings settings;
         settings.filePath = QStringLiteral("/nonexistent/run.csv");

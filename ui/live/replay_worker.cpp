@@ -104,6 +104,11 @@ LiveBlock sliceOf(const LiveBlock& block, Eigen::Index begin, Eigen::Index count
     }
     const auto first = block.sampleIndex.begin() + begin;
     slice.sampleIndex.assign(first, first + count);
+    for (const LiveSegmentStart& start : block.segmentStarts) {
+        if (start.sample >= begin && start.sample < begin + count) {
+            slice.segmentStarts.push_back({start.sample - begin, start.resetAfterS});
+        }
+    }
     slice.arrival = std::chrono::steady_clock::now();
     return slice;
 }
@@ -186,10 +191,27 @@ bool ReplayWorker::release(double timeLimitS, Eigen::Index maxSamples) {
             }
             continue;
         }
+        // A board reset restarts the time: a slice ends before the next segment, and a new
+        // segment is paced from its own first sample, due now.
+        bool startsSegment = false;
+        Eigen::Index segmentEnd = current_.sampleCount();
+        for (const LiveSegmentStart& start : current_.segmentStarts) {
+            if (start.sample == position_) {
+                startsSegment = true;
+            } else if (start.sample > position_) {
+                segmentEnd = start.sample;
+                break;
+            }
+        }
+        if (startsSegment && settings_.speed != 0.0) {
+            firstTimeS_ = current_.timeS[position_];
+            startedAt_ = std::chrono::steady_clock::now();
+            timeLimitS = *firstTimeS_;
+        }
         Eigen::Index end = position_;
         const Eigen::Index endMax =
-            position_ + std::min({current_.sampleCount() - position_,
-                                  ReplayLiveSource::kMaxBlockSamples, maxSamples - released});
+            position_ + std::min({segmentEnd - position_, ReplayLiveSource::kMaxBlockSamples,
+                                  maxSamples - released});
         while (end < endMax && current_.timeS[end] <= timeLimitS) {
             ++end;
         }
