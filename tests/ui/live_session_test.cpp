@@ -194,21 +194,39 @@ private Q_SLOTS:
     }
 
     // The session fuzzer's seeds (fuzz/corpus/session_json) are sessions the reader takes,
-    // so fuzzing starts from real files, not from inputs rejected at the first field.
-    void theFuzzSeedsAreSessions() {
+    // so fuzzing starts from real files, not from inputs rejected at the first field; what
+    // the fuzzer found (regression-*) is refused with the field named, no longer undefined
+    // behaviour (which the sanitizer builds of this test would catch).
+    void theFuzzSeedsAreSessionsAndItsFindingsAreErrors() {
         const QDir corpus(QStringLiteral(VGYRO_FUZZ_CORPUS "/session_json"));
-        const QStringList seeds = corpus.entryList({QStringLiteral("*.json")}, QDir::Files);
-        QVERIFY(seeds.size() >= 4);
+        const QStringList files = corpus.entryList({QStringLiteral("*.json")}, QDir::Files);
+        int seeds = 0;
         bool sawLiveOnly = false;
-        for (const QString& seed : seeds) {
+        for (const QString& name : files) {
+            if (name.startsWith(QStringLiteral("regression-"))) {
+                continue;
+            }
+            ++seeds;
             try {
-                const Session session = readSessionFile(corpus.filePath(seed));
+                const Session session = readSessionFile(corpus.filePath(name));
                 sawLiveOnly = sawLiveOnly || (!session.origin && session.live);
             } catch (const JsonFieldError& error) {
                 QFAIL(error.what());
             }
         }
+        QVERIFY(seeds >= 4);
         QVERIFY(sawLiveOnly);
+        // compared_gyro 6666666661: outside int, was converted anyway.
+        try {
+            readSessionFile(
+                corpus.filePath(QStringLiteral("regression-compared-gyro-overflow.json")));
+            QFAIL("a compared gyro of 6666666661 was taken");
+        } catch (const JsonFieldError& error) {
+            QVERIFY2(QString::fromUtf8(error.what()).contains(QStringLiteral("compared_gyro")),
+                     error.what());
+            QVERIFY2(QString::fromUtf8(error.what()).contains(QStringLiteral("from 0 to 256")),
+                     error.what());
+        }
     }
 };
 

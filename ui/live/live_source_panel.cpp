@@ -549,8 +549,12 @@ void LiveSourcePanel::showStatus() {
         source_ ? liveStreamNotes(source_->activity(), source_->state(), LiveActivity::Clock::now())
                 : QString();
     status_->setText(notes.isEmpty() ? stateText_ : stateText_ + QStringLiteral("\n") + notes);
-    const bool problem = stateIsProblem_ || notes.contains(QStringLiteral("no data"));
-    status_->setStyleSheet(problem ? QStringLiteral("color: #c62828") : QString());
+    const QString style = stateIsProblem_ || notes.contains(QStringLiteral("no data"))
+                              ? QStringLiteral("color: #c62828")
+                              : QString();
+    if (status_->styleSheet() != style) { // 4 times a second: no re-polish for nothing
+        status_->setStyleSheet(style);
+    }
 }
 
 } // namespace vgyro::ui
