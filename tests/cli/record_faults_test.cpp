@@ -15,7 +15,6 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <random>
-#include <regex>
 #include <spawn.h>
 #include <sstream>
 #include <string>
@@ -129,14 +128,19 @@ RecordOutcome recordOverPty(const std::string& spec, std::size_t expectedRawByte
     int status = 0;
     ::waitpid(pid, &status, 0);
     outcome.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    const std::regex frames(
-        "frames: (\\d+) frames ok, (\\d+) bad, (\\d+) checksum failures, (\\d+) overlong lines, "
-        "(\\d+) bytes skipped, (\\d+) dropped samples, (\\d+) counter restarts, (\\d+) board "
-        "resets");
-    std::smatch match;
-    if (std::regex_search(outcome.output, match, frames)) {
-        const auto n = [&match](std::size_t i) { return std::stoull(match[i].str()); };
-        outcome.counts = {n(1), n(2), n(3), n(4), n(5), n(6), n(7), n(8)};
+    // "frames: N frames ok, N bad, ..." as describeParserStats writes it.
+    const std::size_t framesAt = outcome.output.find("frames: ");
+    std::array<unsigned long long, 8> n{};
+    const int read =
+        framesAt == std::string::npos
+            ? 0
+            : std::sscanf(outcome.output.c_str() + framesAt,
+                          "frames: %llu frames ok, %llu bad, %llu checksum failures, %llu "
+                          "overlong lines, %llu bytes skipped, %llu dropped samples, %llu "
+                          "counter restarts, %llu board resets",
+                          &n[0], &n[1], &n[2], &n[3], &n[4], &n[5], &n[6], &n[7]);
+    if (read == 8) {
+        outcome.counts = {n[0], n[1], n[2], n[3], n[4], n[5], n[6], n[7]};
     } else {
         ADD_FAILURE() << "no frame counts in: " << outcome.output;
     }
