@@ -140,7 +140,9 @@ int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
                           "replayable with the same format) and the decoded samples (<stem>.csv, "
                           "read by every command), appended in whole lines every second, so a "
                           "crash loses at most that second. Prints the frame counts (bad frames, "
-                          "checksum failures, bytes skipped, dropped samples) at the end.",
+                          "checksum failures, bytes skipped, dropped samples, board resets) at "
+                          "the end; a board reset starts a new segment, marked '# segment N' in "
+                          "the CSV.",
                           specs);
         return 0;
     }
