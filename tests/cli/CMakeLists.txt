@@ -248,3 +248,9 @@ set_tests_properties(cli.fuse_adaptive_row cli.sweep_adaptive_row cli.fuse_adapt
 
 # The version printed (and read by help2man for the man page) is the project's.
 vgyro_cli_test(version "^vgyro-cli ${PROJECT_VERSION}\n$" --version)
+
+# vgyro-cli record over a pseudo-terminal with serial faults injected, counts checked.
+vgyro_add_test(record_faults_test.cpp vgyro::stream)
+target_compile_definitions(vgyro_record_faults_test PRIVATE VGYRO_CLI="$<TARGET_FILE:vgyro-cli>")
+add_dependencies(vgyro_record_faults_test vgyro-cli)
+target_link_libraries(vgyro_record_faults_test PRIVATE util)
