@@ -71,5 +71,6 @@ target_compile_definitions(vgyro_tuning_view_test
 add_executable(vgyro_desktop_xcb_test desktop_xcb_test.cpp)
 set_target_properties(vgyro_desktop_xcb_test PROPERTIES AUTOMOC ON)
 target_link_libraries(vgyro_desktop_xcb_test PRIVATE vgyro::ui Qt6::Test vgyro_build_options)
+target_precompile_headers(vgyro_desktop_xcb_test REUSE_FROM vgyro_qt_test_pch)
 target_compile_definitions(vgyro_desktop_xcb_test PRIVATE
   VGYRO_SAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/sample-data")

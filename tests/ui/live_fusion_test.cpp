@@ -9,6 +9,7 @@
 #include "core/pipeline/live_frame.hpp"
 #include "core/sim/array_simulator.hpp"
 #include "core/sim/rate_profile.hpp"
+#include "tests/ui/hand_fed_source.hpp"
 #include "ui/fusion/live_fusion.hpp"
 
 #include <QElapsedTimer>
@@ -20,16 +21,9 @@
 using namespace vgyro;
 using namespace vgyro::ui;
 
-namespace {
+using vgyro::test::HandFedSource;
 
-// A source the test feeds by hand.
-class HandFedSource : public LiveSource {
-public:
-    void start() override {}
-    void stop() override {}
-    QString description() const override { return QStringLiteral("hand-fed"); }
-    using LiveSource::publish;
-};
+namespace {
 
 constexpr int kGyros = 4;
 constexpr double kFsHz = 200.0;

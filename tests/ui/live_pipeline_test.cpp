@@ -3,6 +3,7 @@
 
 #include "core/io/csv_reader.hpp"
 #include "core/stream/frame_encoder.hpp"
+#include "tests/ui/hand_fed_source.hpp"
 #include "ui/live/live_recorder.hpp"
 #include "ui/live/stream_decoder.hpp"
 
@@ -19,16 +20,9 @@ using vgyro::ui::StreamDecoder;
 using vgyro::ui::TimeBase;
 using namespace std::chrono_literals;
 
-namespace {
+using vgyro::test::HandFedSource;
 
-// A source the test feeds by hand.
-class HandFedSource : public LiveSource {
-public:
-    void start() override {}
-    void stop() override {}
-    QString description() const override { return QStringLiteral("hand-fed"); }
-    using LiveSource::publish;
-};
+namespace {
 
 LiveBlock blockOf(Eigen::Index samples, double firstRateDps) {
     LiveBlock block;
@@ -38,8 +32,7 @@ LiveBlock blockOf(Eigen::Index samples, double firstRateDps) {
     return block;
 }
 
-std::vector<std::uint8_t> asciiFrames(const vgyro::FrameFormat& format, int first,
-                                      int count) {
+std::vector<std::uint8_t> asciiFrames(const vgyro::FrameFormat& format, int first, int count) {
     const vgyro::FrameEncoder encoder(format);
     std::vector<std::uint8_t> bytes;
     std::vector<double> rates(static_cast<std::size_t>(format.gyroCount));
@@ -173,8 +166,7 @@ private Q_SLOTS:
         first.flush();
         QCOMPARE(first.samplesWritten(), 5U);
         QCOMPARE(QFileInfo(first.rawPath()).size(), 3);
-        const vgyro::CsvReadResult read =
-            vgyro::readCsvFile(first.csvPath().toStdString(), {});
+        const vgyro::CsvReadResult read = vgyro::readCsvFile(first.csvPath().toStdString(), {});
         QCOMPARE(read.recording.sampleCount(), 5);
         QCOMPARE(read.recording.fsHz, 10.0);
         QCOMPARE(read.recording.ratesDps(1, 4), 0.125);
