@@ -17,6 +17,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -179,6 +180,13 @@ CsvReadOptions csvOptions(const Arguments& args) {
     if (args.has("skip-bad-lines")) {
         options.badLines = CsvReadOptions::BadLinePolicy::Skip;
     }
+    if (const auto segment = args.value("segment")) {
+        const long long number = parseInteger(*segment, "--segment");
+        if (number < 1 || number > std::numeric_limits<int>::max()) {
+            throw std::invalid_argument("--segment: expected 1 or more, got " + *segment);
+        }
+        options.segment = static_cast<int>(number);
+    }
     return options;
 }
 
@@ -215,6 +223,13 @@ LoadedRecording loadCsv(const std::string& path, const Arguments& args) {
         }
     }();
     LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}, {}};
+    if (result.report.segmentCount > 1) {
+        loaded.notes.push_back(
+            "segment " + std::to_string(result.report.segment) + " of " +
+            std::to_string(result.report.segmentCount) + " (" +
+            std::to_string(result.report.segmentCount - 1) +
+            (result.report.segmentCount == 2 ? " board reset)" : " board resets)"));
+    }
     if (args.has("skip-bad-lines")) {
         addSkipNotes(result.report, loaded.notes);
     } else {
@@ -236,7 +251,7 @@ MatOrientation orientationOption(const Arguments& args) {
 }
 
 LoadedRecording loadMat(const std::string& path, const Arguments& args) {
-    rejectOptions(args, {"delimiter", "header", "comment", "skip-bad-lines"}, "CSV");
+    rejectOptions(args, {"delimiter", "header", "comment", "skip-bad-lines", "segment"}, "CSV");
     MatReadOptions options;
     options.variable = args.value("mat-var");
     options.orientation = orientationOption(args);
@@ -254,7 +269,7 @@ LoadedRecording loadMat(const std::string& path, const Arguments& args) {
 // A raw capture of live frames (--format SPEC), read through the live frame parser.
 LoadedRecording loadCapture(const std::string& path, const std::string& spec,
                             const Arguments& args) {
-    rejectOptions(args, {"delimiter", "header", "comment", "skip-bad-lines"}, "CSV");
+    rejectOptions(args, {"delimiter", "header", "comment", "skip-bad-lines", "segment"}, "CSV");
     rejectOptions(args, {"mat-var", "samples-in", "simulink"}, ".mat");
     for (const char* name : {"time-column", "reference-column", "gyro-columns"}) {
         if (args.has(name)) {
@@ -313,6 +328,9 @@ std::vector<OptionSpec> inputOptionSpecs() {
             {"offset", "LIST", "offset [deg/s] added after scaling; one value or one per gyro"},
             {"skip-bad-lines", "",
              "CSV: skip bad lines instead of stopping; prints their count and the timing"},
+            {"segment", "N",
+             "CSV: read segment N (1-based) of a recording with board resets ('# segment N:' "
+             "lines, where the time starts again; default: refuse such a file)"},
             {"mat-var", "NAME", ".mat: variable or struct field (default: the only matrix)"},
             {"samples-in", "rows|columns", ".mat: how samples are stored (default: longer side)"},
             {"simulink", "yes|no", ".mat: column 1 is time (default: detected)"}};

@@ -2,6 +2,7 @@
 
 #include "core/io/csv_scan.hpp"
 #include "core/io/recording_columns.hpp"
+#include "core/io/segment_marker.hpp"
 #include "core/io/text_file.hpp"
 #include "core/io/text_format.hpp"
 
@@ -272,6 +273,10 @@ ReadPlan planRead(std::string_view head, const std::string& source, const CsvRea
         throw CsvError(source, 0, 0,
                        "sample rate must be > 0 Hz, got " + shortestNumberText(*options.fsHz));
     }
+    if (options.segment && *options.segment < 1) {
+        throw CsvError(source, 0, 0,
+                       "segment must be 1 or more, got " + std::to_string(*options.segment));
+    }
     checkEncoding(head, source);
     const std::size_t bodyOffset = head.starts_with(kUtf8Bom) ? kUtf8Bom.size() : 0;
     const Prelude prelude = scanPrelude(head, bodyOffset, source, options);
@@ -296,6 +301,7 @@ struct ParsedData {
     Eigen::Index sampleCount = 0;
     std::size_t skippedLines = 0;
     std::vector<std::size_t> firstSkippedLineNumbers;
+    int segmentCount = 1;
 };
 
 class ProgressReporter {
@@ -384,7 +390,10 @@ public:
         while (cursor.next(line)) {
             progress_.at(blockOffset + line.beginOffset);
             checkLineLength(line, source_);
-            if (scan::classify(line.text, options_.commentPrefix) == LineKind::Content) {
+            const LineKind kind = scan::classify(line.text, options_.commentPrefix);
+            if (kind == LineKind::Comment) {
+                noteSegmentMarker(line);
+            } else if (kind == LineKind::Content && segment_ == options_.segment.value_or(1)) {
                 parseLine(line);
             }
         }
@@ -393,6 +402,12 @@ public:
 
     ParsedData finish() {
         progress_.finished();
+        if (options_.segment && *options_.segment > data_.segmentCount) {
+            throw CsvError(source_, 0, 0,
+                           "segment " + std::to_string(*options_.segment) +
+                               " asked for, the file has " + std::to_string(data_.segmentCount) +
+                               " (board resets + 1)");
+        }
         if (data_.sampleCount < capacity_) { // skipped lines
             // Same rows, fewer columns: Eigen shrinks with realloc, which keeps the data in
             // place instead of copying it.
@@ -405,6 +420,23 @@ public:
     }
 
 private:
+    void noteSegmentMarker(const TextLine& line) {
+        const std::optional<int> number =
+            segmentMarkerNumber(trimBlanks(line.text).substr(options_.commentPrefix.size()));
+        if (!number) {
+            return;
+        }
+        if (!options_.segment) {
+            throw CsvError(
+                source_, line.number, 0,
+                "a board reset starts segment " + std::to_string(*number) +
+                    " here (the time starts again): read one segment at a time (--segment N "
+                    "in vgyro-cli, 'segment' in the column mapping)");
+        }
+        segment_ = *number;
+        data_.segmentCount = std::max(data_.segmentCount, *number);
+    }
+
     void parseLine(const TextLine& line) {
         const LineProblem problem = parser_.parse(line.text, row_.data());
         const bool skipBadLines = options_.badLines == CsvReadOptions::BadLinePolicy::Skip;
@@ -452,6 +484,7 @@ private:
     ParsedData data_;
     std::size_t nextLineNumber_;
     std::size_t previousTimeLine_ = 0;
+    int segment_ = 1; // the segment of the lines being read
 };
 
 TimingFindings csvTiming(const Eigen::VectorXd& timeS, std::optional<double> givenFsHz,
@@ -509,6 +542,8 @@ CsvReadResult assembleResult(const ReadPlan& plan, ParsedData data, const std::s
     report.timeColumn = oneBased(selection.time);
     report.referenceColumn = oneBased(selection.reference);
     report.gyroColumns = oneBased(selection.gyros);
+    report.segmentCount = data.segmentCount;
+    report.segment = options.segment.value_or(1);
     return result;
 }
 

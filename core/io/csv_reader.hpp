@@ -76,6 +76,10 @@ struct CsvReadOptions {
     enum class BadLinePolicy { Fail, Skip };
     // A bad line has a field that is not a finite number or the wrong number of fields.
     BadLinePolicy badLines = BadLinePolicy::Fail;
+    // A recording with board resets has "# segment N:" comment lines where the time starts
+    // again (core/io/segment_marker.hpp): the segment to read, 1-based. nullopt: such a
+    // file is an error at its first marker.
+    std::optional<int> segment;
     // Called during parsing with bytes done and total; return false to cancel. readCsvFile
     // first counts the file's lines, reporting 0 bytes done meanwhile.
     std::function<bool(std::size_t bytesDone, std::size_t bytesTotal)> progress;
@@ -99,6 +103,8 @@ struct CsvReport {
     std::optional<std::size_t> timeColumn;      // 1-based
     std::optional<std::size_t> referenceColumn; // 1-based
     std::vector<std::size_t> gyroColumns;       // 1-based, in channel order
+    int segmentCount = 1;                       // segments in the file (board resets + 1)
+    int segment = 1;                            // the one read
 };
 
 inline constexpr std::size_t kMaxReportedSkippedLines = 10;

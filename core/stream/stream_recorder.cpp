@@ -1,5 +1,6 @@
 #include "core/stream/stream_recorder.hpp"
 
+#include "core/io/segment_marker.hpp"
 #include "core/io/text_format.hpp"
 
 #include <cerrno>
@@ -50,12 +51,6 @@ int createNew(const std::string& path) {
 }
 
 } // namespace
-
-std::string segmentMarkerLine(int segment, double resetAfterS) {
-    return "# segment " + std::to_string(segment) +
-           ": board reset after time_s=" + shortestNumberText(resetAfterS) +
-           " s, the samples below start again\n";
-}
 
 StreamRecorder::StreamRecorder(const std::string& folder, const StreamRecordingHeader& header)
     : hasReference_(header.hasReference) {

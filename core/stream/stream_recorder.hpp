@@ -23,11 +23,6 @@ struct StreamRecordingHeader {
     bool hasReference = false;
 };
 
-// The CSV line that marks a board reset before the first sample of the new segment:
-// "# segment 2: board reset after time_s=12.345 s, the samples below start again". A reader
-// skips it as a comment; the time axis goes back there (a segment is read on its own).
-std::string segmentMarkerLine(int segment, double resetAfterS);
-
 class StreamRecorder {
 public:
     // Creates <folder>/<stem>.bin and .csv (O_EXCL), stem "vgyro-record-<UTC date-time>"
@@ -40,7 +35,8 @@ public:
 
     void appendRaw(std::span<const std::uint8_t> bytes);
     // timeS: one time stamp [s] per sample of the block. A board reset in the block
-    // (segmentStarts) writes segmentMarkerLine() before the new segment's first sample.
+    // (segmentStarts) writes segmentMarkerLine() (core/io/segment_marker) before the new segment's
+    // first sample.
     void appendSamples(const SampleBlock& block, const std::vector<double>& timeS);
     // Appends what is buffered and syncs both files. Throws std::system_error.
     void flush();

@@ -19,6 +19,11 @@ file(WRITE "${work}/bad_field.csv" "time_s,g1,g2,g3\n0,1,2,3\n0.01,1,abc,3\n")
 file(WRITE "${work}/short_row.csv" "time_s,g1,g2,g3\n0,1,2,3\n0.01,1,2\n")
 file(WRITE "${work}/one_gyro.csv" "time_s,g1\n0,1\n0.01,2\n")
 file(WRITE "${work}/no_time.csv" "1,2,3\n4,5,6\n7,8,9\n")
+# A recording with a board reset (the recorders' marker line before segment 2, line 6).
+file(WRITE "${work}/segments.csv"
+     "time_s,g1,g2,g3\n0,1,2,3\n0.01,1,2,3\n0.02,1,2,3\n0.03,1,2,3\n"
+     "# segment 2: board reset after time_s=0.03 s, the samples below start again\n"
+     "0,4,5,6\n0.01,4,5,6\n0.02,4,5,6\n")
 
 vgyro_cli_test(simulate_preset "wrote sim.csv: 6 gyros, 12000 samples at 200 Hz"
                simulate table5-turntable-swing --seed 5 -o sim.csv)
@@ -42,6 +47,20 @@ set_tests_properties(cli.fuse_custom_reads_header_noise PROPERTIES FIXTURES_REQU
 vgyro_cli_error_test(bad_field "bad_field.csv:3:3: expected a number, found 'abc'"
                      fuse bad_field.csv --arw 1 --rrw 1)
 vgyro_cli_error_test(short_row "short_row.csv:3:.*expected 4 fields" fuse short_row.csv --arw 1 --rrw 1)
+vgyro_cli_error_test(segments_need_a_choice
+                     "segments.csv:6: a board reset starts segment 2 here.*--segment N"
+                     fuse segments.csv --arw 1 --rrw 1)
+# Segment 2 alone: its 3 samples.
+vgyro_cli_test(segment_two "wrote segment2.csv: 3 gyros, 3 samples at 100 Hz"
+               convert segments.csv segment2.csv --segment 2)
+vgyro_cli_test(segment_two_note "segments.csv: segment 2 of 2 .1 board reset."
+               convert segments.csv segment2_again.csv --segment 2)
+vgyro_cli_error_test(segment_beyond "segment 3 asked for, the file has 2"
+                     convert segments.csv segment3.csv --segment 3)
+vgyro_cli_error_test(segment_not_for_mat "--segment.*CSV"
+                     convert sim.mat sim_segment.csv --segment 1)
+set_tests_properties(cli.segment_not_for_mat cli.segment_not_for_mat.exit_code
+                     PROPERTIES FIXTURES_REQUIRED sim_mat)
 vgyro_cli_error_test(one_gyro "at least 2 gyro" fuse one_gyro.csv --arw 1 --rrw 1)
 vgyro_cli_error_test(no_time_no_fs "sample rate" fuse no_time.csv --arw 1 --rrw 1)
 vgyro_cli_error_test(unknown_column "unknown column 'gyro9'" fuse sim.csv --gyro-columns gyro1_dps,gyro9)

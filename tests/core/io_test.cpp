@@ -4,6 +4,7 @@
 #include "core/io/csv_reader.hpp"
 #include "core/io/csv_writer.hpp"
 #include "core/io/noise_header.hpp"
+#include "core/io/segment_marker.hpp"
 #include "core/io/table.hpp"
 
 #include <bit>
@@ -754,6 +755,66 @@ TEST(CsvReader, FilesReadInBlocksReportTheSameErrors) {
         options.fileBlockBytes = blockBytes;
         expectCsvError([&] { readCsvFile(path, options); }, badLine, 2, message);
     }
+}
+
+// A recorder's file after two board resets: 3 samples, a reset, 2 samples, a reset, 2
+// samples; the time starts again at 0 in every segment. Line numbers: header 1, then data.
+std::string segmentedFileText() {
+    return "time_s,gyro1_dps,gyro2_dps\n"              // line 1
+           "0,1,2\n0.01,3,4\n0.02,5,6\n" +             // lines 2-4
+           segmentMarkerLine(2, 0.02) +                // line 5
+           "0,7,8\n0.01,9,10\n" +                      // lines 6-7
+           segmentMarkerLine(3, 0.01) +                // line 8
+           "# a plain comment\n0,11,12\n0.01,13,14\n"; // lines 9-11
+}
+
+TEST(SegmentMarker, ReadsBackWhatTheRecordersWrite) {
+    EXPECT_EQ(segmentMarkerLine(2, 12.5),
+              "# segment 2: board reset after time_s=12.5 s, the samples below start again\n");
+    EXPECT_EQ(segmentMarkerNumber(" segment 7: board reset after time_s=1 s"), 7);
+    EXPECT_EQ(segmentMarkerNumber(" segment 1: there is no reset before segment 1"), std::nullopt);
+    EXPECT_EQ(segmentMarkerNumber(" segment two: words"), std::nullopt);
+    EXPECT_EQ(segmentMarkerNumber(" segment 3"), std::nullopt);
+    EXPECT_EQ(segmentMarkerNumber(" segments are explained below"), std::nullopt);
+}
+
+TEST(CsvReader, AFileWithBoardResetsIsReadOneSegmentAtATime) {
+    const std::string text = segmentedFileText();
+    // Without a choice: an error at the first marker, not a time axis going back.
+    expectCsvError([&] { parseCsv(text, "rec.csv", {}); }, 5, 0,
+                   "rec.csv:5: a board reset starts segment 2 here (the time starts again): "
+                   "read one segment at a time (--segment N in vgyro-cli, 'segment' in the "
+                   "column mapping)");
+    const std::vector<Eigen::MatrixXd> expectedRates = {
+        (Eigen::MatrixXd(2, 3) << 1, 3, 5, 2, 4, 6).finished(),
+        (Eigen::MatrixXd(2, 2) << 7, 9, 8, 10).finished(),
+        (Eigen::MatrixXd(2, 2) << 11, 13, 12, 14).finished()};
+    TempDir dir;
+    const std::string path = dir.file("rec.csv");
+    writeText(path, text);
+    for (int segment = 1; segment <= 3; ++segment) {
+        CsvReadOptions options;
+        options.segment = segment;
+        for (const std::size_t blockBytes : {1UL, 9UL, kDefaultCsvBlockBytes}) {
+            options.fileBlockBytes = blockBytes;
+            const CsvReadResult read = readCsvFile(path, options);
+            EXPECT_EQ(read.recording.ratesDps, expectedRates[static_cast<std::size_t>(segment - 1)]) << segment;
+            EXPECT_EQ(read.recording.timeS[0], 0.0) << segment;
+            EXPECT_EQ(read.report.segment, segment);
+            EXPECT_EQ(read.report.segmentCount, 3);
+        }
+    }
+    CsvReadOptions beyond;
+    beyond.segment = 4;
+    expectCsvError([&] { parseCsv(text, "rec.csv", beyond); }, 0, 0,
+                   "rec.csv: segment 4 asked for, the file has 3 (board resets + 1)");
+    beyond.segment = 0;
+    expectCsvError([&] { parseCsv(text, "rec.csv", beyond); }, 0, 0,
+                   "rec.csv: segment must be 1 or more, got 0");
+    // A file without markers is its own segment 1.
+    CsvReadOptions first;
+    first.segment = 1;
+    EXPECT_EQ(parseCsv("t,a,b\n0,1,2\n1,3,4\n", "plain", first).report.segmentCount, 1);
 }
 
 TEST(CsvReader, LayoutDetectionSeesTenLinesWhateverTheBlockSize) {

@@ -18,6 +18,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTableView>
 #include <QTableWidget>
@@ -276,6 +277,37 @@ private slots:
         QVERIFY(!okButton(dialog)->isEnabled());
     }
 
+    // A recording with a board reset: the file's first error names the marker line; with a
+    // segment chosen the preview (segment 1's rows) reads and the mapping carries it.
+    void aSegmentIsChosenForARecordingWithBoardResets() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("reset.csv"));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write("time_s,gyro1_dps,gyro2_dps\n0,0.1,0.2\n0.01,0.1,0.2\n"
+                   "# segment 2: board reset after time_s=0.01 s, the samples below start "
+                   "again\n0,0.3,0.4\n0.01,0.3,0.4\n");
+        file.close();
+        ColumnMappingDialog dialog(path, detectedMapping(path));
+        QVERIFY2(dialog.problem().startsWith(path + QStringLiteral(":4: a board reset starts "
+                                                                   "segment 2 here")),
+                 qPrintable(dialog.problem()));
+        QVERIFY(!okButton(dialog)->isEnabled());
+        auto* segment = dialog.findChild<QSpinBox*>(QStringLiteral("segment"));
+        QVERIFY(segment);
+        segment->setValue(2);
+        QVERIFY2(dialog.problem().isEmpty(), qPrintable(dialog.problem()));
+        QVERIFY(okButton(dialog)->isEnabled());
+        QCOMPARE(dialog.mapping().segment, std::optional<int>(2));
+        // The whole file through the mapping: segment 2's samples.
+        const CsvReadResult read =
+            readCsvFile(path.toStdString(), csvReadOptions(dialog.mapping()));
+        QCOMPARE(read.recording.sampleCount(), Eigen::Index{2});
+        QCOMPARE(read.recording.ratesDps(0, 0), 0.3);
+        segment->setValue(0);
+        QCOMPARE(dialog.mapping().segment, std::nullopt);
+    }
+
     void aSessionKeepsTheMapping() {
         QTemporaryDir dir;
         const QString data = writeCountsFile(dir.filePath(QStringLiteral("a.csv")), 80, 0);
@@ -311,6 +343,7 @@ private slots:
         csv.roles = {ColumnRole::Time, ColumnRole::Gyro, ColumnRole::Ignore, ColumnRole::Gyro,
                      ColumnRole::Reference};
         csv.skipBadLines = true;
+        csv.segment = 3;
         csv.scale = {0.5, 0.25};
         csv.offset = {1.0};
         session.origin->mapping = csv;

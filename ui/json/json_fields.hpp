@@ -25,8 +25,8 @@ public:
 
     [[noreturn]] void fail(const QString& key, const QString& expected) const {
         throw JsonFieldError(QStringLiteral("%1: field '%2%3': expected %4")
-                               .arg(fileName_, path_, key, expected)
-                               .toStdString());
+                                 .arg(fileName_, path_, key, expected)
+                                 .toStdString());
     }
     bool has(const QString& key) const { return object_.contains(key); }
     JsonFields object(const QString& key) const {
@@ -49,6 +49,14 @@ public:
             fail(key, QStringLiteral("a number from %1 to %2").arg(minimum).arg(maximum));
         }
         return v;
+    }
+    // A whole number in minimum..maximum (a number beyond int would not convert).
+    int wholeNumberIn(const QString& key, int minimum, int maximum) const {
+        const double v = number(key);
+        if (v < minimum || v > maximum || v != std::floor(v)) {
+            fail(key, QStringLiteral("a whole number from %1 to %2").arg(minimum).arg(maximum));
+        }
+        return static_cast<int>(v);
     }
     // The value of the (name, value) pair of `choices` whose name the field holds.
     template <typename Value>

@@ -1,6 +1,7 @@
 #include "ui/live/live_recorder.hpp"
 
 #include "core/io/recording_columns.hpp"
+#include "core/io/segment_marker.hpp"
 #include "core/io/text_format.hpp"
 #include "core/model/recording.hpp"
 #include "core/stream/stream_recorder.hpp"

@@ -47,7 +47,7 @@ public:
 
     void appendRaw(std::span<const std::uint8_t> bytes);
     // Throws std::invalid_argument for a block of another gyro count or reference layout.
-    // A board reset in the block writes segmentMarkerLine() (core/stream/stream_recorder)
+    // A board reset in the block writes segmentMarkerLine() (core/io/segment_marker)
     // before the new segment's first sample.
     void appendSamples(const LiveBlock& block);
     // Appends the buffered bytes and lines and syncs them to the device. Throws

@@ -340,14 +340,9 @@ Session sessionFromJson(const QByteArray& json, const QString& fileName,
                                reference.number(QStringLiteral("fit_min_hz")),
                                reference.number(QStringLiteral("fit_max_hz"))};
     const JsonFields view = root.object(QStringLiteral("view"));
-    // A gyro's number, 1 .. kMaxGyroChannels, or 0 for none (saved without data); a number
-    // beyond int was undefined behaviour.
-    const double compared =
-        view.numberIn(QStringLiteral("compared_gyro"), 0.0, static_cast<double>(kMaxGyroChannels));
-    if (compared != std::floor(compared)) {
-        view.fail(QStringLiteral("compared_gyro"), QStringLiteral("a whole number"));
-    }
-    session.comparedGyro = static_cast<int>(compared) - 1;
+    // A gyro's number, 1 .. kMaxGyroChannels, or 0 for none (saved without data).
+    session.comparedGyro =
+        view.wholeNumberIn(QStringLiteral("compared_gyro"), 0, kMaxGyroChannels) - 1;
     if (view.has(QStringLiteral("t0_s"))) {
         session.view =
             TimeRange{view.number(QStringLiteral("t0_s")), view.number(QStringLiteral("t1_s"))};

@@ -12,8 +12,7 @@ constexpr std::array kRoles = {ColumnRole::Ignore, ColumnRole::Time, ColumnRole:
                                ColumnRole::Gyro};
 
 // The one column with the role, 1-based, or NoColumn.
-ColumnChoice singleColumn(const std::vector<ColumnRole>& roles, ColumnRole role,
-                              const char* what) {
+ColumnChoice singleColumn(const std::vector<ColumnRole>& roles, ColumnRole role, const char* what) {
     ColumnChoice choice = NoColumn{};
     for (std::size_t c = 0; c < roles.size(); ++c) {
         if (roles[c] != role) {
@@ -56,6 +55,7 @@ CsvReadOptions csvReadOptions(const ColumnMapping& mapping) {
     options.offset = mapping.offset;
     options.badLines = mapping.skipBadLines ? CsvReadOptions::BadLinePolicy::Skip
                                             : CsvReadOptions::BadLinePolicy::Fail;
+    options.segment = mapping.segment;
     return options;
 }
 

@@ -25,6 +25,9 @@ struct ColumnMapping {
     std::string commentPrefix = "#";
     std::vector<ColumnRole> roles; // one per column, in file order
     bool skipBadLines = false;
+    // The segment of a recording with board resets ("# segment N:" lines), 1-based;
+    // nullopt: a file without them.
+    std::optional<int> segment;
 
     // Format::Mat
     std::optional<std::string> matVariable; // nullopt: the reader's detection

@@ -16,12 +16,14 @@
 #include <QLocale>
 #include <QPushButton>
 #include <QRegularExpression>
+#include <QSpinBox>
 #include <QStandardItemModel>
 #include <QTableView>
 #include <QTableWidget>
 #include <QVBoxLayout>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string_view>
 
 namespace vgyro::ui {
@@ -142,6 +144,14 @@ QWidget* ColumnMappingDialog::createTextSection(const ColumnMapping& initial) {
         new QCheckBox(QStringLiteral("skip bad lines (non-numbers, wrong field count)"));
     skipBadLines_->setObjectName(QStringLiteral("skipBadLines"));
     skipBadLines_->setChecked(initial.skipBadLines);
+    segment_ = new QSpinBox;
+    segment_->setObjectName(QStringLiteral("segment"));
+    segment_->setRange(0, std::numeric_limits<int>::max());
+    segment_->setSpecialValueText(QStringLiteral("no board resets"));
+    segment_->setValue(initial.segment.value_or(0));
+    segment_->setToolTip(QStringLiteral("a recording with board resets ('# segment N:' lines, "
+                                        "where the time starts again) is read one segment at "
+                                        "a time"));
 
     preview_ = new QStandardItemModel(this);
     previewView_ = new QTableView;
@@ -156,6 +166,7 @@ QWidget* ColumnMappingDialog::createTextSection(const ColumnMapping& initial) {
     form->addRow(QStringLiteral("header"), header_);
     form->addRow(QStringLiteral("comment prefix"), comment_);
     form->addRow(QString(), skipBadLines_);
+    form->addRow(QStringLiteral("segment"), segment_);
     auto* groupLayout = new QVBoxLayout(group);
     groupLayout->addLayout(form);
     groupLayout->addWidget(previewView_, 1);
@@ -168,6 +179,7 @@ QWidget* ColumnMappingDialog::createTextSection(const ColumnMapping& initial) {
     connect(header_, &QCheckBox::toggled, this, rebuild);
     connect(comment_, &QLineEdit::textChanged, this, rebuild);
     connect(skipBadLines_, &QCheckBox::toggled, this, &ColumnMappingDialog::check);
+    connect(segment_, &QSpinBox::valueChanged, this, &ColumnMappingDialog::check);
     return group;
 }
 
@@ -262,6 +274,9 @@ ColumnMapping ColumnMappingDialog::mapping() const {
         mapping.hasHeader = header_->isChecked();
         mapping.commentPrefix = comment_->text().trimmed().toStdString();
         mapping.skipBadLines = skipBadLines_->isChecked();
+        if (segment_->value() > 0) {
+            mapping.segment = segment_->value();
+        }
         for (const QComboBox* box : roleBoxes_) {
             mapping.roles.push_back(kRoleChoices[static_cast<std::size_t>(box->currentIndex())]);
         }
@@ -425,8 +440,13 @@ void ColumnMappingDialog::showField(std::size_t line, std::size_t column) {
 }
 
 QString ColumnMappingDialog::checkText() {
-    const CsvReadResult result =
-        parseCsv(previewText_, path_.toStdString(), csvReadOptions(mapping()));
+    CsvReadOptions options = csvReadOptions(mapping());
+    if (options.segment) {
+        // The preview holds the file's first rows, of segment 1: a later segment's rows are
+        // read with the whole file.
+        options.segment = 1;
+    }
+    const CsvReadResult result = parseCsv(previewText_, path_.toStdString(), options);
     const CsvReport& report = result.report;
     QString summary = QStringLiteral("The first %1 data rows read: %2 gyros")
                           .arg(report.dataLines)

@@ -19,6 +19,7 @@ class QDialogButtonBox;
 class QDoubleSpinBox;
 class QLabel;
 class QLineEdit;
+class QSpinBox;
 class QStandardItemModel;
 class QTableView;
 class QTableWidget;
@@ -75,6 +76,7 @@ private:
     QCheckBox* header_ = nullptr;
     QLineEdit* comment_ = nullptr;
     QCheckBox* skipBadLines_ = nullptr;
+    QSpinBox* segment_ = nullptr; // 0: a file without board resets
     QTableView* previewView_ = nullptr;
     QStandardItemModel* preview_ = nullptr;
     std::vector<QComboBox*> roleBoxes_;

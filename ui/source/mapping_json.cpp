@@ -4,6 +4,7 @@
 #include <QJsonDocument>
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <utility>
 
 namespace vgyro::ui {
@@ -24,8 +25,7 @@ QJsonArray numbers(const std::vector<double>& values) {
 }
 
 void readCsvFields(const JsonFields& json, ColumnMapping& mapping) {
-    const auto delimiter =
-        delimiterFromName(json.text(QStringLiteral("delimiter")).toStdString());
+    const auto delimiter = delimiterFromName(json.text(QStringLiteral("delimiter")).toStdString());
     if (!delimiter) {
         json.fail(QStringLiteral("delimiter"),
                   QStringLiteral("\"comma\", \"semicolon\", \"tab\" or \"whitespace\""));
@@ -44,6 +44,10 @@ void readCsvFields(const JsonFields& json, ColumnMapping& mapping) {
         mapping.roles.push_back(*role);
     }
     mapping.skipBadLines = json.boolean(QStringLiteral("skip_bad_lines"));
+    if (json.has(QStringLiteral("segment"))) {
+        mapping.segment =
+            json.wholeNumberIn(QStringLiteral("segment"), 1, std::numeric_limits<int>::max());
+    }
 }
 
 void readMatFields(const JsonFields& json, ColumnMapping& mapping) {
@@ -66,8 +70,7 @@ QJsonObject columnMappingToJsonObject(const ColumnMapping& mapping) {
     QJsonObject json;
     if (mapping.format == ColumnMapping::Format::Csv) {
         json[QStringLiteral("format")] = QStringLiteral("csv");
-        json[QStringLiteral("delimiter")] =
-            QString::fromLatin1(delimiterName(mapping.delimiter));
+        json[QStringLiteral("delimiter")] = QString::fromLatin1(delimiterName(mapping.delimiter));
         json[QStringLiteral("header")] = mapping.hasHeader;
         json[QStringLiteral("comment")] = QString::fromStdString(mapping.commentPrefix);
         QJsonArray roles;
@@ -76,6 +79,9 @@ QJsonObject columnMappingToJsonObject(const ColumnMapping& mapping) {
         }
         json[QStringLiteral("roles")] = roles;
         json[QStringLiteral("skip_bad_lines")] = mapping.skipBadLines;
+        if (mapping.segment) {
+            json[QStringLiteral("segment")] = *mapping.segment;
+        }
     } else {
         json[QStringLiteral("format")] = QStringLiteral("mat");
         if (mapping.matVariable) {

@@ -1,0 +1,33 @@
+#include "core/io/segment_marker.hpp"
+
+#include "core/io/text_format.hpp"
+
+#include <charconv>
+
+namespace vgyro {
+
+namespace {
+constexpr std::string_view kMarkerKey = "segment ";
+} // namespace
+
+std::string segmentMarkerLine(int segment, double resetAfterS) {
+    return "# " + std::string(kMarkerKey) + std::to_string(segment) +
+           ": board reset after time_s=" + shortestNumberText(resetAfterS) +
+           " s, the samples below start again\n";
+}
+
+std::optional<int> segmentMarkerNumber(std::string_view comment) {
+    const std::size_t start = comment.find_first_not_of(" \t");
+    if (start == std::string_view::npos || comment.substr(start, kMarkerKey.size()) != kMarkerKey) {
+        return std::nullopt;
+    }
+    const std::string_view rest = comment.substr(start + kMarkerKey.size());
+    int segment = 0;
+    const auto [end, error] = std::from_chars(rest.data(), rest.data() + rest.size(), segment);
+    if (error != std::errc{} || end == rest.data() + rest.size() || *end != ':' || segment < 2) {
+        return std::nullopt;
+    }
+    return segment;
+}
+
+} // namespace vgyro
