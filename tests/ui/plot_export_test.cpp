@@ -2,6 +2,7 @@
 
 #include "ui/export/export_settings_dialog.hpp"
 #include "ui/export/plot_export.hpp"
+#include "ui/plots/time_plot.hpp"
 
 #include <QByteArray>
 #include <QDir>
@@ -150,6 +151,24 @@ private Q_SLOTS:
         // The curve is vector data, all its points, not an embedded bitmap.
         QCOMPARE(longestPolyline, qsizetype{curvePoints});
         QVERIFY(svg.contains("Fused rate")); // the title travels along
+    }
+
+    void aStackedTimePlotsFigureHasItsTimeAxisTitle() {
+        // On screen the time plot leaves its time axis title to the plot below; the figure
+        // stands alone and has "time [s]", and the window keeps its compact look after.
+        vgyro::ui::TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        plot.setTitle(QStringLiteral("Raw gyro channels"));
+        plot.setTimeAxisTitleShown(false);
+        QTemporaryDir dir;
+        const QString path = dir.filePath(QStringLiteral("raw.svg"));
+        vgyro::ui::exportPlot(plot, path, {120.0, 80.0, 96});
+        QVERIFY(readAll(path).contains("time [s]"));
+        QVERIFY(!plot.isTimeAxisTitleShown());
+        // A plot that shows the title keeps it.
+        plot.setTimeAxisTitleShown(true);
+        vgyro::ui::exportPlot(plot, path, {120.0, 80.0, 96});
+        QVERIFY(readAll(path).contains("time [s]"));
+        QVERIFY(plot.isTimeAxisTitleShown());
     }
 
     void pdfIsPdf() {

@@ -1,5 +1,7 @@
 #include "ui/export/plot_export.hpp"
 
+#include "ui/plots/time_plot.hpp"
+
 #include <QColor>
 #include <QFileInfo>
 #include <QImage>
@@ -60,8 +62,34 @@ QString plotTitle(const QwtPlot& plot) {
     return title.isEmpty() ? QStringLiteral("vgyro plot") : title;
 }
 
+// A time plot stacked above another shows no time axis title on screen; the figure stands
+// alone and has it while it is painted.
+class StandAloneTimeAxis {
+public:
+    explicit StandAloneTimeAxis(QwtPlot& plot)
+        : plot_(qobject_cast<TimePlot*>(&plot)) {
+        if (plot_ && plot_->isTimeAxisTitleShown()) {
+            plot_ = nullptr; // nothing to put back
+        }
+        if (plot_) {
+            plot_->setTimeAxisTitleShown(true);
+        }
+    }
+    ~StandAloneTimeAxis() {
+        if (plot_) {
+            plot_->setTimeAxisTitleShown(false);
+        }
+    }
+    StandAloneTimeAxis(const StandAloneTimeAxis&) = delete;
+    StandAloneTimeAxis& operator=(const StandAloneTimeAxis&) = delete;
+
+private:
+    TimePlot* plot_;
+};
+
 // Paints the plot into `device`; returns false when the painter cannot start on it.
 bool renderTo(QwtPlot& plot, QPaintDevice& device, const QRectF& rect) {
+    const StandAloneTimeAxis timeAxis(plot);
     QwtPlotRenderer renderer;
     // A document has its own (white) page: the widget's background and frames are screen
     // decoration, not part of the figure.

@@ -109,7 +109,7 @@ private:
 TimePlot::TimePlot(const QString& yQuantity, const QString& yUnit, QWidget* parent)
     : InteractivePlot(parent)
     , yUnit_(yUnit) {
-    setAxisTitle(QwtAxis::XBottom, QStringLiteral("time [s]"));
+    setTimeAxisTitleShown(true);
     setAxisTitle(QwtAxis::YLeft, QStringLiteral("%1 [%2]").arg(yQuantity, yUnit));
     setYFollowsVisibleX(true); // a linked zoom in time shows the curves, not a flat line
     // The time axis spans exactly the data (no rounding out to whole ticks), so plots of the
@@ -129,6 +129,16 @@ SeriesData* seriesDataOf(TimeCurve& spec) {
 }
 
 } // namespace
+
+void TimePlot::setTimeAxisTitleShown(bool shown) {
+    QwtText title = axisTitle(QwtAxis::XBottom); // keeps its font
+    title.setText(shown ? QStringLiteral("time [s]") : QString());
+    setAxisTitle(QwtAxis::XBottom, title);
+}
+
+bool TimePlot::isTimeAxisTitleShown() const {
+    return !axisTitle(QwtAxis::XBottom).isEmpty();
+}
 
 bool TimePlot::sameCurvesAs(const std::vector<TimeCurve>& curves) const {
     if (curves.size() != curves_.size()) {

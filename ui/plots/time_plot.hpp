@@ -52,6 +52,11 @@ public:
     QStringList curveTitles() const;
     const QwtPlotCurve* curve(const QString& title) const;
 
+    // Stacked above another time plot on screen, the time axis title is left to the plot
+    // below, for canvas height; an exported plot stands alone and has it (plot_export).
+    void setTimeAxisTitleShown(bool shown);
+    bool isTimeAxisTitleShown() const;
+
     TimeRange visibleTimeRange() const;
     // The time span of the data of all curves (visible or not), if there is any.
     std::optional<TimeRange> dataTimeRange() const;

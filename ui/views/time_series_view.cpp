@@ -80,6 +80,10 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
             plot->setAxisTitle(axis, axisTitle);
         }
     }
+    // The plots share their time axis: its title once, under the lowest.
+    for (TimePlot* plot : {raw_, fused_, errors_}) {
+        plot->setTimeAxisTitleShown(false);
+    }
     clicked_ = new LastClickedPlot({raw_, fused_, errors_, qOmega_}, fused_, this);
     comparedGyro_->setToolTip(QStringLiteral("the raw gyro drawn beside the fused rates"));
 
