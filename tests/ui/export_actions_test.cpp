@@ -33,6 +33,16 @@ QByteArray readAll(const QString& path) {
     return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
 }
 
+// Shows the window and simulates the preset; true once its filters have run.
+bool showFiltered(vgyro::ui::MainWindow& window, const QString& preset, std::uint64_t seed) {
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) {
+        return false;
+    }
+    window.simulate(preset, seed);
+    return QTest::qWaitFor([&] { return window.lastResult() && !window.isBusy(); }, kTimeoutMs);
+}
+
 // A press and release at the middle of the plot's canvas: a click, not a zoom.
 void click(QwtPlot& plot) {
     QWidget* canvas = plot.canvas();
@@ -79,10 +89,7 @@ private slots:
         QTemporaryDir dir;
         MainWindow window;
         window.resize(1280, 720);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        window.simulate(QStringLiteral("table5-turntable-swing"), 1);
-        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() && !window.isBusy(), kTimeoutMs);
+        QVERIFY(showFiltered(window, QStringLiteral("table5-turntable-swing"), 1));
 
         // What "current plot" writes, as SVG text.
         const auto exported = [&](const char* name) {
@@ -112,10 +119,7 @@ private slots:
     void theStatusBarSaysWhereAndOpensTheFolder() {
         QTemporaryDir dir;
         MainWindow window;
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        window.simulate(QStringLiteral("table2-constant"), 2);
-        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() && !window.isBusy(), kTimeoutMs);
+        QVERIFY(showFiltered(window, QStringLiteral("table2-constant"), 2));
         vgyro::ui::ExportNotice& notice = *window.exportNotice();
         QVERIFY(!notice.isVisible());
 
@@ -137,10 +141,7 @@ private slots:
     void dialogsStartInTheLastExportFolder() {
         QTemporaryDir dir;
         MainWindow window;
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        window.simulate(QStringLiteral("table2-constant"), 2);
-        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() && !window.isBusy(), kTimeoutMs);
+        QVERIFY(showFiltered(window, QStringLiteral("table2-constant"), 2));
 
         // Export a plot into dir through the dialogs: the file dialog, then the settings.
         const QString path = dir.filePath(QStringLiteral("plot.png"));

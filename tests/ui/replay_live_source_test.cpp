@@ -79,6 +79,19 @@ void compareWithRecording(const std::vector<LiveBlock>& blocks, const vgyro::Rec
     QCOMPARE(k, expected.sampleCount());
 }
 
+// Writes a raw capture to a new file `name` in dir; its path, empty when it cannot be written.
+QString writeCapture(const QTemporaryDir& dir, const QString& name,
+                     const std::vector<std::uint8_t>& bytes) {
+    const QString path = dir.filePath(name);
+    QFile file(path);
+    const auto size = static_cast<qint64>(bytes.size());
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(reinterpret_cast<const char*>(bytes.data()), size) != size) {
+        return {};
+    }
+    return path;
+}
+
 } // namespace
 
 class ReplayLiveSourceTest : public QObject {
@@ -153,11 +166,8 @@ private Q_SLOTS:
             encoder.append(sample, bytes);
         }
         QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("capture.bin"));
-        QFile file(path);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
-        file.close();
+        const QString path = writeCapture(dir, QStringLiteral("capture.bin"), bytes);
+        QVERIFY(!path.isEmpty());
 
         ReplaySettings settings;
         settings.filePath = path;
@@ -239,7 +249,7 @@ private Q_SLOTS:
         }
         QVERIFY(sawPartial);
         source.stop();
-}
+    }
 
     void aBoardResetInACaptureIsASegmentPacedOnItsOwn() {
         // 0.5 s at 100 Hz, the board resets (counter and time back to 0), 0.5 s more: at 1x
@@ -254,11 +264,8 @@ private Q_SLOTS:
             }
         }
         QTemporaryDir dir;
-        const QString path = dir.filePath(QStringLiteral("reset.bin"));
-        QFile file(path);
-        QVERIFY(file.open(QIODevice::WriteOnly));
-        file.write(reinterpret_cast<const char*>(bytes.data()), static_cast<qint64>(bytes.size()));
-        file.close();
+        const QString path = writeCapture(dir, QStringLiteral("reset.bin"), bytes);
+        QVERIFY(!path.isEmpty());
         ReplaySettings settings;
         settings.filePath = path;
         settings.frameFormat = format;
