@@ -215,10 +215,9 @@ int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
         << "frames: " << describeParserStats(parser.stats()) << "\n";
     if (recorder.segmentCount() > 1) {
         out << "segments: " << recorder.segmentCount()
-            << " (marked '# segment N' in the CSV; each starts its time again)\n";
-        for (std::size_t i = 0; i < recorder.resetsAfterS().size(); ++i) {
-            out << "board reset at " << shortestNumberText(recorder.resetsAfterS()[i])
-                << " s: new segment " << i + 2 << "\n";
+            << " (marked '# segment N' in the CSV; each may start its time again)\n";
+        for (std::size_t i = 0; i < recorder.segmentCauses().size(); ++i) {
+            out << recorder.segmentCauses()[i] << ": new segment " << i + 2 << "\n";
         }
     }
     if (!parser.lastProblem().empty()) {

@@ -16,6 +16,12 @@ std::string segmentMarkerLine(int segment, double resetAfterS) {
            " s, the samples below start again\n";
 }
 
+std::string reopenedMarkerLine(int segment, double gapS) {
+    return "# " + std::string(kMarkerKey) + std::to_string(segment) +
+           ": port reopened after a gap of " + shortestNumberText(gapS) +
+           " s, the samples below do not continue the ones above\n";
+}
+
 std::optional<int> segmentMarkerNumber(std::string_view comment) {
     const std::size_t start = comment.find_first_not_of(" \t");
     if (start == std::string_view::npos || comment.substr(start, kMarkerKey.size()) != kMarkerKey) {

@@ -1,8 +1,10 @@
 #pragma once
-// The comment line vgyro's recorders write where a board reset starts a new segment of a
-// recording, before the new segment's first sample:
+// The comment line vgyro's recorders write where a new segment of a recording starts,
+// before its first sample: where the board reset, or where a lost port was reopened (the
+// board may have reset meanwhile, and the samples of the gap are missing):
 //   # segment 2: board reset after time_s=12.345 s, the samples below start again
-// The time axis goes back there, so the CSV reader reads one segment at a time.
+//   # segment 3: port reopened after a gap of 4.2 s, the samples below do not continue ...
+// The time axis may go back there, so the CSV reader reads one segment at a time.
 
 #include <optional>
 #include <string>
@@ -12,6 +14,7 @@ namespace vgyro {
 
 // The marker line, with its newline.
 std::string segmentMarkerLine(int segment, double resetAfterS);
+std::string reopenedMarkerLine(int segment, double gapS);
 // The segment number when comment (a comment line's text after its prefix) is a marker.
 std::optional<int> segmentMarkerNumber(std::string_view comment);
 

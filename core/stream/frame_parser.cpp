@@ -195,6 +195,19 @@ void FrameParser::finish(SampleBlock& block) {
     discardingLine_ = false;
 }
 
+void FrameParser::breakOff() {
+    if (!buffer_.empty()) {
+        noteProblem(bufferOffset_, "the stream broke off inside a frame (dropped)");
+        stats_.resyncBytesSkipped += buffer_.size();
+        bufferOffset_ += buffer_.size();
+        buffer_.clear();
+    }
+    discardingLine_ = false;
+    haveLastCounter_ = false;
+    haveLastTime_ = false;
+    nextSampleIndex_ = 0;
+}
+
 void FrameParser::reset() {
     stats_ = {};
     lastProblem_.clear();

@@ -68,6 +68,12 @@ public:
     // End of stream: an ASCII line without a final line break is parsed; an incomplete
     // binary frame is counted as skipped bytes.
     void finish(SampleBlock& block);
+    // The stream broke off and goes on from a new connection (a lost port reopened): an
+    // incomplete frame is dropped, neither parsed (a cut ASCII line can read as a wrong
+    // number) nor joined to the new bytes, and counted as skipped bytes; the next frame
+    // continues nothing before it (its counter and time count no dropped samples and no
+    // board reset; the sample index starts again at 0). The statistics go on.
+    void breakOff();
     // Forgets buffered bytes, counter and time continuity and the statistics.
     void reset();
 

@@ -57,19 +57,19 @@ StreamRecorder::StreamRecorder(const std::string& folder, const StreamRecordingH
     const std::string stem =
         (std::filesystem::path(folder) / ("vgyro-record-" + utcStamp())).string();
     for (int attempt = 1; rawFd_ < 0; ++attempt) {
-        const std::string base = attempt == 1 ? stem : stem + "-" + std::to_string(attempt);
-        rawPath_ = base + ".bin";
-        csvPath_ = base + ".csv";
-        rawFd_ = createNew(rawPath_);
+        stem_ = attempt == 1 ? stem : stem + "-" + std::to_string(attempt);
+        rawPaths_ = {stem_ + ".bin"};
+        csvPath_ = stem_ + ".csv";
+        rawFd_ = createNew(rawPath());
         if (rawFd_ < 0 && (errno != EEXIST || attempt > 1000)) {
-            throw fileError(rawPath_, "cannot create");
+            throw fileError(rawPath(), "cannot create");
         }
         if (rawFd_ >= 0) {
             csvFd_ = createNew(csvPath_);
             if (csvFd_ < 0) {
                 const int error = errno;
                 ::close(rawFd_);
-                ::unlink(rawPath_.c_str());
+                ::unlink(rawPath().c_str());
                 rawFd_ = -1;
                 errno = error;
                 if (error != EEXIST) {
@@ -100,8 +100,9 @@ void StreamRecorder::appendSamples(const SampleBlock& block, const std::vector<d
     auto nextStart = block.segmentStarts.begin();
     for (std::size_t k = 0; k < block.sampleIndex.size(); ++k) {
         if (nextStart != block.segmentStarts.end() && *nextStart == k) {
-            resetsAfterS_.push_back(k > 0 ? timeS[k - 1] : lastTimeS_);
-            appendText(csvBuffer_, segmentMarkerLine(segmentCount(), resetsAfterS_.back()));
+            const double resetAfterS = k > 0 ? timeS[k - 1] : lastTimeS_;
+            segmentCauses_.push_back("board reset at " + shortestNumberText(resetAfterS) + " s");
+            appendText(csvBuffer_, segmentMarkerLine(segmentCount(), resetAfterS));
             ++nextStart;
         }
         std::string line = shortestNumberText(timeS[k]);
@@ -117,6 +118,21 @@ void StreamRecorder::appendSamples(const SampleBlock& block, const std::vector<d
         lastTimeS_ = timeS.back();
     }
     samplesBuffered_ += block.sampleIndex.size();
+}
+
+void StreamRecorder::startSegmentAfterGap(double gapS) {
+    writeAll(rawFd_, rawPath(), rawBuffer_);
+    // Unique: the stems of other recordings end in the date-time or "-<number>".
+    const std::string next = stem_ + "-reopened-" + std::to_string(rawPaths_.size()) + ".bin";
+    const int fd = createNew(next);
+    if (fd < 0) {
+        throw fileError(next, "cannot create");
+    }
+    ::close(rawFd_);
+    rawFd_ = fd;
+    rawPaths_.push_back(next);
+    segmentCauses_.push_back("port reopened after a gap of " + shortestNumberText(gapS) + " s");
+    appendText(csvBuffer_, reopenedMarkerLine(segmentCount(), gapS));
 }
 
 void StreamRecorder::writeAll(int fd, const std::string& path, std::vector<char>& buffer) {
@@ -135,7 +151,7 @@ void StreamRecorder::writeAll(int fd, const std::string& path, std::vector<char>
 }
 
 void StreamRecorder::flush() {
-    writeAll(rawFd_, rawPath_, rawBuffer_);
+    writeAll(rawFd_, rawPath(), rawBuffer_);
     writeAll(csvFd_, csvPath_, csvBuffer_);
     samplesWritten_ += samplesBuffered_;
     samplesBuffered_ = 0;

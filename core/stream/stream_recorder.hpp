@@ -38,20 +38,29 @@ public:
     // (segmentStarts) writes segmentMarkerLine() (core/io/segment_marker) before the new segment's
     // first sample.
     void appendSamples(const SampleBlock& block, const std::vector<double>& timeS);
+    // A new segment before the next sample: the port was lost for gapS [s] and reopened.
+    // Writes reopenedMarkerLine() (core/io/segment_marker) and goes on in a new raw file,
+    // <stem>-reopened-N.bin, so that no replay joins a frame cut by the unplug to the bytes
+    // after it. Throws std::system_error naming the file.
+    void startSegmentAfterGap(double gapS);
     // Appends what is buffered and syncs both files. Throws std::system_error.
     void flush();
 
-    const std::string& rawPath() const { return rawPath_; }
+    // The raw file being written; rawPaths(): all of them, one per connection, in order.
+    const std::string& rawPath() const { return rawPaths_.back(); }
+    const std::vector<std::string>& rawPaths() const { return rawPaths_; }
     const std::string& csvPath() const { return csvPath_; }
     std::uint64_t samplesWritten() const { return samplesWritten_; }
-    // 1 until a board reset; the old segments' last time stamps [s], one per reset.
-    int segmentCount() const { return static_cast<int>(resetsAfterS_.size()) + 1; }
-    const std::vector<double>& resetsAfterS() const { return resetsAfterS_; }
+    // 1 + board resets + reopened ports.
+    int segmentCount() const { return static_cast<int>(segmentCauses_.size()) + 1; }
+    // What began segment 2, 3...: "board reset at 12.5 s", "port reopened after a gap of 3 s".
+    const std::vector<std::string>& segmentCauses() const { return segmentCauses_; }
 
 private:
     void writeAll(int fd, const std::string& path, std::vector<char>& buffer);
 
-    std::string rawPath_;
+    std::string stem_; // the files' path without extension
+    std::vector<std::string> rawPaths_;
     std::string csvPath_;
     int rawFd_ = -1;
     int csvFd_ = -1;
@@ -60,7 +69,7 @@ private:
     std::vector<char> csvBuffer_; // whole lines only
     std::uint64_t samplesBuffered_ = 0;
     std::uint64_t samplesWritten_ = 0;
-    std::vector<double> resetsAfterS_;
+    std::vector<std::string> segmentCauses_;
     double lastTimeS_ = 0.0; // of the newest sample appended
 };
 

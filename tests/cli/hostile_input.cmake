@@ -87,7 +87,7 @@ file(WRITE "${work}/reset_capture.txt"
      "65534,0,1,2\n65535,0.01,1,2\n0,0.02,1,2\n1,0.03,1,2\n0,0,3,4\n1,0.01,3,4\n2,0.02,3,4\n")
 file(MAKE_DIRECTORY "${work}/reset_recordings")
 vgyro_cli_test(record_board_reset "frames: 7 frames ok, 0 bad, 0 checksum failures, 0 overlong lines, 0 bytes skipped, 0 dropped samples, 1 counter restarts, 1 board resets
-segments: 2 \\(marked '# segment N' in the CSV; each starts its time again\\)
+segments: 2 \\(marked '# segment N' in the CSV; each may start its time again\\)
 board reset at 0.03 s: new segment 2
 "
                record --replay reset_capture.txt --format ascii:gyros=2,counter=16,time -o reset_recordings)

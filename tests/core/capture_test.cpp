@@ -2,6 +2,7 @@
 // with FrameEncoder from known rates; the expected samples, gaps and counts follow from
 // which bytes the test damages.
 
+#include "core/io/csv_reader.hpp"
 #include "core/stream/capture_reader.hpp"
 #include "core/stream/frame_encoder.hpp"
 #include "core/stream/stream_recorder.hpp"
@@ -123,7 +124,7 @@ TEST(StreamRecorderSegments, ABoardResetIsMarkedInTheCsvBeforeTheNewSegment) {
         recorder.appendSamples(second, {0, 0.01});
         recorder.flush();
         EXPECT_EQ(recorder.segmentCount(), 2);
-        EXPECT_EQ(recorder.resetsAfterS(), std::vector<double>{0.52});
+        EXPECT_EQ(recorder.segmentCauses(), std::vector<std::string>{"board reset at 0.52 s"});
         csvPath = recorder.csvPath();
     }
     std::ifstream in(csvPath);
@@ -134,6 +135,60 @@ TEST(StreamRecorderSegments, ABoardResetIsMarkedInTheCsvBeforeTheNewSegment) {
     EXPECT_EQ(data, "time_s,gyro1_dps\n0.5,1\n0.51,2\n0.52,3\n"
                     "# segment 2: board reset after time_s=0.52 s, the samples below start again\n"
                     "0,4\n0.01,5\n");
+    fs::remove_all(folder);
+}
+
+TEST(StreamRecorderSegments, AReopenedPortStartsASegmentAndANewRawFile) {
+    const fs::path folder =
+        fs::temp_directory_path() / ("vgyro_reopened_" + std::to_string(::getpid()));
+    fs::create_directories(folder);
+    std::string csvPath;
+    std::vector<std::string> rawPaths;
+    {
+        StreamRecorder recorder(folder.string(),
+                                {"test", "ascii:gyros=2", "arrival time", 0.0, 2, false});
+        SampleBlock block;
+        block.gyroCount = 2;
+        block.sampleIndex = {0, 1};
+        block.ratesDpsValues = {1, 2, 3, 4};
+        recorder.appendRaw(std::vector<std::uint8_t>{'1', ',', '2', '\n', '3'});
+        recorder.appendSamples(block, {0.1, 0.2});
+        recorder.startSegmentAfterGap(2.5);
+        block.ratesDpsValues = {5, 6, 7, 8};
+        recorder.appendRaw(std::vector<std::uint8_t>{'5', ',', '6', '\n'});
+        recorder.appendSamples(block, {2.8, 2.9});
+        recorder.flush();
+        EXPECT_EQ(recorder.segmentCount(), 2);
+        EXPECT_EQ(recorder.segmentCauses(),
+                  std::vector<std::string>{"port reopened after a gap of 2.5 s"});
+        csvPath = recorder.csvPath();
+        rawPaths = recorder.rawPaths();
+    }
+    const auto contents = [](const std::string& path) {
+        std::ifstream in(path, std::ios::binary);
+        std::stringstream text;
+        text << in.rdbuf();
+        return text.str();
+    };
+    // Each connection's bytes in their own file: the cut "3" is not followed by "5,6".
+    ASSERT_EQ(rawPaths.size(), 2U);
+    EXPECT_EQ(rawPaths[1], rawPaths[0].substr(0, rawPaths[0].size() - 4) + "-reopened-1.bin");
+    EXPECT_EQ(contents(rawPaths[0]), "1,2\n3");
+    EXPECT_EQ(contents(rawPaths[1]), "5,6\n");
+    const std::string csv = contents(csvPath);
+    EXPECT_EQ(csv.substr(csv.find("time_s,")),
+              "time_s,gyro1_dps,gyro2_dps\n0.1,1,2\n0.2,3,4\n"
+              "# segment 2: port reopened after a gap of 2.5 s, the samples below do not "
+              "continue the ones above\n2.8,5,6\n2.9,7,8\n");
+    // The CSV reader takes it for a segment like a board reset's.
+    CsvReadOptions options;
+    options.segment = 2;
+    const CsvReadResult second = readCsvFile(csvPath, options);
+    EXPECT_EQ(second.recording.sampleCount(), 2);
+    EXPECT_EQ(second.recording.ratesDps(0, 1), 7.0);
+    for (const std::string& path : rawPaths) {
+        fs::remove(path);
+    }
     fs::remove_all(folder);
 }
 

@@ -697,6 +697,28 @@ TEST(FrameParserState, ResetForgetsCountersBufferAndStatistics) {
     EXPECT_EQ(parser.stats().framesOk, 1U);
 }
 
+TEST(FrameParserState, BreakOffDropsTheCutLineAndForgetsContinuityButNotTheCounts) {
+    FrameParser parser(FrameFormat::parse("ascii:gyros=1,counter,time"));
+    SampleBlock block;
+    // "7,0.07,12" was cut after "7,0.07,1": parsed, it would read 1 deg/s.
+    parser.feed(std::string_view("5,0.05,10\n6,0.06,11\n7,0.07,1"), block);
+    parser.breakOff();
+    // The reopened stream: its counter jumps forward, its time goes back; neither is a
+    // reset or a loss of the stream before, and the cut bytes join nothing.
+    parser.feed(std::string_view("2,0.5,20\n3,0.51,21\n"), block);
+    parser.finish(block);
+    EXPECT_EQ(block.ratesDpsValues, (std::vector<double>{10, 11, 20, 21}));
+    EXPECT_EQ(block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 0, 1}));
+    EXPECT_TRUE(block.segmentStarts.empty());
+    EXPECT_EQ(parser.stats().framesOk, 4U);
+    EXPECT_EQ(parser.stats().badFrames, 0U);
+    EXPECT_EQ(parser.stats().resyncBytesSkipped, std::string_view("7,0.07,1").size());
+    EXPECT_EQ(parser.stats().droppedSamples, 0U);
+    EXPECT_EQ(parser.stats().boardResets, 0U);
+    EXPECT_EQ(parser.stats().bytesIn, 47U); // 28 + 19 bytes fed
+    EXPECT_EQ(parser.lastProblem(), "byte 20: the stream broke off inside a frame (dropped)");
+}
+
 // --- encoder ---
 
 TEST(FrameEncoder, WritesTheHandWrittenFrames) {
