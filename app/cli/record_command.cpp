@@ -10,12 +10,14 @@
 #include "core/stream/frame_parser.hpp"
 #include "core/stream/stream_recorder.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <fcntl.h>
 #include <filesystem>
+#include <iostream>
 #include <optional>
 #include <ostream>
 #include <poll.h>
@@ -27,6 +29,7 @@ namespace {
 
 constexpr auto kFlushInterval = std::chrono::seconds(1); // what a crash may lose at most
 constexpr int kPollTimeoutMs = 100;
+constexpr int kReopenIntervalMs = 250; // how often a lost port is looked for
 
 std::vector<OptionSpec> recordOptions() {
     return {{"port", "DEV", "serial device or pseudo-terminal to read (set to raw mode)"},
@@ -41,7 +44,8 @@ std::vector<OptionSpec> recordOptions() {
             {"help", "", "show this help"}};
 }
 
-// The open source of bytes: a device (polled) or a capture file.
+// The open source of bytes: a device (polled) or a capture file. A terminal device that
+// goes away (unplugged) can be opened again by its path with the same settings.
 class ByteSource {
 public:
     ByteSource(const Arguments& args) {
@@ -56,19 +60,19 @@ public:
         if (fd_ < 0) {
             throw systemError(path_ + ": cannot open");
         }
-        std::optional<long long> baud;
         if (const auto text = args.value("baud")) {
-            baud = parseInteger(*text, "--baud");
+            baud_ = parseInteger(*text, "--baud");
             description_ += " at " + *text + " Bd";
         }
         if (port && ::isatty(fd_) == 1) {
-            makeRawTerminal(fd_, path_, baud);
-        } else if (baud) {
+            makeRawTerminal(fd_, path_, baud_);
+            reopenable_ = true;
+        } else if (baud_) {
             ::close(fd_);
             throw std::invalid_argument("--baud: " + path_ + " is not a serial device");
         }
     }
-    ~ByteSource() { ::close(fd_); }
+    ~ByteSource() { close(); }
     ByteSource(const ByteSource&) = delete;
     ByteSource& operator=(const ByteSource&) = delete;
 
@@ -87,16 +91,58 @@ public:
         if (count < 0 && (errno == EINTR || errno == EAGAIN)) {
             return 0;
         }
-        return std::nullopt; // 0: end of file; EIO/ENXIO: the device is gone
+        return std::nullopt; // 0: end of file or a hung-up tty; EIO/ENXIO: the device is gone
     }
 
+    // A terminal device (a serial port or pseudo-terminal): when it ends it was lost, and
+    // may come back. A FIFO or a file that ends has ended.
+    bool reopenable() const { return reopenable_; }
+    void close() {
+        if (fd_ >= 0) {
+            ::close(fd_);
+            fd_ = -1;
+        }
+    }
+    // After close(): whether the path is a terminal device again, opened in raw mode at the
+    // same speed. Never blocks (O_NONBLOCK while opening: a serial line without carrier).
+    bool reopen() {
+        const int fd = ::open(path_.c_str(), O_RDONLY | O_NOCTTY | O_CLOEXEC | O_NONBLOCK);
+        if (fd < 0) {
+            return false;
+        }
+        try {
+            if (::isatty(fd) != 1 || ::fcntl(fd, F_SETFL, 0) != 0) {
+                ::close(fd);
+                return false;
+            }
+            makeRawTerminal(fd, path_, baud_);
+        } catch (const std::system_error&) { // not ready yet (still being set up)
+            ::close(fd);
+            return false;
+        }
+        fd_ = fd;
+        return true;
+    }
+
+    const std::string& path() const { return path_; }
     const std::string& description() const { return description_; }
 
 private:
     std::string path_;
     std::string description_;
+    std::optional<long long> baud_;
+    bool reopenable_ = false;
     int fd_ = -1;
 };
+
+// Seconds rounded to the millisecond: what the messages and markers print.
+double roundedS(std::chrono::duration<double> seconds) {
+    return std::round(seconds.count() * 1000.0) / 1000.0;
+}
+
+std::string secondsText(std::chrono::duration<double> seconds) {
+    return shortestNumberText(roundedS(seconds));
+}
 
 // time_s of each sample: the device time, else sample index / fs, else arrival time.
 class TimeBase {
@@ -128,6 +174,37 @@ private:
     std::optional<double> fsHz_;
 };
 
+// The time a lost port has been away: the reconnects and the total time without it.
+class PortOutages {
+public:
+    using Clock = std::chrono::steady_clock;
+
+    bool waiting() const { return waiting_; }
+    void lost(Clock::time_point now) {
+        waiting_ = true;
+        lostAt_ = now;
+    }
+    // The port is back: the gap it was away.
+    std::chrono::duration<double> back(Clock::time_point now) {
+        const std::chrono::duration<double> gap = now - lostAt_;
+        waiting_ = false;
+        ++reconnects_;
+        awayS_ += gap;
+        return gap;
+    }
+    int reconnects() const { return reconnects_; }
+    // Including a wait still going on at now.
+    std::chrono::duration<double> away(Clock::time_point now) const {
+        return waiting_ ? awayS_ + std::chrono::duration<double>(now - lostAt_) : awayS_;
+    }
+
+private:
+    bool waiting_ = false;
+    Clock::time_point lostAt_{};
+    int reconnects_ = 0;
+    std::chrono::duration<double> awayS_{0.0};
+};
+
 } // namespace
 
 int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
@@ -142,7 +219,11 @@ int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
                           "crash loses at most that second. Prints the frame counts (bad frames, "
                           "checksum failures, bytes skipped, dropped samples, board resets) at "
                           "the end; a board reset starts a new segment, marked '# segment N' in "
-                          "the CSV.",
+                          "the CSV. A port that goes away (unplugged) is waited for and opened "
+                          "again every 0.25 s with the same settings; the recording goes on in "
+                          "a new segment and a new raw file (<stem>-reopened-N.bin), and the "
+                          "reconnects and the time without the port are printed at the end. "
+                          "--duration counts the wall time, the gaps included.",
                           specs);
         return 0;
     }
@@ -189,10 +270,39 @@ int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
         recorder.appendSamples(block, timeS);
         block.clear();
     };
+    const auto elapsed = [&start] { return std::chrono::steady_clock::now() - start; };
+    PortOutages outages;
     bool ended = false;
-    while (!stopRequested.load() &&
-           !(duration && std::chrono::steady_clock::now() - start >= *duration)) {
+    while (!stopRequested.load() && !(duration && elapsed() >= *duration)) {
+        if (outages.waiting()) {
+            if (!source.reopen()) {
+                double waitMs = kReopenIntervalMs; // or until --duration ends
+                if (duration) {
+                    const std::chrono::duration<double, std::milli> left = *duration - elapsed();
+                    waitMs = std::clamp(left.count(), 1.0, waitMs);
+                }
+                ::poll(nullptr, 0, static_cast<int>(waitMs)); // a signal ends it early
+                continue;
+            }
+            const auto gap = outages.back(std::chrono::steady_clock::now());
+            recorder.startSegmentAfterGap(roundedS(gap));
+            std::cerr << "port back at " << secondsText(elapsed()) << " s after "
+                      << secondsText(gap) << " s away: new segment " << recorder.segmentCount()
+                      << "\n";
+            continue;
+        }
         const std::optional<std::size_t> count = source.read(buffer);
+        if (!count && source.reopenable()) {
+            // Unplugged: what came before is kept, a frame cut short is dropped.
+            parser.breakOff();
+            recorder.flush();
+            lastFlush = std::chrono::steady_clock::now();
+            source.close();
+            outages.lost(std::chrono::steady_clock::now());
+            std::cerr << "port lost at " << secondsText(elapsed()) << " s; waiting for "
+                      << source.path() << " to come back\n";
+            continue;
+        }
         if (!count) {
             ended = true;
             break;
@@ -209,10 +319,20 @@ int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
     recorder.flush();
     out << (ended                  ? "the source ended: "
             : stopRequested.load() ? "stopped: "
+            : outages.waiting()    ? "the port did not come back: "
                                    : "")
         << "recorded " << recorder.samplesWritten() << " samples to " << recorder.csvPath()
-        << " and the raw bytes to " << recorder.rawPath() << "\n"
+        << " and the raw bytes to " << recorder.rawPaths().front();
+    for (std::size_t i = 1; i < recorder.rawPaths().size(); ++i) {
+        out << (i == 1 ? " (one file per connection), " : ", ") << recorder.rawPaths()[i];
+    }
+    out << "\n"
         << "frames: " << describeParserStats(parser.stats()) << "\n";
+    if (source.reopenable()) {
+        out << "reconnects: " << outages.reconnects() << ", time without the port: "
+            << secondsText(outages.away(std::chrono::steady_clock::now())) << " s"
+            << (outages.waiting() ? " (still lost at the end)\n" : "\n");
+    }
     if (recorder.segmentCount() > 1) {
         out << "segments: " << recorder.segmentCount()
             << " (marked '# segment N' in the CSV; each may start its time again)\n";
