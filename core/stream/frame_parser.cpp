@@ -195,7 +195,7 @@ void FrameParser::finish(SampleBlock& block) {
     discardingLine_ = false;
 }
 
-void FrameParser::breakOff() {
+void FrameParser::dropIncompleteFrame() {
     if (!buffer_.empty()) {
         noteProblem(bufferOffset_, "the stream broke off inside a frame (dropped)");
         stats_.resyncBytesSkipped += buffer_.size();
@@ -203,6 +203,10 @@ void FrameParser::breakOff() {
         buffer_.clear();
     }
     discardingLine_ = false;
+}
+
+void FrameParser::breakOff() {
+    dropIncompleteFrame();
     haveLastCounter_ = false;
     haveLastTime_ = false;
     nextSampleIndex_ = 0;

@@ -68,11 +68,15 @@ public:
     // End of stream: an ASCII line without a final line break is parsed; an incomplete
     // binary frame is counted as skipped bytes.
     void finish(SampleBlock& block);
-    // The stream broke off and goes on from a new connection (a lost port reopened): an
+    // The bytes stopped inside a frame and the rest will not come (the port was lost): the
     // incomplete frame is dropped, neither parsed (a cut ASCII line can read as a wrong
-    // number) nor joined to the new bytes, and counted as skipped bytes; the next frame
-    // continues nothing before it (its counter and time count no dropped samples and no
-    // board reset; the sample index starts again at 0). The statistics go on.
+    // number) nor joined to the bytes of a later connection, and counted as skipped bytes.
+    // Counter and time continuity stay.
+    void dropIncompleteFrame();
+    // The stream broke off and goes on from a new connection as a new segment (a lost port
+    // reopened): dropIncompleteFrame(), and the next frame continues nothing before it (its
+    // counter and time count no dropped samples and no board reset; the sample index starts
+    // again at 0). The statistics go on.
     void breakOff();
     // Forgets buffered bytes, counter and time continuity and the statistics.
     void reset();

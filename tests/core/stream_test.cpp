@@ -719,6 +719,20 @@ TEST(FrameParserState, BreakOffDropsTheCutLineAndForgetsContinuityButNotTheCount
     EXPECT_EQ(parser.lastProblem(), "byte 20: the stream broke off inside a frame (dropped)");
 }
 
+TEST(FrameParserState, DropIncompleteFrameKeepsTheContinuity) {
+    FrameParser parser(FrameFormat::parse("ascii:gyros=1,counter"));
+    SampleBlock block;
+    // "7,12" cut after "7,1"; the same stream goes on at counter 9 (7 and 8 lost).
+    parser.feed(std::string_view("5,10\n6,11\n7,1"), block);
+    parser.dropIncompleteFrame();
+    parser.feed(std::string_view("9,14\n"), block);
+    EXPECT_EQ(block.ratesDpsValues, (std::vector<double>{10, 11, 14}));
+    EXPECT_EQ(block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 4}));
+    EXPECT_EQ(parser.stats().droppedSamples, 2U);
+    EXPECT_EQ(parser.stats().resyncBytesSkipped, 3U);
+    EXPECT_EQ(parser.stats().badFrames, 0U);
+}
+
 // --- encoder ---
 
 TEST(FrameEncoder, WritesTheHandWrittenFrames) {

@@ -36,8 +36,8 @@ double expectedRateDps(std::uint64_t k, int i) {
     return static_cast<double>(count) * kScaleDps;
 }
 
-std::vector<std::uint8_t> encodeFrames(const vgyro::FrameFormat& format,
-                                       std::uint64_t first, std::uint64_t count) {
+std::vector<std::uint8_t> encodeFrames(const vgyro::FrameFormat& format, std::uint64_t first,
+                                       std::uint64_t count) {
     const vgyro::FrameEncoder encoder(format);
     std::vector<std::uint8_t> bytes;
     std::array<double, kGyros> rates{};
@@ -259,7 +259,10 @@ private Q_SLOTS:
         SerialLiveSource source(settings);
         source.start();
         QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
-        QVERIFY(first->write(encodeFrames(settings.frameFormat, 0, 100)));
+        // Frames 0 .. 99 and the first half of frame 100: the cable came loose inside it.
+        std::vector<std::uint8_t> bytes = encodeFrames(settings.frameFormat, 0, 101);
+        bytes.resize(bytes.size() - vgyro::FrameFormat::parse(kBinarySpec).binaryFrameBytes() / 2);
+        QVERIFY(first->write(bytes));
         QCOMPARE(checkInOrder(collect(source, 100), 0), 100U);
 
         first->closeMaster();
@@ -272,11 +275,15 @@ private Q_SLOTS:
         QVERIFY(QFile::link(QString::fromStdString(second.slavePath()), link));
         QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
         QVERIFY(source.stateMessage().startsWith(QStringLiteral("reconnected")));
-        // The board was "off" for samples 100..199: the counter says they were dropped.
+        // The board was "off" for samples 100..199: the counter says they were dropped (the
+        // cut frame 100 among them).
         QVERIFY(second.write(encodeFrames(settings.frameFormat, 200, 100)));
         const std::vector<LiveBlock> after = collect(source, 100);
         QCOMPARE(checkInOrder(after, 200), 100U);
         QCOMPARE(source.counters().droppedSamples, 100U);
+        // The half frame was dropped at the unplug: joined to frame 200 it would fail its CRC.
+        QCOMPARE(source.counters().checksumFailures, 0U);
+        QCOMPARE(source.counters().badFrames, 0U);
         source.stop();
         QCOMPARE(source.state(), State::Idle);
     }

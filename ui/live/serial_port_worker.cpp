@@ -168,8 +168,10 @@ void SerialPortWorker::handleError(QSerialPort::SerialPortError error) {
 }
 
 void SerialPortWorker::deviceLost(const QString& reason) {
-    // Samples already complete are kept; a frame cut short by the unplug is not finished.
+    // Samples already complete are kept; a frame cut short by the unplug is dropped, so
+    // that it is neither finished nor joined to the bytes after a reconnect.
     readAvailable();
+    decoder_->dropIncompleteFrame();
     publishPending();
     closePort();
     flushRecording();

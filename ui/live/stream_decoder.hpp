@@ -43,6 +43,9 @@ public:
     void feed(std::span<const std::uint8_t> bytes, Clock::time_point arrival);
     // End of the stream: a final ASCII line without line break still counts.
     void finish(Clock::time_point arrival);
+    // The port was lost: a frame it cut short is dropped, not joined to the bytes read
+    // after a reconnect (FrameParser::dropIncompleteFrame).
+    void dropIncompleteFrame() { parser_.dropIncompleteFrame(); }
 
     Eigen::Index pendingSampleCount() const { return pending_.sampleCount(); }
     // The samples decoded since the last call (an empty block when there are none), with
