@@ -272,6 +272,7 @@ int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
     };
     const auto elapsed = [&start] { return std::chrono::steady_clock::now() - start; };
     PortOutages outages;
+    std::chrono::duration<double> gapBeforeNextBytes{0.0}; // since the last bytes read
     bool ended = false;
     while (!stopRequested.load() && !(duration && elapsed() >= *duration)) {
         if (outages.waiting()) {
@@ -285,9 +286,9 @@ int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
                 continue;
             }
             const auto gap = outages.back(std::chrono::steady_clock::now());
-            recorder.startSegmentAfterGap(roundedS(gap));
+            gapBeforeNextBytes += gap;
             std::cerr << "port back at " << secondsText(elapsed()) << " s after "
-                      << secondsText(gap) << " s away: new segment " << recorder.segmentCount()
+                      << secondsText(gap) << " s away: new segment " << recorder.segmentCount() + 1
                       << "\n";
             continue;
         }
@@ -306,6 +307,12 @@ int recordCommand(const std::vector<std::string>& argv, std::ostream& out) {
         if (!count) {
             ended = true;
             break;
+        }
+        if (*count > 0 && gapBeforeNextBytes.count() > 0.0) {
+            // Only now: a port that opens and fails again at once (a half-dead adapter)
+            // leaves no empty segments and raw files behind, its gaps add up instead.
+            recorder.startSegmentAfterGap(roundedS(gapBeforeNextBytes));
+            gapBeforeNextBytes = {};
         }
         record(std::span(buffer.data(), *count));
         if (std::chrono::steady_clock::now() - lastFlush >= kFlushInterval) {

@@ -155,18 +155,30 @@ public:
     // Flushed at least every second: waits until the raw file holds `bytes`.
     void waitForRawBytes(std::size_t bytes, int connection = 1) const {
         const fs::path path = raw(connection);
-        std::error_code error;
-        while (fs::file_size(path, error) < bytes && Clock::now() < deadline_) {
+        const auto size = [&path] { // 0 while the file does not exist
+            std::error_code error;
+            const std::uintmax_t bytesNow = fs::file_size(path, error);
+            return error ? 0 : bytesNow;
+        };
+        while (size() < bytes && Clock::now() < deadline_) {
             std::this_thread::sleep_for(std::chrono::milliseconds(20));
         }
-        EXPECT_EQ(fs::file_size(path, error), bytes) << path;
+        EXPECT_EQ(size(), bytes) << path;
     }
-    // Reads what record printed until text is in it; the time it was seen.
-    Clock::time_point waitForOutput(const std::string& text) {
-        while (output.find(text) == std::string::npos && readSome()) {
+    // Reads what record printed until text is in it `times` times; the time it was seen.
+    Clock::time_point waitForOutput(const std::string& text, std::size_t times = 1) {
+        while (occurrences(text) < times && readSome()) {
         }
-        EXPECT_NE(output.find(text), std::string::npos) << output;
+        EXPECT_EQ(occurrences(text), times) << output;
         return Clock::now();
+    }
+    std::size_t occurrences(const std::string& text) const {
+        std::size_t count = 0;
+        for (std::size_t at = output.find(text); at != std::string::npos;
+             at = output.find(text, at + 1)) {
+            ++count;
+        }
+        return count;
     }
     void stop() const { ::kill(pid_, SIGTERM); }
     // Waits for the end and collects what record printed and wrote.
@@ -618,6 +630,48 @@ TEST(RecordUnplug, SigtermWhileWaitingForThePortEndsWithTheFilesComplete) {
     EXPECT_EQ(gyro1Column(outcome.csvLines), gyro1Of(range(0, 300)));
     EXPECT_TRUE(outcome.csvEndsWithLineBreak);
     EXPECT_EQ(readBytes(run.raw()), asText(bytes));
+}
+
+TEST(RecordUnplug, APortThatFailsRightAfterReopeningLeavesNoEmptySegments) {
+    const FrameEncoder encoder(FrameFormat::parse(kBinarySpec));
+    const fs::path device =
+        fs::temp_directory_path() / ("vgyro_flaky_board_" + std::to_string(::getpid()));
+    PluggedBoard board(device);
+    RecordRun run({"--port", device.string(), "--format", kBinarySpec});
+    const Bytes first = framesOf(encoder, 0, 100);
+    board.write(first);
+    run.waitForRawBytes(first.size());
+    board.unplug();
+    run.waitForOutput("to come back");
+    // Three times the port opens and is gone again before a byte came.
+    constexpr std::size_t kFlaps = 3;
+    for (std::size_t k = 1; k <= kFlaps; ++k) {
+        board.plugIn();
+        run.waitForOutput("s away: new segment 2", k);
+        board.unplug();
+        run.waitForOutput("to come back", k + 1);
+    }
+    board.plugIn();
+    run.waitForOutput("s away: new segment 2", kFlaps + 1);
+    const Bytes second = framesOf(encoder, 100, 100);
+    board.write(second);
+    run.waitForRawBytes(second.size(), 2);
+    run.stop();
+    const RecordOutcome outcome = run.finish();
+    fs::remove(device);
+
+    EXPECT_EQ(outcome.exitCode, 0);
+    EXPECT_EQ(outcome.counts.ok, 200U);
+    EXPECT_EQ(gyro1Column(outcome.csvLines), gyro1Of(range(0, 200)));
+    // One segment and one more raw file, for the connection that brought bytes; its gap
+    // is all the time without a working port.
+    EXPECT_EQ(markerCount(outcome.csvLines), 1U);
+    EXPECT_EQ(numberAfter(outcome.output, "reconnects: "), static_cast<double>(kFlaps + 1));
+    ASSERT_GT(outcome.csvLines.size(), 100U);
+    EXPECT_EQ(numberAfter(outcome.csvLines[100], "after a gap of "),
+              numberAfter(outcome.output, "time without the port: "));
+    EXPECT_EQ(readBytes(run.raw(2)), asText(second));
+    EXPECT_FALSE(fs::exists(run.raw(3)));
 }
 
 } // namespace
