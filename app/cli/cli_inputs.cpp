@@ -224,11 +224,12 @@ LoadedRecording loadCsv(const std::string& path, const Arguments& args) {
     }();
     LoadedRecording loaded{std::move(result.recording), readHeaderParameters(path), {}, {}};
     if (result.report.segmentCount > 1) {
-        loaded.notes.push_back(
-            "segment " + std::to_string(result.report.segment) + " of " +
-            std::to_string(result.report.segmentCount) + " (" +
-            std::to_string(result.report.segmentCount - 1) +
-            (result.report.segmentCount == 2 ? " board reset)" : " board resets)"));
+        loaded.notes.push_back("segment " + std::to_string(result.report.segment) + " of " +
+                               std::to_string(result.report.segmentCount) + " (" +
+                               std::to_string(result.report.segmentCount - 1) +
+                               (result.report.segmentCount == 2
+                                    ? " board reset or reopened port)"
+                                    : " board resets or reopened ports)"));
     }
     if (args.has("skip-bad-lines")) {
         addSkipNotes(result.report, loaded.notes);
@@ -329,8 +330,9 @@ std::vector<OptionSpec> inputOptionSpecs() {
             {"skip-bad-lines", "",
              "CSV: skip bad lines instead of stopping; prints their count and the timing"},
             {"segment", "N",
-             "CSV: read segment N (1-based) of a recording with board resets ('# segment N:' "
-             "lines, where the time starts again; default: refuse such a file)"},
+             "CSV: read segment N (1-based) of a recording with board resets or reopened "
+             "ports ('# segment N:' lines, where the time may start again; default: refuse "
+             "such a file)"},
             {"mat-var", "NAME", ".mat: variable or struct field (default: the only matrix)"},
             {"samples-in", "rows|columns", ".mat: how samples are stored (default: longer side)"},
             {"simulink", "yes|no", ".mat: column 1 is time (default: detected)"}};
