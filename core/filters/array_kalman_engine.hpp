@@ -3,7 +3,11 @@
 // compile time where possible (Eigen fixed-size types) or Eigen::Dynamic.
 //
 // Time-varying path: predict (F = I), then one Joseph-form scalar update per measurement
-// of the ScalarMeasurementModel (measurement j sees state j alone), on a P kept exactly symmetric.
+// of the ScalarMeasurementModel (measurement j sees state j alone), on a P kept exactly symmetric
+// (scalar_joseph_update.hpp). When the process and initial covariances are block-diagonal
+// (identical gyros), P stays so and is kept as its blocks (covariance_blocks.hpp): a sample then
+// costs O(N) instead of O(N^3); the dense P and x are written out only where the steady-state
+// check, the switch and the accessors need them.
 // The rate random walk's increment variance q is not added to P: the direct model can ask for q ~
 // 1e14 (deg/s)^2 per sample while the gyro noise is ~1e-4, and P + q would lose every digit that
 // matters. The covariance is carried as P + q e e^T and only the one measurement that sees the rate
@@ -20,7 +24,10 @@
 // updates). In the steady state S is constant: the innovation is whitened with its Cholesky
 // factor, w = L^-1 (T y - H x_prior), and the sample adds log det S + |w|^2.
 
+#include "core/filters/covariance_blocks.hpp"
+#include "core/filters/kalman_engine.hpp"
 #include "core/filters/modal_decomposition.hpp"
+#include "core/filters/scalar_joseph_update.hpp"
 #include "core/filters/scalar_measurement_model.hpp"
 
 #include <Eigen/Cholesky>
@@ -43,24 +50,38 @@ public:
     using InputMatrix = Eigen::Matrix<double, S, N>;
     using InnovationFromState = Eigen::Matrix<double, M, S>;
 
-    ArrayKalmanEngine(const ScalarMeasurementModel& model, bool steadyStateFastPath)
+    ArrayKalmanEngine(const ScalarMeasurementModel& model, bool steadyStateFastPath,
+                      CovarianceLayout layout = CovarianceLayout::Automatic)
         : transform_(model.readingTransform)
         , noiseVariance_(model.noiseVariance)
         , processCovariance_(model.processCovariance)
         , rateState_(model.rateState)
         , rateIncrementVariance_(model.rateIncrementVariance)
+        , rateIncrementRoot_(std::sqrt(model.rateIncrementVariance))
         , outputFromState_(model.outputFromState)
         , outputFromReading_(model.outputFromReading)
         , toPhysical_(model.toPhysicalState)
         , initialState_(model.initialState)
         , initialCovariance_(model.initialCovariance)
         , allowSteady_(steadyStateFastPath) {
+        if (layout == CovarianceLayout::Automatic) {
+            blocks_ =
+                CovarianceBlocks::find(processCovariance_, initialCovariance_, outputFromState_);
+        }
+        const Eigen::Index states = stateCount();
+        scratchA_.resize(states);
+        scratchK_.resize(states);
+        scratchU_.resize(states);
+        z_.resize(measurementCount());
         reset();
     }
 
     void reset() {
         x_ = initialState_;
         p_ = initialCovariance_;
+        if (blocks_) {
+            blocks_->assign(p_, x_);
+        }
         steady_ = false;
         samples_ = 0;
         steadySince_ = -1;
@@ -73,7 +94,12 @@ public:
     }
 
     // For an initial state that depends on the data (rate = mean of the first reading).
-    void setInitialState(const StateVector& x0) { x_ = x0; }
+    void setInitialState(const StateVector& x0) {
+        x_ = x0;
+        if (blocks_) {
+            blocks_->assignState(x_);
+        }
+    }
 
     // A new q takes effect from the next sample; the covariance carries on.
     void setRateIncrementVariance(double q) {
@@ -81,6 +107,7 @@ public:
             return;
         }
         rateIncrementVariance_ = q;
+        rateIncrementRoot_ = std::sqrt(q);
         leaveSteadyState();
     }
 
@@ -115,21 +142,61 @@ public:
         return form_;
     }
     // Physical state (biases, rate) in deg/s.
-    StateVector state() const { return toPhysical_ * (steady_ ? StateVector(modes_ * zeta_) : x_); }
-    const StateMatrix& covariance() const { return p_; }
+    StateVector state() const {
+        return toPhysical_ * (steady_ ? StateVector(modes_ * zeta_) : timeVaryingState());
+    }
+    StateMatrix covariance() const {
+        StateMatrix p = p_;
+        if (blocks_) {
+            blocks_->copyCovarianceTo(p);
+        }
+        return p;
+    }
+    // Whether the time-varying filter runs on covariance blocks.
+    bool hasCovarianceBlocks() const { return blocks_.has_value(); }
 
 private:
     Eigen::Index stateCount() const { return processCovariance_.rows(); }
     Eigen::Index measurementCount() const { return noiseVariance_.size(); }
 
+    StateVector timeVaryingState() const {
+        StateVector x = x_;
+        if (blocks_) {
+            blocks_->copyStateTo(x);
+        }
+        return x;
+    }
+
+    // The dense P and x from the blocks, for the steady-state check and switch.
+    void writeOutBlocks() {
+        if (blocks_) {
+            blocks_->copyCovarianceTo(p_);
+            blocks_->copyStateTo(x_);
+        }
+    }
+
     template <bool WithLikelihood> double timeVaryingStep(const ReadingMap& y) {
-        p_ += processCovariance_;
-        const MeasurementVector z = transform_ * y;
-        for (Eigen::Index j = 0; j < measurementCount(); ++j) {
-            if (j == rateState_) {
-                updateWithRateIncrement<WithLikelihood>(j, z(j), noiseVariance_(j));
-            } else {
-                update<WithLikelihood>(j, z(j), noiseVariance_(j));
+        z_.noalias() = transform_ * y;
+        if (blocks_) {
+            blocks_->addProcessCovariance();
+            for (Eigen::Index j = 0; j < measurementCount(); ++j) {
+                const auto state = static_cast<int>(j);
+                addToLikelihood<WithLikelihood>(
+                    j == rateState_ ? blocks_->updateWithRateIncrement(
+                                          state, z_(j), noiseVariance_(j), rateIncrementVariance_,
+                                          rateIncrementRoot_)
+                                    : blocks_->update(state, z_(j), noiseVariance_(j)));
+            }
+        } else {
+            p_ += processCovariance_;
+            for (Eigen::Index j = 0; j < measurementCount(); ++j) {
+                addToLikelihood<WithLikelihood>(
+                    j == rateState_
+                        ? josephUpdateWithRateIncrement<S>(
+                              p_.data(), x_.data(), stateCount(), j, z_(j), noiseVariance_(j),
+                              rateIncrementVariance_, rateIncrementRoot_, scratch())
+                        : josephUpdate<S>(p_.data(), x_.data(), stateCount(), j, z_(j),
+                                          noiseVariance_(j), scratch()));
             }
         }
         if constexpr (WithLikelihood) {
@@ -142,69 +209,18 @@ private:
         if (allowSteady_ && (samples_ + 1) % kGainCheckInterval == 0) {
             checkConvergence();
         }
-        return outputFromState_.dot(x_) + outputFromReading_.dot(y);
+        const double fromState = blocks_ ? blocks_->output() : outputFromState_.dot(x_);
+        return fromState + outputFromReading_.dot(y);
     }
 
-    // Joseph form (I - k h^T) P (I - k h^T)^T + r k k^T for the scalar measurement
-    // z = xi_j + v (h = e_j), expanded: P - k a^T - a k^T + s k k^T with a = P e_j,
-    // s = a_j + r, k = a / s; applied as the symmetric rank-2 update
-    // P + k u^T + u k^T with u = s k / 2 - a. k_i u_j + u_i k_j is the same sum either
-    // way round, so P stays exactly symmetric.
-    template <bool WithLikelihood> void update(Eigen::Index j, double z, double r) {
-        const StateVector a = p_.col(j);
-        const double s = a(j) + r;
-        const double sInverse = 1.0 / s; // one division, not one per state
-        const StateVector k = a * sInverse;
-        const double innovation = z - x_(j);
+    template <bool WithLikelihood> void addToLikelihood(ScalarInnovation innovation) {
         if constexpr (WithLikelihood) {
-            varianceProduct_ *= s;
-            innovationCost_ += innovation * innovation * sInverse;
-        }
-        x_ += k * innovation;
-        addSymmetricRank2(k, 0.5 * s * k - a);
-    }
-
-    // The same update for a prior covariance P + q e_j e_j^T, q the rate increment variance
-    // not yet added. With alpha = P e_j, s0 = alpha_j + r: a = alpha + q e_j, s = s0 + q,
-    // k = a / s, and the Joseph form becomes P - k alpha^T - alpha k^T + s0 k k^T + q m m^T
-    // with m = (I - k e_j^T) e_j = (s0 e_j - alpha) / s: every term is bounded, nothing of
-    // size q cancels.
-    template <bool WithLikelihood>
-    void updateWithRateIncrement(Eigen::Index j, double z, double r) {
-        const double q = rateIncrementVariance_;
-        const StateVector alpha = p_.col(j);
-        const double s0 = alpha(j) + r;
-        const double sInverse = 1.0 / (s0 + q);
-        StateVector k = alpha * sInverse;
-        k(j) += q * sInverse;
-        // Not e_j - k: its j-th entry 1 - (alpha_j + q) / s would cancel to nothing.
-        StateVector m = -alpha * sInverse;
-        m(j) += s0 * sInverse;
-        m *= std::sqrt(q); // q m m^T as (sqrt(q) m)(sqrt(q) m)^T: exactly symmetric
-        const double innovation = z - x_(j);
-        if constexpr (WithLikelihood) {
-            varianceProduct_ *= s0 + q;
-            innovationCost_ += innovation * innovation * sInverse;
-        }
-        x_ += k * innovation;
-        addSymmetricRank2(k, 0.5 * s0 * k - alpha);
-        for (Eigen::Index c = 0; c < stateCount(); ++c) {
-            p_.col(c) += m(c) * m;
+            varianceProduct_ *= innovation.variance;
+            innovationCost_ += innovation.normalisedSquare;
         }
     }
 
-    // P += k u^T + u k^T, column by column (vectorised, no temporary matrices).
-    void addSymmetricRank2(const StateVector& k, const StateVector& u) {
-        const Eigen::Index n = stateCount();
-        double* p = p_.data();
-        const double* kd = k.data();
-        const double* ud = u.data();
-        for (Eigen::Index c = 0; c < n; ++c) {
-            for (Eigen::Index r = 0; r < n; ++r) {
-                p[c * n + r] += ud[c] * kd[r] + kd[c] * ud[r];
-            }
-        }
-    }
+    UpdateScratch scratch() { return {scratchA_.data(), scratchK_.data(), scratchU_.data()}; }
 
     // K = P H^T R^-1 with H = [I_M 0].
     GainMatrix gain() const {
@@ -217,6 +233,7 @@ private:
     // when that is below the tolerance, or when the change is down to the rounding noise
     // of P's largest entries. Slow bias modes make the ratio close to 1 and so wait longer.
     void checkConvergence() {
+        writeOutBlocks();
         const GainMatrix k = gain();
         const double scale = k.cwiseAbs().maxCoeff();
         const double change = (k - lastGain_).cwiseAbs().maxCoeff();
@@ -258,6 +275,9 @@ private:
     void leaveSteadyState() {
         if (steady_) {
             x_ = modes_ * zeta_;
+            if (blocks_) {
+                blocks_->assignState(x_);
+            }
             steady_ = false;
             steadySince_ = -1;
         }
@@ -302,6 +322,7 @@ private:
     StateMatrix processCovariance_;
     int rateState_;
     double rateIncrementVariance_;
+    double rateIncrementRoot_; // sqrt(q), for the update that absorbs q
     StateVector outputFromState_;
     ReadingVector outputFromReading_;
     StateMatrix toPhysical_;
@@ -309,9 +330,15 @@ private:
     StateMatrix initialCovariance_;
     bool allowSteady_;
 
-    // Time-varying filter.
+    // Time-varying filter: x and P, or their blocks (then x_ and p_ are written out from them
+    // only at the steady-state checks), and scratch vectors for the updates.
     StateVector x_;
     StateMatrix p_;
+    std::optional<CovarianceBlocks> blocks_;
+    MeasurementVector z_;
+    StateVector scratchA_;
+    StateVector scratchK_;
+    StateVector scratchU_;
     bool steady_ = false;
     long long samples_ = 0;
     long long steadySince_ = -1;

@@ -45,8 +45,8 @@ VGYRO_WIDEST_SIMD_FLATTENED void processBlock(ArrayKalmanEngine<S, N, M>& engine
 
 template <int S, int N, int M> class SizedEngine final : public KalmanEngine {
 public:
-    SizedEngine(const ScalarMeasurementModel& model, bool fast)
-        : engine_(padded(model, S == Eigen::Dynamic ? model.stateCount() : S), fast)
+    SizedEngine(const ScalarMeasurementModel& model, bool fast, CovarianceLayout layout)
+        : engine_(padded(model, S == Eigen::Dynamic ? model.stateCount() : S), fast, layout)
         , modelStates_(model.stateCount()) {}
     void process(const Eigen::Ref<const Eigen::MatrixXd>& readings,
                  Eigen::Ref<Eigen::VectorXd> estimate) override {
@@ -66,6 +66,7 @@ public:
     }
     void setRateIncrementVariance(double q) override { engine_.setRateIncrementVariance(q); }
     bool isSteady() const override { return engine_.isSteady(); }
+    bool hasCovarianceBlocks() const override { return engine_.hasCovarianceBlocks(); }
     long long sampleCount() const override { return engine_.sampleCount(); }
     long long steadySinceSample() const override { return engine_.steadySinceSample(); }
     Eigen::VectorXd state() const override { return engine_.state().head(modelStates_); }
@@ -91,17 +92,17 @@ constexpr int evenSize(int states) {
 
 template <int N>
 std::unique_ptr<KalmanEngine> makeSized(const ScalarMeasurementModel& model, bool fast,
-                                        bool direct) {
+                                        CovarianceLayout layout, bool direct) {
     if (direct) {
-        return std::make_unique<SizedEngine<evenSize(N + 1), N, N>>(model, fast);
+        return std::make_unique<SizedEngine<evenSize(N + 1), N, N>>(model, fast, layout);
     }
-    return std::make_unique<SizedEngine<evenSize(N), N, N - 1>>(model, fast);
+    return std::make_unique<SizedEngine<evenSize(N), N, N - 1>>(model, fast, layout);
 }
 
 } // namespace
 
 std::unique_ptr<KalmanEngine> makeKalmanEngine(const ScalarMeasurementModel& model,
-                                               bool steadyStateFastPath) {
+                                               bool steadyStateFastPath, CovarianceLayout layout) {
     const int n = model.readingCount();
     const bool direct = model.stateCount() == n + 1 && model.measurementCount() == n;
     const bool differencing = model.stateCount() == n && model.measurementCount() == n - 1;
@@ -110,22 +111,22 @@ std::unique_ptr<KalmanEngine> makeKalmanEngine(const ScalarMeasurementModel& mod
     }
     switch (n) {
     case 2:
-        return makeSized<2>(model, steadyStateFastPath, direct);
+        return makeSized<2>(model, steadyStateFastPath, layout, direct);
     case 3:
-        return makeSized<3>(model, steadyStateFastPath, direct);
+        return makeSized<3>(model, steadyStateFastPath, layout, direct);
     case 4:
-        return makeSized<4>(model, steadyStateFastPath, direct);
+        return makeSized<4>(model, steadyStateFastPath, layout, direct);
     case 5:
-        return makeSized<5>(model, steadyStateFastPath, direct);
+        return makeSized<5>(model, steadyStateFastPath, layout, direct);
     case 6:
-        return makeSized<6>(model, steadyStateFastPath, direct);
+        return makeSized<6>(model, steadyStateFastPath, layout, direct);
     case 7:
-        return makeSized<7>(model, steadyStateFastPath, direct);
+        return makeSized<7>(model, steadyStateFastPath, layout, direct);
     case 8:
-        return makeSized<8>(model, steadyStateFastPath, direct);
+        return makeSized<8>(model, steadyStateFastPath, layout, direct);
     default:
         return std::make_unique<SizedEngine<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>>(
-            model, steadyStateFastPath);
+            model, steadyStateFastPath, layout);
     }
 }
 

@@ -9,6 +9,11 @@
 
 namespace vgyro::detail {
 
+// Automatic: the time-varying filter keeps its covariance as independent blocks where the model
+// has them (identical gyros; covariance_blocks.hpp), else dense. Dense: always dense (the
+// reference the block path is tested against).
+enum class CovarianceLayout { Automatic, Dense };
+
 class KalmanEngine {
 public:
     virtual ~KalmanEngine() = default;
@@ -22,6 +27,7 @@ public:
     virtual void setInitialState(const Eigen::VectorXd& x0) = 0;
     virtual void setRateIncrementVariance(double q) = 0;
     virtual bool isSteady() const = 0;
+    virtual bool hasCovarianceBlocks() const = 0;
     virtual long long sampleCount() const = 0;
     virtual long long steadySinceSample() const = 0;
     virtual Eigen::VectorXd state() const = 0;
@@ -32,7 +38,8 @@ public:
 // Picks fixed-size Eigen types for 2 <= N <= 8 gyros and dynamic ones beyond. The model
 // must have S = N + 1 states and M = N measurements (direct model) or S = N states and
 // M = N - 1 measurements (differencing model).
-std::unique_ptr<KalmanEngine> makeKalmanEngine(const ScalarMeasurementModel& model,
-                                               bool steadyStateFastPath);
+std::unique_ptr<KalmanEngine>
+makeKalmanEngine(const ScalarMeasurementModel& model, bool steadyStateFastPath,
+                 CovarianceLayout layout = CovarianceLayout::Automatic);
 
 } // namespace vgyro::detail

@@ -1,0 +1,140 @@
+#include "core/filters/covariance_blocks.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace vgyro::detail {
+
+namespace {
+
+// Union-find with path halving: the root of state i's group.
+std::size_t findRoot(std::vector<std::size_t>& parent, std::size_t i) {
+    while (parent[i] != i) {
+        parent[i] = parent[parent[i]];
+        i = parent[i];
+    }
+    return i;
+}
+
+bool coupled(const Eigen::Ref<const Eigen::MatrixXd>& a, Eigen::Index i, Eigen::Index j,
+             double relativeTolerance) {
+    return std::abs(a(i, j)) > relativeTolerance * std::sqrt(std::abs(a(i, i) * a(j, j)));
+}
+
+} // namespace
+
+std::vector<std::vector<int>> uncoupledStateGroups(const Eigen::Ref<const Eigen::MatrixXd>& process,
+                                                   const Eigen::Ref<const Eigen::MatrixXd>& initial,
+                                                   double relativeTolerance) {
+    const auto n = static_cast<std::size_t>(process.rows());
+    std::vector<std::size_t> parent(n);
+    std::iota(parent.begin(), parent.end(), std::size_t{0});
+    for (std::size_t c = 0; c < n; ++c) {
+        for (std::size_t r = c + 1; r < n; ++r) {
+            const auto row = static_cast<Eigen::Index>(r);
+            const auto column = static_cast<Eigen::Index>(c);
+            if (coupled(process, row, column, relativeTolerance) ||
+                coupled(initial, row, column, relativeTolerance)) {
+                parent[findRoot(parent, r)] = findRoot(parent, c);
+            }
+        }
+    }
+    std::vector<std::vector<int>> groups;
+    std::vector<std::size_t> groupOfRoot(n, n); // n: no group yet
+    for (std::size_t i = 0; i < n; ++i) {
+        std::size_t& group = groupOfRoot[findRoot(parent, i)];
+        if (group == n) {
+            group = groups.size();
+            groups.emplace_back();
+        }
+        groups[group].push_back(static_cast<int>(i));
+    }
+    return groups;
+}
+
+std::optional<CovarianceBlocks>
+CovarianceBlocks::find(const Eigen::Ref<const Eigen::MatrixXd>& process,
+                       const Eigen::Ref<const Eigen::MatrixXd>& initial,
+                       const Eigen::Ref<const Eigen::VectorXd>& outputFromState) {
+    const std::vector<std::vector<int>> groups =
+        uncoupledStateGroups(process, initial, kCouplingTolerance);
+    std::size_t largest = 0;
+    for (const std::vector<int>& group : groups) {
+        largest = std::max(largest, group.size());
+    }
+    if (2 * largest > static_cast<std::size_t>(process.rows())) {
+        return std::nullopt;
+    }
+    return CovarianceBlocks(groups, process, outputFromState);
+}
+
+template <typename Visit> void CovarianceBlocks::forEachEntry(Visit&& visit) const {
+    for (const Block& block : blocks_) {
+        for (Eigen::Index c = 0; c < block.size; ++c) {
+            const int stateC = stateOrder_[static_cast<std::size_t>(block.stateOffset + c)];
+            for (Eigen::Index r = 0; r < block.size; ++r) {
+                const int stateR = stateOrder_[static_cast<std::size_t>(block.stateOffset + r)];
+                visit(stateR, stateC,
+                      static_cast<std::size_t>(block.covarianceOffset + c * block.size + r));
+            }
+        }
+    }
+}
+
+CovarianceBlocks::CovarianceBlocks(const std::vector<std::vector<int>>& groups,
+                                   const Eigen::Ref<const Eigen::MatrixXd>& process,
+                                   const Eigen::Ref<const Eigen::VectorXd>& outputFromState) {
+    const auto n = static_cast<std::size_t>(process.rows());
+    blockOfState_.resize(n);
+    indexInBlock_.resize(n);
+    Eigen::Index covarianceOffset = 0;
+    Eigen::Index largest = 0;
+    for (const std::vector<int>& group : groups) {
+        const auto size = static_cast<Eigen::Index>(group.size());
+        for (std::size_t i = 0; i < group.size(); ++i) {
+            blockOfState_[static_cast<std::size_t>(group[i])] = static_cast<int>(blocks_.size());
+            indexInBlock_[static_cast<std::size_t>(group[i])] = static_cast<int>(i);
+        }
+        blocks_.push_back({covarianceOffset, static_cast<Eigen::Index>(stateOrder_.size()), size});
+        stateOrder_.insert(stateOrder_.end(), group.begin(), group.end());
+        covarianceOffset += size * size;
+        largest = std::max(largest, size);
+    }
+    covariance_.assign(static_cast<std::size_t>(covarianceOffset), 0.0);
+    process_.assign(static_cast<std::size_t>(covarianceOffset), 0.0);
+    state_.assign(n, 0.0);
+    output_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        output_[i] = outputFromState(stateOrder_[i]);
+    }
+    forEachEntry([&](int r, int c, std::size_t entry) { process_[entry] = process(r, c); });
+    scratchA_.resize(static_cast<std::size_t>(largest));
+    scratchK_.resize(static_cast<std::size_t>(largest));
+    scratchU_.resize(static_cast<std::size_t>(largest));
+}
+
+void CovarianceBlocks::assign(const Eigen::Ref<const Eigen::MatrixXd>& covariance,
+                              const Eigen::Ref<const Eigen::VectorXd>& state) {
+    forEachEntry([&](int r, int c, std::size_t entry) { covariance_[entry] = covariance(r, c); });
+    assignState(state);
+}
+
+void CovarianceBlocks::assignState(const Eigen::Ref<const Eigen::VectorXd>& state) {
+    for (std::size_t i = 0; i < stateOrder_.size(); ++i) {
+        state_[i] = state(stateOrder_[i]);
+    }
+}
+
+void CovarianceBlocks::copyCovarianceTo(Eigen::Ref<Eigen::MatrixXd> covariance) const {
+    covariance.setZero();
+    forEachEntry([&](int r, int c, std::size_t entry) { covariance(r, c) = covariance_[entry]; });
+}
+
+void CovarianceBlocks::copyStateTo(Eigen::Ref<Eigen::VectorXd> state) const {
+    for (std::size_t i = 0; i < stateOrder_.size(); ++i) {
+        state(stateOrder_[i]) = state_[i];
+    }
+}
+
+} // namespace vgyro::detail

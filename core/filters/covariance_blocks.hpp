@@ -1,0 +1,134 @@
+#pragma once
+// The time-varying filter's covariance and state as independent diagonal blocks, when the
+// model has them. Each scalar measurement sees one state, so its update changes only the rows
+// and columns of the block that holds that state: if the process and initial covariances are
+// block-diagonal, P stays so exactly, and a sample costs the sum of the measured blocks'
+// squared sizes instead of S^2 per measurement. For N identical gyros in the direct model the
+// blocks are the N-1 whitened differences (1 x 1 each) and the common mode with the mean bias
+// (2 x 2): O(N) per sample instead of O(N^3).
+
+#include "core/filters/scalar_joseph_update.hpp"
+
+#include <Eigen/Core>
+#include <optional>
+#include <type_traits>
+#include <vector>
+
+namespace vgyro::detail {
+
+// Couplings |A_ij| <= kCouplingTolerance sqrt(A_ii A_jj) of the process or initial covariance
+// count as none: whitening identical gyros leaves correlations of about 1e-16 where theory has
+// 0 (measured: 2e-16 for 6 gyros, 2e-15 for 256, 1.1e-14 for 256 with correlated noise), and
+// dropping them moved the estimates by at most 4e-14 relative in covariance_blocks_test.
+inline constexpr double kCouplingTolerance = 1e-13;
+
+// The states in groups that neither covariance couples, directly or through other states
+// (connected components); each group ascending, groups ordered by their first state.
+std::vector<std::vector<int>> uncoupledStateGroups(const Eigen::Ref<const Eigen::MatrixXd>& process,
+                                                   const Eigen::Ref<const Eigen::MatrixXd>& initial,
+                                                   double relativeTolerance);
+
+class CovarianceBlocks {
+public:
+    // The blocks of the model, or none when they would not pay: when the largest block holds
+    // more than half the states, the dense fixed-size filter is as fast.
+    static std::optional<CovarianceBlocks>
+    find(const Eigen::Ref<const Eigen::MatrixXd>& process,
+         const Eigen::Ref<const Eigen::MatrixXd>& initial,
+         const Eigen::Ref<const Eigen::VectorXd>& outputFromState);
+
+    // From the dense covariance (its off-block entries are dropped) and state.
+    void assign(const Eigen::Ref<const Eigen::MatrixXd>& covariance,
+                const Eigen::Ref<const Eigen::VectorXd>& state);
+    void assignState(const Eigen::Ref<const Eigen::VectorXd>& state);
+
+    // Predict: P += Q.
+    void addProcessCovariance();
+    // The scalar updates of scalar_joseph_update.hpp on the block of state j.
+    ScalarInnovation update(int j, double z, double r);
+    ScalarInnovation updateWithRateIncrement(int j, double z, double r, double q, double sqrtQ);
+    // outputFromState^T x.
+    double output() const;
+
+    // The dense forms, in the model's state order.
+    void copyCovarianceTo(Eigen::Ref<Eigen::MatrixXd> covariance) const;
+    void copyStateTo(Eigen::Ref<Eigen::VectorXd> state) const;
+    int blockCount() const { return static_cast<int>(blocks_.size()); }
+
+private:
+    struct Block {
+        Eigen::Index covarianceOffset; // first entry of its column-major P in covariance_
+        Eigen::Index stateOffset;      // first of its states in state_
+        Eigen::Index size;
+    };
+    explicit CovarianceBlocks(const std::vector<std::vector<int>>& groups,
+                              const Eigen::Ref<const Eigen::MatrixXd>& process,
+                              const Eigen::Ref<const Eigen::VectorXd>& outputFromState);
+    // visit(state r, state c, index in covariance_) for every entry of every block.
+    template <typename Visit> void forEachEntry(Visit&& visit) const;
+    // update(size, P, x, n, index of j) on the block of state j, with the size fixed at
+    // compile time where blocks usually are (1 x 1 and 2 x 2).
+    template <typename Update> ScalarInnovation onBlockOf(int j, Update&& update);
+    UpdateScratch scratch() { return {scratchA_.data(), scratchK_.data(), scratchU_.data()}; }
+
+    std::vector<Block> blocks_;
+    std::vector<int> stateOrder_;    // the states, block by block
+    std::vector<int> blockOfState_;  // per model state
+    std::vector<int> indexInBlock_;  // per model state
+    std::vector<double> covariance_; // the blocks' P, one after the other
+    std::vector<double> process_;    // Q in the same layout
+    std::vector<double> state_;      // x in stateOrder_
+    std::vector<double> output_;     // outputFromState in stateOrder_
+    std::vector<double> scratchA_, scratchK_, scratchU_;
+};
+
+// Inline: these run per sample, inside the engine's widened loop.
+
+template <typename Update> ScalarInnovation CovarianceBlocks::onBlockOf(int j, Update&& update) {
+    const auto state = static_cast<std::size_t>(j);
+    const Block& block = blocks_[static_cast<std::size_t>(blockOfState_[state])];
+    double* p = covariance_.data() + block.covarianceOffset;
+    double* x = state_.data() + block.stateOffset;
+    const int local = indexInBlock_[state];
+    switch (block.size) {
+    case 1:
+        return update(std::integral_constant<int, 1>{}, p, x, block.size, local);
+    case 2:
+        return update(std::integral_constant<int, 2>{}, p, x, block.size, local);
+    default:
+        return update(std::integral_constant<int, Eigen::Dynamic>{}, p, x, block.size, local);
+    }
+}
+
+inline ScalarInnovation CovarianceBlocks::update(int j, double z, double r) {
+    return onBlockOf(j, [&](auto size, double* p, double* x, Eigen::Index n, int local) {
+        return josephUpdate<decltype(size)::value>(p, x, n, local, z, r, scratch());
+    });
+}
+
+inline ScalarInnovation CovarianceBlocks::updateWithRateIncrement(int j, double z, double r,
+                                                                  double q, double sqrtQ) {
+    return onBlockOf(j, [&](auto size, double* p, double* x, Eigen::Index n, int local) {
+        return josephUpdateWithRateIncrement<decltype(size)::value>(p, x, n, local, z, r, q, sqrtQ,
+                                                                    scratch());
+    });
+}
+
+inline void CovarianceBlocks::addProcessCovariance() {
+    double* __restrict p = covariance_.data();
+    const double* __restrict q = process_.data();
+    const std::size_t n = covariance_.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        p[i] += q[i];
+    }
+}
+
+inline double CovarianceBlocks::output() const {
+    double sum = 0.0;
+    for (std::size_t i = 0; i < state_.size(); ++i) {
+        sum += output_[i] * state_[i];
+    }
+    return sum;
+}
+
+} // namespace vgyro::detail

@@ -1,0 +1,112 @@
+#pragma once
+// The two scalar measurement updates of the array Kalman engine, on one symmetric covariance
+// P (n x n, column-major) and its state x (n), for z = x_j + v, var(v) = r. The dense filter
+// runs them on its whole P; the block-diagonal one on the block that holds state j (see
+// covariance_blocks.hpp). Size is n when known at compile time (the loops unroll and
+// vectorise), else Eigen::Dynamic and n at run time.
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace vgyro::detail {
+
+// What the likelihood needs of one update: the innovation variance s and v^2 / s.
+struct ScalarInnovation {
+    double variance;
+    double normalisedSquare;
+};
+
+// Scratch vectors of n entries each, so the updates allocate nothing.
+struct UpdateScratch {
+    double* __restrict a;
+    double* __restrict k;
+    double* __restrict u;
+};
+
+template <int Size> constexpr Eigen::Index updateSize(Eigen::Index n) {
+    return Size == Eigen::Dynamic ? n : Size;
+}
+
+// P += k u^T + u k^T, column by column. k_i u_j + u_i k_j is the same sum either way round,
+// so P stays exactly symmetric.
+template <int Size>
+void addSymmetricRank2(double* __restrict p, Eigen::Index size, const double* __restrict k,
+                       const double* __restrict u) {
+    const Eigen::Index n = updateSize<Size>(size);
+    for (Eigen::Index c = 0; c < n; ++c) {
+        for (Eigen::Index r = 0; r < n; ++r) {
+            p[c * n + r] += u[c] * k[r] + k[c] * u[r];
+        }
+    }
+}
+
+// Joseph form (I - k h^T) P (I - k h^T)^T + r k k^T for h = e_j, expanded:
+// P - k a^T - a k^T + s k k^T with a = P e_j, s = a_j + r, k = a / s; applied as the
+// symmetric rank-2 update P + k u^T + u k^T with u = s k / 2 - a.
+template <int Size>
+ScalarInnovation josephUpdate(double* __restrict p, double* __restrict x, Eigen::Index size,
+                              Eigen::Index j, double z, double r, UpdateScratch scratch) {
+    const Eigen::Index n = updateSize<Size>(size);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        scratch.a[i] = p[j * n + i];
+    }
+    const double s = scratch.a[j] + r;
+    const double sInverse = 1.0 / s; // one division, not one per state
+    for (Eigen::Index i = 0; i < n; ++i) {
+        scratch.k[i] = scratch.a[i] * sInverse;
+    }
+    const double innovation = z - x[j];
+    for (Eigen::Index i = 0; i < n; ++i) {
+        x[i] += scratch.k[i] * innovation;
+        scratch.u[i] = 0.5 * s * scratch.k[i] - scratch.a[i];
+    }
+    addSymmetricRank2<Size>(p, n, scratch.k, scratch.u);
+    return {s, innovation * innovation * sInverse};
+}
+
+// The same update for a prior covariance P + q e_j e_j^T, q the rate increment variance not
+// yet added, and its square root (q is fixed for many samples, the root is not cheap). With alpha =
+// P e_j, s0 = alpha_j + r: a = alpha + q e_j, s = s0 + q, k = a / s, and the Joseph form becomes P
+// - k alpha^T - alpha k^T + s0 k k^T + q m m^T with m = (I - k e_j^T) e_j = (s0 e_j - alpha) / s:
+// every term is bounded, nothing of size q cancels.
+template <int Size>
+ScalarInnovation josephUpdateWithRateIncrement(double* __restrict p, double* __restrict x,
+                                               Eigen::Index size, Eigen::Index j, double z,
+                                               double r, double q, double sqrtQ,
+                                               UpdateScratch scratch) {
+    const Eigen::Index n = updateSize<Size>(size);
+    const double* alpha = scratch.a;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        scratch.a[i] = p[j * n + i];
+    }
+    const double s0 = alpha[j] + r;
+    const double sInverse = 1.0 / (s0 + q);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        scratch.k[i] = alpha[i] * sInverse;
+    }
+    scratch.k[j] += q * sInverse;
+    const double innovation = z - x[j];
+    for (Eigen::Index i = 0; i < n; ++i) {
+        x[i] += scratch.k[i] * innovation;
+        scratch.u[i] = 0.5 * s0 * scratch.k[i] - alpha[i];
+    }
+    addSymmetricRank2<Size>(p, n, scratch.k, scratch.u);
+    // Not e_j - k: its j-th entry 1 - (alpha_j + q) / s would cancel to nothing. q m m^T as
+    // (sqrt(q) m)(sqrt(q) m)^T: exactly symmetric. u is spent, so m takes its place.
+    double* __restrict m = scratch.u;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        m[i] = -alpha[i] * sInverse;
+    }
+    m[j] += s0 * sInverse;
+    for (Eigen::Index i = 0; i < n; ++i) {
+        m[i] *= sqrtQ;
+    }
+    for (Eigen::Index c = 0; c < n; ++c) {
+        for (Eigen::Index r2 = 0; r2 < n; ++r2) {
+            p[c * n + r2] += m[c] * m[r2];
+        }
+    }
+    return {s0 + q, innovation * innovation * sInverse};
+}
+
+} // namespace vgyro::detail

@@ -1,0 +1,187 @@
+// Tests of the block-diagonal time-varying filter (core/filters/covariance_blocks.hpp): which
+// states the models of identical and of different gyros split into (from theory), and the
+// engine on blocks against the same engine on its dense covariance (the filter as it was before
+// the blocks, itself tested against a textbook filter in filters_test.cpp): estimates,
+// likelihood, state and steady-state switch to 1e-12 relative.
+
+#include "core/filters/covariance_blocks.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
+#include "core/filters/kalman_engine.hpp"
+#include "core/sim/array_simulator.hpp"
+#include "core/sim/rate_profile.hpp"
+#include "tests/core/array_spec.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <gtest/gtest.h>
+#include <string>
+#include <vector>
+
+namespace vgyro {
+namespace {
+
+using detail::CovarianceLayout;
+using detail::makeKalmanEngine;
+
+// The groups theory predicts for the direct model of N identical gyros in the xi coordinates
+// of directModel: each whitened difference alone (W W^T = I / r), the common mode with the mean
+// bias (both carry c^T b).
+std::vector<std::vector<int>> identicalDirectGroups(int n) {
+    std::vector<std::vector<int>> groups;
+    for (int i = 0; i + 1 < n; ++i) {
+        groups.push_back({i});
+    }
+    groups.push_back({n - 1, n});
+    return groups;
+}
+
+test::ArraySpec identicalSpec(int n, double arw, double rrw, double rho, double fsHz) {
+    return {std::vector<double>(static_cast<std::size_t>(n), arw),
+            std::vector<double>(static_cast<std::size_t>(n), rrw), rho, fsHz};
+}
+
+std::vector<std::vector<int>> groupsOf(const ScalarMeasurementModel& model) {
+    return detail::uncoupledStateGroups(model.processCovariance, model.initialCovariance,
+                                        detail::kCouplingTolerance);
+}
+
+TEST(UncoupledStateGroups, AreTheConnectedComponentsOfBothCovariances) {
+    // 0-2 coupled by Q, 2-4 by P0 only, 1 and 3 alone; a coupling at 1e-15 of
+    // sqrt(A_ii A_jj) is below the tolerance, one at 1e-9 is not.
+    Eigen::MatrixXd q = Eigen::MatrixXd::Identity(5, 5);
+    Eigen::MatrixXd p0 = 4.0 * Eigen::MatrixXd::Identity(5, 5);
+    q(0, 2) = q(2, 0) = 0.5;
+    p0(2, 4) = p0(4, 2) = 1.0;
+    p0(1, 3) = p0(3, 1) = 4e-15;
+    EXPECT_EQ(detail::uncoupledStateGroups(q, p0, 1e-13),
+              (std::vector<std::vector<int>>{{0, 2, 4}, {1}, {3}}));
+    p0(1, 3) = p0(3, 1) = 4e-9;
+    EXPECT_EQ(detail::uncoupledStateGroups(q, p0, 1e-13),
+              (std::vector<std::vector<int>>{{0, 2, 4}, {1, 3}}));
+}
+
+TEST(UncoupledStateGroups, IdenticalGyrosSplitIntoDifferencesAndTheCommonModePair) {
+    for (int n : {2, 6, 64, 256}) {
+        SCOPED_TRACE(std::to_string(n) + " gyros");
+        for (double rho : {0.0, 0.3}) {
+            const GyroArrayModel array = identicalSpec(n, 6.0, 300.0, rho, 200.0).model();
+            EXPECT_EQ(groupsOf(directModel(array, 1e3, {})), identicalDirectGroups(n));
+            // Differencing: the whitened differences and the mean bias, all alone.
+            const std::vector<std::vector<int>> groups = groupsOf(differencingModel(array, {}));
+            EXPECT_EQ(groups.size(), static_cast<std::size_t>(n));
+        }
+    }
+}
+
+TEST(UncoupledStateGroups, DifferentGyrosCoupleEveryState) {
+    const test::ArraySpec different{{3.0, 6.0, 12.0}, {100.0, 600.0, 2000.0}, 0.0, 100.0};
+    const test::ArraySpec correlated{
+        {5.0, 6.0, 7.0, 8.0}, {400.0, 500.0, 300.0, 800.0}, 0.3, 100.0};
+    for (const test::ArraySpec& spec : {different, correlated}) {
+        const ScalarMeasurementModel model = directModel(spec.model(), 1e3, {});
+        EXPECT_EQ(groupsOf(model).size(), 1U);
+        EXPECT_FALSE(makeKalmanEngine(model, true)->hasCovarianceBlocks());
+    }
+}
+
+struct EngineRun {
+    Eigen::VectorXd estimate;
+    double innovationCost;
+    long long steadySince;
+    Eigen::VectorXd state;
+    Eigen::MatrixXd covariance;
+};
+
+// The engine over the readings with the likelihood, q changed to qLater half-way (which leaves
+// the steady state), x0 as the filters start it (the mean of the first sample in the rate).
+EngineRun run(const ScalarMeasurementModel& model, const Eigen::MatrixXd& rates, double qLater,
+              CovarianceLayout layout, bool expectBlocks) {
+    const auto engine = makeKalmanEngine(model, true, layout);
+    EXPECT_EQ(engine->hasCovarianceBlocks(), expectBlocks);
+    if (model.rateState >= 0) {
+        Eigen::VectorXd x0 = Eigen::VectorXd::Zero(model.stateCount());
+        x0(model.rateState) = rates.col(0).mean();
+        engine->setInitialState(x0);
+    }
+    const Eigen::Index half = rates.cols() / 2;
+    EngineRun result;
+    result.estimate.resize(rates.cols());
+    engine->processWithLikelihood(rates.leftCols(half), result.estimate.head(half));
+    if (model.rateState >= 0) {
+        engine->setRateIncrementVariance(qLater);
+    }
+    engine->processWithLikelihood(rates.rightCols(rates.cols() - half),
+                                  result.estimate.tail(rates.cols() - half));
+    result.innovationCost = engine->innovationCost();
+    result.steadySince = engine->steadySinceSample();
+    result.state = engine->state();
+    result.covariance = engine->covariance();
+    return result;
+}
+
+double relativeTo(const Eigen::MatrixXd& a, const Eigen::MatrixXd& reference) {
+    return (a - reference).cwiseAbs().maxCoeff() / std::max(1.0, reference.cwiseAbs().maxCoeff());
+}
+
+void expectBlocksMatchDense(const ScalarMeasurementModel& model, const Eigen::MatrixXd& rates,
+                            double qLater, bool expectSteady) {
+    const EngineRun dense = run(model, rates, qLater, CovarianceLayout::Dense, false);
+    const EngineRun blocks = run(model, rates, qLater, CovarianceLayout::Automatic, true);
+    EXPECT_LT(relativeTo(blocks.estimate, dense.estimate), 1e-12);
+    EXPECT_NEAR(blocks.innovationCost, dense.innovationCost,
+                1e-12 * std::abs(dense.innovationCost));
+    EXPECT_EQ(blocks.steadySince, dense.steadySince);
+    EXPECT_EQ(dense.steadySince >= 0, expectSteady);
+    EXPECT_LT(relativeTo(blocks.state, dense.state), 1e-12);
+    EXPECT_LT(relativeTo(blocks.covariance, dense.covariance), 1e-12);
+}
+
+Eigen::MatrixXd simulated(const GyroArrayModel& array, double durationS) {
+    Eigen::VectorXd bias(array.gyroCount());
+    for (Eigen::Index i = 0; i < bias.size(); ++i) {
+        bias(i) = 0.2 * std::sin(1.7 * static_cast<double>(i) + 0.3);
+    }
+    return simulateArray({array, RateProfile::sine(20.0, 0.3, 0.2, 10.0), durationS, 7, bias})
+        .ratesDps;
+}
+
+TEST(CovarianceBlocks, MatchTheDenseFilterForIdenticalGyros) {
+    // Fast bias modes (RRW 6000), so the gain converges, switches to the steady state, leaves
+    // it at the q change and converges again within the run.
+    struct Case {
+        int n;
+        double rho;
+        double durationS;
+        bool converges;
+    };
+    for (const Case c :
+         {Case{2, 0.0, 400.0, true}, Case{6, 0.0, 400.0, true}, Case{4, 0.3, 400.0, true},
+          Case{10, 0.0, 400.0, true}, Case{64, 0.0, 20.0, false}}) {
+        const GyroArrayModel array = identicalSpec(c.n, 6.0, 6000.0, c.rho, 100.0).model();
+        const Eigen::MatrixXd rates = simulated(array, c.durationS);
+        for (double qOmega : {10.0, 1e4, 1e8}) {
+            SCOPED_TRACE(std::to_string(c.n) + " gyros, rho " + std::to_string(c.rho) +
+                         ", q_omega " + std::to_string(qOmega));
+            const ScalarMeasurementModel model = directModel(array, qOmega, {});
+            const double qLater = 100.0 * model.rateIncrementVariance;
+            expectBlocksMatchDense(model, rates, qLater, c.converges);
+        }
+        SCOPED_TRACE(std::to_string(c.n) + " gyros, differencing");
+        expectBlocksMatchDense(differencingModel(array, {}), rates, 0.0, c.converges);
+    }
+}
+
+TEST(CovarianceBlocks, MatchTheDenseFilterFromAZeroInitialCovariance) {
+    // The paper's start, P0 = 0: the blocks then come from Q alone.
+    const GyroArrayModel array = identicalSpec(6, 6.0, 6000.0, 0.0, 100.0).model();
+    const Eigen::MatrixXd rates = simulated(array, 400.0);
+    FilterOptions options;
+    options.initialBiasVarianceDps2 = 0.0;
+    options.initialRateVarianceDps2 = 0.0;
+    const ScalarMeasurementModel model = directModel(array, 1e3, options);
+    expectBlocksMatchDense(model, rates, 10.0 * model.rateIncrementVariance, true);
+}
+
+} // namespace
+} // namespace vgyro
