@@ -1,6 +1,6 @@
-// Throughput of the fusion filters: N = 6 gyros, one hour at 200 Hz (720,000 samples), and
-// the cost of the discrete bandwidth and DC gain of one q_omega (what the GUI's q_omega
-// slider asks for on every move).
+// Throughput of the fusion filters: N = 6 gyros, one hour at 200 Hz (720,000 samples), large
+// arrays (64 and 256 gyros, identical or different), and the cost of the discrete bandwidth and
+// DC gain of one q_omega (what the GUI's q_omega slider asks for on every move).
 #include "core/analysis/frequency_response.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
@@ -8,6 +8,9 @@
 
 #include <benchmark/benchmark.h>
 #include <cmath>
+#include <map>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -59,6 +62,61 @@ void BM_DifferencingTimeVarying(benchmark::State& state) {
     reportSamples(state, rec.sampleCount());
 }
 BENCHMARK(BM_DifferencingTimeVarying)->Unit(benchmark::kMillisecond);
+
+// Large arrays, time-varying. Identical gyros (as above: ARW 6.2 deg/sqrt(h), RRW 100
+// deg/h/sqrt(h)) run on covariance blocks, O(N) per sample; different ones (ARW 5 to 8 deg/sqrt(h),
+// RRW 100 to 300 deg/h/sqrt(h), evenly spread) on the dense covariance, O(N^3). Arguments: N, and 1
+// for identical or 0 for different gyros; 60 s at 200 Hz (identical) or 5 s (different).
+GyroArrayModel largeArray(int gyroCount, bool identical) {
+    if (identical) {
+        return GyroArrayModel::identical(gyroCount, 200.0, 6.2, 100.0);
+    }
+    std::vector<GyroNoise> gyros;
+    for (int i = 0; i < gyroCount; ++i) {
+        const double spread = static_cast<double>(i) / static_cast<double>(gyroCount - 1);
+        gyros.push_back({(5.0 + 3.0 * spread) / 60.0, (100.0 + 200.0 * spread) / 216000.0});
+    }
+    return GyroArrayModel(gyros, 200.0);
+}
+
+const Recording& largeRecording(int gyroCount, bool identical) {
+    static std::map<std::pair<int, bool>, Recording> recordings;
+    const auto key = std::make_pair(gyroCount, identical);
+    auto found = recordings.find(key);
+    if (found == recordings.end()) {
+        const double durationS = identical ? 60.0 : 5.0;
+        found = recordings
+                    .emplace(key, simulateArray({largeArray(gyroCount, identical),
+                                                 RateProfile::swingFromAngle(40.0, 0.25),
+                                                 durationS,
+                                                 1,
+                                                 {}}))
+                    .first;
+    }
+    return found->second;
+}
+
+void BM_DirectTimeVaryingLargeArray(benchmark::State& state) {
+    const auto gyroCount = static_cast<int>(state.range(0));
+    const bool identical = state.range(1) != 0;
+    const Recording& rec = largeRecording(gyroCount, identical);
+    const GyroArrayModel model = largeArray(gyroCount, identical);
+    FilterOptions options;
+    options.steadyStateFastPath = false;
+    Eigen::VectorXd out(rec.sampleCount());
+    for (auto _ : state) {
+        DirectFilter filter(model, 1e4, options);
+        filter.process(rec.ratesDps, out);
+        benchmark::DoNotOptimize(out.data());
+    }
+    reportSamples(state, rec.sampleCount());
+}
+BENCHMARK(BM_DirectTimeVaryingLargeArray)
+    ->ArgNames({"gyros", "identical"})
+    ->Args({64, 1})
+    ->Args({256, 1})
+    ->Args({64, 0})
+    ->Unit(benchmark::kMillisecond);
 
 // The steady-state (modal) path alone: the filter is converged once, outside the timing.
 void BM_DirectSteadyState(benchmark::State& state) {
