@@ -1,5 +1,6 @@
 #include "core/filters/steady_state.hpp"
 
+#include "core/filters/covariance_blocks.hpp"
 #include "core/filters/kalman_engine.hpp"
 #include "core/filters/modal_decomposition.hpp"
 
@@ -8,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace vgyro {
 
@@ -48,6 +50,26 @@ std::optional<Eigen::MatrixXd> doubledPriorCovariance(const Eigen::MatrixXd& q) 
     return std::nullopt;
 }
 
+// The doubling on each group of measured states that Q does not couple (identical gyros: every
+// state alone), which is the doubling on the whole: with A = G = I and H = Q block-diagonal every
+// iterate is block-diagonal. It costs the sum of the blocks' cubed sizes instead of M^3.
+std::optional<Eigen::MatrixXd> doubledPriorCovarianceByBlocks(const Eigen::MatrixXd& q) {
+    const std::vector<std::vector<int>> groups =
+        detail::uncoupledStateGroups(q, q, detail::kCouplingTolerance);
+    if (groups.size() == 1) {
+        return doubledPriorCovariance(q);
+    }
+    Eigen::MatrixXd prior = Eigen::MatrixXd::Zero(q.rows(), q.cols());
+    for (const std::vector<int>& group : groups) {
+        const std::optional<Eigen::MatrixXd> block = doubledPriorCovariance(q(group, group));
+        if (!block) {
+            return std::nullopt;
+        }
+        prior(group, group) = *block;
+    }
+    return prior;
+}
+
 } // namespace
 
 std::optional<ModalForm> steadyStateByDoubling(const ScalarMeasurementModel& model) {
@@ -61,8 +83,8 @@ std::optional<ModalForm> steadyStateByDoubling(const ScalarMeasurementModel& mod
     // Whitened: x' = R^-1/2 x, so R' = I and everything is dimensionless.
     const Eigen::VectorXd rSqrt = model.noiseVariance.cwiseSqrt();
     const Eigen::VectorXd rInverseSqrt = rSqrt.cwiseInverse();
-    const std::optional<Eigen::MatrixXd> prior =
-        doubledPriorCovariance(rInverseSqrt.asDiagonal() * qMeasured * rInverseSqrt.asDiagonal());
+    const std::optional<Eigen::MatrixXd> prior = doubledPriorCovarianceByBlocks(
+        rInverseSqrt.asDiagonal() * qMeasured * rInverseSqrt.asDiagonal());
     if (!prior) {
         return std::nullopt;
     }

@@ -342,12 +342,12 @@ double relativeDifference(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 }
 
 // The posterior covariance of the sample-by-sample recursion (the engine without its fast
-// path, on zeros), run until its gain K = P H^T R^-1 moves by less than 1e-14 of its largest
-// entry over 2^16 samples. (The engine's own switch to its fast path stops earlier: its
-// rounding floor is set by the unbounded mean-bias variance, which leaves slow gains off by
-// up to ~1e-6.)
+// path, on its dense covariance, on zeros), run until its gain K = P H^T R^-1 moves by less than
+// 1e-14 of its largest entry over 2^16 samples. (The engine's own switch to its fast path stops
+// earlier: its rounding floor is set by the unbounded mean-bias variance, which leaves slow gains
+// off by up to ~1e-6.)
 Eigen::MatrixXd convergedRecursionCovariance(const ScalarMeasurementModel& model) {
-    const auto engine = detail::makeKalmanEngine(model, false);
+    const auto engine = detail::makeKalmanEngine(model, false, detail::CovarianceLayout::Dense);
     constexpr Eigen::Index kBlock = Eigen::Index{1} << 16;
     const Eigen::MatrixXd zeros = Eigen::MatrixXd::Zero(model.readingCount(), kBlock);
     Eigen::VectorXd scratch(kBlock);
@@ -412,6 +412,22 @@ TEST(SteadyStateByDoubling, DirectModelEqualsTheRecursionForQOmegaFrom1To1e10) {
             expectSameSteadyFilter(directModel(spec.model(), qOmega, {}), spec.fsHz,
                                    dcGainByHand(spec, qOmega));
         }
+    }
+}
+
+TEST(SteadyStateByDoubling, OnTheBlocksOfIdenticalGyrosEqualsTheDenseRecursion) {
+    // Identical gyros: the whitened measured process noise is diagonal, so the doubling runs
+    // on each measured state alone.
+    for (const ArraySpec& spec :
+         {identicalSpec(6, 200.0, 6.0, 600.0), identicalSpec(16, 100.0, 3.0, 2000.0)}) {
+        for (double qOmega : {10.0, 1e4, 1e8}) {
+            SCOPED_TRACE("N " + std::to_string(spec.gyroCount()) + ", q_omega " +
+                         std::to_string(qOmega));
+            expectSameSteadyFilter(directModel(spec.model(), qOmega, {}), spec.fsHz,
+                                   dcGainByHand(spec, qOmega));
+        }
+        SCOPED_TRACE("N " + std::to_string(spec.gyroCount()) + ", differencing");
+        expectSameSteadyFilter(differencingModel(spec.model(), {}), spec.fsHz, 1.0);
     }
 }
 
