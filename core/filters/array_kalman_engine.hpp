@@ -6,8 +6,9 @@
 // of the ScalarMeasurementModel (measurement j sees state j alone), on a P kept exactly symmetric
 // (scalar_joseph_update.hpp). When the process and initial covariances are block-diagonal
 // (identical gyros), P stays so and is kept as its blocks (covariance_blocks.hpp): a sample then
-// costs O(N) instead of O(N^3); the dense P and x are written out only where the steady-state
-// check, the switch and the accessors need them.
+// costs O(N) updates instead of O(N^3) (plus the N x N reading transform); the steady-state
+// check reads the blocks too, and the dense P and x are written out only for the switch to the
+// steady state and the accessors.
 // The rate random walk's increment variance q is not added to P: the direct model can ask for q ~
 // 1e14 (deg/s)^2 per sample while the gyro noise is ~1e-4, and P + q would lose every digit that
 // matters. The covariance is carried as P + q e e^T and only the one measurement that sees the rate
@@ -167,7 +168,7 @@ private:
         return x;
     }
 
-    // The dense P and x from the blocks, for the steady-state check and switch.
+    // The dense P and x from the blocks, for the switch to the steady state.
     void writeOutBlocks() {
         if (blocks_) {
             blocks_->copyCovarianceTo(p_);
@@ -233,13 +234,12 @@ private:
     // when that is below the tolerance, or when the change is down to the rounding noise
     // of P's largest entries. Slow bias modes make the ratio close to 1 and so wait longer.
     void checkConvergence() {
-        writeOutBlocks();
-        const GainMatrix k = gain();
-        const double scale = k.cwiseAbs().maxCoeff();
-        const double change = (k - lastGain_).cwiseAbs().maxCoeff();
-        lastGain_ = k;
+        const GainSummary summary =
+            blocks_ ? blocks_->gainSummary(noiseVariance_) : denseGainSummary();
+        const double scale = summary.largestGain;
+        const double change = summary.largestChange;
         const double roundingFloor = 64.0 * std::numeric_limits<double>::epsilon() *
-                                     p_.cwiseAbs().maxCoeff() *
+                                     summary.largestCovariance *
                                      noiseVariance_.cwiseInverse().maxCoeff();
         const double ratio = lastChange_ > 0.0 ? change / lastChange_ : 1.0;
         lastChange_ = change;
@@ -252,9 +252,18 @@ private:
         }
     }
 
+    GainSummary denseGainSummary() {
+        const GainMatrix k = gain();
+        const GainSummary summary{k.cwiseAbs().maxCoeff(), (k - lastGain_).cwiseAbs().maxCoeff(),
+                                  p_.cwiseAbs().maxCoeff()};
+        lastGain_ = k;
+        return summary;
+    }
+
     // Runs once per convergence, on dynamic-size matrices: one instantiation of the
     // eigensolver serves every array size (and keeps compile times sane).
     void enterSteadyState() {
+        writeOutBlocks();
         const std::optional<ModalDecomposition> modal = modalDecomposition(
             p_, noiseVariance_, transform_, outputFromState_, outputFromReading_);
         if (!modal) {
@@ -331,7 +340,7 @@ private:
     bool allowSteady_;
 
     // Time-varying filter: x and P, or their blocks (then x_ and p_ are written out from them
-    // only at the steady-state checks), and scratch vectors for the updates.
+    // only at the switch to the steady state), and scratch vectors for the updates.
     StateVector x_;
     StateMatrix p_;
     std::optional<CovarianceBlocks> blocks_;

@@ -117,6 +117,7 @@ CovarianceBlocks::CovarianceBlocks(const std::vector<std::vector<int>>& groups,
 void CovarianceBlocks::assign(const Eigen::Ref<const Eigen::MatrixXd>& covariance,
                               const Eigen::Ref<const Eigen::VectorXd>& state) {
     forEachEntry([&](int r, int c, std::size_t entry) { covariance_[entry] = covariance(r, c); });
+    lastGain_.assign(covariance_.size(), 0.0);
     assignState(state);
 }
 
@@ -135,6 +136,24 @@ void CovarianceBlocks::copyStateTo(Eigen::Ref<Eigen::VectorXd> state) const {
     for (std::size_t i = 0; i < stateOrder_.size(); ++i) {
         state(stateOrder_[i]) = state_[i];
     }
+}
+
+GainSummary CovarianceBlocks::gainSummary(const Eigen::Ref<const Eigen::VectorXd>& noiseVariance) {
+    const Eigen::VectorXd inverseVariance = noiseVariance.cwiseInverse();
+    const Eigen::Index measured = noiseVariance.size();
+    GainSummary summary{0.0, 0.0, 0.0};
+    forEachEntry([&](int /*row*/, int column, std::size_t entry) {
+        summary.largestCovariance =
+            std::max(summary.largestCovariance, std::abs(covariance_[entry]));
+        if (column < measured) {
+            const double gain = covariance_[entry] * inverseVariance(column);
+            summary.largestGain = std::max(summary.largestGain, std::abs(gain));
+            summary.largestChange =
+                std::max(summary.largestChange, std::abs(gain - lastGain_[entry]));
+            lastGain_[entry] = gain;
+        }
+    });
+    return summary;
 }
 
 } // namespace vgyro::detail

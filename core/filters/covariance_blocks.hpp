@@ -28,6 +28,13 @@ std::vector<std::vector<int>> uncoupledStateGroups(const Eigen::Ref<const Eigen:
                                                    const Eigen::Ref<const Eigen::MatrixXd>& initial,
                                                    double relativeTolerance);
 
+// What the engine's steady-state check needs of the gain K = P H^T R^-1 (H = [I_M 0]) and of P.
+struct GainSummary {
+    double largestGain;       // max |K_ij|
+    double largestChange;     // max |K_ij - K_ij at the previous check| (0 before the first)
+    double largestCovariance; // max |P_ij|
+};
+
 class CovarianceBlocks {
 public:
     // The blocks of the model, or none when they would not pay: when the largest block holds
@@ -37,7 +44,8 @@ public:
          const Eigen::Ref<const Eigen::MatrixXd>& initial,
          const Eigen::Ref<const Eigen::VectorXd>& outputFromState);
 
-    // From the dense covariance (its off-block entries are dropped) and state.
+    // A new start from the dense covariance (its off-block entries are dropped) and state; the
+    // previous gain is 0 again.
     void assign(const Eigen::Ref<const Eigen::MatrixXd>& covariance,
                 const Eigen::Ref<const Eigen::VectorXd>& state);
     void assignState(const Eigen::Ref<const Eigen::VectorXd>& state);
@@ -49,6 +57,9 @@ public:
     ScalarInnovation updateWithRateIncrement(int j, double z, double r, double q, double sqrtQ);
     // outputFromState^T x.
     double output() const;
+    // The summary of K and P from the blocks alone (K and P are 0 off them), and K kept for the
+    // next call's change. noiseVariance: R's diagonal, M entries for the states 0 .. M-1.
+    GainSummary gainSummary(const Eigen::Ref<const Eigen::VectorXd>& noiseVariance);
 
     // The dense forms, in the model's state order.
     void copyCovarianceTo(Eigen::Ref<Eigen::MatrixXd> covariance) const;
@@ -79,6 +90,7 @@ private:
     std::vector<double> process_;    // Q in the same layout
     std::vector<double> state_;      // x in stateOrder_
     std::vector<double> output_;     // outputFromState in stateOrder_
+    std::vector<double> lastGain_;   // K at the previous gainSummary, laid out like covariance_
     std::vector<double> scratchA_, scratchK_, scratchU_;
 };
 
