@@ -66,8 +66,8 @@ public:
         , initialCovariance_(model.initialCovariance)
         , allowSteady_(steadyStateFastPath) {
         if (layout == CovarianceLayout::Automatic) {
-            blocks_ =
-                CovarianceBlocks::find(processCovariance_, initialCovariance_, outputFromState_);
+            blocks_ = CovarianceBlocks::find(processCovariance_, initialCovariance_,
+                                             outputFromState_, noiseVariance_, rateState_);
         }
         const Eigen::Index states = stateCount();
         scratchA_.resize(states);
@@ -180,13 +180,9 @@ private:
         z_.noalias() = transform_ * y;
         if (blocks_) {
             blocks_->addProcessCovariance();
+            blocks_->updateAll(z_.data(), rateIncrementVariance_, rateIncrementRoot_);
             for (Eigen::Index j = 0; j < measurementCount(); ++j) {
-                const auto state = static_cast<int>(j);
-                addToLikelihood<WithLikelihood>(
-                    j == rateState_ ? blocks_->updateWithRateIncrement(
-                                          state, z_(j), noiseVariance_(j), rateIncrementVariance_,
-                                          rateIncrementRoot_)
-                                    : blocks_->update(state, z_(j), noiseVariance_(j)));
+                addToLikelihood<WithLikelihood>(blocks_->innovation(j)); // in measurement order
             }
         } else {
             p_ += processCovariance_;

@@ -56,8 +56,9 @@ std::vector<std::vector<int>> uncoupledStateGroups(const Eigen::Ref<const Eigen:
 std::optional<CovarianceBlocks>
 CovarianceBlocks::find(const Eigen::Ref<const Eigen::MatrixXd>& process,
                        const Eigen::Ref<const Eigen::MatrixXd>& initial,
-                       const Eigen::Ref<const Eigen::VectorXd>& outputFromState) {
-    const std::vector<std::vector<int>> groups =
+                       const Eigen::Ref<const Eigen::VectorXd>& outputFromState,
+                       const Eigen::Ref<const Eigen::VectorXd>& noiseVariance, int rateState) {
+    std::vector<std::vector<int>> groups =
         uncoupledStateGroups(process, initial, kCouplingTolerance);
     std::size_t largest = 0;
     for (const std::vector<int>& group : groups) {
@@ -66,7 +67,14 @@ CovarianceBlocks::find(const Eigen::Ref<const Eigen::MatrixXd>& process,
     if (2 * largest > static_cast<std::size_t>(process.rows())) {
         return std::nullopt;
     }
-    return CovarianceBlocks(groups, process, outputFromState);
+    // The measured states alone first (stable: each part keeps its order).
+    const auto measured = noiseVariance.size();
+    const auto scalar = std::stable_partition(groups.begin(), groups.end(), [&](const auto& g) {
+        return g.size() == 1 && g[0] < measured && g[0] != rateState;
+    });
+    const auto scalarCount = static_cast<std::size_t>(scalar - groups.begin());
+    return CovarianceBlocks(groups, scalarCount, process, outputFromState, noiseVariance,
+                            rateState);
 }
 
 template <typename Visit> void CovarianceBlocks::forEachEntry(Visit&& visit) const {
@@ -83,8 +91,25 @@ template <typename Visit> void CovarianceBlocks::forEachEntry(Visit&& visit) con
 }
 
 CovarianceBlocks::CovarianceBlocks(const std::vector<std::vector<int>>& groups,
+                                   std::size_t scalarCount,
                                    const Eigen::Ref<const Eigen::MatrixXd>& process,
-                                   const Eigen::Ref<const Eigen::VectorXd>& outputFromState) {
+                                   const Eigen::Ref<const Eigen::VectorXd>& outputFromState,
+                                   const Eigen::Ref<const Eigen::VectorXd>& noiseVariance,
+                                   int rateState)
+    : noiseVariance_(noiseVariance.begin(), noiseVariance.end())
+    , rateState_(rateState)
+    , innovations_(static_cast<std::size_t>(noiseVariance.size()), ScalarInnovation{1.0, 0.0}) {
+    for (std::size_t g = 0; g < scalarCount; ++g) {
+        const int state = groups[g][0];
+        scalarStates_.push_back(state);
+        scalarNoise_.push_back(noiseVariance(state));
+    }
+    scalarZ_.resize(scalarCount);
+    for (int j = 0; j < static_cast<int>(noiseVariance.size()); ++j) {
+        if (std::find(scalarStates_.begin(), scalarStates_.end(), j) == scalarStates_.end()) {
+            otherMeasured_.push_back(j);
+        }
+    }
     const auto n = static_cast<std::size_t>(process.rows());
     blockOfState_.resize(n);
     indexInBlock_.resize(n);

@@ -39,10 +39,13 @@ class CovarianceBlocks {
 public:
     // The blocks of the model, or none when they would not pay: when the largest block holds
     // more than half the states, the dense fixed-size filter is as fast.
+    // noiseVariance: var(v_j) of the measurements z_j = x_j + v_j, j < M; rateState: the state
+    // whose update absorbs the rate increment (-1: none).
     static std::optional<CovarianceBlocks>
     find(const Eigen::Ref<const Eigen::MatrixXd>& process,
          const Eigen::Ref<const Eigen::MatrixXd>& initial,
-         const Eigen::Ref<const Eigen::VectorXd>& outputFromState);
+         const Eigen::Ref<const Eigen::VectorXd>& outputFromState,
+         const Eigen::Ref<const Eigen::VectorXd>& noiseVariance, int rateState);
 
     // A new start from the dense covariance (its off-block entries are dropped) and state; the
     // previous gain is 0 again.
@@ -52,9 +55,15 @@ public:
 
     // Predict: P += Q.
     void addProcessCovariance();
-    // The scalar updates of scalar_joseph_update.hpp on the block of state j.
-    ScalarInnovation update(int j, double z, double r);
-    ScalarInnovation updateWithRateIncrement(int j, double z, double r, double q, double sqrtQ);
+    // Every measurement's update (scalar_joseph_update.hpp) on its block, for z = T y;
+    // q the rate increment variance and sqrtQ its root. The measured states that are blocks of
+    // their own go first, in one loop over contiguous entries (for identical gyros all but one:
+    // their divisions overlap); the blocks are independent, so the order does not change a bit.
+    void updateAll(const double* z, double q, double sqrtQ);
+    // Measurement j's innovation in the last updateAll, for the likelihood.
+    ScalarInnovation innovation(Eigen::Index j) const {
+        return innovations_[static_cast<std::size_t>(j)];
+    }
     // outputFromState^T x.
     double output() const;
     // The summary of K and P from the blocks alone (K and P are 0 off them), and K kept for the
@@ -72,9 +81,13 @@ private:
         Eigen::Index stateOffset;      // first of its states in state_
         Eigen::Index size;
     };
-    explicit CovarianceBlocks(const std::vector<std::vector<int>>& groups,
-                              const Eigen::Ref<const Eigen::MatrixXd>& process,
-                              const Eigen::Ref<const Eigen::VectorXd>& outputFromState);
+    // groups: the first scalarCount of them are the measured states alone.
+    CovarianceBlocks(const std::vector<std::vector<int>>& groups, std::size_t scalarCount,
+                     const Eigen::Ref<const Eigen::MatrixXd>& process,
+                     const Eigen::Ref<const Eigen::VectorXd>& outputFromState,
+                     const Eigen::Ref<const Eigen::VectorXd>& noiseVariance, int rateState);
+    ScalarInnovation update(int j, double z, double r);
+    ScalarInnovation updateWithRateIncrement(int j, double z, double r, double q, double sqrtQ);
     // visit(state r, state c, index in covariance_) for every entry of every block.
     template <typename Visit> void forEachEntry(Visit&& visit) const;
     // update(size, P, x, n, index of j) on the block of state j, with the size fixed at
@@ -91,6 +104,14 @@ private:
     std::vector<double> state_;      // x in stateOrder_
     std::vector<double> output_;     // outputFromState in stateOrder_
     std::vector<double> lastGain_;   // K at the previous gainSummary, laid out like covariance_
+    // The measured states alone, first in the layout: their states, var(v) and z.
+    std::vector<int> scalarStates_;
+    std::vector<double> scalarNoise_;
+    std::vector<double> scalarZ_;
+    std::vector<int> otherMeasured_; // the other measured states, ascending
+    std::vector<double> noiseVariance_;
+    int rateState_;
+    std::vector<ScalarInnovation> innovations_; // per measurement
     std::vector<double> scratchA_, scratchK_, scratchU_;
 };
 
@@ -124,6 +145,37 @@ inline ScalarInnovation CovarianceBlocks::updateWithRateIncrement(int j, double 
         return josephUpdateWithRateIncrement<decltype(size)::value>(p, x, n, local, z, r, q, sqrtQ,
                                                                     scratch());
     });
+}
+
+inline void CovarianceBlocks::updateAll(const double* z, double q, double sqrtQ) {
+    const std::size_t scalars = scalarStates_.size();
+    for (std::size_t i = 0; i < scalars; ++i) {
+        scalarZ_[i] = z[static_cast<std::size_t>(scalarStates_[i])];
+    }
+    // josephUpdate<1> on each, written out so the loop runs over contiguous arrays: the same
+    // operations in the same order, so the same bits.
+    double* __restrict p = covariance_.data();
+    double* __restrict x = state_.data();
+    const double* __restrict r = scalarNoise_.data();
+    const double* __restrict zs = scalarZ_.data();
+    for (std::size_t i = 0; i < scalars; ++i) {
+        const double a = p[i];
+        const double s = a + r[i];
+        const double sInverse = 1.0 / s;
+        const double k = a * sInverse;
+        const double innovation = zs[i] - x[i];
+        x[i] += k * innovation;
+        const double u = 0.5 * s * k - a;
+        p[i] += u * k + k * u;
+        innovations_[static_cast<std::size_t>(scalarStates_[i])] = {s, innovation * innovation *
+                                                                           sInverse};
+    }
+    for (const int j : otherMeasured_) {
+        const auto m = static_cast<std::size_t>(j);
+        innovations_[m] = j == rateState_
+                              ? updateWithRateIncrement(j, z[m], noiseVariance_[m], q, sqrtQ)
+                              : update(j, z[m], noiseVariance_[m]);
+    }
 }
 
 inline void CovarianceBlocks::addProcessCovariance() {
