@@ -421,17 +421,17 @@ public:
 
 private:
     void noteSegmentMarker(const TextLine& line) {
-        const std::optional<int> number =
-            segmentMarkerNumber(trimBlanks(line.text).substr(options_.commentPrefix.size()));
+        const std::string_view comment =
+            trimBlanks(line.text).substr(options_.commentPrefix.size());
+        const std::optional<int> number = segmentMarkerNumber(comment);
         if (!number) {
             return;
         }
         if (!options_.segment) {
-            throw CsvError(
-                source_, line.number, 0,
-                "a board reset starts segment " + std::to_string(*number) +
-                    " here (the time starts again): read one segment at a time (--segment N "
-                    "in vgyro-cli, 'segment' in the column mapping)");
+            throw CsvError(source_, line.number, 0,
+                           segmentStartWords(segmentMarkerCause(comment), *number) +
+                               ": read one segment at a time (--segment N in vgyro-cli, "
+                               "'segment' in the column mapping)");
         }
         segment_ = *number;
         data_.segmentCount = std::max(data_.segmentCount, *number);

@@ -8,6 +8,7 @@ namespace vgyro {
 
 namespace {
 constexpr std::string_view kMarkerKey = "segment ";
+constexpr std::string_view kReopenedWords = ": port reopened after";
 } // namespace
 
 std::string segmentMarkerLine(int segment, double resetAfterS) {
@@ -17,8 +18,8 @@ std::string segmentMarkerLine(int segment, double resetAfterS) {
 }
 
 std::string reopenedMarkerLine(int segment, double gapS) {
-    return "# " + std::string(kMarkerKey) + std::to_string(segment) +
-           ": port reopened after a gap of " + shortestNumberText(gapS) +
+    return "# " + std::string(kMarkerKey) + std::to_string(segment) + std::string(kReopenedWords) +
+           " a gap of " + shortestNumberText(gapS) +
            " s, the samples below do not continue the ones above\n";
 }
 
@@ -34,6 +35,25 @@ std::optional<int> segmentMarkerNumber(std::string_view comment) {
         return std::nullopt;
     }
     return segment;
+}
+
+SegmentCause segmentMarkerCause(std::string_view comment) {
+    const std::size_t colon = comment.find(':');
+    return colon != std::string_view::npos &&
+                   comment.substr(colon, kReopenedWords.size()) == kReopenedWords
+               ? SegmentCause::PortReopened
+               : SegmentCause::BoardReset;
+}
+
+std::string segmentStartWords(SegmentCause cause, int segment) {
+    const std::string starts = " starts segment " + std::to_string(segment) + " here (";
+    switch (cause) {
+    case SegmentCause::BoardReset:
+        return "a board reset" + starts + "the time starts again)";
+    case SegmentCause::PortReopened:
+        return "a reopened port" + starts + "the samples do not continue the ones above)";
+    }
+    return {};
 }
 
 } // namespace vgyro

@@ -12,10 +12,22 @@
 
 namespace vgyro {
 
+// What began a new segment.
+enum class SegmentCause {
+    BoardReset,   // the time or frame counter went back
+    PortReopened, // a lost port was reopened (the samples of the gap are missing)
+};
+
 // The marker line, with its newline.
 std::string segmentMarkerLine(int segment, double resetAfterS);
 std::string reopenedMarkerLine(int segment, double gapS);
 // The segment number when comment (a comment line's text after its prefix) is a marker.
 std::optional<int> segmentMarkerNumber(std::string_view comment);
+// The cause a marker (as segmentMarkerNumber accepts) names; a marker naming no port
+// reopen counts as a board reset, as vgyro wrote before ports were reopened.
+SegmentCause segmentMarkerCause(std::string_view comment);
+// For messages at a marker: "a board reset starts segment 2 here (the time starts again)",
+// "a reopened port starts segment 3 here (the samples do not continue the ones above)".
+std::string segmentStartWords(SegmentCause cause, int segment);
 
 } // namespace vgyro

@@ -778,6 +778,36 @@ TEST(SegmentMarker, ReadsBackWhatTheRecordersWrite) {
     EXPECT_EQ(segmentMarkerNumber(" segments are explained below"), std::nullopt);
 }
 
+TEST(SegmentMarker, TellsAReopenedPortFromABoardReset) {
+    const auto comment = [](const std::string& line) {
+        return std::string_view(line).substr(1, line.size() - 2); // without "#" and "\n"
+    };
+    const std::string reopened = reopenedMarkerLine(3, 4.25);
+    EXPECT_EQ(reopened, "# segment 3: port reopened after a gap of 4.25 s, the samples below do "
+                        "not continue the ones above\n");
+    EXPECT_EQ(segmentMarkerNumber(comment(reopened)), 3);
+    EXPECT_EQ(segmentMarkerCause(comment(reopened)), SegmentCause::PortReopened);
+    EXPECT_EQ(segmentMarkerCause(comment(segmentMarkerLine(2, 1.5))), SegmentCause::BoardReset);
+    // Words after the colon are what counts, not "port reopened" elsewhere in the line.
+    EXPECT_EQ(segmentMarkerCause(" segment 2: board reset after time_s=1 s, port reopened after"),
+              SegmentCause::BoardReset);
+}
+
+TEST(CsvReader, TheFirstMarkerErrorNamesAReopenedPort) {
+    const std::string text = "time_s,gyro1_dps,gyro2_dps\n0,1,2\n0.01,3,4\n" + // lines 1-3
+                             reopenedMarkerLine(2, 0.5) +                      // line 4
+                             "0,5,6\n0.01,7,8\n";                              // lines 5-6
+    expectCsvError([&] { parseCsv(text, "rec.csv", {}); }, 4, 0,
+                   "rec.csv:4: a reopened port starts segment 2 here (the samples do not "
+                   "continue the ones above): read one segment at a time (--segment N in "
+                   "vgyro-cli, 'segment' in the column mapping)");
+    CsvReadOptions second;
+    second.segment = 2;
+    const CsvReadResult read = parseCsv(text, "rec.csv", second);
+    EXPECT_EQ(read.recording.ratesDps, (Eigen::MatrixXd(2, 2) << 5, 7, 6, 8).finished());
+    EXPECT_EQ(read.report.segmentCount, 2);
+}
+
 TEST(CsvReader, AFileWithBoardResetsIsReadOneSegmentAtATime) {
     const std::string text = segmentedFileText();
     // Without a choice: an error at the first marker, not a time axis going back.
@@ -798,7 +828,8 @@ TEST(CsvReader, AFileWithBoardResetsIsReadOneSegmentAtATime) {
         for (const std::size_t blockBytes : {1UL, 9UL, kDefaultCsvBlockBytes}) {
             options.fileBlockBytes = blockBytes;
             const CsvReadResult read = readCsvFile(path, options);
-            EXPECT_EQ(read.recording.ratesDps, expectedRates[static_cast<std::size_t>(segment - 1)]) << segment;
+            EXPECT_EQ(read.recording.ratesDps, expectedRates[static_cast<std::size_t>(segment - 1)])
+                << segment;
             EXPECT_EQ(read.recording.timeS[0], 0.0) << segment;
             EXPECT_EQ(read.report.segment, segment);
             EXPECT_EQ(read.report.segmentCount, 3);
