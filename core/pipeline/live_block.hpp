@@ -2,6 +2,8 @@
 // The unit in which live samples travel from a source (serial port, replay) to the live
 // filters: a block of consecutive samples, never one sample at a time.
 
+#include "core/io/segment_marker.hpp"
+
 #include <Eigen/Core>
 #include <chrono>
 #include <cstdint>
@@ -10,11 +12,14 @@
 
 namespace vgyro {
 
-// Where a board reset begins a new segment inside a block.
+// Where a new segment begins inside a block: a board reset, or the first sample after a
+// lost port was reopened.
 struct LiveSegmentStart {
     Eigen::Index sample = 0; // the new segment's first sample in the block
     // The old segment's last time stamp [s] (NaN when the stream had no sample before).
     double resetAfterS = 0.0;
+    SegmentCause cause = SegmentCause::BoardReset;
+    double gapS = 0.0; // PortReopened: how long the port was away [s]; 0 for a board reset
     bool operator==(const LiveSegmentStart&) const = default;
 };
 
@@ -26,8 +31,8 @@ struct LiveBlock {
     // K stream positions: consecutive samples differ by 1 plus the samples the frame
     // counter says were dropped between them (the first sample of a stream is 0).
     std::vector<std::uint64_t> sampleIndex;
-    // Board resets inside the block, in order: samples from one on do not continue the ones
-    // before it (their time and sampleIndex start again).
+    // New segments inside the block, in order: samples from one on do not continue the ones
+    // before it (their time and sampleIndex may start again).
     std::vector<LiveSegmentStart> segmentStarts;
     // When the newest bytes of this block were read (for latency displays).
     std::chrono::steady_clock::time_point arrival;

@@ -69,8 +69,8 @@ std::optional<LiveShape> LiveComputation::append(const std::vector<LiveBlock>& b
         received_ += static_cast<std::uint64_t>(block.sampleCount());
     }
     if (history_.segment() != segmentBefore) {
-        // A board reset: the filters start again on the new segment alone, and the old
-        // segment's frame is not shown as if it were the new one's.
+        // A new segment (a board reset, a reopened port): the filters start again on it
+        // alone, and the old segment's frame is not shown as if it were the new one's.
         rebuild_ = true;
         frame_ = {};
         framed_.reset();

@@ -1,7 +1,8 @@
 // Live faults over a real pseudo-terminal, through the live panel as a user connects: a board
 // that resets starts a new segment (the blocks say where, the recording marks it, the status
 // says so) while a counter wrap goes on unbroken; a stream that stops while the port stays
-// open shows "no data for N s", counting up, until data come back.
+// open shows "no data for N s", counting up, until data come back; an unplug and replug is
+// said while away and after, once.
 
 #include "core/stream/frame_encoder.hpp"
 #include "tests/ui/pty_pair.hpp"
@@ -14,6 +15,7 @@
 #include <QtTest>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -38,6 +40,17 @@ std::vector<std::uint8_t> frames(std::uint64_t first, std::uint64_t count) {
         encoder.append({rates, c, 0.0, 0.0}, bytes);
     }
     return bytes;
+}
+
+// The panel's fields as it starts, set to read kSpec frames from port; time = sample
+// index / 1000 Hz.
+LiveSourcePanel::Fields serialFields(const LiveSourcePanel& panel, const QString& port) {
+    LiveSourcePanel::Fields fields = panel.fields();
+    fields.mode = LiveSourcePanel::Mode::Serial;
+    fields.serial.portName = port;
+    fields.serial.nominalFsHz = kFsHz;
+    fields.frameFormatSpec = QString::fromLatin1(kSpec);
+    return fields;
 }
 
 QLabel* statusOf(LiveSourcePanel& panel) {
@@ -79,13 +92,10 @@ private Q_SLOTS:
         vgyro::test::PtyPair pty;
         QTemporaryDir recordDir;
         LiveSourcePanel panel;
-        LiveSourcePanel::Fields fields = panel.fields();
-        fields.mode = LiveSourcePanel::Mode::Serial;
-        fields.serial.portName = QString::fromStdString(pty.slavePath());
-        fields.serial.nominalFsHz = kFsHz; // time = sample index / 1000 Hz
+        LiveSourcePanel::Fields fields =
+            serialFields(panel, QString::fromStdString(pty.slavePath()));
         fields.serial.recordFolder = recordDir.path();
         fields.record = true;
-        fields.frameFormatSpec = QString::fromLatin1(kSpec);
         panel.setFields(fields);
         panel.connectSource();
         const std::shared_ptr<LiveSource> source = panel.source();
@@ -163,6 +173,48 @@ private Q_SLOTS:
         }
         QCOMPARE(markerAfter, static_cast<qsizetype>(kFirst));
         QCOMPARE(dataLines, static_cast<qsizetype>(kFirst + kSecond + 10));
+    }
+
+    void anUnplugAndReplugIsSaidInThePanelOnce() {
+        // The port is a symbolic link re-pointed to a new pty: the device back under its name.
+        QTemporaryDir dir;
+        const QString link = dir.filePath(QStringLiteral("gyro-board"));
+        auto first = std::make_unique<vgyro::test::PtyPair>();
+        QVERIFY(QFile::link(QString::fromStdString(first->slavePath()), link));
+        LiveSourcePanel panel;
+        const LiveSourcePanel::Fields fields = serialFields(panel, link);
+        QVERIFY(fields.serial.autoReconnect); // on as the panel starts
+        panel.setFields(fields);
+        panel.connectSource();
+        const std::shared_ptr<LiveSource> source = panel.source();
+        QVERIFY2(source, qPrintable(statusOf(panel)->text()));
+        QTRY_COMPARE_WITH_TIMEOUT(source->state(), State::Running, 5000);
+        std::vector<LiveBlock> blocks;
+        QVERIFY(first->write(frames(0, 50)));
+        takeUntil(*source, blocks, 50);
+
+        first->closeMaster();
+        // Frame 49 came last, at 49 / 1000 Hz.
+        const QString lost = QStringLiteral("port lost at 0.049 s: waiting for ") + link;
+        QTRY_VERIFY2_WITH_TIMEOUT(statusOf(panel)->text().contains(lost),
+                                  qPrintable(statusOf(panel)->text()), 5000);
+
+        vgyro::test::PtyPair second;
+        QVERIFY(QFile::remove(link));
+        QVERIFY(QFile::link(QString::fromStdString(second.slavePath()), link));
+        QTRY_COMPARE_WITH_TIMEOUT(source->state(), State::Running, 5000);
+        QVERIFY(second.write(frames(0, 50)));
+        takeUntil(*source, blocks, 100);
+        QCOMPARE(source->activity().segment, 2);
+        // Said in the state line, not again under it once the new segment's samples came.
+        const QString back = vgyro::ui::segmentNote(source->activity());
+        QVERIFY2(back.startsWith(QStringLiteral("port back after ")) &&
+                     back.endsWith(QStringLiteral(" s: new segment 2")),
+                 qPrintable(back));
+        QTRY_VERIFY2_WITH_TIMEOUT(statusOf(panel)->text().contains(back),
+                                  qPrintable(statusOf(panel)->text()), 2000);
+        QCOMPARE(statusOf(panel)->text().count(QStringLiteral("new segment")), 1);
+        panel.disconnectSource();
     }
 };
 

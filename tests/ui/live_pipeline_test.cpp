@@ -146,6 +146,35 @@ private Q_SLOTS:
         QCOMPARE(counts.frames, 0U);
     }
 
+    void aReopenedPortStartsOneSegmentBeforeTheNextSample() {
+        // Device time 100 + 0.25 k s for counter k (asciiFrames).
+        const auto format = vgyro::FrameFormat::parse("ascii:gyros=2,counter,time");
+        const auto t0 = StreamDecoder::Clock::now();
+        StreamDecoder decoder(format, 0.0, t0);
+        decoder.feed(asciiFrames(format, 0, 4), t0 + 10ms);
+        // Lost twice with no sample between: one segment, its gap the sum.
+        decoder.breakOff(0.5, t0 + 600ms);
+        QCOMPARE(decoder.pendingGapS(), 0.5);
+        decoder.breakOff(0.25, t0 + 900ms);
+        QCOMPARE(decoder.pendingGapS(), 0.75);
+        // Counters 10..12 after the reopen count no dropped samples; then the board resets
+        // (counter and time back to 0 and 100 s).
+        decoder.feed(asciiFrames(format, 10, 3), t0 + 910ms);
+        QCOMPARE(decoder.pendingGapS(), 0.0);
+        decoder.feed(asciiFrames(format, 0, 2), t0 + 920ms);
+        const LiveBlock block = decoder.takeBlock();
+        QCOMPARE(block.sampleCount(), 9);
+        using vgyro::LiveSegmentStart;
+        using vgyro::SegmentCause;
+        const std::vector<LiveSegmentStart> expected{
+            {4, 100.0 + 0.25 * 3, SegmentCause::PortReopened, 0.75},
+            {7, 100.0 + 0.25 * 12, SegmentCause::BoardReset, 0.0}};
+        QCOMPARE(block.segmentStarts, expected);
+        QCOMPARE(block.sampleIndex, (std::vector<std::uint64_t>{0, 1, 2, 3, 0, 1, 2, 0, 1}));
+        QCOMPARE(decoder.takeCountIncrements().droppedSamples, 0U);
+        QCOMPARE(decoder.lastTakenTimeS(), 100.25);
+    }
+
     void recorderWritesWholeLinesAndNeverOverwrites() {
         QTemporaryDir dir;
         const vgyro::ui::RecordingHeader header{

@@ -37,7 +37,7 @@ LiveSession someLiveSettings() {
     f.serial.stopBits = QSerialPort::TwoStop;
     f.serial.flowControl = QSerialPort::HardwareControl;
     f.serial.nominalFsHz = 1000.0;
-    f.serial.autoReconnect = true;
+    f.serial.autoReconnect = false; // not the default: turned off is remembered
     f.serial.recordFolder = QStringLiteral("/tmp/runs");
     f.record = true;
     f.frameFormatSpec =

@@ -62,6 +62,14 @@ class LiveSourcePanelTest : public QObject {
     Q_OBJECT
 
 private Q_SLOTS:
+    void reconnectingIsOnByDefault() {
+        LiveSourcePanel panel;
+        QVERIFY(field<QCheckBox>(panel, "reconnect")->isChecked());
+        field<QComboBox>(panel, "port")->setCurrentText(QStringLiteral("/dev/pts/77"));
+        field<QLineEdit>(panel, "formatSpec")->setText(QStringLiteral("ascii:gyros=2"));
+        QVERIFY(panel.serialSettings().autoReconnect);
+    }
+
     void fieldsProduceTheSerialSettings() {
         LiveSourcePanel panel;
         QTemporaryDir dir;
@@ -72,7 +80,7 @@ private Q_SLOTS:
         chooseData(field<QComboBox>(panel, "stopBits"), QVariant::fromValue(QSerialPort::TwoStop));
         chooseData(field<QComboBox>(panel, "flowControl"),
                    QVariant::fromValue(QSerialPort::HardwareControl));
-        field<QCheckBox>(panel, "reconnect")->setChecked(true);
+        field<QCheckBox>(panel, "reconnect")->setChecked(false); // turned off
         // Picking a preset fills the spec field.
         auto* preset = field<QComboBox>(panel, "formatPreset");
         const int binaryPreset = 3;
@@ -92,7 +100,7 @@ private Q_SLOTS:
         expected.frameFormat = vgyro::FrameFormat::parse(
             "binary:gyros=6,type=int16,order=le,sync=AA55,counter=16,checksum=crc16,scale=0.01");
         expected.nominalFsHz = 1000.0;
-        expected.autoReconnect = true;
+        expected.autoReconnect = false;
         expected.recordFolder = dir.path();
         QCOMPARE(field<QLineEdit>(panel, "formatSpec")->text(),
                  LiveSourcePanel::formatPresets()[binaryPreset - 1].spec);

@@ -38,6 +38,7 @@ private slots:
         SerialSettings settings;
         settings.portName = QString::fromStdString(pty.slavePath());
         settings.frameFormat = format;
+        settings.autoReconnect = false; // the unplug at the end ends the session
         auto source = std::make_shared<SerialLiveSource>(settings);
 
         MainWindow window;

@@ -1,14 +1,17 @@
 // SerialLiveSource over a real pseudo-terminal pair: every sample arrives in order, an
 // unplug is reported in words, the recording holds exactly what arrived, reconnecting finds
-// the port again, and open errors say what is wrong.
+// the port again and goes on in a new segment, and open errors say what is wrong.
 
 #include "core/io/csv_reader.hpp"
+#include "core/io/segment_marker.hpp"
+#include "core/pipeline/live_history.hpp"
 #include "core/stream/frame_encoder.hpp"
 #include "tests/ui/pty_pair.hpp"
 #include "ui/live/serial_live_source.hpp"
 
 #include <QDir>
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <array>
@@ -131,6 +134,27 @@ std::uint64_t checkInOrder(const std::vector<LiveBlock>& blocks, std::uint64_t f
     return k - first;
 }
 
+// Checks that the blocks hold a segment begun by a reopened port: frames first, first+1, ...
+// with their rates, at sample index and time counted from 0 again. Returns how many.
+std::uint64_t checkSegment(const std::vector<LiveBlock>& blocks, std::uint64_t firstFrame) {
+    std::uint64_t k = 0;
+    for (const LiveBlock& block : blocks) {
+        for (Eigen::Index j = 0; j < block.sampleCount(); ++j, ++k) {
+            bool ok = block.sampleIndex[static_cast<std::size_t>(j)] == k &&
+                      block.timeS[j] == static_cast<double>(k) / kFsHz;
+            for (int i = 0; i < kGyros; ++i) {
+                ok = ok && block.ratesDps(i, j) == expectedRateDps(firstFrame + k, i);
+            }
+            if (!ok) {
+                QTest::qFail(qPrintable(QStringLiteral("segment sample %1 wrong").arg(k)), __FILE__,
+                             __LINE__);
+                return 0;
+            }
+        }
+    }
+    return k;
+}
+
 QByteArray readFile(const QString& path) {
     QFile file(path);
     return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
@@ -148,6 +172,7 @@ private Q_SLOTS:
         QTemporaryDir recordDir;
         SerialSettings settings = settingsFor(pty.slavePath(), kBinarySpec);
         settings.recordFolder = recordDir.path();
+        settings.autoReconnect = false; // turned off, an unplug ends the stream
         SerialLiveSource source(settings);
         // Received on this thread (queued), so the list is only touched here.
         QObject receiver;
@@ -247,15 +272,17 @@ private Q_SLOTS:
         QVERIFY(previousS <= elapsedS + 5.0);
     }
 
-    void reconnectsWhenThePortComesBack() {
+    void reconnectsWhenThePortComesBackInANewSegment() {
         // The port is a symbolic link; re-pointing it to a new pty is the device coming back
         // under the same name.
         QTemporaryDir dir;
+        QTemporaryDir recordDir;
         const QString link = dir.filePath(QStringLiteral("gyro-board"));
         auto first = std::make_unique<vgyro::test::PtyPair>();
         QVERIFY(QFile::link(QString::fromStdString(first->slavePath()), link));
         SerialSettings settings = settingsFor(link.toStdString(), kBinarySpec);
-        settings.autoReconnect = true;
+        QVERIFY(settings.autoReconnect); // on by default
+        settings.recordFolder = recordDir.path();
         SerialLiveSource source(settings);
         source.start();
         QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
@@ -263,29 +290,97 @@ private Q_SLOTS:
         std::vector<std::uint8_t> bytes = encodeFrames(settings.frameFormat, 0, 101);
         bytes.resize(bytes.size() - vgyro::FrameFormat::parse(kBinarySpec).binaryFrameBytes() / 2);
         QVERIFY(first->write(bytes));
-        QCOMPARE(checkInOrder(collect(source, 100), 0), 100U);
+        std::vector<LiveBlock> blocks = collect(source, 100);
+        QCOMPARE(checkInOrder(blocks, 0), 100U);
 
         first->closeMaster();
         QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Reconnecting, 5000);
-        QVERIFY2(source.stateMessage().contains(QStringLiteral("waiting")),
-                 qPrintable(source.stateMessage()));
+        // The last sample before the loss is frame 99, at 99 / 1000 Hz.
+        const QString lost = QStringLiteral("port lost at 0.099 s: waiting for ") + link + " (";
+        QVERIFY2(source.stateMessage().startsWith(lost), qPrintable(source.stateMessage()));
 
+        // The board was "off" for frames 100..199, then sends 200..299.
         vgyro::test::PtyPair second;
         QVERIFY(QFile::remove(link));
         QVERIFY(QFile::link(QString::fromStdString(second.slavePath()), link));
         QTRY_COMPARE_WITH_TIMEOUT(source.state(), State::Running, 5000);
-        QVERIFY(source.stateMessage().startsWith(QStringLiteral("reconnected")));
-        // The board was "off" for samples 100..199: the counter says they were dropped (the
-        // cut frame 100 among them).
+        const QString back = source.stateMessage();
+        const QRegularExpressionMatch match =
+            QRegularExpression(QStringLiteral("^port back after ([0-9.e+-]+) s: new segment 2; "
+                                              "reading ") +
+                               QRegularExpression::escape(link) + QStringLiteral(" "))
+                .match(back);
+        QVERIFY2(match.hasMatch(), qPrintable(back));
+        const QString gapText = match.captured(1);
+        QVERIFY(gapText.toDouble() > 0.0);
         QVERIFY(second.write(encodeFrames(settings.frameFormat, 200, 100)));
         const std::vector<LiveBlock> after = collect(source, 100);
-        QCOMPARE(checkInOrder(after, 200), 100U);
-        QCOMPARE(source.counters().droppedSamples, 100U);
+        // The new segment continues nothing: its sample index and time start again at 0, and
+        // the frames the board sent while away count as no dropped samples.
+        QVERIFY(!after.empty());
+        QCOMPARE(after.front().segmentStarts.size(), 1U);
+        const vgyro::LiveSegmentStart& start = after.front().segmentStarts.front();
+        QCOMPARE(start.sample, 0);
+        QCOMPARE(start.cause, vgyro::SegmentCause::PortReopened);
+        QCOMPARE(start.resetAfterS, 0.099);
+        QCOMPARE(start.gapS, gapText.toDouble());
+        QCOMPARE(checkSegment(after, 200), 100U);
+        QCOMPARE(source.activity().segment, 2);
+        QCOMPARE(vgyro::ui::segmentNote(source.activity()),
+                 QStringLiteral("port back after %1 s: new segment 2").arg(gapText));
+        QCOMPARE(source.counters().frames, 200U);
+        QCOMPARE(source.counters().droppedSamples, 0U);
         // The half frame was dropped at the unplug: joined to frame 200 it would fail its CRC.
         QCOMPARE(source.counters().checksumFailures, 0U);
         QCOMPARE(source.counters().badFrames, 0U);
+
+        // The live history, fed everything in order, holds the new segment alone.
+        blocks.insert(blocks.end(), after.begin(), after.end());
+        vgyro::LiveHistory history(1000);
+        for (const LiveBlock& block : blocks) {
+            history.append(block);
+        }
+        QCOMPARE(history.segment(), 2);
+        QCOMPARE(history.size(), 100);
+        QCOMPARE(history.previousSegmentEndS(), 0.099);
+        const vgyro::Recording held = history.recording(0, 100, kFsHz);
+        for (Eigen::Index k = 0; k < 100; ++k) {
+            for (int i = 0; i < kGyros; ++i) {
+                QCOMPARE(held.ratesDps(i, k),
+                         expectedRateDps(200 + static_cast<std::uint64_t>(k), i));
+            }
+        }
+
+        const QStringList files = source.recordingFiles();
         source.stop();
         QCOMPARE(source.state(), State::Idle);
+        // The CSV: 100 rows, the reopened-port marker, 100 rows.
+        QCOMPARE(files.size(), 2);
+        const QList<QByteArray> lines = readFile(files[1]).split('\n');
+        const qsizetype header =
+            lines.indexOf(QByteArray("time_s,gyro1_dps,gyro2_dps,gyro3_dps,gyro4_dps"));
+        QVERIFY(header >= 0);
+        const QByteArray marker =
+            QByteArray::fromStdString(vgyro::reopenedMarkerLine(2, gapText.toDouble())).chopped(1);
+        QCOMPARE(lines.indexOf(marker), header + 101);
+        QCOMPARE(lines.size(), header + 1 + 100 + 1 + 100 + 1); // the file ends in a newline
+        QVERIFY2(marker.contains("gap of " + gapText.toLatin1() + " s"), marker.constData());
+        // Read one segment at a time: each run's samples, their time from 0.
+        for (const int segment : {1, 2}) {
+            vgyro::CsvReadOptions options;
+            options.segment = segment;
+            const vgyro::CsvReadResult read = vgyro::readCsvFile(files[1].toStdString(), options);
+            QCOMPARE(read.report.segmentCount, 2);
+            QCOMPARE(read.recording.sampleCount(), 100);
+            const std::uint64_t firstFrame = segment == 1 ? 0 : 200;
+            for (Eigen::Index k = 0; k < 100; ++k) {
+                QCOMPARE(read.recording.timeS[k], static_cast<double>(k) / kFsHz);
+                for (int i = 0; i < kGyros; ++i) {
+                    QCOMPARE(read.recording.ratesDps(i, k),
+                             expectedRateDps(firstFrame + static_cast<std::uint64_t>(k), i));
+                }
+            }
+        }
     }
 
     void openErrorsAreInPlainWords() {

@@ -155,14 +155,14 @@ void LiveController::showLiveStatistics(const FusionResultPtr& result) {
                                      .arg(counters.checksumFailures)
                                      .arg(counters.droppedSamples));
     const Recording& recording = *result->request.recording;
-    const QString reset = boardResetNote(live_->source()->activity());
+    const QString segment = segmentNote(live_->source()->activity());
     views_.statusSource->setText(
         QStringLiteral("live: %1, %2 gyros at %3 Hz, %4 samples%5")
             .arg(live_->source()->description())
             .arg(recording.gyroCount())
             .arg(recording.fsHz, 0, 'g', 6)
             .arg(live_->samplesReceived())
-            .arg(reset.isEmpty() ? QString() : QStringLiteral("; ") + reset));
+            .arg(segment.isEmpty() ? QString() : QStringLiteral("; ") + segment));
     emit statisticsShown();
 }
 

@@ -117,7 +117,9 @@ void LiveRecorder::appendSamples(const LiveBlock& block) {
     for (Eigen::Index k = 0; k < block.sampleCount(); ++k) {
         if (nextStart != block.segmentStarts.end() && nextStart->sample == k) {
             ++segments_;
-            appendText(csvBuffer_, segmentMarkerLine(segments_, nextStart->resetAfterS));
+            appendText(csvBuffer_, nextStart->cause == SegmentCause::PortReopened
+                                       ? reopenedMarkerLine(segments_, nextStart->gapS)
+                                       : segmentMarkerLine(segments_, nextStart->resetAfterS));
             ++nextStart;
         }
         const std::size_t used = csvBuffer_.size();

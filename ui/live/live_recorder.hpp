@@ -47,8 +47,9 @@ public:
 
     void appendRaw(std::span<const std::uint8_t> bytes);
     // Throws std::invalid_argument for a block of another gyro count or reference layout.
-    // A board reset in the block writes segmentMarkerLine() (core/io/segment_marker)
-    // before the new segment's first sample.
+    // A new segment in the block writes its marker (core/io/segment_marker) before its
+    // first sample: segmentMarkerLine() for a board reset, reopenedMarkerLine() for a
+    // reopened port.
     void appendSamples(const LiveBlock& block);
     // Appends the buffered bytes and lines and syncs them to the device. Throws
     // RecordingError when a write fails (the files keep every complete line before it).
@@ -59,7 +60,7 @@ public:
     QString rawPath() const { return raw_.fileName(); }
     QString csvPath() const { return csv_.fileName(); }
     std::uint64_t samplesWritten() const { return samplesWritten_; }
-    int segmentCount() const { return segments_; } // 1 until a board reset
+    int segmentCount() const { return segments_; } // 1 until a board reset or reopen
 
 private:
     static void writeAll(QFile& file, std::vector<char>& buffer);

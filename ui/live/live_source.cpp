@@ -53,7 +53,7 @@ void LiveSource::publish(LiveBlock block) {
         queuedSamples_ += block.sampleCount();
         activity_.segment += static_cast<int>(block.segmentStarts.size());
         if (!block.segmentStarts.empty()) {
-            activity_.lastResetAfterS = block.segmentStarts.back().resetAfterS;
+            activity_.lastSegmentStart = block.segmentStarts.back();
         }
         activity_.lastDataAt =
             std::max(activity_.lastDataAt.value_or(block.arrival), block.arrival);
@@ -110,19 +110,29 @@ void LiveSource::resetForStart() {
     activity_ = LiveActivity{};
 }
 
-QString boardResetNote(const LiveActivity& activity) {
+QString portBackNote(double gapS, int segment) {
+    return QStringLiteral("port back after %1 s: new segment %2")
+        .arg(gapS, 0, 'g', 10)
+        .arg(segment);
+}
+
+QString segmentNote(const LiveActivity& activity) {
     if (activity.segment <= 1) {
         return {};
     }
+    const LiveSegmentStart& start = activity.lastSegmentStart;
+    if (start.cause == SegmentCause::PortReopened) {
+        return portBackNote(start.gapS, activity.segment);
+    }
     const QString at =
-        std::isnan(activity.lastResetAfterS)
+        std::isnan(start.resetAfterS)
             ? QStringLiteral("board reset")
-            : QStringLiteral("board reset at %1 s").arg(activity.lastResetAfterS, 0, 'g', 10);
+            : QStringLiteral("board reset at %1 s").arg(start.resetAfterS, 0, 'g', 10);
     return QStringLiteral("%1: new segment %2").arg(at).arg(activity.segment);
 }
 
 QString liveStreamNotes(const LiveActivity& activity, LiveSource::State state,
-                        LiveActivity::Clock::time_point now) {
+                        const QString& stateMessage, LiveActivity::Clock::time_point now) {
     QStringList notes;
     if (state == LiveSource::State::Running && activity.lastDataAt) {
         const double silentS = std::chrono::duration<double>(now - *activity.lastDataAt).count();
@@ -130,8 +140,9 @@ QString liveStreamNotes(const LiveActivity& activity, LiveSource::State state,
             notes << QStringLiteral("no data for %1 s").arg(static_cast<long long>(silentS));
         }
     }
-    if (const QString reset = boardResetNote(activity); !reset.isEmpty()) {
-        notes << reset;
+    if (const QString segment = segmentNote(activity);
+        !segment.isEmpty() && !stateMessage.contains(segment)) {
+        notes << segment;
     }
     return notes.join(QStringLiteral("; "));
 }

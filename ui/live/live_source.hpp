@@ -42,10 +42,9 @@ struct LiveCounters {
 // How the stream has been flowing, for the status line.
 struct LiveActivity {
     using Clock = std::chrono::steady_clock;
-    int segment = 1; // 1 until the first board reset, then 2, 3, ...
-    // The time stamp [s] after which the board reset last (the old segment's last sample;
-    // NaN when unknown).
-    double lastResetAfterS = std::nan("");
+    int segment = 1; // 1 until the first board reset or reopened port, then 2, 3, ...
+    // How the newest segment began (from segment 2 on; its sample is within its block).
+    LiveSegmentStart lastSegmentStart;
     // When the newest sample arrived, or when the source last began running if later.
     std::optional<Clock::time_point> lastDataAt;
 };
@@ -120,12 +119,15 @@ private:
 };
 
 // Status notes on the stream, "" when it flows normally: "no data for N s" (whole seconds,
-// from kNoDataNoteS on) while running without samples, and "board reset at T s: new segment
-// S" after a reset; joined by "; ".
+// from kNoDataNoteS on) while running without samples, and segmentNote() unless
+// stateMessage says it already (a reconnect's does); joined by "; ".
 QString liveStreamNotes(const LiveActivity& activity, LiveSource::State state,
-                        LiveActivity::Clock::time_point now);
-// "board reset at 12.345 s: new segment 2"; "" in segment 1.
-QString boardResetNote(const LiveActivity& activity);
+                        const QString& stateMessage, LiveActivity::Clock::time_point now);
+// How the newest segment began: "board reset at 12.345 s: new segment 2" or "port back
+// after 4.2 s: new segment 3"; "" in segment 1.
+QString segmentNote(const LiveActivity& activity);
+// "port back after 4.2 s: new segment 3".
+QString portBackNote(double gapS, int segment);
 // A pause shorter than this is the stream's own rhythm, not a stop [s].
 inline constexpr double kNoDataNoteS = 2.0;
 

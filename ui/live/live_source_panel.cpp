@@ -199,7 +199,9 @@ void LiveSourcePanel::buildSerialFields(QFormLayout* form) {
 
     reconnect_ = named(new QCheckBox(QStringLiteral("Reconnect automatically")), "reconnect",
                        QStringLiteral("After an unplug, find the same device again (by its "
-                                      "serial number when it has one) and carry on"));
+                                      "serial number when it has one) and carry on in a "
+                                      "new segment"));
+    reconnect_->setChecked(SerialSettings{}.autoReconnect);
     form->addRow(reconnect_);
 
     auto* recordRow = new QHBoxLayout;
@@ -546,11 +548,11 @@ void LiveSourcePanel::showState(LiveSource::State state, const QString& message)
 }
 
 void LiveSourcePanel::showStatus() {
-    // A stopped stream or a board reset is said under the state, from the source's own
+    // A stopped stream or a new segment is said under the state, from the source's own
     // bookkeeping (read here on the counters' timer, so "no data for N s" counts up).
-    const QString notes =
-        source_ ? liveStreamNotes(source_->activity(), source_->state(), LiveActivity::Clock::now())
-                : QString();
+    const QString notes = source_ ? liveStreamNotes(source_->activity(), source_->state(),
+                                                    stateText_, LiveActivity::Clock::now())
+                                  : QString();
     status_->setText(notes.isEmpty() ? stateText_ : stateText_ + QStringLiteral("\n") + notes);
     const QString style = stateIsProblem_ || notes.contains(QStringLiteral("no data"))
                               ? QStringLiteral("color: #c62828")

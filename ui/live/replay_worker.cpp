@@ -105,7 +105,9 @@ LiveBlock sliceOf(const LiveBlock& block, Eigen::Index begin, Eigen::Index count
     slice.sampleIndex.assign(first, first + count);
     for (const LiveSegmentStart& start : block.segmentStarts) {
         if (start.sample >= begin && start.sample < begin + count) {
-            slice.segmentStarts.push_back({start.sample - begin, start.resetAfterS});
+            LiveSegmentStart shifted = start;
+            shifted.sample -= begin;
+            slice.segmentStarts.push_back(shifted);
         }
     }
     slice.arrival = std::chrono::steady_clock::now();

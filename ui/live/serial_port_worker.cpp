@@ -1,5 +1,6 @@
 #include "ui/live/serial_port_worker.hpp"
 
+#include <cmath>
 #include <span>
 
 namespace vgyro::ui {
@@ -176,11 +177,16 @@ void SerialPortWorker::deviceLost(const QString& reason) {
     closePort();
     flushRecording();
     if (settings_.autoReconnect) {
+        lostAt_ = StreamDecoder::Clock::now();
+        const double lastS = decoder_->lastTakenTimeS();
+        const QString lost = std::isnan(lastS)
+                                 ? QStringLiteral("port lost before any sample")
+                                 : QStringLiteral("port lost at %1 s").arg(lastS, 0, 'g', 10);
         const QString what = serialNumber_.isEmpty()
-                                 ? QStringLiteral("port %1").arg(settings_.portName)
+                                 ? settings_.portName
                                  : QStringLiteral("serial number %1").arg(serialNumber_);
         source_.setState(LiveSource::State::Reconnecting,
-                         QStringLiteral("%1; waiting for %2 to come back").arg(reason, what));
+                         QStringLiteral("%1: waiting for %2 (%3)").arg(lost, what, reason));
         reconnectTimer_.start();
         return;
     }
@@ -202,8 +208,14 @@ void SerialPortWorker::lookForDevice() {
         return; // not back yet
     }
     reconnectTimer_.stop();
+    // Whatever the board sent meanwhile is lost: the samples from here on begin a new
+    // segment, so the history and the filters never join the two sides of the gap.
+    const auto now = StreamDecoder::Clock::now();
+    const std::chrono::duration<double> awayS = now - lostAt_;
+    decoder_->breakOff(std::round(awayS.count() * 1000.0) / 1000.0, now); // whole ms, as the CLI
     source_.setState(LiveSource::State::Running,
-                     QStringLiteral("reconnected: ") + runningMessage(portName));
+                     portBackNote(decoder_->pendingGapS(), source_.activity().segment + 1) +
+                         QStringLiteral("; ") + runningMessage(portName));
 }
 
 QString SerialPortWorker::runningMessage(const QString& portName) const {

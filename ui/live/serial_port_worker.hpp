@@ -49,6 +49,7 @@ private:
     QTimer flushTimer_;
     QTimer reconnectTimer_;
     StreamDecoder::Clock::time_point lastPublish_;
+    StreamDecoder::Clock::time_point lostAt_; // when the port was last lost
 };
 
 } // namespace vgyro::ui

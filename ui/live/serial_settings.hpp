@@ -22,8 +22,9 @@ struct SerialSettings {
     // the frames carry no time field; 0 = unknown (arrival time is used).
     double nominalFsHz = 0.0;
     // After an unplug, look for the device again (by serial number when it has one, else
-    // by port name) and carry on.
-    bool autoReconnect = false;
+    // by port name) and carry on in a new segment; on by default, as a loose cable should
+    // not end a live session (vgyro-cli record --port does the same).
+    bool autoReconnect = true;
     // Record raw bytes and samples into this folder; empty = no recording.
     QString recordFolder;
 

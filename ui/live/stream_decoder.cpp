@@ -54,10 +54,23 @@ void StreamDecoder::finish(Clock::time_point arrival) {
     stampNewSamples(firstNew, arrival);
 }
 
+void StreamDecoder::breakOff(double gapS, Clock::time_point reopenedAt) {
+    parser_.breakOff();
+    pendingGapS_ = pendingGapS() + gapS;
+    // Arrival times: the first read after the reopen spreads its samples from the reopen
+    // on, not over the gap.
+    previousArrivalS_ =
+        std::max(previousArrivalS_, std::chrono::duration<double>(reopenedAt - start_).count());
+}
+
 void StreamDecoder::stampNewSamples(Eigen::Index firstNew, Clock::time_point arrival) {
     newestArrival_ = std::max(newestArrival_, arrival);
     const double arrivalS = std::chrono::duration<double>(arrival - start_).count();
     const Eigen::Index newCount = pending_.sampleCount() - firstNew;
+    if (pendingGapS_ && newCount > 0) {
+        pendingReopens_.emplace_back(static_cast<std::size_t>(firstNew), *pendingGapS_);
+        pendingGapS_.reset();
+    }
     for (Eigen::Index j = 0; j < newCount; ++j) {
         const auto k = static_cast<std::size_t>(firstNew + j);
         double timeS = 0.0;
@@ -93,10 +106,24 @@ LiveBlock StreamDecoder::takeBlock() {
         block.referenceDps = Eigen::Map<const Eigen::VectorXd>(pending_.referenceDps.data(), count);
     }
     block.sampleIndex = pending_.sampleIndex;
-    for (const std::size_t start : pending_.segmentStarts) {
-        block.segmentStarts.push_back({static_cast<Eigen::Index>(start),
-                                       start > 0 ? pendingTimeS_[start - 1] : lastTakenTimeS_});
+    const auto startAt = [&](std::size_t sample, SegmentCause cause, double gapS) {
+        block.segmentStarts.push_back({static_cast<Eigen::Index>(sample),
+                                       sample > 0 ? pendingTimeS_[sample - 1] : lastTakenTimeS_,
+                                       cause, gapS});
+    };
+    // Both lists are in sample order; after a breakOff the parser sees no board reset at the
+    // reopen's sample, so the merged starts are strictly increasing.
+    auto reopen = pendingReopens_.begin();
+    for (const std::size_t reset : pending_.segmentStarts) {
+        for (; reopen != pendingReopens_.end() && reopen->first < reset; ++reopen) {
+            startAt(reopen->first, SegmentCause::PortReopened, reopen->second);
+        }
+        startAt(reset, SegmentCause::BoardReset, 0.0);
     }
+    for (; reopen != pendingReopens_.end(); ++reopen) {
+        startAt(reopen->first, SegmentCause::PortReopened, reopen->second);
+    }
+    pendingReopens_.clear();
     if (count > 0) {
         lastTakenTimeS_ = pendingTimeS_.back();
     }

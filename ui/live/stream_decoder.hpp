@@ -11,8 +11,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace vgyro::ui {
@@ -46,10 +48,19 @@ public:
     // The port was lost: a frame it cut short is dropped, not joined to the bytes read
     // after a reconnect (FrameParser::dropIncompleteFrame).
     void dropIncompleteFrame() { parser_.dropIncompleteFrame(); }
+    // The lost port was reopened at reopenedAt after gapS away: the next sample begins a
+    // new segment (LiveSegmentStart, SegmentCause::PortReopened) that continues nothing
+    // before it (FrameParser::breakOff). Reopens with no sample between them make one
+    // segment, their gaps added up.
+    void breakOff(double gapS, Clock::time_point reopenedAt);
+    // The gap the next segment will say it follows [s]; 0 when no reopen waits for a sample.
+    double pendingGapS() const { return pendingGapS_.value_or(0.0); }
+    // The time stamp [s] of the newest sample taken; NaN before the first.
+    double lastTakenTimeS() const { return lastTakenTimeS_; }
 
     Eigen::Index pendingSampleCount() const { return pending_.sampleCount(); }
     // The samples decoded since the last call (an empty block when there are none), with
-    // the board resets among them.
+    // the board resets and reopened ports among them.
     LiveBlock takeBlock();
     // What the counters grew by since the last call.
     LiveCounters takeCountIncrements();
@@ -67,7 +78,10 @@ private:
     SampleBlock pending_;
     std::vector<double> pendingTimeS_;
     double lastTakenTimeS_ = std::nan(""); // of the newest sample taken
-    FrameParserStats countedStats_;        // the stats at the last takeCountIncrements()
+    std::optional<double> pendingGapS_;    // a reopen whose segment has no sample yet
+    // Reopened-port segments among the pending samples: (first sample, gap [s]).
+    std::vector<std::pair<std::size_t, double>> pendingReopens_;
+    FrameParserStats countedStats_; // the stats at the last takeCountIncrements()
 };
 
 } // namespace vgyro::ui
