@@ -10,6 +10,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <future>
+#include <numeric>
+#include <thread>
 
 namespace vgyro {
 namespace {
@@ -24,6 +27,11 @@ constexpr std::size_t kProgressStepBytes = 4U << 20U; // callback granularity
 constexpr std::size_t kMaxQuotedFieldChars = 40;      // field text shown in messages
 constexpr std::string_view kUtf8Bom = "\xEF\xBB\xBF";
 constexpr std::string_view kFsCommentKey = "fs_hz";
+// Text parsed between two merges (and progress reports): small enough that the threads'
+// rows are a few MB, large enough that starting the threads costs nothing measurable.
+constexpr std::size_t kParseWindowBytes = 2U << 20U;
+// A thread's share of a window is at least this, so short texts are parsed by one thread.
+constexpr std::size_t kMinPieceBytes = 64U << 10U;
 
 std::string lowercase(std::string_view text) {
     std::string lower(text);
@@ -360,9 +368,90 @@ std::vector<std::size_t> rowSlots(const FileLayout& layout, const ColumnSelectio
     return slots;
 }
 
-// Parses the data lines, one block of whole lines after another. Storage is sized for
-// the content lines counted beforehand, so samples are written in place and the result
-// needs no copy; only skipped bad lines leave storage to trim.
+// A data line the merge must judge, in line order among a piece's rows: a segment
+// marker, a bad line or an overlong one.
+struct PieceEvent {
+    enum class Kind { SegmentMarker, BadLine, OverlongLine };
+    Kind kind = Kind::BadLine;
+    std::size_t rowsBefore = 0; // rows of the piece before this line
+    std::size_t line = 0;       // 0-based line within the piece
+    int segment = 0;            // SegmentMarker
+    LineProblem problem;        // BadLine; its text points into the piece
+};
+
+// What one thread made of a piece of whole lines: every content line that parsed, as a
+// row, and the lines around them the merge must judge.
+struct ParsedPiece {
+    std::vector<double> rows;          // rowWidth values per row
+    std::vector<std::size_t> rowLines; // 0-based line within the piece, per row
+    std::vector<PieceEvent> events;
+    std::size_t lineCount = 0;
+};
+
+// The threads to parse with: options.parseThreads, or one per core.
+std::size_t parseThreadsOf(const CsvReadOptions& options) {
+    const std::size_t threads = options.parseThreads != 0
+                                    ? options.parseThreads
+                                    : std::size_t{std::thread::hardware_concurrency()};
+    return std::clamp<std::size_t>(threads, 1, kMaxCsvParseThreads);
+}
+
+// text split into up to `parts` runs of whole lines of about equal size (fewer when a run
+// would be under kMinPieceBytes): each ends after a line break or at the end of text.
+std::vector<std::string_view> splitAtLines(std::string_view text, std::size_t parts) {
+    parts = std::clamp<std::size_t>(text.size() / kMinPieceBytes, 1, parts);
+    std::vector<std::string_view> pieces;
+    std::size_t begin = 0;
+    for (std::size_t i = 1; i <= parts && begin < text.size(); ++i) {
+        std::size_t end = text.size();
+        if (i < parts) {
+            const std::size_t target = std::max(begin, text.size() * i / parts);
+            const std::size_t lineBreak = text.find('\n', target);
+            end = lineBreak == std::string_view::npos ? text.size() : lineBreak + 1;
+        }
+        pieces.push_back(text.substr(begin, end - begin));
+        begin = end;
+    }
+    return pieces;
+}
+
+// Runs work(piece) for each piece, the first on this thread and the others on threads of
+// their own, and returns the results in piece order.
+template <typename Work>
+auto forEachPiece(const std::vector<std::string_view>& pieces, const Work& work) {
+    using Result = decltype(work(std::string_view{}));
+    std::vector<std::future<Result>> others;
+    for (std::size_t i = 1; i < pieces.size(); ++i) {
+        others.push_back(
+            std::async(std::launch::async, [&work, piece = pieces[i]] { return work(piece); }));
+    }
+    std::vector<Result> results;
+    results.reserve(pieces.size());
+    if (!pieces.empty()) {
+        results.push_back(work(pieces.front()));
+    }
+    for (std::future<Result>& other : others) {
+        results.push_back(other.get());
+    }
+    return results;
+}
+
+std::size_t countContentLinesInParallel(std::string_view text, std::string_view commentPrefix,
+                                        std::size_t threads) {
+    const std::vector<std::size_t> counts =
+        forEachPiece(splitAtLines(text, threads), [commentPrefix](std::string_view piece) {
+            return scan::countContentLines(piece, commentPrefix);
+        });
+    return std::accumulate(counts.begin(), counts.end(), std::size_t{0});
+}
+
+// Parses the data lines, one block of whole lines after another, each block in windows
+// that the threads split between them at line breaks: every thread parses its piece into
+// rows of its own, then the pieces are merged in line order, so segments, bad lines and
+// time stamps are judged as by one thread reading the file from the top (the first bad
+// line is the one reported). Storage is sized for the content lines counted beforehand,
+// so samples are written in place and the result needs no copy; only skipped bad lines
+// leave storage to trim.
 class SampleParser {
 public:
     SampleParser(const ReadPlan& plan, Eigen::Index capacity, ProgressReporter& progress,
@@ -373,9 +462,10 @@ public:
         , progress_(progress)
         , gyroCount_(plan.selection.gyros.size())
         , referenceSlot_(gyroCount_ + (plan.selection.time ? 1 : 0))
+        , rowWidth_(referenceSlot_ + 1)
         , parser_(plan.layout.delimiter,
                   rowSlots(plan.layout, plan.selection, gyroCount_, referenceSlot_))
-        , row_(referenceSlot_ + 1)
+        , threads_(parseThreadsOf(options))
         , capacity_(capacity)
         , nextLineNumber_(plan.layout.dataLineNumber) {
         data_.gyroDps.resize(static_cast<Eigen::Index>(gyroCount_), capacity);
@@ -385,19 +475,20 @@ public:
 
     // lines: whole lines, the first at byte blockOffset of the text.
     void parseBlock(std::string_view lines, std::size_t blockOffset) {
-        scan::LineCursor cursor(lines, 0, nextLineNumber_);
-        TextLine line;
-        while (cursor.next(line)) {
-            progress_.at(blockOffset + line.beginOffset);
-            checkLineLength(line, source_);
-            const LineKind kind = scan::classify(line.text, options_.commentPrefix);
-            if (kind == LineKind::Comment) {
-                noteSegmentMarker(line);
-            } else if (kind == LineKind::Content && segment_ == options_.segment.value_or(1)) {
-                parseLine(line);
+        for (std::size_t begin = 0; begin < lines.size();) {
+            progress_.at(blockOffset + begin);
+            const std::size_t lineBreak =
+                lines.find('\n', std::min(lines.size(), begin + kParseWindowBytes));
+            const std::size_t end =
+                lineBreak == std::string_view::npos ? lines.size() : lineBreak + 1;
+            const std::vector<ParsedPiece> pieces =
+                forEachPiece(splitAtLines(lines.substr(begin, end - begin), threads_),
+                             [this](std::string_view piece) { return parsePiece(piece); });
+            for (const ParsedPiece& piece : pieces) {
+                merge(piece);
             }
+            begin = end;
         }
-        nextLineNumber_ = cursor.lineNumber();
     }
 
     ParsedData finish() {
@@ -420,55 +511,117 @@ public:
     }
 
 private:
-    void noteSegmentMarker(const TextLine& line) {
-        const std::optional<int> number =
-            segmentMarkerNumber(trimBlanks(line.text).substr(options_.commentPrefix.size()));
-        if (!number) {
-            return;
+    // Runs on any thread: reads only the parser and the options.
+    ParsedPiece parsePiece(std::string_view text) const {
+        using Kind = PieceEvent::Kind;
+        ParsedPiece piece;
+        scan::LineCursor cursor(text, 0, 0);
+        TextLine line;
+        while (cursor.next(line)) {
+            const std::size_t rowsBefore = piece.rowLines.size();
+            if (line.text.size() > kMaxLineBytes) {
+                piece.events.push_back({Kind::OverlongLine, rowsBefore, line.number, 0, {}});
+                break; // the merge stops here
+            }
+            const LineKind kind = scan::classify(line.text, options_.commentPrefix);
+            if (kind == LineKind::Comment) {
+                if (const std::optional<int> number = segmentMarkerNumber(
+                        trimBlanks(line.text).substr(options_.commentPrefix.size()))) {
+                    piece.events.push_back(
+                        {Kind::SegmentMarker, rowsBefore, line.number, *number, {}});
+                }
+            } else if (kind == LineKind::Content) {
+                piece.rows.resize(piece.rows.size() + rowWidth_);
+                const LineProblem problem =
+                    parser_.parse(line.text, piece.rows.data() + rowsBefore * rowWidth_);
+                if (problem.kind == LineProblem::Kind::None) {
+                    piece.rowLines.push_back(line.number);
+                } else {
+                    piece.rows.resize(rowsBefore * rowWidth_);
+                    piece.events.push_back({Kind::BadLine, rowsBefore, line.number, 0, problem});
+                }
+            }
         }
+        piece.lineCount = cursor.lineNumber();
+        return piece;
+    }
+
+    // Takes a piece's rows and events in line order; the piece starts at nextLineNumber_.
+    void merge(const ParsedPiece& piece) {
+        std::size_t row = 0;
+        const auto takeRowsUpTo = [&](std::size_t end) {
+            for (; row < end; ++row) {
+                if (inChosenSegment()) {
+                    addSample(piece.rows.data() + row * rowWidth_,
+                              nextLineNumber_ + piece.rowLines[row]);
+                }
+            }
+        };
+        for (const PieceEvent& event : piece.events) {
+            takeRowsUpTo(event.rowsBefore);
+            const std::size_t lineNumber = nextLineNumber_ + event.line;
+            switch (event.kind) {
+            case PieceEvent::Kind::OverlongLine:
+                throw CsvError(source_, lineNumber, 0, overlongLineMessage());
+            case PieceEvent::Kind::SegmentMarker:
+                noteSegmentMarker(event.segment, lineNumber);
+                break;
+            case PieceEvent::Kind::BadLine:
+                if (inChosenSegment()) {
+                    noteBadLine(event.problem, lineNumber);
+                }
+                break;
+            }
+        }
+        takeRowsUpTo(piece.rowLines.size());
+        nextLineNumber_ += piece.lineCount;
+    }
+
+    bool inChosenSegment() const { return segment_ == options_.segment.value_or(1); }
+
+    void noteSegmentMarker(int number, std::size_t lineNumber) {
         if (!options_.segment) {
             throw CsvError(
-                source_, line.number, 0,
-                "a board reset starts segment " + std::to_string(*number) +
+                source_, lineNumber, 0,
+                "a board reset starts segment " + std::to_string(number) +
                     " here (the time starts again): read one segment at a time (--segment N "
                     "in vgyro-cli, 'segment' in the column mapping)");
         }
-        segment_ = *number;
-        data_.segmentCount = std::max(data_.segmentCount, *number);
+        segment_ = number;
+        data_.segmentCount = std::max(data_.segmentCount, number);
     }
 
-    void parseLine(const TextLine& line) {
-        const LineProblem problem = parser_.parse(line.text, row_.data());
-        const bool skipBadLines = options_.badLines == CsvReadOptions::BadLinePolicy::Skip;
-        if (problem.kind != LineProblem::Kind::None) {
-            if (!skipBadLines) {
-                throw lineError(source_, line.number, plan_.layout.fieldCount, problem);
-            }
-            ++data_.skippedLines;
-            if (data_.firstSkippedLineNumbers.size() < kMaxReportedSkippedLines) {
-                data_.firstSkippedLineNumbers.push_back(line.number);
-            }
-            return;
+    void noteBadLine(const LineProblem& problem, std::size_t lineNumber) {
+        if (options_.badLines != CsvReadOptions::BadLinePolicy::Skip) {
+            throw lineError(source_, lineNumber, plan_.layout.fieldCount, problem);
         }
+        ++data_.skippedLines;
+        if (data_.firstSkippedLineNumbers.size() < kMaxReportedSkippedLines) {
+            data_.firstSkippedLineNumbers.push_back(lineNumber);
+        }
+    }
+
+    void addSample(const double* row, std::size_t lineNumber) {
         if (data_.sampleCount == capacity_) { // only a file that grew between the passes
-            throw CsvError(source_, line.number, 0,
+            throw CsvError(source_, lineNumber, 0,
                            "more data lines than counted: the file changed while it was read");
         }
         const Eigen::Index k = data_.sampleCount++;
         if (const auto& timeColumn = plan_.selection.time) {
-            const double timeS = row_[gyroCount_];
+            const double timeS = row[gyroCount_];
+            const bool skipBadLines = options_.badLines == CsvReadOptions::BadLinePolicy::Skip;
             if (!skipBadLines && k > 0 && !(timeS > data_.timeS[k - 1])) {
-                throw CsvError(source_, line.number, *timeColumn + 1,
+                throw CsvError(source_, lineNumber, *timeColumn + 1,
                                "time stamps not increasing: " + shortestNumberText(timeS) +
                                    " s after " + shortestNumberText(data_.timeS[k - 1]) +
                                    " s at line " + std::to_string(previousTimeLine_));
             }
             data_.timeS[k] = timeS;
-            previousTimeLine_ = line.number;
+            previousTimeLine_ = lineNumber;
         }
-        std::copy_n(row_.begin(), gyroCount_, data_.gyroDps.col(k).data());
+        std::copy_n(row, gyroCount_, data_.gyroDps.col(k).data());
         if (plan_.selection.reference) {
-            data_.referenceDps[k] = row_[referenceSlot_];
+            data_.referenceDps[k] = row[referenceSlot_];
         }
     }
 
@@ -478,8 +631,9 @@ private:
     ProgressReporter& progress_;
     const std::size_t gyroCount_; // also the time slot of a row
     const std::size_t referenceSlot_;
+    const std::size_t rowWidth_;
     const scan::DataLineParser parser_;
-    std::vector<double> row_;
+    const std::size_t threads_;
     const Eigen::Index capacity_;
     ParsedData data_;
     std::size_t nextLineNumber_;
@@ -675,9 +829,10 @@ CsvReadResult parseCsv(std::string_view text, const std::string& sourceName,
     const ReadPlan plan = planRead(text, sourceName, options);
     const std::string_view data = text.substr(plan.layout.dataOffset);
     ProgressReporter progress(options, text.size(), sourceName);
-    SampleParser parser(
-        plan, static_cast<Eigen::Index>(scan::countContentLines(data, options.commentPrefix)),
-        progress, sourceName, options);
+    SampleParser parser(plan,
+                        static_cast<Eigen::Index>(countContentLinesInParallel(
+                            data, options.commentPrefix, parseThreadsOf(options))),
+                        progress, sourceName, options);
     parser.parseBlock(data, plan.layout.dataOffset);
     return assembleResult(plan, parser.finish(), sourceName, options);
 }
@@ -700,7 +855,8 @@ CsvReadResult readCsvFile(const std::string& path, const CsvReadOptions& options
                            plan.layout.dataLineNumber);
          blocks.next(lines);) {
         progress.counting();
-        contentLines += scan::countContentLines(lines, options.commentPrefix);
+        contentLines +=
+            countContentLinesInParallel(lines, options.commentPrefix, parseThreadsOf(options));
     }
     SampleParser parser(plan, static_cast<Eigen::Index>(contentLines), progress, path, options);
     for (LineBlocks blocks(file, plan.layout.dataOffset, options.fileBlockBytes,

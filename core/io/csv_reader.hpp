@@ -49,6 +49,8 @@ std::string_view delimiterName(Delimiter delimiter);
 std::optional<Delimiter> delimiterFromName(std::string_view name);
 
 inline constexpr std::size_t kDefaultCsvBlockBytes = 8U << 20U;
+// More parse threads than this gain nothing (the merge on one thread becomes the limit).
+inline constexpr std::size_t kMaxCsvParseThreads = 16;
 
 struct CsvReadOptions {
     // nullopt: the first of tab, ';', ',' found (outside quotes) on most of the first
@@ -86,6 +88,10 @@ struct CsvReadOptions {
     // readCsvFile reads this many bytes at a time (a line cut by a block boundary is
     // carried into the next block), so the file's text is never all in memory.
     std::size_t fileBlockBytes = kDefaultCsvBlockBytes;
+    // Threads that parse the lines, each a part of every block split at line breaks, merged
+    // in line order (the same samples, errors and report as one thread). 0: one per core;
+    // at most kMaxCsvParseThreads.
+    std::size_t parseThreads = 0;
 };
 
 struct CsvReport {

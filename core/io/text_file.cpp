@@ -3,7 +3,10 @@
 #include "core/io/csv_reader.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cerrno>
+#include <cstdint>
+#include <cstring>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <system_error>
@@ -30,8 +33,18 @@ template <typename Read> std::size_t readOnce(const std::string& path, const Rea
     }
 }
 
+// memchr from one line feed to the next: std::count is a byte loop at -O2, and this runs
+// over every block of a file twice.
 std::size_t countLineFeeds(std::string_view text) {
-    return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    std::size_t count = 0;
+    const char* const end = text.data() + text.size();
+    for (const char* p = text.data(); p != end; ++count, ++p) {
+        p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+        if (p == nullptr) {
+            break;
+        }
+    }
+    return count;
 }
 
 // UTF-16 text of mostly ASCII characters has a NUL in every other byte.

@@ -6,6 +6,7 @@
 #include "core/io/noise_header.hpp"
 #include "core/io/segment_marker.hpp"
 #include "core/io/table.hpp"
+#include "core/io/text_format.hpp"
 
 #include <bit>
 #include <cerrno>
@@ -798,7 +799,8 @@ TEST(CsvReader, AFileWithBoardResetsIsReadOneSegmentAtATime) {
         for (const std::size_t blockBytes : {1UL, 9UL, kDefaultCsvBlockBytes}) {
             options.fileBlockBytes = blockBytes;
             const CsvReadResult read = readCsvFile(path, options);
-            EXPECT_EQ(read.recording.ratesDps, expectedRates[static_cast<std::size_t>(segment - 1)]) << segment;
+            EXPECT_EQ(read.recording.ratesDps, expectedRates[static_cast<std::size_t>(segment - 1)])
+                << segment;
             EXPECT_EQ(read.recording.timeS[0], 0.0) << segment;
             EXPECT_EQ(read.report.segment, segment);
             EXPECT_EQ(read.report.segmentCount, 3);
@@ -860,6 +862,119 @@ TEST(CsvReader, FileProgressEndsAtTheFileSizeAndCanCancel) {
     options.progress = [&](std::size_t, std::size_t) { return ++calls < 3; };
     EXPECT_THROW(readCsvFile(path, options), CsvCancelled);
     EXPECT_EQ(calls, 3);
+}
+
+// --------------------------------------------------------------------- parallel parsing
+
+// A recording of about 2 MB (several threads' pieces of a parse window): comments, blank
+// lines and, where badEvery > 0, a bad line every badEvery samples. badLineNumbers gets the
+// line numbers of the bad lines, counted while the text is built.
+std::string parallelTestText(std::size_t samples, std::size_t badEvery,
+                             std::vector<std::size_t>& badLineNumbers) {
+    std::string text = "# fs_hz=100\ntime_s,gyro1,gyro2,ref_dps\n";
+    std::size_t lineNumber = 3; // of the next line
+    for (std::size_t k = 0; k < samples; ++k) {
+        if (k % 997 == 0) {
+            text += "# note at sample " + std::to_string(k) + "\n\n";
+            lineNumber += 2;
+        }
+        if (badEvery > 0 && k % badEvery == badEvery - 1) {
+            text += std::to_string(k) + "e-2,1.5,x" + std::to_string(k) + ",0\n";
+            badLineNumbers.push_back(lineNumber++);
+        }
+        text += std::to_string(k) + "e-2," + std::to_string(0.001 * static_cast<double>(k)) + "," +
+                std::to_string(-0.5 * static_cast<double>(k % 13)) + ",0.25\n";
+        ++lineNumber;
+    }
+    return text;
+}
+
+TEST(CsvReader, AParallelParseGivesTheSerialParsesSamplesAndReport) {
+    std::vector<std::size_t> badLines;
+    const std::string text = parallelTestText(60000, 3001, badLines);
+    ASSERT_GT(text.size(), 1U << 20U);
+    ASSERT_EQ(badLines.size(), 19U);
+    TempDir dir;
+    const std::string path = dir.file("parallel.csv");
+    writeText(path, text);
+    CsvReadOptions options;
+    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+    options.parseThreads = 1;
+    const CsvReadResult serial = parseCsv(text, path, options);
+    ASSERT_EQ(serial.recording.sampleCount(), 60000);
+    ASSERT_EQ(serial.report.skippedLines, 19U);
+    EXPECT_EQ(serial.report.firstSkippedLineNumbers,
+              std::vector<std::size_t>(badLines.begin(), badLines.begin() + 10));
+    EXPECT_EQ(serial.recording.timeS[59999], 599.99);
+    for (const std::size_t threads : {2UL, 3UL, kMaxCsvParseThreads}) {
+        options.parseThreads = threads;
+        for (const std::size_t blockBytes : {std::size_t{300000}, kDefaultCsvBlockBytes}) {
+            options.fileBlockBytes = blockBytes;
+            for (const CsvReadResult& parallel :
+                 {parseCsv(text, path, options), readCsvFile(path, options)}) {
+                EXPECT_EQ(parallel.recording.ratesDps, serial.recording.ratesDps) << threads;
+                EXPECT_EQ(parallel.recording.timeS, serial.recording.timeS) << threads;
+                EXPECT_EQ(*parallel.recording.referenceDps, *serial.recording.referenceDps);
+                EXPECT_EQ(parallel.report.skippedLines, serial.report.skippedLines);
+                EXPECT_EQ(parallel.report.firstSkippedLineNumbers,
+                          serial.report.firstSkippedLineNumbers);
+                EXPECT_EQ(parallel.report.maxTimeJitterS, serial.report.maxTimeJitterS);
+                EXPECT_EQ(parallel.report.fsHz, 100.0);
+            }
+        }
+    }
+}
+
+TEST(CsvReader, AParallelParseReportsTheFirstBadLineInTheSecondHalf) {
+    std::vector<std::size_t> unused;
+    std::string text = parallelTestText(30000, 0, unused);
+    const std::size_t lineCount =
+        static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+    // Two bad lines past the middle: the first is the one reported, whoever parsed it.
+    text += "300.01,1,2,3\n300.02,1,oops,3\n300.03,1,2,3\n300.04,nan,2,3\n300.05,1,2,3\n";
+    const std::size_t firstBad = lineCount + 2;
+    TempDir dir;
+    const std::string path = dir.file("bad-late.csv");
+    writeText(path, text);
+    const std::string message =
+        path + ":" + std::to_string(firstBad) + ":3: expected a number, found 'oops'";
+    for (const std::size_t threads : {1UL, 2UL, 3UL}) {
+        CsvReadOptions options;
+        options.parseThreads = threads;
+        expectCsvError([&] { parseCsv(text, path, options); }, firstBad, 3, message);
+        expectCsvError([&] { readCsvFile(path, options); }, firstBad, 3, message);
+        options.fileBlockBytes = 100000;
+        expectCsvError([&] { readCsvFile(path, options); }, firstBad, 3, message);
+    }
+}
+
+TEST(CsvReader, AParallelParseReadsTheChosenSegmentOnly) {
+    // Segment markers in the first and second half of the text; segment 2 is the middle.
+    std::string text = "time_s,gyro1,gyro2\n";
+    Eigen::MatrixXd expected(2, 20000);
+    for (int segment = 1; segment <= 3; ++segment) {
+        if (segment > 1) {
+            text += segmentMarkerLine(segment, 199.99);
+        }
+        for (int k = 0; k < 20000; ++k) {
+            const double a = segment * 1000 + k * 0.5;
+            text += std::to_string(k) + "e-2," + shortestNumberText(a) + ",-1\n";
+            if (segment == 2) {
+                expected(0, k) = a;
+                expected(1, k) = -1.0;
+            }
+        }
+    }
+    ASSERT_GT(text.size(), 1U << 20U);
+    for (const std::size_t threads : {1UL, 2UL, 5UL}) {
+        CsvReadOptions options;
+        options.segment = 2;
+        options.parseThreads = threads;
+        const CsvReadResult read = parseCsv(text, "seg", options);
+        EXPECT_EQ(read.recording.ratesDps, expected) << threads;
+        EXPECT_EQ(read.report.segmentCount, 3) << threads;
+        EXPECT_EQ(read.recording.timeS[0], 0.0);
+    }
 }
 
 TEST(CsvReader, ReadsAPipe) {
