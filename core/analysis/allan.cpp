@@ -7,9 +7,11 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <future>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 namespace vgyro {
 namespace {
@@ -441,14 +443,34 @@ std::vector<ChannelAllanCurve> recordingAllanCurves(const Recording& recording,
         }
         spreads.back().add(meanOfGyrosAt(k));
     }
-    AllanCurveMaker maker(recording.sampleCount(), recording.fsHz, options, true);
-    std::vector<ChannelAllanCurve> curves;
-    for (int g = 0; g < gyros; ++g) {
-        curves.push_back(
-            {recording.channelLabel(g), maker.curve([&](Eigen::Index k) { return rates(g, k); },
-                                                    spreads[static_cast<std::size_t>(g)])});
+    // Channel c on thread c % threads, each thread with an angle buffer of its own: every
+    // curve is computed exactly as by one thread, so the bits do not depend on the count.
+    const int channels = gyros + 1;
+    const int threads =
+        std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, channels);
+    std::vector<ChannelAllanCurve> curves(static_cast<std::size_t>(channels));
+    const auto curvesOfThread = [&](int thread) {
+        AllanCurveMaker maker(recording.sampleCount(), recording.fsHz, options, true);
+        for (int c = thread; c < channels; c += threads) {
+            auto& channel = curves[static_cast<std::size_t>(c)];
+            const ChannelSpread& spread = spreads[static_cast<std::size_t>(c)];
+            channel =
+                c < gyros
+                    ? ChannelAllanCurve{recording.channelLabel(c),
+                                        maker.curve([&](Eigen::Index k) { return rates(c, k); },
+                                                    spread)}
+                    : ChannelAllanCurve{std::string(kMeanOfGyrosLabel),
+                                        maker.curve(meanOfGyrosAt, spread)};
+        }
+    };
+    std::vector<std::future<void>> others;
+    for (int thread = 1; thread < threads; ++thread) {
+        others.push_back(std::async(std::launch::async, curvesOfThread, thread));
     }
-    curves.push_back({std::string(kMeanOfGyrosLabel), maker.curve(meanOfGyrosAt, spreads.back())});
+    curvesOfThread(0);
+    for (std::future<void>& other : others) {
+        other.get();
+    }
     return curves;
 }
 

@@ -4,6 +4,7 @@
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
 
+#include <future>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -19,14 +20,18 @@ void appendFusedAllanCurves(std::vector<ChannelAllanCurve>& curves, const Record
             " gyros) does not match the recording (" + std::to_string(recording.gyroCount()) +
             " gyros) or its sample rate differs");
     }
+    // The differencing model and its curve on a thread of their own meanwhile (a future's
+    // destructor waits for it if the direct model throws).
+    std::future<AllanCurve> differencing = std::async(std::launch::async, [&] {
+        DifferencingFilter filter(array, options);
+        return overlappingAllanDeviation(runFilter(filter, recording), recording.fsHz,
+                                         allanOptions);
+    });
     DirectFilter direct(array, qOmega, options);
     curves.push_back(
         {std::string(kDirectFusedLabel),
          overlappingAllanDeviation(runFilter(direct, recording), recording.fsHz, allanOptions)});
-    DifferencingFilter differencing(array, options);
-    curves.push_back({std::string(kDifferencingFusedLabel),
-                      overlappingAllanDeviation(runFilter(differencing, recording), recording.fsHz,
-                                                allanOptions)});
+    curves.push_back({std::string(kDifferencingFusedLabel), differencing.get()});
 }
 
 std::vector<ChannelAllanCurve> fusedAllanCurves(const Recording& recording,

@@ -37,17 +37,21 @@ void Recording::validate() const {
                                     " channel names for " + std::to_string(gyroCount()) +
                                     " channels");
     }
+    // One pass over the samples in the usual case: NaN fails the comparison and infinity
+    // exceeds the bound; only a failure looks again to say which.
+    const auto withinBound = [](const auto& values) {
+        return (values.array().abs() <= kMaxValueMagnitude).all();
+    };
+    if (withinBound(ratesDps) && withinBound(timeS) &&
+        (!referenceDps || withinBound(*referenceDps))) {
+        return;
+    }
     if (!ratesDps.allFinite() || !timeS.allFinite() ||
         (referenceDps && !referenceDps->allFinite())) {
         throw std::invalid_argument("recording contains NaN or infinite values");
     }
-    const auto tooLarge = [](const auto& values) {
-        return values.size() > 0 && values.cwiseAbs().maxCoeff() > kMaxValueMagnitude;
-    };
-    if (tooLarge(ratesDps) || tooLarge(timeS) || (referenceDps && tooLarge(*referenceDps))) {
-        throw std::invalid_argument("recording has a value beyond +-1e100 (its statistics "
-                                    "would overflow)");
-    }
+    throw std::invalid_argument("recording has a value beyond +-1e100 (its statistics "
+                                "would overflow)");
 }
 
 std::string Recording::channelLabel(int channel) const {

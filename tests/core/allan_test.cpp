@@ -1,6 +1,9 @@
 #include "core/analysis/allan.hpp"
 #include "core/analysis/fused_allan.hpp"
+#include "core/analysis/fusion_report.hpp"
 #include "core/analysis/noise_fit.hpp"
+#include "core/filters/differencing_filter.hpp"
+#include "core/filters/direct_filter.hpp"
 #include "core/model/units.hpp"
 #include "core/sim/array_simulator.hpp"
 #include "core/sim/normal_generator.hpp"
@@ -202,6 +205,39 @@ TEST(AllanDeviation, RecordingCurvesAreThoseOfEachChannelAndOfTheMean) {
     }
 }
 
+TEST(AllanDeviation, RecordingCurvesOnEveryThreadEqualTheTextbookDoubleLoop) {
+    // Five gyros and their mean: six channels, shared out over the threads of the recording
+    // path, each against the O(n m) textbook loop on its own rates at every cluster size.
+    const GyroArrayModel array = GyroArrayModel::identical(5, 20.0, 3.0, 500.0);
+    const Recording recording = simulateArray({array, RateProfile::constant(-7.5), 16.0, 8, {}});
+    ASSERT_EQ(recording.sampleCount(), 320);
+    AllanOptions every;
+    for (long long m = 1; m <= maxClusterSize(recording.sampleCount()); ++m) {
+        every.clusterSizes.push_back(m);
+    }
+    const std::vector<ChannelAllanCurve> curves = recordingAllanCurves(recording, every);
+    ASSERT_EQ(curves.size(), 6U);
+    for (std::size_t c = 0; c < curves.size(); ++c) {
+        Eigen::VectorXd rates(recording.sampleCount());
+        for (Eigen::Index k = 0; k < recording.sampleCount(); ++k) {
+            double sum = 0.0;
+            for (Eigen::Index g = 0; g < 5; ++g) {
+                sum += recording.ratesDps(g, k);
+            }
+            rates(k) = c < 5 ? recording.ratesDps(static_cast<Eigen::Index>(c), k) : sum / 5.0;
+        }
+        EXPECT_EQ(curves[c].label, c < 5 ? recording.channelLabel(static_cast<int>(c))
+                                         : std::string("mean of gyros"));
+        ASSERT_EQ(curves[c].curve.clusterSize.size(), every.clusterSizes.size());
+        for (std::size_t i = 0; i < every.clusterSizes.size(); ++i) {
+            const double expected =
+                std::sqrt(textbookOverlappingAvar(rates, every.clusterSizes[i]));
+            EXPECT_NEAR(curves[c].curve.adevDps[i], expected, 1e-12 * expected)
+                << curves[c].label << ", m = " << every.clusterSizes[i];
+        }
+    }
+}
+
 TEST(AllanDeviation, NonOverlappingEqualsHandLoop) {
     const Eigen::VectorXd y = whiteRates(257, 4.0, 0.3, 12) + randomWalkRates(257, 4.0, 0.05, 13);
     AllanOptions options;
@@ -360,6 +396,34 @@ TEST(FusedAllan, MeanOfIndependentWhiteGyrosIsLowerBySqrtN) {
         EXPECT_NEAR(mean.adevDps[i], meanTheory, 0.05 * meanTheory) << "tau " << mean.tauS[i];
     }
     EXPECT_GT(checked, 20);
+}
+
+TEST(FusedAllan, EachModelsCurveIsThatOfItsOwnOutput) {
+    // The two models run on two threads: each curve must be the one of that model's output
+    // alone, to the bit, and the textbook loop's on a short record.
+    const GyroArrayModel array = GyroArrayModel::identical(3, 25.0, 2.0, 300.0);
+    const Recording recording = simulateArray({array, RateProfile::constant(0.0), 24.0, 9, {}});
+    AllanOptions every;
+    for (long long m = 1; m <= maxClusterSize(recording.sampleCount()); ++m) {
+        every.clusterSizes.push_back(m);
+    }
+    std::vector<ChannelAllanCurve> curves;
+    appendFusedAllanCurves(curves, recording, array, 1e3, FilterOptions{}, every);
+    ASSERT_EQ(curves.size(), 2U);
+    DirectFilter direct(array, 1e3, FilterOptions{});
+    DifferencingFilter differencing(array, FilterOptions{});
+    const std::vector<Eigen::VectorXd> outputs = {runFilter(direct, recording),
+                                                  runFilter(differencing, recording)};
+    for (std::size_t c = 0; c < 2; ++c) {
+        EXPECT_EQ(curves[c].curve.adevDps,
+                  overlappingAllanDeviation(outputs[c], recording.fsHz, every).adevDps);
+        for (std::size_t i = 0; i < every.clusterSizes.size(); ++i) {
+            const double expected =
+                std::sqrt(textbookOverlappingAvar(outputs[c], every.clusterSizes[i]));
+            EXPECT_NEAR(curves[c].curve.adevDps[i], expected, 1e-12 * expected)
+                << curves[c].label << ", m = " << every.clusterSizes[i];
+        }
+    }
 }
 
 TEST(FusedAllan, FusedOutputsAreBelowEveryGyroAtLongTau) {
