@@ -42,6 +42,18 @@ void forEachBlock(const Recording& recording, const FusionComputation::Supersede
     }
 }
 
+// Each gyro's rate - reference summarised as it is computed, never stored.
+std::vector<SeriesSummaryPtr> gyroErrorSummaries(const Recording& recording,
+                                                 const Eigen::VectorXd& referenceDps) {
+    std::vector<SeriesSummaryPtr> summaries;
+    for (int gyro = 0; gyro < recording.gyroCount(); ++gyro) {
+        summaries.push_back(summarize(
+            SeriesView{nullptr, recording.timeS.data(), recording.ratesDps.data() + gyro,
+                       recording.sampleCount(), recording.gyroCount(), referenceDps.data()}));
+    }
+    return summaries;
+}
+
 } // namespace
 
 ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording& recording) {
@@ -61,8 +73,6 @@ void attachReference(FusionResult& result, const ReferenceSignal& resolved) {
         if (result.adaptiveDps) {
             result.adaptiveErrorDps = errorOf(*result.adaptiveDps, *result.referenceDps);
         }
-        result.gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
-            recording.ratesDps.rowwise() - result.referenceDps->transpose());
     }
 }
 
@@ -176,16 +186,13 @@ FusionComputation::referenceSeries(const FusionRequest& request) {
                                nullptr,
                                nullptr,
                                nullptr,
-                               nullptr,
                                {},
                                nullptr};
         if (auto values = referenceValues(series.resolved, *recording_)) {
             series.valuesDps = std::make_shared<const Eigen::VectorXd>(std::move(*values));
-            series.gyroErrorsDps = std::make_shared<const Eigen::MatrixXd>(
-                recording_->ratesDps.rowwise() - series.valuesDps->transpose());
             series.differencingErrorDps = errorOf(*differencingDps_, *series.valuesDps);
             series.valuesSummary = summarize(recording_->timeS, *series.valuesDps);
-            series.gyroErrorSummaries = summarizeRows(recording_->timeS, *series.gyroErrorsDps);
+            series.gyroErrorSummaries = gyroErrorSummaries(*recording_, *series.valuesDps);
             series.differencingErrorSummary =
                 summarize(recording_->timeS, *series.differencingErrorDps);
         }
@@ -282,7 +289,6 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     result->resolvedReference = reference.resolved;
     if (reference.valuesDps) {
         result->referenceDps = reference.valuesDps;
-        result->gyroErrorsDps = reference.gyroErrorsDps;
         result->differencingErrorDps = reference.differencingErrorDps;
         const EstimateError& directError =
             cachedError(directError_, result->directDps, reference.valuesDps, recording.timeS);

@@ -49,7 +49,6 @@ private:
         ReferenceChoice choice;
         ReferenceSignal resolved;
         std::shared_ptr<const Eigen::VectorXd> valuesDps;
-        std::shared_ptr<const Eigen::MatrixXd> gyroErrorsDps;
         std::shared_ptr<const Eigen::VectorXd> differencingErrorDps;
         SeriesSummaryPtr valuesSummary;
         std::vector<SeriesSummaryPtr> gyroErrorSummaries;

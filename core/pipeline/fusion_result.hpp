@@ -51,11 +51,12 @@ struct FusionResult {
     // the request does not run it.
     std::shared_ptr<const Eigen::VectorXd> adaptiveDps;
     std::shared_ptr<const Eigen::VectorXd> adaptiveQOmegaDegH;
-    // estimate - reference [deg/s]; null without a reference. gyroErrorsDps is N x K.
+    // estimate - reference [deg/s]; null without a reference. A gyro's error is not stored
+    // (N x K values, as many as the recording's rates): gyroErrorView draws it from the
+    // rates and referenceDps.
     std::shared_ptr<const Eigen::VectorXd> directErrorDps;
     std::shared_ptr<const Eigen::VectorXd> differencingErrorDps;
     std::shared_ptr<const Eigen::VectorXd> adaptiveErrorDps; // also null without the model
-    std::shared_ptr<const Eigen::MatrixXd> gyroErrorsDps;
     ReferenceSignal resolvedReference; // FittedSine replaced by the fitted sinusoid
     FusionReport report;               // statistics over request.statisticsSpan
     DirectBandwidth bandwidth;         // of the request's q_omega
@@ -66,6 +67,10 @@ struct FusionResult {
 };
 
 using FusionResultPtr = std::shared_ptr<const FusionResult>;
+
+// Gyro `gyro`'s rate - reference [deg/s] over the recording's time stamps, computed as it is
+// read (keeps the result alive); empty without a reference.
+SeriesView gyroErrorView(const FusionResultPtr& result, int gyro);
 
 // The adaptive model's estimate [deg/s] and effective q_omega [deg/h] per sample.
 struct AdaptiveSeries {

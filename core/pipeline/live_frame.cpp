@@ -114,10 +114,6 @@ FusionResultPtr decimateToColumns(const FusionResultPtr& full, int columns) {
     display->adaptiveDps = decimated(full->adaptiveDps, spans);
     display->adaptiveQOmegaDegH = decimated(full->adaptiveQOmegaDegH, spans);
     display->adaptiveErrorDps = decimated(full->adaptiveErrorDps, spans);
-    if (full->gyroErrorsDps) {
-        display->gyroErrorsDps =
-            std::make_shared<const Eigen::MatrixXd>(decimateRows(*full->gyroErrorsDps, spans));
-    }
     return display;
 }
 

@@ -17,9 +17,15 @@ struct SeriesView {
     // Distance between consecutive y values: 1 for a plain array, N for one row of a
     // column-major N x K matrix (the gyro rates of a Recording).
     std::ptrdiff_t yStride = 1;
+    // When set, count values (1 apart) subtracted from the y values: a difference such as a
+    // gyro's error against the reference, shown without a stored copy of it (the same bits
+    // as the stored difference: one subtraction per value either way).
+    const double* subtrahend = nullptr;
 
     double xAt(std::ptrdiff_t i) const { return x[i]; }
-    double yAt(std::ptrdiff_t i) const { return y[i * yStride]; }
+    double yAt(std::ptrdiff_t i) const {
+        return subtrahend ? y[i * yStride] - subtrahend[i] : y[i * yStride];
+    }
     bool empty() const { return count <= 0; }
     // True when `at` lies within the first and last x (an ascending x).
     bool spans(double at) const { return count > 0 && at >= x[0] && at <= x[count - 1]; }

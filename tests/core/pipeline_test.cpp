@@ -46,7 +46,10 @@ TEST(FusionComputation, TableMatchesTheCoreReport) {
     const Eigen::Index k = swing.recording->sampleCount() / 2;
     EXPECT_EQ((*result->directErrorDps)(k),
               (*result->directDps)(k) - (*swing.recording->referenceDps)(k));
-    EXPECT_EQ((*result->gyroErrorsDps)(2, k),
+    const SeriesView gyroError = gyroErrorView(result, 2);
+    ASSERT_EQ(gyroError.count, swing.recording->sampleCount());
+    EXPECT_EQ(gyroError.xAt(k), swing.recording->timeS(k));
+    EXPECT_EQ(gyroError.yAt(k),
               swing.recording->ratesDps(2, k) - (*swing.recording->referenceDps)(k));
 }
 
@@ -99,8 +102,9 @@ TEST(FusionComputation, EverySeriesComesWithItsPlotSummary) {
     expectBounds(summaries.differencingErrorDps, *first->differencingErrorDps);
     EXPECT_EQ(static_cast<int>(summaries.gyroErrorsDps.size()), recording.gyroCount());
     for (int gyro = 0; gyro < recording.gyroCount(); ++gyro) {
-        expectBounds(summaries.gyroErrorsDps[static_cast<std::size_t>(gyro)],
-                     first->gyroErrorsDps->row(gyro));
+        const Eigen::VectorXd errorDps =
+            recording.ratesDps.row(gyro).transpose() - *recording.referenceDps;
+        expectBounds(summaries.gyroErrorsDps[static_cast<std::size_t>(gyro)], errorDps);
     }
     // A q_omega move summarises the new direct series only.
     const FusionResultPtr second = computation.run(swing.request(1e6), 2, {});

@@ -202,15 +202,13 @@ void TimeSeriesView::showFused() {
     fused_->setCurves(std::move(fused));
 
     std::vector<TimeCurve> errors;
-    if (r.gyroErrorsDps) {
+    if (r.referenceDps) {
         const auto gyroIndex = static_cast<std::size_t>(gyro);
         const SeriesSummaryPtr gyroErrorSummary = gyroIndex < r.summaries.gyroErrorsDps.size()
                                                       ? r.summaries.gyroErrorsDps[gyroIndex]
                                                       : nullptr;
-        errors.push_back({gyroTitle,
-                          over(recording, r.gyroErrorsDps, r.gyroErrorsDps->data() + gyro,
-                               recording.gyroCount()),
-                          gyroColor, 1.0, true, gyroErrorSummary});
+        errors.push_back(
+            {gyroTitle, gyroErrorView(result_, gyro), gyroColor, 1.0, true, gyroErrorSummary});
         errors.push_back({QStringLiteral("differencing"),
                           vectorOver(recording, r.differencingErrorDps),
                           PlotStyle::roleColor(SeriesRole::Differencing), estimateWidthPx_, true,
