@@ -3,14 +3,93 @@
 #include "core/io/recording_columns.hpp"
 #include "core/io/text_format.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 namespace vgyro {
 namespace {
 
-SampleBlock parseCaptureFile(const std::string& path, FrameParser& parser) {
+// The samples of a capture in the Recording's layout, appended feed by feed: the file's
+// samples are held once (a SampleBlock of the whole file and then a Recording copied from
+// it held them twice: 7.8 GB for 8 h of 16 gyros at 1 kHz). A binary frame has a fixed size,
+// so the file size bounds the samples and the storage is allocated once; ASCII lines vary,
+// so it grows by doubling. Storage past the samples is never written (no resident memory)
+// and is trimmed at the end.
+class CaptureSamples {
+public:
+    CaptureSamples(const FrameFormat& format, std::size_t fileBytes)
+        : format_(format) {
+        const Eigen::Index capacity =
+            format.encoding == FrameEncoding::Binary
+                ? static_cast<Eigen::Index>(fileBytes / format.binaryFrameBytes())
+                : kFirstAsciiCapacity;
+        reserve(capacity);
+    }
+
+    void append(const SampleBlock& block) {
+        const Eigen::Index added = block.sampleCount();
+        if (count_ + added > ratesDps_.cols()) {
+            reserve(std::max(2 * ratesDps_.cols(), count_ + added));
+        }
+        ratesDps_.middleCols(count_, added) = block.ratesDps();
+        for (Eigen::Index k = 0; k < added; ++k) {
+            const auto i = static_cast<std::size_t>(k);
+            // The sample index until the time axis is known (exact in a double up to 2^53).
+            timeOrIndex_(count_ + k) =
+                format_.hasTime ? block.deviceTimeS[i] : static_cast<double>(block.sampleIndex[i]);
+            if (format_.hasReference) {
+                referenceDps_(count_ + k) = block.referenceDps[i];
+            }
+        }
+        count_ += added;
+    }
+
+    Eigen::Index count() const { return count_; }
+
+    // Moves the samples into the recording; without device time the time axis is
+    // sample index / fs.
+    void moveInto(Recording& recording, const std::string& path, std::optional<double> fsHz) {
+        if (!format_.hasTime && !fsHz) {
+            throw CaptureError(path, "the frames carry no time stamps: give the sample rate (fs)");
+        }
+        // Same rows, fewer columns: Eigen shrinks with realloc, which keeps the data in place.
+        ratesDps_.conservativeResize(Eigen::NoChange, count_);
+        timeOrIndex_.conservativeResize(count_);
+        if (!format_.hasTime) {
+            for (Eigen::Index k = 0; k < count_; ++k) {
+                timeOrIndex_(k) /= *fsHz;
+            }
+        }
+        recording.ratesDps = std::move(ratesDps_);
+        recording.timeS = std::move(timeOrIndex_);
+        if (format_.hasReference) {
+            referenceDps_.conservativeResize(count_);
+            recording.referenceDps = std::move(referenceDps_);
+        }
+    }
+
+private:
+    static constexpr Eigen::Index kFirstAsciiCapacity = 1 << 16;
+
+    void reserve(Eigen::Index capacity) {
+        ratesDps_.conservativeResize(format_.gyroCount, capacity);
+        timeOrIndex_.conservativeResize(capacity);
+        if (format_.hasReference) {
+            referenceDps_.conservativeResize(capacity);
+        }
+    }
+
+    const FrameFormat& format_;
+    Eigen::MatrixXd ratesDps_;
+    Eigen::VectorXd timeOrIndex_;
+    Eigen::VectorXd referenceDps_;
+    Eigen::Index count_ = 0;
+};
+
+void parseCaptureFile(const std::string& path, FrameParser& parser, CaptureSamples& samples) {
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         throw CaptureError(path, "cannot be opened");
@@ -18,29 +97,22 @@ SampleBlock parseCaptureFile(const std::string& path, FrameParser& parser) {
     SampleBlock block;
     std::array<char, 1 << 16> chunk{};
     while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+        block.clear();
         parser.feed(std::string_view(chunk.data(), static_cast<std::size_t>(in.gcount())), block);
+        samples.append(block);
     }
     if (in.bad()) {
         throw CaptureError(path, "read failed");
     }
+    block.clear();
     parser.finish(block);
-    return block;
+    samples.append(block);
 }
 
-Eigen::VectorXd timeAxis(const std::string& path, const FrameFormat& format,
-                         const SampleBlock& block, std::optional<double> fsHz) {
-    const Eigen::Index count = block.sampleCount();
-    if (format.hasTime) {
-        return Eigen::Map<const Eigen::VectorXd>(block.deviceTimeS.data(), count);
-    }
-    if (!fsHz) {
-        throw CaptureError(path, "the frames carry no time stamps: give the sample rate (fs)");
-    }
-    Eigen::VectorXd timeS(count);
-    for (Eigen::Index k = 0; k < count; ++k) {
-        timeS[k] = static_cast<double>(block.sampleIndex[static_cast<std::size_t>(k)]) / *fsHz;
-    }
-    return timeS;
+std::size_t fileBytes(const std::string& path) {
+    std::error_code error;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+    return error ? 0 : static_cast<std::size_t>(bytes);
 }
 
 void checkIncreasing(const std::string& path, const Eigen::VectorXd& timeS) {
@@ -73,26 +145,22 @@ CaptureReadResult readCapture(const std::string& path, const FrameFormat& format
         throw CaptureError(path, "sample rate must be > 0 Hz, got " + shortestNumberText(*fsHz));
     }
     FrameParser parser(format);
-    const SampleBlock block = parseCaptureFile(path, parser);
+    CaptureSamples samples(format, fileBytes(path));
+    parseCaptureFile(path, parser, samples);
     CaptureReadResult result{{}, parser.stats(), parser.lastProblem()};
-    if (block.empty()) {
+    if (samples.count() == 0) {
         throw CaptureError(
             path,
             "no good frame for " + format.spec() + " (" + describeParserStats(result.stats) + ")" +
                 (result.lastProblem.empty() ? "" : "; last problem at " + result.lastProblem));
     }
     Recording& recording = result.recording;
-    recording.timeS = timeAxis(path, format, block, fsHz);
+    samples.moveInto(recording, path, fsHz);
     checkIncreasing(path, recording.timeS);
     try {
         recording.fsHz = analyseTiming(recording.timeS, fsHz).fsHz;
     } catch (const TimingError& error) {
         throw CaptureError(path, error.what());
-    }
-    recording.ratesDps = block.ratesDps();
-    if (format.hasReference) {
-        recording.referenceDps =
-            Eigen::Map<const Eigen::VectorXd>(block.referenceDps.data(), block.sampleCount());
     }
     recording.channelNames = Recording::defaultChannelNames(format.gyroCount);
     recording.provenance = "capture:" + path + ":" + format.spec();

@@ -94,6 +94,34 @@ TEST_F(Capture, NoGoodFrameOrNoTimeAxisIsAnError) {
     }
 }
 
+TEST_F(Capture, ALongCaptureKeepsEverySampleInOrder) {
+    // More samples than the reader's first ASCII storage (2^16) and than one 64 KiB read of
+    // binary frames, so storage grows and frames are cut between reads; a ramp of known
+    // rates (k / 4 and -k / 4 deg/s, exact in both encodings) and reference 7.
+    constexpr int kLong = 150000;
+    for (const char* spec : {"ascii:gyros=2,counter,reference",
+                             "binary:gyros=2,type=int32,order=be,counter=32,checksum=crc16,"
+                             "reference,scale=0.25"}) {
+        const FrameFormat format = FrameFormat::parse(spec);
+        const FrameEncoder encoder(format);
+        std::vector<std::uint8_t> bytes;
+        for (int k = 0; k < kLong; ++k) {
+            const std::array<double, 2> rates{0.25 * k, -0.25 * k};
+            encoder.append({rates, static_cast<std::uint64_t>(k), k / kFsHz, 7.0}, bytes);
+        }
+        write(bytes);
+        const Recording recording = readCapture(path_, format, kFsHz).recording;
+        ASSERT_EQ(recording.sampleCount(), kLong) << spec;
+        bool inOrder = true;
+        for (int k = 0; k < kLong; ++k) {
+            inOrder = inOrder && recording.ratesDps(0, k) == 0.25 * k &&
+                      recording.ratesDps(1, k) == -0.25 * k && recording.timeS[k] == k / kFsHz &&
+                      (*recording.referenceDps)[k] == 7.0;
+        }
+        EXPECT_TRUE(inOrder) << spec;
+    }
+}
+
 TEST(StreamRecorderSegments, ABoardResetIsMarkedInTheCsvBeforeTheNewSegment) {
     const fs::path folder =
         fs::temp_directory_path() / ("vgyro_segments_" + std::to_string(::getpid()));
