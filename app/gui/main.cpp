@@ -1,6 +1,6 @@
 // vgyro: the virtual gyroscope desktop application.
 //   vgyro [FILE | --simulate PRESET [--seed N]] [--session FILE] [--q Q]
-//         [--screenshot OUT.png [--size WxH]]
+//         [--screenshot OUT.png [--size WxH] [--tab NAME] [--wait S]]
 #include "ui/main_window.hpp"
 #include "ui/panels/filter_panel.hpp"
 #include "ui/views/allan_view.hpp"
@@ -125,10 +125,16 @@ int main(int argc, char** argv) {
     const QCommandLineOption tab(QStringLiteral("tab"),
                                  QStringLiteral("tab to show: time, bode, allan or tuning"),
                                  QStringLiteral("name"), QStringLiteral("time"));
+    // An overnight recording takes minutes on a shared 2-core machine.
+    const QCommandLineOption waitS(
+        QStringLiteral("wait"),
+        QStringLiteral("--screenshot: seconds to wait for the picture and for the tab's results"),
+        QStringLiteral("seconds"), QStringLiteral("120"));
     QCommandLineOption sessionForQt(QString::fromLatin1(kSessionArgument + 2), QString(),
                                     QStringLiteral("file"));
     sessionForQt.setFlags(QCommandLineOption::HiddenFromHelp);
-    parser.addOptions({simulate, seed, session, sessionForQt, qOmega, screenshot, size, tab});
+    parser.addOptions(
+        {simulate, seed, session, sessionForQt, qOmega, screenshot, size, tab, waitS});
     parser.process(app);
     const bool hasSession = parser.isSet(session) || parser.isSet(sessionForQt);
     const QString sessionPath =
@@ -170,17 +176,25 @@ int main(int argc, char** argv) {
     }
     const bool hasData =
         hasSession || parser.isSet(simulate) || !parser.positionalArguments().isEmpty();
-    if (hasData && !picture.wait(120000)) {
+    bool waitIsNumber = false;
+    const double waitSeconds = parser.value(waitS).toDouble(&waitIsNumber);
+    if (!waitIsNumber || !(waitSeconds > 0.0) || waitSeconds > 86400.0) {
+        std::fprintf(stderr, "vgyro: --wait: expected seconds in (0, 86400], got '%s'\n",
+                     qPrintable(parser.value(waitS)));
+        return 1;
+    }
+    const auto timeoutMs = static_cast<int>(waitSeconds * 1000.0);
+    if (hasData && !picture.wait(timeoutMs)) {
         std::fprintf(stderr, "vgyro: --screenshot: no picture: %s\n",
                      picture.failure().isEmpty() ? "the load timed out"
                                                  : qPrintable(picture.failure()));
         return 1;
     }
     if (parser.value(tab) == QLatin1String("allan")) {
-        waitForView(*window.allanView(), &vgyro::ui::AllanView::computed, 120000);
+        waitForView(*window.allanView(), &vgyro::ui::AllanView::computed, timeoutMs);
     }
     if (parser.value(tab) == QLatin1String("tuning")) {
-        waitForView(*window.tuningView(), &vgyro::ui::TuningView::computed, 120000);
+        waitForView(*window.tuningView(), &vgyro::ui::TuningView::computed, timeoutMs);
     }
     QApplication::processEvents();
     const QString path = parser.value(screenshot);
