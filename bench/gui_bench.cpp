@@ -1,8 +1,9 @@
-// The real main window driven offscreen, for issue 4's targets on one hour of six gyros at
-// 200 Hz (720,000 samples): opening the file to a first full picture, and moving the q_omega
-// slider to an updated plot and table, the Tuning tab's 41 points plus the refined optimum
-// (issue 11: <= 3 s), while a 1 ms timer measures how long the GUI thread's
-// event loop was blocked (counter gui_max_block_ms). Wall time (UseManualTime).
+// The real main window driven offscreen, for issue 4's and 14's targets on one hour of six gyros
+// at 200 Hz (720,000 samples): opening the file to a first full picture, moving the q_omega
+// slider to a new value and back to a recent one (cached), each to the repainted plots and
+// table, the Tuning tab's 41 points plus the refined optimum (issue 11: <= 3 s), while a 1 ms
+// timer measures how long the GUI thread's event loop was blocked (counter gui_max_block_ms).
+// Wall time (UseManualTime); the CPU column is the GUI thread's.
 #include "bench/qt_benchmark_main.hpp"
 #include "core/io/csv_writer.hpp"
 #include "core/io/noise_header.hpp"
@@ -74,6 +75,21 @@ void waitForPicture(ui::MainWindow& window) {
     loop.exec();
 }
 
+// As waitForPicture, then the repaint the result asked for (posted, so it would otherwise
+// happen after the clock stops, in the next step's time).
+void waitForPaintedPicture(ui::MainWindow& window) {
+    waitForPicture(window);
+    QCoreApplication::sendPostedEvents(&window, QEvent::UpdateRequest);
+}
+
+// The main window on the hour file, its first picture shown.
+void openHour(ui::MainWindow& window) {
+    window.resize(1600, 1000);
+    window.show();
+    window.openFile(hourFile());
+    waitForPaintedPicture(window);
+}
+
 void BM_OpenFileToFirstPicture(benchmark::State& state) {
     const QString file = hourFile();
     double worstBlockMs = 0.0;
@@ -100,38 +116,65 @@ void BM_OpenFileToFirstPicture(benchmark::State& state) {
 }
 BENCHMARK(BM_OpenFileToFirstPicture)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
+// Moves the slider by `ticks` and waits for the repainted picture; adds the step's wall time
+// and GUI-thread block to the benchmark.
+void stepSlider(QSlider& slider, ui::MainWindow& window, int ticks, benchmark::State& state,
+                double& worstBlockMs) {
+    EventLoopMonitor monitor;
+    QElapsedTimer clock;
+    clock.start();
+    slider.setValue(slider.value() + ticks);
+    waitForPaintedPicture(window);
+    state.SetIterationTime(static_cast<double>(clock.nsecsElapsed()) * 1e-9);
+    worstBlockMs = std::max(worstBlockMs, monitor.maxGapMs());
+}
+
 void BM_SliderStepToUpdatedPicture(benchmark::State& state) {
     ui::MainWindow window;
-    window.resize(1600, 1000);
-    window.show();
-    window.openFile(hourFile());
-    waitForPicture(window);
+    openHour(window);
     auto* slider = window.filterPanel()->findChild<QSlider*>();
+    const std::uint64_t runsBefore = window.fusionRunCount();
     double worstBlockMs = 0.0;
     int step = 0;
     for (auto _ : state) {
-        EventLoopMonitor monitor;
-        QElapsedTimer clock;
-        clock.start();
-        // A tenth of a decade up and down around q_omega = 1e4, as a drag does.
-        slider->setValue(slider->value() + (step++ % 2 == 0 ? 10 : -10));
-        waitForPicture(window);
-        state.SetIterationTime(static_cast<double>(clock.nsecsElapsed()) * 1e-9);
-        worstBlockMs = std::max(worstBlockMs, monitor.maxGapMs());
+        // A tenth of a decade up and a little less down around q_omega = 1e4, as a drag does:
+        // every position is new (nothing cached), and the filter's work stays that of 1e4.
+        stepSlider(*slider, window, step++ % 2 == 0 ? 10 : -9, state, worstBlockMs);
     }
     state.counters["gui_max_block_ms"] = worstBlockMs;
+    state.counters["filter_runs_per_step"] =
+        static_cast<double>(window.fusionRunCount() - runsBefore) / static_cast<double>(step);
 }
 BENCHMARK(BM_SliderStepToUpdatedPicture)
     ->UseManualTime()
     ->Unit(benchmark::kMillisecond)
     ->Iterations(20);
 
+void BM_SliderStepBackToCachedQOmega(benchmark::State& state) {
+    ui::MainWindow window;
+    openHour(window);
+    auto* slider = window.filterPanel()->findChild<QSlider*>();
+    double untimedBlockMs = 0.0;
+    stepSlider(*slider, window, 10, state, untimedBlockMs); // the second position, computed
+    const std::uint64_t runsBefore = window.fusionRunCount();
+    double worstBlockMs = 0.0;
+    int step = 0;
+    for (auto _ : state) {
+        // Back and forth between the two positions just computed.
+        stepSlider(*slider, window, step++ % 2 == 0 ? -10 : 10, state, worstBlockMs);
+    }
+    state.counters["gui_max_block_ms"] = worstBlockMs;
+    state.counters["filter_runs_per_step"] =
+        static_cast<double>(window.fusionRunCount() - runsBefore) / static_cast<double>(step);
+}
+BENCHMARK(BM_SliderStepBackToCachedQOmega)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(20);
+
 void BM_TuningTabToBestQOmega(benchmark::State& state) {
     ui::MainWindow window;
-    window.resize(1600, 1000);
-    window.show();
-    window.openFile(hourFile());
-    waitForPicture(window);
+    openHour(window);
     ui::TuningView* tuning = window.tuningView();
     double worstBlockMs = 0.0;
     int run = 0;

@@ -240,6 +240,10 @@ bool MainWindow::isBusy() const {
     return offline_->isBusy();
 }
 
+std::uint64_t MainWindow::fusionRunCount() const {
+    return offline_->fusionRunCount();
+}
+
 bool MainWindow::isLive() const {
     return live_->isRunning();
 }

@@ -70,6 +70,8 @@ public:
     const std::optional<LoadedSource>& source() const;
     FusionResultPtr lastResult() const;
     bool isBusy() const; // loading or filtering
+    // Offline requests the fusion worker has started to compute, for tests and benchmarks.
+    std::uint64_t fusionRunCount() const;
     // True while a live source (serial port or replay) feeds the window.
     bool isLive() const;
     // The live filters while live, else null.

@@ -226,6 +226,10 @@ void OfflineController::showResult(const FusionResultPtr& result) {
     emit resultShown();
 }
 
+std::uint64_t OfflineController::fusionRunCount() const {
+    return fusion_->workerRunCount();
+}
+
 bool OfflineController::isBusy() const {
     return loadProgress_ != nullptr || fusion_->isBusy();
 }

@@ -39,6 +39,8 @@ public:
 
     const std::optional<LoadedSource>& source() const { return source_; }
     bool isBusy() const; // loading or filtering
+    // Requests the fusion worker has started to compute (see FusionController).
+    std::uint64_t fusionRunCount() const;
 
 signals:
     // A new source is shown (its raw channels), or a load failed.

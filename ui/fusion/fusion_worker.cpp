@@ -28,6 +28,7 @@ void FusionWorker::runLatest() {
     if (!request || generation != latestGeneration_) {
         return;
     }
+    ++runs_;
     try {
         const auto superseded = [this, generation] { return latestGeneration_ != generation; };
         emit finished(computation_.run(*request, generation, superseded));

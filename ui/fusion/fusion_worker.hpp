@@ -24,6 +24,8 @@ public:
     void submit(FusionRequest request, std::uint64_t generation);
     // Thread-safe: the running request stops at its next block, waiting ones are dropped.
     void supersedeAll(std::uint64_t generation) { latestGeneration_ = generation; }
+    // Thread-safe: how many requests the worker has started to compute.
+    std::uint64_t runCount() const { return runs_; }
 
 signals:
     void finished(vgyro::FusionResultPtr result);
@@ -37,6 +39,7 @@ private:
     std::optional<FusionRequest> waiting_; // guarded by mutex_
     std::uint64_t waitingGeneration_ = 0;  // guarded by mutex_
     std::atomic<std::uint64_t> latestGeneration_{0};
+    std::atomic<std::uint64_t> runs_{0};
     FusionComputation computation_; // worker thread only
 };
 
@@ -50,6 +53,9 @@ public:
     // Returns the generation of the request; results of older ones are not delivered.
     std::uint64_t submit(FusionRequest request);
     bool isBusy() const { return deliveredGeneration_ < generation_; }
+    // How many requests the worker has started to compute (the observable cost of a request,
+    // for tests and benchmarks).
+    std::uint64_t workerRunCount() const { return worker_->runCount(); }
 
 signals:
     // The result of the newest request (never of a superseded one).
