@@ -63,6 +63,7 @@ struct FusionResult {
     std::vector<BodeSeries> bode;
     FusionSummaries summaries;
     double elapsedMs = 0.0; // wall time of this run in the worker
+    bool fromCache = false; // answered from recent results, not computed for this request
 };
 
 using FusionResultPtr = std::shared_ptr<const FusionResult>;

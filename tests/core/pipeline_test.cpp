@@ -2,13 +2,15 @@
 // ThreadSanitizer: the computation's results against the core's own report, what a q_omega or
 // span move re-runs, the plot summaries, bad requests, runs superseded from another thread
 // while the differencing model runs on a thread of its own; the live computation against the
-// batch filters; the files made from results; the adaptive model in each of them.
+// batch filters; the files made from results; the adaptive model in each of them; the cache of
+// recent results (hits equal fresh runs, other inputs miss, the bounds evict the least recent).
 
 #include "core/analysis/fusion_report.hpp"
 #include "core/filters/adaptive_direct_filter.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
 #include "core/pipeline/fusion_computation.hpp"
+#include "core/pipeline/fusion_result_cache.hpp"
 #include "core/pipeline/live_computation.hpp"
 #include "core/pipeline/result_files.hpp"
 #include "core/pipeline/sweep.hpp"
@@ -586,4 +588,128 @@ TEST(Sweep, TheAdaptiveModelAddsItsRowAndOneModelRun) {
         errorSigmaDps(runFilter(filter, *swing.recording), *swing.recording->referenceDps);
     EXPECT_NEAR(std::stod(table.displayText(row, sigma)), expected,
                 1e-3 * expected); // the table rounds to 4
+}
+
+namespace {
+
+// A result of the swing's request at qOmega with a direct estimate of `samples` values and
+// the differencing estimate `shared` (the same buffer in every such result); no filter runs.
+FusionResultPtr syntheticResult(const Swing& swing, double qOmega, Eigen::Index samples,
+                                const std::shared_ptr<const Eigen::VectorXd>& shared) {
+    auto result = std::make_shared<FusionResult>();
+    result->request = swing.request(qOmega);
+    result->directDps = std::make_shared<const Eigen::VectorXd>(Eigen::VectorXd::Zero(samples));
+    result->differencingDps = shared;
+    return result;
+}
+
+} // namespace
+
+TEST(FusionResultCache, AHitEqualsAFreshComputationOfTheSameInputs) {
+    const Swing swing;
+    FusionComputation computation;
+    FusionResultCache cache;
+    cache.insert(computation.run(swing.request(1e4), 1, {}));
+    cache.insert(computation.run(swing.request(1e3), 2, {}));
+    FusionRequest again = swing.request(1e4);
+    again.array = std::make_shared<const GyroArrayModel>(*swing.array); // a new copy, same revision
+    const FusionResultPtr cached = cache.find(again);
+    ASSERT_TRUE(cached != nullptr);
+
+    FusionComputation fresh; // nothing kept from the runs above
+    const FusionResultPtr computed = fresh.run(again, 3, {});
+    EXPECT_EQ(cached->request.qOmega, 1e4);
+    EXPECT_TRUE(*cached->directDps == *computed->directDps);
+    EXPECT_TRUE(*cached->differencingDps == *computed->differencingDps);
+    EXPECT_TRUE(*cached->directErrorDps == *computed->directErrorDps);
+    ASSERT_EQ(cached->report.rows.size(), computed->report.rows.size());
+    for (std::size_t i = 0; i < computed->report.rows.size(); ++i) {
+        EXPECT_EQ(cached->report.rows[i].label, computed->report.rows[i].label);
+        ASSERT_TRUE(computed->report.rows[i].error.has_value());
+        EXPECT_EQ(cached->report.rows[i].error->errorStdDps,
+                  computed->report.rows[i].error->errorStdDps);
+    }
+    EXPECT_EQ(cached->bandwidth.hz, computed->bandwidth.hz);
+    ASSERT_EQ(cached->bode.size(), computed->bode.size());
+    for (std::size_t i = 0; i < computed->bode.size(); ++i) {
+        EXPECT_EQ(cached->bode[i].label, computed->bode[i].label);
+        EXPECT_TRUE(cached->bode[i].curve.magnitudeDb == computed->bode[i].curve.magnitudeDb);
+    }
+}
+
+TEST(FusionResultCache, AnotherRecordingModelOrOptionMisses) {
+    const Swing swing;
+    FusionResultCache cache;
+    const auto shared = std::make_shared<const Eigen::VectorXd>(Eigen::VectorXd::Zero(10));
+    cache.insert(syntheticResult(swing, 1e4, 10, shared));
+    ASSERT_TRUE(cache.find(swing.request(1e4)) != nullptr);
+
+    EXPECT_TRUE(cache.find(swing.request(std::nextafter(1e4, 2e4))) == nullptr);
+    FusionRequest copyOfTheData = swing.request(1e4);
+    copyOfTheData.recording = std::make_shared<const Recording>(*swing.recording);
+    EXPECT_TRUE(cache.find(copyOfTheData) == nullptr); // equal values, another recording
+    FusionRequest otherModel = swing.request(1e4);
+    otherModel.dataRevision = 2; // the array model or the filter options changed
+    EXPECT_TRUE(cache.find(otherModel) == nullptr);
+    FusionRequest otherReference = swing.request(1e4);
+    otherReference.reference.kind = ReferenceSignal::none();
+    EXPECT_TRUE(cache.find(otherReference) == nullptr);
+    FusionRequest zoomed = swing.request(1e4);
+    zoomed.statisticsSpan = SampleSpan{0, 100};
+    EXPECT_TRUE(cache.find(zoomed) == nullptr);
+    FusionRequest adaptive = swing.request(1e4);
+    adaptive.adaptive = AdaptiveOptions{};
+    EXPECT_TRUE(cache.find(adaptive) == nullptr);
+    EXPECT_EQ(cache.size(), 1U);
+}
+
+TEST(FusionResultCache, TheLeastRecentlyUsedIsEvictedFirst) {
+    const Swing swing;
+    FusionResultCache cache(3);
+    const auto shared = std::make_shared<const Eigen::VectorXd>(Eigen::VectorXd::Zero(10));
+    for (const double q : {1.0, 2.0, 3.0}) {
+        cache.insert(syntheticResult(swing, q, 10, shared));
+    }
+    ASSERT_TRUE(cache.find(swing.request(1.0)) != nullptr); // now the most recently used
+    cache.insert(syntheticResult(swing, 4.0, 10, shared));
+    EXPECT_EQ(cache.size(), 3U);
+    EXPECT_TRUE(cache.find(swing.request(2.0)) == nullptr);
+    for (const double q : {1.0, 3.0, 4.0}) {
+        EXPECT_TRUE(cache.find(swing.request(q)) != nullptr) << q;
+    }
+}
+
+TEST(FusionResultCache, TheByteBoundCountsSharedSeriesOnce) {
+    const Swing swing;
+    constexpr Eigen::Index samples = 1000;
+    constexpr std::size_t seriesBytes = samples * sizeof(double);
+    // The shared series and two direct estimates fit; a third estimate does not.
+    FusionResultCache cache(16, 3 * seriesBytes);
+    const auto shared = std::make_shared<const Eigen::VectorXd>(Eigen::VectorXd::Zero(samples));
+    cache.insert(syntheticResult(swing, 1.0, samples, shared));
+    cache.insert(syntheticResult(swing, 2.0, samples, shared));
+    EXPECT_EQ(cache.bytes(), 3 * seriesBytes);
+    cache.insert(syntheticResult(swing, 3.0, samples, shared));
+    EXPECT_EQ(cache.size(), 2U);
+    EXPECT_EQ(cache.bytes(), 3 * seriesBytes);
+    EXPECT_TRUE(cache.find(swing.request(1.0)) == nullptr);
+
+    // The newest stays even alone over the bound: it is the result on screen.
+    FusionResultCache tiny(16, seriesBytes);
+    tiny.insert(syntheticResult(swing, 1.0, samples, shared));
+    tiny.insert(syntheticResult(swing, 2.0, samples, shared));
+    EXPECT_EQ(tiny.size(), 1U);
+    EXPECT_TRUE(tiny.find(swing.request(2.0)) != nullptr);
+}
+
+TEST(FusionResultCache, AResultOfAnotherRecordingDropsTheOthers) {
+    const Swing swing;
+    const Swing other;
+    FusionResultCache cache;
+    const auto shared = std::make_shared<const Eigen::VectorXd>(Eigen::VectorXd::Zero(10));
+    cache.insert(syntheticResult(swing, 1.0, 10, shared));
+    cache.insert(syntheticResult(other, 1.0, 10, shared));
+    EXPECT_EQ(cache.size(), 1U);
+    EXPECT_TRUE(cache.find(swing.request(1.0)) == nullptr);
+    EXPECT_TRUE(cache.find(other.request(1.0)) != nullptr);
 }

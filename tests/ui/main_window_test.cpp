@@ -1,5 +1,6 @@
 // The main window driven offscreen as a user would: open a sample file, move the q_omega
-// slider, open a bad file, export, save and reopen a session, switch the adaptive model.
+// slider (and back to a recent q_omega), open a bad file, export, save and reopen a session,
+// switch the adaptive model.
 
 #include "core/analysis/fusion_report.hpp"
 #include "core/filters/adaptive_direct_filter.hpp"
@@ -15,6 +16,7 @@
 #include "ui/panels/reference_panel.hpp"
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
+#include "ui/plots/series_data.hpp"
 #include "ui/plots/time_plot.hpp"
 #include "ui/session/session.hpp"
 #include "ui/views/allan_view.hpp"
@@ -167,6 +169,38 @@ private slots:
         QVERIFY(current(*window.lastResult())->curve.magnitudeDb !=
                 current(*before)->curve.magnitudeDb);
         QVERIFY(window.bodePlot()->responseCount() > 1);
+    }
+
+    void aStepBackShowsTheRecentPictureWithoutFiltering() {
+        MainWindow window;
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        const TableModel& model = *window.statisticsModel();
+        const QString sigma = QStringLiteral("1-sigma error [deg/s]");
+        const QString directBefore = cell(model, 0, sigma);
+        const FusionResultPtr before = window.lastResult();
+        auto* slider = window.filterPanel()->findChild<QSlider*>();
+        QVERIFY(slider);
+        const std::uint64_t runs = window.fusionRunCount();
+
+        slider->setValue(slider->value() - 10);
+        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() != before && !window.isBusy(), kTimeoutMs);
+        QCOMPARE(window.fusionRunCount(), runs + 1);
+        const FusionResultPtr moved = window.lastResult();
+        QVERIFY(cell(model, 0, sigma) != directBefore);
+
+        slider->setValue(slider->value() + 10);
+        QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() != moved && !window.isBusy(), kTimeoutMs);
+        QCOMPARE(window.fusionRunCount(), runs + 1); // no filter ran for the step back
+        QVERIFY(window.lastResult()->fromCache);
+        QCOMPARE(window.lastResult()->request.qOmega, before->request.qOmega);
+        QCOMPARE(cell(model, 0, sigma), directBefore);
+        // The fused plot draws the series computed the first time.
+        const QwtPlotCurve* direct =
+            window.timeView()->fusedPlot()->curve(QStringLiteral("direct"));
+        QVERIFY(direct);
+        QCOMPARE(seriesViewOf(*direct)->y, before->directDps->data());
     }
 
     void keysStepQOmegaByDecades() {

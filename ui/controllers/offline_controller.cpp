@@ -218,7 +218,10 @@ void OfflineController::showResult(const FusionResultPtr& result) {
                               .arg(recording.timeS(span->first + span->count - 1), 0, 'f', 3)
                               .arg(span->count)
                         : wholeRecordingText());
-    views_.statusRun->setText(QStringLiteral("filters: %1 ms").arg(result->elapsedMs, 0, 'f', 1));
+    views_.statusRun->setText(
+        result->fromCache ? QStringLiteral("filters: recent result (computed in %1 ms)")
+                                .arg(result->elapsedMs, 0, 'f', 1)
+                          : QStringLiteral("filters: %1 ms").arg(result->elapsedMs, 0, 'f', 1));
     if (pendingView_) {
         views_.time->axisGroup()->setRange(pendingView_->t0S, pendingView_->t1S);
         pendingView_.reset();

@@ -60,11 +60,34 @@ FusionController::~FusionController() {
 }
 
 std::uint64_t FusionController::submit(FusionRequest request) {
-    worker_->submit(std::move(request), ++generation_);
-    return generation_;
+    const std::uint64_t generation = ++generation_;
+    if (const FusionResultPtr cached = cache_.find(request)) {
+        worker_->supersedeAll(generation);
+        deliverCached(cached, std::move(request), generation);
+    } else {
+        worker_->submit(std::move(request), generation);
+    }
+    return generation;
+}
+
+void FusionController::deliverCached(const FusionResultPtr& cached, FusionRequest request,
+                                     std::uint64_t generation) {
+    // A shallow copy: the series stay shared, only the request's own fields are new.
+    auto answer = std::make_shared<FusionResult>(*cached);
+    answer->request = std::move(request);
+    answer->generation = generation;
+    answer->fromCache = true;
+    // Queued like a worker's result: a newer submit before it runs makes it stale, and the
+    // caller never sees resultReady from inside submit.
+    QMetaObject::invokeMethod(
+        this, [this, answer = FusionResultPtr(std::move(answer))] { deliver(answer); },
+        Qt::QueuedConnection);
 }
 
 void FusionController::deliver(const FusionResultPtr& result) {
+    if (!result->fromCache) {
+        cache_.insert(result); // valid for its inputs even when a newer request superseded it
+    }
     if (result->generation != generation_) {
         return; // finished just before a newer request superseded it
     }

@@ -3,9 +3,12 @@
 // controller lives on the GUI thread and owns a WorkerThread with the worker in it. A new request
 // supersedes a waiting or running one (the slider moves faster than a full re-filter); the
 // worker checks the generation counter between blocks of samples and drops stale work.
-// Results come back as immutable shared data through a queued signal.
+// Results come back as immutable shared data through a queued signal. Recent results are kept
+// (FusionResultCache): a request with the inputs of one of them is answered from it, through
+// the same queued delivery and generation check, without waking the worker.
 
 #include "core/pipeline/fusion_computation.hpp"
+#include "core/pipeline/fusion_result_cache.hpp"
 #include "ui/fusion/result_metatypes.hpp"
 #include "ui/threads/worker_thread.hpp"
 
@@ -50,7 +53,9 @@ public:
     // Stops a running request at its next block and joins the thread.
     ~FusionController() override;
 
-    // Returns the generation of the request; results of older ones are not delivered.
+    // Returns the generation of the request; results of older ones are not delivered. A
+    // request with the inputs of a recent result gets a copy of it (fromCache, this
+    // generation) and stops the worker's older request.
     std::uint64_t submit(FusionRequest request);
     bool isBusy() const { return deliveredGeneration_ < generation_; }
     // How many requests the worker has started to compute (the observable cost of a request,
@@ -64,11 +69,15 @@ signals:
 
 private:
     void deliver(const FusionResultPtr& result);
+    // Queues the cached result as this generation's answer.
+    void deliverCached(const FusionResultPtr& cached, FusionRequest request,
+                       std::uint64_t generation);
 
     WorkerThread thread_;
     FusionWorker* worker_; // lives in thread_, deleted there when it stops
     std::uint64_t generation_ = 0;
     std::uint64_t deliveredGeneration_ = 0;
+    FusionResultCache cache_; // every computed result, also one that came too late to show
 };
 
 } // namespace vgyro::ui
