@@ -154,10 +154,17 @@ private slots:
 
         auto* slider = window.filterPanel()->findChild<QSlider*>();
         QVERIFY(slider);
+        QSignalSpy changed(&model, &TableModel::dataChanged);
+        QSignalSpy reset(&model, &TableModel::modelReset);
         slider->setValue(slider->value() - 2 * FilterPanel::kSliderStepsPerDecade); // q / 100
         QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() != before && !window.isBusy(), kTimeoutMs);
         QCOMPARE(window.lastResult()->request.qOmega, before->request.qOmega / 100.0);
         QVERIFY(cell(model, 0, sigma) != directBefore);
+        // Only the direct model depends on q_omega: the view is told about its row alone.
+        QCOMPARE(reset.count(), 0);
+        QCOMPARE(changed.count(), 1);
+        QCOMPARE(changed.at(0).at(0).toModelIndex().row(), 0);
+        QCOMPARE(changed.at(0).at(1).toModelIndex().row(), 0);
         QCOMPARE(cell(model, 1, sigma), differencingBefore);
         QCOMPARE(cell(model, 0, QStringLiteral("q_omega [deg/h]")),
                  QString::number(before->request.qOmega / 100.0, 'g', 3));

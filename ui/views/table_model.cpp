@@ -28,25 +28,68 @@ bool holdsWholeNumbers(const Table& table, std::size_t column) {
     return any;
 }
 
+bool sameCell(const Table::Cell& a, const Table::Cell& b) {
+    if (a.index() != b.index()) {
+        return false;
+    }
+    if (const double* x = std::get_if<double>(&a)) {
+        const double y = std::get<double>(b);
+        return *x == y || (std::isnan(*x) && std::isnan(y));
+    }
+    if (const auto* text = std::get_if<std::string>(&a)) {
+        return *text == std::get<std::string>(b);
+    }
+    return std::get<Table::NoValue>(a).shown == std::get<Table::NoValue>(b).shown;
+}
+
+bool sameColumn(const Table::Column& a, const Table::Column& b) {
+    return a.header == b.header && a.significantDigits == b.significantDigits;
+}
+
 } // namespace
 
 void TableModel::setTable(Table table) {
-    wholeNumbers_.assign(table.columns().size(), false);
+    std::vector<bool> wholeNumbers(table.columns().size(), false);
     for (std::size_t c = 0; c < table.columns().size(); ++c) {
-        wholeNumbers_[c] = holdsWholeNumbers(table, c);
+        wholeNumbers[c] = holdsWholeNumbers(table, c);
     }
     const bool sameShape = table_ && table_->columns().size() == table.columns().size() &&
                            table_->rows().size() == table.rows().size();
-    if (sameShape) {
-        // Same rows and columns (a new q_omega): keep the view's selection and scrolling.
+    if (!sameShape) {
+        beginResetModel();
         table_ = std::move(table);
-        emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
-        emit headerDataChanged(Qt::Horizontal, 0, columnCount() - 1);
+        wholeNumbers_ = std::move(wholeNumbers);
+        endResetModel();
         return;
     }
-    beginResetModel();
+    // Same rows and columns (a new q_omega): keep the view's selection and scrolling, and
+    // tell it only what changed (the direct model's row), so that it measures and paints that.
+    int top = rowCount();
+    int bottom = -1;
+    int left = columnCount();
+    int right = -1;
+    bool headersChanged = false;
+    for (std::size_t c = 0; c < table.columns().size(); ++c) {
+        const bool columnChanged = wholeNumbers[c] != wholeNumbers_[c] ||
+                                   !sameColumn(table.columns()[c], table_->columns()[c]);
+        headersChanged = headersChanged || columnChanged;
+        for (std::size_t r = 0; r < table.rows().size(); ++r) {
+            if (columnChanged || !sameCell(table.rows()[r][c], table_->rows()[r][c])) {
+                top = std::min(top, static_cast<int>(r));
+                bottom = std::max(bottom, static_cast<int>(r));
+                left = std::min(left, static_cast<int>(c));
+                right = std::max(right, static_cast<int>(c));
+            }
+        }
+    }
     table_ = std::move(table);
-    endResetModel();
+    wholeNumbers_ = std::move(wholeNumbers);
+    if (bottom >= 0) {
+        emit dataChanged(index(top, left), index(bottom, right));
+    }
+    if (headersChanged) {
+        emit headerDataChanged(Qt::Horizontal, 0, columnCount() - 1);
+    }
 }
 
 void TableModel::clear() {
