@@ -1,5 +1,6 @@
 // The plot widgets of ui/plots: the series adapter, the time plots and their linked axes, the
-// cursor readouts, per-pixel decimation, the Bode and Allan plots; headless (offscreen).
+// cursor readouts, per-pixel decimation, the kept images of unchanged curves and the replots
+// skipped for unchanged data, the Bode and Allan plots; headless (offscreen).
 
 #include "core/analysis/frequency_response.hpp"
 #include "core/model/gyro_array.hpp"
@@ -7,12 +8,14 @@
 #include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
 #include "ui/plots/canvas_aligner.hpp"
+#include "ui/plots/curve_layer.hpp"
 #include "ui/plots/plot_style.hpp"
 #include "ui/plots/series_data.hpp"
 #include "ui/plots/time_axis_group.hpp"
 #include "ui/plots/time_plot.hpp"
 
 #include <QImage>
+#include <QPainter>
 #include <QPen>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -133,6 +136,20 @@ int topBlueRow(const QImage& image) {
     }
     return image.height();
 }
+
+// Counts the paint events of the widgets it filters.
+class PaintCounter : public QObject {
+public:
+    int count = 0;
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (event->type() == QEvent::Paint) {
+            ++count;
+        }
+        return QObject::eventFilter(watched, event);
+    }
+};
 
 void showAndWait(QWidget& widget) {
     widget.resize(800, 450);
@@ -573,6 +590,113 @@ private Q_SLOTS:
         QVERIFY2(
             std::abs(topRow - spikeRow) <= 1.0,
             qPrintable(QStringLiteral("top at row %1, spike at %2").arg(topRow).arg(spikeRow)));
+    }
+
+    void aCurveDrawnTheSameWayTwiceIsBlendedFromItsImage() {
+        const SeriesView series = ramp(1.0, 10.0, 100.0);
+        QwtScaleMap xMap;
+        xMap.setScaleInterval(0.0, 100.0);
+        xMap.setPaintInterval(0.0, 200.0);
+        QwtScaleMap yMap;
+        yMap.setScaleInterval(0.0, 100.0);
+        yMap.setPaintInterval(100.0, 0.0);
+        const QRectF rect(0.0, 0.0, 200.0, 100.0);
+        const QPen pen(QColor(0, 0, 255), 1.5);
+        int renders = 0;
+        const auto render = [&](QPainter& painter) {
+            ++renders;
+            painter.setPen(pen);
+            painter.drawLine(QPointF(0.0, 100.0), QPointF(200.0, 0.0));
+        };
+        vgyro::ui::CurveLayer layer;
+        const auto drawOnWhite = [&](bool onCanvas, const SeriesView& data) {
+            QImage target(200, 100, QImage::Format_ARGB32_Premultiplied);
+            target.fill(Qt::white);
+            QPainter painter(&target);
+            painter.setRenderHint(QPainter::Antialiasing);
+            layer.draw(painter, onCanvas, {data, pen, xMap, yMap, rect, painter}, render);
+            return target;
+        };
+        const QImage direct = drawOnWhite(true, series);
+        QCOMPARE(renders, 1);
+        QVERIFY(!layer.hasImage()); // drawn once: no image yet
+        const QImage second = drawOnWhite(true, series);
+        QCOMPARE(renders, 2); // into the image, then blended
+        QVERIFY(layer.hasImage());
+        const QImage third = drawOnWhite(true, series);
+        QCOMPARE(renders, 2); // from the image alone
+        QCOMPARE(third, second);
+        // Blending the image over white is the direct drawing up to rounding (1 of 255).
+        int worst = 0;
+        for (int y = 0; y < direct.height(); ++y) {
+            for (int x = 0; x < direct.width(); ++x) {
+                const QColor a = direct.pixelColor(x, y);
+                const QColor b = third.pixelColor(x, y);
+                worst = std::max({worst, std::abs(a.red() - b.red()),
+                                  std::abs(a.green() - b.green()), std::abs(a.blue() - b.blue())});
+            }
+        }
+        QVERIFY2(worst <= 1, qPrintable(QString::number(worst)));
+        // Other data, or another device than the canvas: drawn directly, no image kept.
+        (void)drawOnWhite(true, ramp(1.0, 10.0, 100.0));
+        QCOMPARE(renders, 3);
+        QVERIFY(!layer.hasImage());
+        (void)drawOnWhite(false, series);
+        (void)drawOnWhite(false, series);
+        QCOMPARE(renders, 5);
+    }
+
+    void anUnchangedCurveOnTheCanvasIsDrawnFromItsImage() {
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        const SeriesView gyro = ramp(1.0, 10.0, 100.0);
+        const auto show = [&](const SeriesView& estimate) {
+            plot.setCurves({{"gyro", gyro, QColor(0, 0, 255), 1.5, true, nullptr},
+                            {"estimate", estimate, QColor(255, 0, 0), 1.5, true, nullptr}});
+            plot.replot();
+            return plot.canvas()->grab().toImage();
+        };
+        const QImage first = show(ramp(0.5, 10.0, 100.0));
+        (void)show(ramp(0.5, 10.0, 100.0));
+        const QImage third = show(ramp(0.5, 10.0, 100.0));
+        QVERIFY(plot.keepsCurveImage("gyro"));      // the same series three times
+        QVERIFY(!plot.keepsCurveImage("estimate")); // a new series each time
+        QCOMPARE(third.size(), first.size());
+        int differing = 0;
+        for (int y = 0; y < first.height(); ++y) {
+            for (int x = 0; x < first.width(); ++x) {
+                const QColor a = first.pixelColor(x, y);
+                const QColor b = third.pixelColor(x, y);
+                if (std::max({std::abs(a.red() - b.red()), std::abs(a.green() - b.green()),
+                              std::abs(a.blue() - b.blue())}) > 1) {
+                    ++differing;
+                }
+            }
+        }
+        QCOMPARE(differing, 0);
+    }
+
+    void theSameCurvesOverTheSameDataDoNotReplot() {
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        PaintCounter paints;
+        plot.canvas()->installEventFilter(&paints);
+        const SeriesView gyro = ramp(1.0, 10.0, 100.0);
+        const vgyro::SeriesSummaryPtr summary = vgyro::summarize(gyro);
+        const auto curves = [&](const SeriesView& estimate) {
+            return std::vector<TimeCurve>{
+                {"gyro", gyro, QColor(0, 0, 255), 1.0, true, summary},
+                {"estimate", estimate, QColor(255, 0, 0), 1.0, true, summary}};
+        };
+        const SeriesView estimate = ramp(0.5, 10.0, 100.0);
+        plot.setCurves(curves(estimate));
+        QTRY_VERIFY(paints.count > 0);
+        const int before = paints.count;
+        plot.setCurves(curves(estimate)); // what a q_omega move gives the plots it leaves
+        QTest::qWait(50);
+        QCOMPARE(paints.count, before);
+        plot.setCurves(curves(ramp(0.5, 10.0, 100.0))); // equal values, another series
+        QTRY_VERIFY(paints.count > before);
     }
 
     void zoomedCurveReachesBothCanvasEdges() {

@@ -1,5 +1,6 @@
 #include "ui/plots/time_plot.hpp"
 
+#include "ui/plots/curve_layer.hpp"
 #include "ui/plots/series_data.hpp"
 
 #include <QHash>
@@ -30,10 +31,25 @@ constexpr int kMaxYSteps = 8;
 // range (and one beyond each end, so the line reaches the canvas edges): a zoom into a few
 // seconds of an hour-long recording costs the samples shown, not all of them. When many
 // samples share each pixel column, it draws the series' min/max envelope instead, so a whole
-// hour replots in a fraction of a millisecond and still shows every extreme.
+// hour replots in a fraction of a millisecond and still shows every extreme. A replot that
+// leaves the curve as it was blends its last rendering (CurveLayer).
 class TimeSeriesCurve final : public QwtPlotCurve {
 public:
     using QwtPlotCurve::QwtPlotCurve;
+
+    bool keepsImage() const { return layer_.hasImage(); }
+
+    void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
+              const QRectF& canvasRect) const override {
+        const SeriesView* view = seriesViewOf(*this);
+        if (view == nullptr || plot() == nullptr) {
+            QwtPlotCurve::draw(painter, xMap, yMap, canvasRect);
+            return;
+        }
+        layer_.draw(*painter, drawsOnCanvas(*painter, *plot()),
+                    {*view, pen(), xMap, yMap, canvasRect, *painter},
+                    [&](QPainter& target) { QwtPlotCurve::draw(&target, xMap, yMap, canvasRect); });
+    }
 
 protected:
     void drawSeries(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
@@ -102,6 +118,8 @@ private:
         painter->setPen(pen());
         QwtPainter::drawPolyline(painter, polyline);
     }
+
+    mutable CurveLayer layer_; // drawing is const in Qwt; the layer only remembers it
 };
 
 } // namespace
@@ -154,7 +172,23 @@ bool TimePlot::sameCurvesAs(const std::vector<TimeCurve>& curves) const {
     return true;
 }
 
+bool TimePlot::sameDataAs(const std::vector<TimeCurve>& curves) const {
+    for (std::size_t i = 0; i < curves.size(); ++i) {
+        const SeriesView* shown = seriesViewOf(*curves_[i]);
+        const SeriesView& next = curves[i].series;
+        if (shown == nullptr || shown->keepAlive != next.keepAlive || shown->x != next.x ||
+            shown->y != next.y || shown->count != next.count || shown->yStride != next.yStride ||
+            seriesSummaryOf(*curves_[i]) != curves[i].summary.get()) {
+            return false;
+        }
+    }
+    return true;
+}
+
 void TimePlot::setCurves(std::vector<TimeCurve> curves) {
+    if (sameCurvesAs(curves) && sameDataAs(curves)) {
+        return; // nothing to redraw (the plots a q_omega move leaves as they were)
+    }
     const bool hasData = std::any_of(curves.begin(), curves.end(),
                                      [](const TimeCurve& c) { return !c.series.empty(); });
     if (!curves.empty() && sameCurvesAs(curves)) {
@@ -200,6 +234,11 @@ QwtPlotCurve* TimePlot::findCurve(const QString& title) const {
 
 const QwtPlotCurve* TimePlot::curve(const QString& title) const {
     return findCurve(title);
+}
+
+bool TimePlot::keepsCurveImage(const QString& title) const {
+    const QwtPlotCurve* found = findCurve(title);
+    return found != nullptr && static_cast<const TimeSeriesCurve*>(found)->keepsImage();
 }
 
 void TimePlot::setCurveVisible(const QString& title, bool visible) {

@@ -45,12 +45,16 @@ public:
 
     // Replaces the curves. A title that was shown before keeps its visibility, a new one
     // takes TimeCurve::visible. The view is kept when the user has zoomed, otherwise the
-    // axes fit the new data. No curve (or only empty ones) shows the empty-state text.
+    // axes fit the new data. No curve (or only empty ones) shows the empty-state text. The
+    // same curves over the same series change nothing and replot nothing.
     void setCurves(std::vector<TimeCurve> curves);
     void setCurveVisible(const QString& title, bool visible);
     QStringList visibleCurveTitles() const;
     QStringList curveTitles() const;
     const QwtPlotCurve* curve(const QString& title) const;
+    // True when the curve keeps an image of its last drawing on the canvas (CurveLayer: it was
+    // drawn the same way twice in a row), for tests.
+    bool keepsCurveImage(const QString& title) const;
 
     // Stacked above another time plot on screen, the time axis title is left to the plot
     // below, for canvas height; an exported plot stands alone and has it (plot_export).
@@ -83,6 +87,8 @@ private:
     QwtPlotCurve* findCurve(const QString& title) const;
     // True when `curves` have the titles, colours and widths of the curves shown, in order.
     bool sameCurvesAs(const std::vector<TimeCurve>& curves) const;
+    // True when those curves also show the same series (the same buffers) with their summaries.
+    bool sameDataAs(const std::vector<TimeCurve>& curves) const;
     // New plot items (and legend entries) for `curves`; titles shown before keep their
     // visibility.
     void replaceCurves(std::vector<TimeCurve> curves);
