@@ -104,18 +104,21 @@ FusionReportBuilder::FusionReportBuilder(const Recording& recording,
     report_.hasReference = referenceDps_->has_value();
 }
 
-void FusionReportBuilder::addRow(std::string label, std::optional<double> qOmega,
-                                 const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
-                                 std::optional<double> bandwidthHz) {
+EstimateRow
+FusionReportBuilder::describe(std::string label, std::optional<double> qOmega,
+                              const Eigen::Ref<const Eigen::VectorXd>& estimateDps) const {
     if (estimateDps.size() != recording_->sampleCount()) {
         throw std::invalid_argument(
             "the " + label + " estimate has " + std::to_string(estimateDps.size()) +
             " samples, the recording " + std::to_string(recording_->sampleCount()));
     }
-    report_.rows.push_back(describeEstimate(std::move(label), qOmega,
-                                            estimateDps.segment(span_.first, span_.count),
-                                            recording_->timeS.segment(span_.first, span_.count),
-                                            *referenceDps_, reference_, baseline_));
+    return describeEstimate(std::move(label), qOmega, estimateDps.segment(span_.first, span_.count),
+                            recording_->timeS.segment(span_.first, span_.count), *referenceDps_,
+                            reference_, baseline_);
+}
+
+void FusionReportBuilder::addRow(EstimateRow row, std::optional<double> bandwidthHz) {
+    report_.rows.push_back(std::move(row));
     report_.bandwidthHz.push_back(bandwidthHz);
     report_.bandwidthConverged.push_back(true);
 }
@@ -123,17 +126,29 @@ void FusionReportBuilder::addRow(std::string label, std::optional<double> qOmega
 void FusionReportBuilder::addDirect(double qOmega,
                                     const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
                                     const DirectBandwidth& bandwidth) {
-    addRow("direct", qOmega, estimateDps, bandwidth.hz);
+    addDirect(describe("direct", qOmega, estimateDps), bandwidth);
+}
+
+void FusionReportBuilder::addDirect(EstimateRow row, const DirectBandwidth& bandwidth) {
+    addRow(std::move(row), bandwidth.hz);
     report_.bandwidthConverged.back() = bandwidth.converged;
     bandwidthsConverged_ = bandwidthsConverged_ && bandwidth.converged;
 }
 
 void FusionReportBuilder::addDifferencing(const Eigen::Ref<const Eigen::VectorXd>& estimateDps) {
-    addRow("differencing", std::nullopt, estimateDps, std::nullopt);
+    addDifferencing(describe("differencing", std::nullopt, estimateDps));
+}
+
+void FusionReportBuilder::addDifferencing(EstimateRow row) {
+    addRow(std::move(row), std::nullopt);
 }
 
 void FusionReportBuilder::addAdaptive(const Eigen::Ref<const Eigen::VectorXd>& estimateDps) {
-    addRow("adaptive", std::nullopt, estimateDps, std::nullopt);
+    addAdaptive(describe("adaptive", std::nullopt, estimateDps));
+}
+
+void FusionReportBuilder::addAdaptive(EstimateRow row) {
+    addRow(std::move(row), std::nullopt);
     hasAdaptive_ = true;
 }
 

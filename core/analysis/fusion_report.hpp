@@ -69,13 +69,21 @@ public:
     void addDifferencing(const Eigen::Ref<const Eigen::VectorXd>& estimateDps);
     // The adaptive direct model: no q_omega of its own and no bandwidth (not a linear filter).
     void addAdaptive(const Eigen::Ref<const Eigen::VectorXd>& estimateDps);
+
+    // The row of an estimate over the span, without adding it: a caller keeps the rows of
+    // estimates that do not change (the differencing model's while q_omega moves) or makes
+    // them on other threads (it only reads the builder). Throws as addDirect.
+    EstimateRow describe(std::string label, std::optional<double> qOmega,
+                         const Eigen::Ref<const Eigen::VectorXd>& estimateDps) const;
+    // The same as the add* above, with a row made by describe() of this builder (or a copy).
+    void addDirect(EstimateRow row, const DirectBandwidth& bandwidth);
+    void addDifferencing(EstimateRow row);
+    void addAdaptive(EstimateRow row);
     // The rows added, then the individual gyros' rows and the notes for this array.
     FusionReport finish(const GyroArrayModel& array) const;
 
 private:
-    void addRow(std::string label, std::optional<double> qOmega,
-                const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
-                std::optional<double> bandwidthHz);
+    void addRow(EstimateRow row, std::optional<double> bandwidthHz);
 
     const Recording* recording_;
     ReferenceSignal reference_;

@@ -163,7 +163,7 @@ FusionComputation::directEstimate(const FusionRequest& request, const Superseded
         directDps_ = std::make_shared<const Eigen::VectorXd>(
             runFilterInBlocks(direct, *request.recording, superseded));
         directQOmega_ = request.qOmega;
-        directSummary_ = summarize(request.recording->timeS, *directDps_);
+        directSummary_.reset(); // made in run(), beside the statistics
     }
     return directDps_;
 }
@@ -201,9 +201,20 @@ const FusionReportBuilder& FusionComputation::statisticsBase(const FusionRequest
         statistics_.reset();
         statistics_.emplace(
             StatisticsBase{request.reference, request.statisticsSpan,
-                           FusionReportBuilder(*recording_, resolved, request.statisticsSpan)});
+                           FusionReportBuilder(*recording_, resolved, request.statisticsSpan),
+                           std::nullopt, std::nullopt});
     }
     return statistics_->builder;
+}
+
+const EstimateRow&
+FusionComputation::keptRow(std::optional<KeptRow>& kept, const FusionReportBuilder& builder,
+                           const std::string& label,
+                           const std::shared_ptr<const Eigen::VectorXd>& estimateDps) {
+    if (!kept || kept->estimateDps != estimateDps) {
+        kept = KeptRow{estimateDps, builder.describe(label, std::nullopt, *estimateDps)};
+    }
+    return kept->row;
 }
 
 const FusionComputation::DirectResponse&
@@ -270,7 +281,6 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     }
     result->differencingDps = differencingDps_;
     result->summaries.differencingDps = differencingSummary_;
-    result->summaries.directDps = directSummary_;
     if (request.adaptive) {
         result->adaptiveDps = adaptive_->estimateDps;
         result->adaptiveQOmegaDegH = adaptive_->qOmegaDegH;
@@ -280,6 +290,19 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
 
     const ReferenceSeries& reference = referenceSeries(request);
     result->resolvedReference = reference.resolved;
+    // The direct model's row on a thread of its own (it only reads the base) while this one
+    // makes the plot summaries, the errors and the Bode curves; a future's destructor waits
+    // for it if this thread throws.
+    const FusionReportBuilder& base = statisticsBase(request, reference.resolved);
+    std::future<EstimateRow> directRow =
+        std::async(std::launch::async, [&base, &request, directDps = result->directDps] {
+            runBehindTheGuiThread();
+            return base.describe("direct", request.qOmega, *directDps);
+        });
+    if (!directSummary_) {
+        directSummary_ = summarize(recording.timeS, *directDps_);
+    }
+    result->summaries.directDps = directSummary_;
     if (reference.valuesDps) {
         result->referenceDps = reference.valuesDps;
         result->gyroErrorsDps = reference.gyroErrorsDps;
@@ -303,13 +326,11 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     result->bandwidth = current.bandwidth;
     result->dcGain = directDcGainTheory(*request.array, request.qOmega);
 
-    FusionReportBuilder builder = statisticsBase(request, reference.resolved);
-    builder.addDirect(request.qOmega, *result->directDps, result->bandwidth);
-    builder.addDifferencing(*result->differencingDps);
-    if (result->adaptiveDps) {
-        builder.addAdaptive(*result->adaptiveDps);
-    }
-    result->report = builder.finish(*request.array);
+    const EstimateRow& differencingRow =
+        keptRow(statistics_->differencing, base, "differencing", result->differencingDps);
+    const EstimateRow* adaptiveRow =
+        result->adaptiveDps ? &keptRow(statistics_->adaptive, base, "adaptive", result->adaptiveDps)
+                            : nullptr;
 
     for (int decade = -kNeighbourDecades; decade <= kNeighbourDecades; ++decade) {
         const double q = request.qOmega * std::pow(10.0, decade);
@@ -329,6 +350,14 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         result->bode.push_back(
             {"differencing", std::nullopt, false, differencingBode_, std::nullopt});
     }
+
+    FusionReportBuilder builder = base;
+    builder.addDirect(directRow.get(), result->bandwidth);
+    builder.addDifferencing(differencingRow);
+    if (adaptiveRow != nullptr) {
+        builder.addAdaptive(*adaptiveRow);
+    }
+    result->report = builder.finish(*request.array);
     result->elapsedMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return result;

@@ -55,12 +55,25 @@ private:
         std::vector<SeriesSummaryPtr> gyroErrorSummaries;
         SeriesSummaryPtr differencingErrorSummary;
     };
-    // The statistics that do not depend on the estimates (the gyros' rows), per span.
+    // The row of an estimate, kept while the estimate stays (a q_omega move leaves the
+    // differencing and the adaptive model).
+    struct KeptRow {
+        std::shared_ptr<const Eigen::VectorXd> estimateDps;
+        EstimateRow row;
+    };
+    // The statistics that do not depend on the estimates (the gyros' rows), per span, and the
+    // rows of the estimates without q_omega.
     struct StatisticsBase {
         ReferenceChoice choice;
         std::optional<SampleSpan> span;
         FusionReportBuilder builder;
+        std::optional<KeptRow> differencing;
+        std::optional<KeptRow> adaptive;
     };
+    // The row of estimateDps, from `kept` when it was made of the same estimate.
+    static const EstimateRow& keptRow(std::optional<KeptRow>& kept,
+                                      const FusionReportBuilder& builder, const std::string& label,
+                                      const std::shared_ptr<const Eigen::VectorXd>& estimateDps);
     const ReferenceSeries& referenceSeries(const FusionRequest& request);
     const FusionReportBuilder& statisticsBase(const FusionRequest& request,
                                               const ReferenceSignal& resolved);

@@ -129,6 +129,48 @@ TEST(FusionComputation, ASpanChangeReusesBothEstimates) {
     EXPECT_TRUE(computation.run(changed, 3, {})->differencingDps != whole->differencingDps);
 }
 
+TEST(FusionComputation, KeptRowsEqualAFreshRunAfterQOmegaSpanAndReferenceMoves) {
+    // The differencing and adaptive rows are kept while their estimates stay; every report
+    // must still be the one a computation without history makes.
+    const Swing swing;
+    FusionComputation computation;
+    std::vector<FusionRequest> requests;
+    FusionRequest first = swing.request(1e4);
+    first.adaptive = AdaptiveOptions{};
+    requests.push_back(first);
+    FusionRequest moved = first;
+    moved.qOmega = 1e3;
+    requests.push_back(moved);
+    FusionRequest zoomed = moved;
+    zoomed.statisticsSpan = SampleSpan{1000, 2000};
+    requests.push_back(zoomed);
+    FusionRequest constant = zoomed;
+    constant.reference.kind = ReferenceSignal::constant(0.0);
+    requests.push_back(constant);
+    FusionRequest backToTheColumn = moved;
+    backToTheColumn.qOmega = 1e5;
+    requests.push_back(backToTheColumn);
+    std::uint64_t generation = 0;
+    for (const FusionRequest& request : requests) {
+        const FusionResultPtr kept = computation.run(request, ++generation, {});
+        const FusionResultPtr fresh = FusionComputation().run(request, generation, {});
+        ASSERT_EQ(kept->report.rows.size(), fresh->report.rows.size());
+        for (std::size_t i = 0; i < fresh->report.rows.size(); ++i) {
+            const EstimateRow& a = kept->report.rows[i];
+            const EstimateRow& b = fresh->report.rows[i];
+            EXPECT_EQ(a.label, b.label);
+            EXPECT_EQ(a.meanDps, b.meanDps) << a.label;
+            ASSERT_EQ(a.error.has_value(), b.error.has_value());
+            if (b.error) {
+                EXPECT_EQ(a.error->errorStdDps, b.error->errorStdDps) << a.label;
+                EXPECT_EQ(a.error->rmsErrorDps, b.error->rmsErrorDps) << a.label;
+                EXPECT_EQ(a.error->sampleCount, b.error->sampleCount) << a.label;
+            }
+            EXPECT_EQ(a.reductionVsMean, b.reductionVsMean) << a.label;
+        }
+    }
+}
+
 TEST(FusionComputation, BadRequestsFailWithAReason) {
     const Swing swing;
     FusionComputation computation;
