@@ -135,13 +135,17 @@ void BM_SliderStepToUpdatedPicture(benchmark::State& state) {
     auto* slider = window.filterPanel()->findChild<QSlider*>();
     const std::uint64_t runsBefore = window.fusionRunCount();
     double worstBlockMs = 0.0;
+    double workerMs = 0.0;
     int step = 0;
     for (auto _ : state) {
         // A tenth of a decade up and a little less down around q_omega = 1e4, as a drag does:
         // every position is new (nothing cached), and the filter's work stays that of 1e4.
         stepSlider(*slider, window, step++ % 2 == 0 ? 10 : -9, state, worstBlockMs);
+        workerMs += window.lastResult()->elapsedMs;
     }
     state.counters["gui_max_block_ms"] = worstBlockMs;
+    // The fusion worker's wall time per step (filters, statistics, summaries, Bode curves).
+    state.counters["worker_ms"] = workerMs / static_cast<double>(step);
     state.counters["filter_runs_per_step"] =
         static_cast<double>(window.fusionRunCount() - runsBefore) / static_cast<double>(step);
 }
