@@ -592,7 +592,7 @@ private Q_SLOTS:
             qPrintable(QStringLiteral("top at row %1, spike at %2").arg(topRow).arg(spikeRow)));
     }
 
-    void aCurveDrawnTheSameWayTwiceIsBlendedFromItsImage() {
+    void aCurveDrawnAgainAsLatelyIsBlendedFromItsImage() {
         const SeriesView series = ramp(1.0, 10.0, 100.0);
         QwtScaleMap xMap;
         xMap.setScaleInterval(0.0, 100.0);
@@ -618,13 +618,13 @@ private Q_SLOTS:
             return target;
         };
         const QImage direct = drawOnWhite(true, series);
-        QCOMPARE(renders, 1);
-        QVERIFY(!layer.hasImage()); // drawn once: no image yet
+        QCOMPARE(renders, 1); // drawn once: no image yet
         const QImage second = drawOnWhite(true, series);
         QCOMPARE(renders, 2); // into the image, then blended
-        QVERIFY(layer.hasImage());
+        QVERIFY(!layer.lastDrawnFromImage());
         const QImage third = drawOnWhite(true, series);
         QCOMPARE(renders, 2); // from the image alone
+        QVERIFY(layer.lastDrawnFromImage());
         QCOMPARE(third, second);
         // Blending the image over white is the direct drawing up to rounding (1 of 255).
         int worst = 0;
@@ -637,13 +637,30 @@ private Q_SLOTS:
             }
         }
         QVERIFY2(worst <= 1, qPrintable(QString::number(worst)));
-        // Other data, or another device than the canvas: drawn directly, no image kept.
-        (void)drawOnWhite(true, ramp(1.0, 10.0, 100.0));
+        // Other data are drawn directly; coming back to the first (a step back to a recent
+        // q_omega) blends its image.
+        const SeriesView other = ramp(1.0, 10.0, 100.0);
+        (void)drawOnWhite(true, other);
         QCOMPARE(renders, 3);
-        QVERIFY(!layer.hasImage());
+        QVERIFY(!layer.lastDrawnFromImage());
+        QCOMPARE(drawOnWhite(true, series), second);
+        QCOMPARE(renders, 3);
+        QVERIFY(layer.lastDrawnFromImage());
+        // Only the last kRecentDrawings ways are remembered.
+        std::vector<SeriesView> newer;
+        for (std::size_t i = 0; i < vgyro::ui::CurveLayer::kRecentDrawings; ++i) {
+            newer.push_back(ramp(1.0, 10.0, 100.0));
+            (void)drawOnWhite(true, newer.back());
+        }
+        QCOMPARE(renders, 3 + static_cast<int>(vgyro::ui::CurveLayer::kRecentDrawings));
+        (void)drawOnWhite(true, series);
+        QVERIFY(!layer.lastDrawnFromImage()); // forgotten: drawn directly again
+        // Another device than the canvas (an export): always drawn directly.
+        const int before = renders;
         (void)drawOnWhite(false, series);
         (void)drawOnWhite(false, series);
-        QCOMPARE(renders, 5);
+        QCOMPARE(renders, before + 2);
+        QVERIFY(!layer.lastDrawnFromImage());
     }
 
     void anUnchangedCurveOnTheCanvasIsDrawnFromItsImage() {
@@ -659,8 +676,8 @@ private Q_SLOTS:
         const QImage first = show(ramp(0.5, 10.0, 100.0));
         (void)show(ramp(0.5, 10.0, 100.0));
         const QImage third = show(ramp(0.5, 10.0, 100.0));
-        QVERIFY(plot.keepsCurveImage("gyro"));      // the same series three times
-        QVERIFY(!plot.keepsCurveImage("estimate")); // a new series each time
+        QVERIFY(plot.curveDrawnFromImage("gyro"));      // the same series three times
+        QVERIFY(!plot.curveDrawnFromImage("estimate")); // a new series each time
         QCOMPARE(third.size(), first.size());
         int differing = 0;
         for (int y = 0; y < first.height(); ++y) {

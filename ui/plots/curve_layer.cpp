@@ -1,5 +1,6 @@
 #include "ui/plots/curve_layer.hpp"
 
+#include <algorithm>
 #include <qwt_plot.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_scale_map.h>
@@ -48,28 +49,39 @@ bool CurveLayer::Key::sameAs(const Key& other) const {
 
 void CurveLayer::draw(QPainter& painter, bool onCanvas, Key key,
                       const std::function<void(QPainter&)>& render) {
+    lastFromImage_ = false;
     if (!onCanvas) {
         render(painter);
         return;
     }
-    if (!key_ || !key_->sameAs(key)) {
-        key_ = std::make_unique<Key>(std::move(key));
-        image_ = QImage(); // a changing curve keeps no image
+    // Drawings whose data are gone can never come again.
+    std::erase_if(recent_, [](const Drawing& d) { return d.key.owner.expired(); });
+    const auto found = std::find_if(recent_.begin(), recent_.end(),
+                                    [&](const Drawing& d) { return d.key.sameAs(key); });
+    if (found == recent_.end()) {
+        recent_.insert(recent_.begin(), Drawing{std::move(key), QImage()});
+        if (recent_.size() > kRecentDrawings) {
+            recent_.pop_back();
+        }
         render(painter);
         return;
     }
-    if (image_.isNull()) {
-        const qreal ratio = key_->devicePixelRatio;
-        const QRectF rect = key_->canvasRect;
-        image_ = QImage((rect.size() * ratio).toSize(), QImage::Format_ARGB32_Premultiplied);
-        image_.setDevicePixelRatio(ratio);
-        image_.fill(Qt::transparent);
-        QPainter layer(&image_);
-        layer.setRenderHints(key_->hints);
+    std::rotate(recent_.begin(), found, found + 1); // now the most recent
+    Drawing& drawing = recent_.front();
+    if (drawing.image.isNull()) {
+        const qreal ratio = drawing.key.devicePixelRatio;
+        const QRectF rect = drawing.key.canvasRect;
+        drawing.image = QImage((rect.size() * ratio).toSize(), QImage::Format_ARGB32_Premultiplied);
+        drawing.image.setDevicePixelRatio(ratio);
+        drawing.image.fill(Qt::transparent);
+        QPainter layer(&drawing.image);
+        layer.setRenderHints(drawing.key.hints);
         layer.translate(-rect.topLeft());
         render(layer);
+    } else {
+        lastFromImage_ = true;
     }
-    painter.drawImage(key_->canvasRect.topLeft(), image_);
+    painter.drawImage(drawing.key.canvasRect.topLeft(), drawing.image);
 }
 
 } // namespace vgyro::ui

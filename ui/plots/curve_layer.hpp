@@ -1,10 +1,12 @@
 #pragma once
-// The last on-screen rendering of one curve, kept as an image: a replot in which the curve did
-// not change (the gyros, the reference and the differencing model while q_omega moves) blends
-// the image instead of stroking its thousands of segments again. An image is made when a curve
-// is drawn the same way twice in a row, so a curve that changes at every replot (the direct
-// model's) never pays for one. Only the plot canvas is drawn from images; exports (other paint
-// devices) and transformed painters always draw directly.
+// The recent on-screen renderings of one curve, kept as images: a replot in which the curve
+// did not change (the gyros, the reference and the differencing model while q_omega moves), or
+// shows a series it showed lately (the direct model's after a step back to a recent q_omega),
+// blends the image instead of stroking its thousands of segments again. An image is made when
+// one of the last kRecentDrawings ways of drawing the curve comes again, so a curve that changes
+// at every replot never pays for one; at most that many images (a canvas each) per curve. Only
+// the plot canvas is drawn from images; exports (other paint devices) and transformed painters
+// always draw directly.
 
 #include "core/pipeline/series_view.hpp"
 
@@ -14,6 +16,7 @@
 #include <QRectF>
 #include <functional>
 #include <memory>
+#include <vector>
 
 class QwtPlot;
 class QwtScaleMap;
@@ -25,6 +28,8 @@ bool drawsOnCanvas(const QPainter& painter, const QwtPlot& plot);
 
 class CurveLayer {
 public:
+    static constexpr std::size_t kRecentDrawings = 3;
+
     // Everything the drawing of a series depends on besides the painter's hints: the data (its
     // owner watched, not kept alive), the pen and where the axes map it.
     struct Key {
@@ -51,11 +56,16 @@ public:
     void draw(QPainter& painter, bool onCanvas, Key key,
               const std::function<void(QPainter&)>& render);
 
-    bool hasImage() const { return !image_.isNull(); }
+    // True when the last drawing on the canvas came from a kept image.
+    bool lastDrawnFromImage() const { return lastFromImage_; }
 
 private:
-    std::unique_ptr<Key> key_; // of the last drawing on the canvas
-    QImage image_;             // of key_, once it was drawn twice
+    struct Drawing {
+        Key key;
+        QImage image; // made when the key came again
+    };
+    std::vector<Drawing> recent_; // most recent first, at most kRecentDrawings
+    bool lastFromImage_ = false;
 };
 
 } // namespace vgyro::ui

@@ -37,7 +37,7 @@ class TimeSeriesCurve final : public QwtPlotCurve {
 public:
     using QwtPlotCurve::QwtPlotCurve;
 
-    bool keepsImage() const { return layer_.hasImage(); }
+    bool lastDrawnFromImage() const { return layer_.lastDrawnFromImage(); }
 
     void draw(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
               const QRectF& canvasRect) const override {
@@ -236,9 +236,9 @@ const QwtPlotCurve* TimePlot::curve(const QString& title) const {
     return findCurve(title);
 }
 
-bool TimePlot::keepsCurveImage(const QString& title) const {
+bool TimePlot::curveDrawnFromImage(const QString& title) const {
     const QwtPlotCurve* found = findCurve(title);
-    return found != nullptr && static_cast<const TimeSeriesCurve*>(found)->keepsImage();
+    return found != nullptr && static_cast<const TimeSeriesCurve*>(found)->lastDrawnFromImage();
 }
 
 void TimePlot::setCurveVisible(const QString& title, bool visible) {

@@ -52,9 +52,9 @@ public:
     QStringList visibleCurveTitles() const;
     QStringList curveTitles() const;
     const QwtPlotCurve* curve(const QString& title) const;
-    // True when the curve keeps an image of its last drawing on the canvas (CurveLayer: it was
-    // drawn the same way twice in a row), for tests.
-    bool keepsCurveImage(const QString& title) const;
+    // True when the curve's last drawing on the canvas blended a kept image (CurveLayer), for
+    // tests.
+    bool curveDrawnFromImage(const QString& title) const;
 
     // Stacked above another time plot on screen, the time axis title is left to the plot
     // below, for canvas height; an exported plot stands alone and has it (plot_export).
