@@ -21,6 +21,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <benchmark/benchmark.h>
+#include <sys/resource.h>
 
 namespace {
 
@@ -116,17 +117,44 @@ void BM_OpenFileToFirstPicture(benchmark::State& state) {
 }
 BENCHMARK(BM_OpenFileToFirstPicture)->UseManualTime()->Unit(benchmark::kMillisecond)->Iterations(3);
 
-// Moves the slider by `ticks` and waits for the repainted picture; adds the step's wall time
-// and GUI-thread block to the benchmark.
-void stepSlider(QSlider& slider, ui::MainWindow& window, int ticks, benchmark::State& state,
-                double& worstBlockMs) {
+// CPU time of every thread of the process so far [ms]: on a shared machine the wall time
+// waits for other programs, this does not.
+double processCpuMs() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    const auto ms = [](const timeval& t) {
+        return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_usec) * 1e-3;
+    };
+    return ms(usage.ru_utime) + ms(usage.ru_stime);
+}
+
+// What the slider steps of one benchmark cost.
+struct StepCosts {
+    double worstBlockMs = 0.0;
+    double processCpuMs = 0.0;
+    int steps = 0;
+
+    void report(benchmark::State& state) const {
+        state.counters["gui_max_block_ms"] = worstBlockMs;
+        // GUI thread, fusion worker and its helper threads, per step.
+        state.counters["process_cpu_ms"] = processCpuMs / static_cast<double>(steps);
+    }
+};
+
+// Moves the slider by `ticks` and waits for the repainted picture; adds the step's GUI-thread
+// block and CPU time to costs and returns its wall time [s].
+double stepSlider(QSlider& slider, ui::MainWindow& window, int ticks, StepCosts& costs) {
     EventLoopMonitor monitor;
+    const double cpuBefore = processCpuMs();
     QElapsedTimer clock;
     clock.start();
     slider.setValue(slider.value() + ticks);
     waitForPaintedPicture(window);
-    state.SetIterationTime(static_cast<double>(clock.nsecsElapsed()) * 1e-9);
-    worstBlockMs = std::max(worstBlockMs, monitor.maxGapMs());
+    const double wallS = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+    costs.processCpuMs += processCpuMs() - cpuBefore;
+    costs.worstBlockMs = std::max(costs.worstBlockMs, monitor.maxGapMs());
+    ++costs.steps;
+    return wallS;
 }
 
 void BM_SliderStepToUpdatedPicture(benchmark::State& state) {
@@ -134,16 +162,16 @@ void BM_SliderStepToUpdatedPicture(benchmark::State& state) {
     openHour(window);
     auto* slider = window.filterPanel()->findChild<QSlider*>();
     const std::uint64_t runsBefore = window.fusionRunCount();
-    double worstBlockMs = 0.0;
+    StepCosts costs;
     double workerMs = 0.0;
     int step = 0;
     for (auto _ : state) {
         // A tenth of a decade up and a little less down around q_omega = 1e4, as a drag does:
         // every position is new (nothing cached), and the filter's work stays that of 1e4.
-        stepSlider(*slider, window, step++ % 2 == 0 ? 10 : -9, state, worstBlockMs);
+        state.SetIterationTime(stepSlider(*slider, window, step++ % 2 == 0 ? 10 : -9, costs));
         workerMs += window.lastResult()->elapsedMs;
     }
-    state.counters["gui_max_block_ms"] = worstBlockMs;
+    costs.report(state);
     // The fusion worker's wall time per step (filters, statistics, summaries, Bode curves).
     state.counters["worker_ms"] = workerMs / static_cast<double>(step);
     state.counters["filter_runs_per_step"] =
@@ -158,16 +186,16 @@ void BM_SliderStepBackToCachedQOmega(benchmark::State& state) {
     ui::MainWindow window;
     openHour(window);
     auto* slider = window.filterPanel()->findChild<QSlider*>();
-    double untimedBlockMs = 0.0;
-    stepSlider(*slider, window, 10, state, untimedBlockMs); // the second position, computed
+    StepCosts untimed;
+    (void)stepSlider(*slider, window, 10, untimed); // the second position, computed, untimed
     const std::uint64_t runsBefore = window.fusionRunCount();
-    double worstBlockMs = 0.0;
+    StepCosts costs;
     int step = 0;
     for (auto _ : state) {
         // Back and forth between the two positions just computed.
-        stepSlider(*slider, window, step++ % 2 == 0 ? -10 : 10, state, worstBlockMs);
+        state.SetIterationTime(stepSlider(*slider, window, step++ % 2 == 0 ? -10 : 10, costs));
     }
-    state.counters["gui_max_block_ms"] = worstBlockMs;
+    costs.report(state);
     state.counters["filter_runs_per_step"] =
         static_cast<double>(window.fusionRunCount() - runsBefore) / static_cast<double>(step);
 }
