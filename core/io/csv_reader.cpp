@@ -373,11 +373,11 @@ std::vector<std::size_t> rowSlots(const FileLayout& layout, const ColumnSelectio
 struct PieceEvent {
     enum class Kind { SegmentMarker, BadLine, OverlongLine };
     Kind kind = Kind::BadLine;
-    std::size_t rowsBefore = 0; // rows of the piece before this line
-    std::size_t line = 0;       // 0-based line within the piece
-    int segment = 0;            // SegmentMarker
+    std::size_t rowsBefore = 0;                    // rows of the piece before this line
+    std::size_t line = 0;                          // 0-based line within the piece
+    int segment = 0;                               // SegmentMarker
     SegmentCause cause = SegmentCause::BoardReset; // SegmentMarker
-    LineProblem problem;        // BadLine; its text points into the piece
+    LineProblem problem;                           // BadLine; its text points into the piece
 };
 
 // What one thread made of a piece of whole lines: every content line that parsed, as a
@@ -521,8 +521,12 @@ private:
         while (cursor.next(line)) {
             const std::size_t rowsBefore = piece.rowLines.size();
             if (line.text.size() > kMaxLineBytes) {
-                piece.events.push_back(
-                    {.kind = Kind::OverlongLine, .rowsBefore = rowsBefore, .line = line.number});
+                piece.events.push_back({.kind = Kind::OverlongLine,
+                                        .rowsBefore = rowsBefore,
+                                        .line = line.number,
+                                        .segment = 0,
+                                        .cause = SegmentCause::BoardReset,
+                                        .problem = {}});
                 break; // the merge stops here
             }
             const LineKind kind = scan::classify(line.text, options_.commentPrefix);
@@ -534,7 +538,8 @@ private:
                                             .rowsBefore = rowsBefore,
                                             .line = line.number,
                                             .segment = *number,
-                                            .cause = segmentMarkerCause(comment)});
+                                            .cause = segmentMarkerCause(comment),
+                                            .problem = {}});
                 }
             } else if (kind == LineKind::Content) {
                 piece.rows.resize(piece.rows.size() + rowWidth_);
@@ -547,6 +552,8 @@ private:
                     piece.events.push_back({.kind = Kind::BadLine,
                                             .rowsBefore = rowsBefore,
                                             .line = line.number,
+                                            .segment = 0,
+                                            .cause = SegmentCause::BoardReset,
                                             .problem = problem});
                 }
             }

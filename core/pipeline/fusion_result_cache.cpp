@@ -27,7 +27,6 @@ public:
                                    &r.differencingErrorDps, &r.adaptiveErrorDps}) {
             add(*series);
         }
-        add(r.gyroErrorsDps);
         const FusionSummaries& s = r.summaries;
         for (const SeriesSummaryPtr* summary :
              {&s.directDps, &s.differencingDps, &s.referenceDps, &s.directErrorDps,
