@@ -15,7 +15,7 @@ option(VGYRO_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(VGYRO_BUILD_UI "Build the Qt user interface" ON)
 option(VGYRO_BUILD_TESTS "Build the tests" ON)
 option(VGYRO_BUILD_BENCHMARKS "Build the benchmarks (bench target)" ON)
-option(VGYRO_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+option(VGYRO_BUILD_FUZZERS "Build the libFuzzer targets (clang; the asan preset)" OFF)
 
 include(VgyroWarnings)
 

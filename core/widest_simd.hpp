@@ -7,7 +7,7 @@
 // (and the instrumented resolver crashes), and the checks need one version, not three.
 
 // Clang says so with __has_feature, GCC with __SANITIZE_*__ (clang also refuses flatten on
-// target clones, which the fuzz preset met).
+// target clones, which the clang sanitizer build met).
 #if defined(__has_feature)
 #if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer)
 #define VGYRO_SANITIZED_BUILD 1

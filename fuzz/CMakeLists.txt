@@ -1,4 +1,4 @@
-# libFuzzer targets (the fuzz preset: clang with -fsanitize=fuzzer-no-link,address,undefined
+# libFuzzer targets (the asan preset: clang with -fsanitize=fuzzer-no-link,address,undefined
 # on everything, -fsanitize=fuzzer on these programs). scripts/fuzz builds and runs them
 # from their seed corpora in fuzz/corpus/<target>/.
 set(VGYRO_FUZZERS csv_reader mat_reader frame_parser frame_format)
@@ -6,13 +6,14 @@ foreach(name IN LISTS VGYRO_FUZZERS)
   add_executable(vgyro_fuzz_${name} ${name}_fuzzer.cpp)
   target_link_options(vgyro_fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_libraries(vgyro_fuzz_${name} PRIVATE vgyro_build_options)
+  vgyro_reuse_core_pch(vgyro_fuzz_${name})
 endforeach()
 target_link_libraries(vgyro_fuzz_csv_reader PRIVATE vgyro::io)
 target_link_libraries(vgyro_fuzz_mat_reader PRIVATE vgyro::io)
 target_link_libraries(vgyro_fuzz_frame_parser PRIVATE vgyro::stream)
 target_link_libraries(vgyro_fuzz_frame_format PRIVATE vgyro::stream)
 
-# The session JSON reader of ui/session with Qt Core alone (the fuzz preset builds no ui
+# The session JSON reader of ui/session with Qt Core alone (not the widgets of the ui
 # library): its headers hold plain values, and these are the sources it needs. The frame
 # format field's QSerialPort enums need that module's headers only, not its library.
 find_package(Qt6 REQUIRED COMPONENTS Core SerialPort)

@@ -6,6 +6,7 @@ function(vgyro_add_test source)
   get_filename_component(name "${source}" NAME_WE)
   add_executable(vgyro_${name} "${source}")
   target_link_libraries(vgyro_${name} PRIVATE ${ARGN} GTest::gtest_main vgyro_build_options)
+  vgyro_reuse_core_pch(vgyro_${name})
   gtest_discover_tests(vgyro_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 

@@ -142,7 +142,7 @@ double slidingSumOverlappingAvar(const Eigen::VectorXd& y, long long m) {
         sum = next;
     };
     for (long long i = 0; i < m; ++i) {
-        add(y(i));
+        add(static_cast<long double>(y(i)));
     }
     clusterSums[0] = sum - compensation;
     for (long long k = 1; k + m <= n; ++k) {

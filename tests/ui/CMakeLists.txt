@@ -8,14 +8,19 @@ add_library(vgyro_qt_test_pch OBJECT precompiled_header_owner.cpp)
 target_link_libraries(vgyro_qt_test_pch PRIVATE vgyro::ui Qt6::Test vgyro_build_options)
 target_precompile_headers(vgyro_qt_test_pch PRIVATE precompiled.hpp)
 
-# vgyro_add_qt_test(<source> [libraries...]): tests/ui/<name>.cpp -> vgyro_<name>, one ctest
-# entry of the same name, run with QT_QPA_PLATFORM=offscreen.
+# vgyro_add_qt_test(<source> [NO_PCH] [libraries...]): tests/ui/<name>.cpp -> vgyro_<name>,
+# one ctest entry of the same name, run with QT_QPA_PLATFORM=offscreen. NO_PCH: without the
+# shared precompiled header, whose object library needs the whole ui library built.
 function(vgyro_add_qt_test source)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "NO_PCH" "" "")
   get_filename_component(name "${source}" NAME_WE)
   add_executable(vgyro_${name} "${source}")
   set_target_properties(vgyro_${name} PROPERTIES AUTOMOC ON)
-  target_link_libraries(vgyro_${name} PRIVATE ${ARGN} Qt6::Test vgyro_build_options)
-  target_precompile_headers(vgyro_${name} REUSE_FROM vgyro_qt_test_pch)
+  target_link_libraries(vgyro_${name} PRIVATE ${arg_UNPARSED_ARGUMENTS} Qt6::Test
+                                              vgyro_build_options)
+  if(NOT arg_NO_PCH)
+    target_precompile_headers(vgyro_${name} REUSE_FROM vgyro_qt_test_pch)
+  endif()
   add_test(NAME ui.${name} COMMAND vgyro_${name})
   set_tests_properties(ui.${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
@@ -38,7 +43,8 @@ target_compile_definitions(vgyro_plots_gallery_test PRIVATE
 vgyro_add_qt_test(serial_live_source_test.cpp vgyro::ui util)
 vgyro_add_qt_test(replay_live_source_test.cpp vgyro::ui)
 vgyro_add_qt_test(live_source_panel_test.cpp vgyro::ui)
-vgyro_add_qt_test(live_pipeline_test.cpp vgyro::ui)
+# On the stream plumbing alone: the tsan preset builds it without the widgets.
+vgyro_add_qt_test(live_pipeline_test.cpp NO_PCH vgyro::ui_stream)
 vgyro_add_qt_test(live_window_test.cpp vgyro::ui util)
 vgyro_add_qt_test(live_faults_test.cpp vgyro::ui util)
 # The dialog's pictures stay in the build tree for review.

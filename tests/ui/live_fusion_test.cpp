@@ -17,6 +17,7 @@
 #include <QTimer>
 #include <QtTest>
 #include <cmath>
+#include <limits>
 
 using namespace vgyro;
 using namespace vgyro::ui;
@@ -234,7 +235,8 @@ private Q_SLOTS:
             const auto column = static_cast<int>(std::floor(shown.timeS(p) / widthS));
             QVERIFY(column != 3);
             QVERIFY(shown.timeS(p) < shown.timeS(p + 1));
-            double low0 = INFINITY, high0 = -INFINITY, lowD = INFINITY, highD = -INFINITY;
+            constexpr double kInfinity = std::numeric_limits<double>::infinity();
+            double low0 = kInfinity, high0 = -kInfinity, lowD = kInfinity, highD = -kInfinity;
             for (Eigen::Index j = 0; j < n; ++j) {
                 const int c = std::min(kColumns - 1,
                                        static_cast<int>(std::floor(recording->timeS(j) / widthS)));

@@ -156,7 +156,11 @@ BodePlot::BodePlot(QWidget* parent)
     guide->setItemAttribute(QwtPlotItem::AutoScale, false);
     guide->attach(magnitude_); // owned by the plot
 
-    for (auto [from, to] : {std::pair{magnitude_, phase_}, std::pair{phase_, magnitude_}}) {
+    for (const auto& pair : {std::pair{magnitude_, phase_}, std::pair{phase_, magnitude_}}) {
+        // Named copies, not structured bindings: lambdas capture those from C++20, clang 14
+        // (the sanitizer build's compiler) not yet.
+        BodeAxisPlot* from = pair.first;
+        BodeAxisPlot* to = pair.second;
         connect(from->axisWidget(QwtAxis::XBottom), &QwtScaleWidget::scaleDivChanged, this,
                 [this, from, to] { followFrequency(*from, *to); });
         connect(from, &InteractivePlot::zoomReset, this, [this, to] {
