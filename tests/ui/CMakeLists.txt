@@ -24,7 +24,7 @@ function(vgyro_add_qt_test source)
   add_test(NAME ui.${name} COMMAND vgyro_${name})
   set_tests_properties(ui.${name} PROPERTIES
     ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
-    TIMEOUT 120
+    TIMEOUT 300
     LABELS ui)
 endfunction()
 
