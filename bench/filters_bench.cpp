@@ -63,10 +63,11 @@ void BM_DifferencingTimeVarying(benchmark::State& state) {
 }
 BENCHMARK(BM_DifferencingTimeVarying)->Unit(benchmark::kMillisecond);
 
-// Large arrays, time-varying. Identical gyros (as above: ARW 6.2 deg/sqrt(h), RRW 100
-// deg/h/sqrt(h)) run on covariance blocks, O(N) per sample; different ones (ARW 5 to 8 deg/sqrt(h),
-// RRW 100 to 300 deg/h/sqrt(h), evenly spread) on the dense covariance, O(N^3). Arguments: N, and 1
-// for identical or 0 for different gyros; 60 s at 200 Hz (identical) or 5 s (different).
+// Large arrays, time-varying (and 6 different gyros, the dense path at the usual size). Identical
+// gyros (as above: ARW 6.2 deg/sqrt(h), RRW 100 deg/h/sqrt(h)) run on covariance blocks, O(N) per
+// sample; different ones (ARW 5 to 8 deg/sqrt(h), RRW 100 to 300 deg/h/sqrt(h), evenly spread) on
+// the dense covariance, O(N^3). Arguments: N, and 1 for identical or 0 for different gyros; 60 s at
+// 200 Hz (identical) or 5 s (different).
 GyroArrayModel largeArray(int gyroCount, bool identical) {
     if (identical) {
         return GyroArrayModel::identical(gyroCount, 200.0, 6.2, 100.0);
@@ -116,6 +117,7 @@ BENCHMARK(BM_DirectTimeVaryingLargeArray)
     ->Args({64, 1})
     ->Args({256, 1})
     ->Args({64, 0})
+    ->Args({6, 0})
     ->Unit(benchmark::kMillisecond);
 
 // The steady-state (modal) path alone: the filter is converged once, outside the timing.

@@ -8,7 +8,9 @@
 // (identical gyros), P stays so and is kept as its blocks (covariance_blocks.hpp): a sample then
 // costs O(N) updates instead of O(N^3) (plus the N x N reading transform); the steady-state
 // check reads the blocks too, and the dense P and x are written out only for the switch to the
-// steady state and the accessors.
+// steady state and the accessors. Else, at run-time sizes (N > 8), the dense P is updated on its
+// lower triangle alone and mirrored only for readers of the whole of it (the gain check, the
+// switch to the steady state, the accessors).
 // The rate random walk's increment variance q is not added to P: the direct model can ask for q ~
 // 1e14 (deg/s)^2 per sample while the gyro noise is ~1e-4, and P + q would lose every digit that
 // matters. The covariance is carried as P + q e e^T and only the one measurement that sees the rate
@@ -150,6 +152,8 @@ public:
         StateMatrix p = p_;
         if (blocks_) {
             blocks_->copyCovarianceTo(p);
+        } else {
+            completeDenseCovariance(p);
         }
         return p;
     }
@@ -168,11 +172,21 @@ private:
         return x;
     }
 
-    // The dense P and x from the blocks, for the switch to the steady state.
-    void writeOutBlocks() {
+    // The dense covariance's upper triangle, where the updates leave it stale.
+    void completeDenseCovariance(StateMatrix& p) const {
+        if constexpr (kDensePart == StoredPart::Lower) {
+            mirrorLowerTriangle<S>(p.data(), stateCount());
+        }
+    }
+
+    // The whole dense P and x (from the blocks, or P's upper triangle from its lower one), for
+    // the switch to the steady state.
+    void writeOutCovariance() {
         if (blocks_) {
             blocks_->copyCovarianceTo(p_);
             blocks_->copyStateTo(x_);
+        } else {
+            completeDenseCovariance(p_);
         }
     }
 
@@ -189,11 +203,11 @@ private:
             for (Eigen::Index j = 0; j < measurementCount(); ++j) {
                 addToLikelihood<WithLikelihood>(
                     j == rateState_
-                        ? josephUpdateWithRateIncrement<S>(
+                        ? josephUpdateWithRateIncrement<S, kDensePart>(
                               p_.data(), x_.data(), stateCount(), j, z_(j), noiseVariance_(j),
                               rateIncrementVariance_, rateIncrementRoot_, scratch())
-                        : josephUpdate<S>(p_.data(), x_.data(), stateCount(), j, z_(j),
-                                          noiseVariance_(j), scratch()));
+                        : josephUpdate<S, kDensePart>(p_.data(), x_.data(), stateCount(), j, z_(j),
+                                                      noiseVariance_(j), scratch()));
             }
         }
         if constexpr (WithLikelihood) {
@@ -249,6 +263,7 @@ private:
     }
 
     GainSummary denseGainSummary() {
+        completeDenseCovariance(p_);
         const GainMatrix k = gain();
         const GainSummary summary{k.cwiseAbs().maxCoeff(), (k - lastGain_).cwiseAbs().maxCoeff(),
                                   p_.cwiseAbs().maxCoeff()};
@@ -259,7 +274,7 @@ private:
     // Runs once per convergence, on dynamic-size matrices: one instantiation of the
     // eigensolver serves every array size (and keeps compile times sane).
     void enterSteadyState() {
-        writeOutBlocks();
+        writeOutCovariance();
         const std::optional<ModalDecomposition> modal = modalDecomposition(
             p_, noiseVariance_, transform_, outputFromState_, outputFromReading_);
         if (!modal) {
@@ -317,6 +332,11 @@ private:
         return modalOutput_.dot(zeta_) + outputFromReading_.dot(y);
     }
 
+    // The triangle halves an update's work at run-time sizes; at fixed ones (<= 10 states) the
+    // full square's loops unroll and vectorise whole and are faster (N = 6 different gyros:
+    // 2.9 M samples/s full, 2.0 M on the triangle). Both give the same bits.
+    static constexpr StoredPart kDensePart =
+        S == Eigen::Dynamic ? StoredPart::Lower : StoredPart::Full;
     static constexpr long long kGainCheckInterval = 16;
     static constexpr double kRelativeGainTolerance = 1e-12;
     static constexpr int kQuietChecksToConverge = 4;

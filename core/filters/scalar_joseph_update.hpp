@@ -23,19 +23,60 @@ struct UpdateScratch {
     double* __restrict u;
 };
 
+// Which part of the symmetric P the updates keep: all of it, or the lower triangle (row >=
+// column) alone, half the work of an update; the upper one is then stale until
+// mirrorLowerTriangle. Every entry kept is computed by the same operations either way, so the
+// lower triangle holds the same bits.
+enum class StoredPart { Full, Lower };
+
 template <int Size> constexpr Eigen::Index updateSize(Eigen::Index n) {
     return Size == Eigen::Dynamic ? n : Size;
 }
 
+// a = P e_j. With the lower triangle only, its entries above row j are read along row j.
+template <int Size, StoredPart Part>
+void readColumn(const double* __restrict p, Eigen::Index size, Eigen::Index j,
+                double* __restrict a) {
+    const Eigen::Index n = updateSize<Size>(size);
+    const Eigen::Index firstInColumn = Part == StoredPart::Lower ? j : 0;
+    for (Eigen::Index i = 0; i < firstInColumn; ++i) {
+        a[i] = p[i * n + j];
+    }
+    for (Eigen::Index i = firstInColumn; i < n; ++i) {
+        a[i] = p[j * n + i];
+    }
+}
+
 // P += k u^T + u k^T, column by column. k_i u_j + u_i k_j is the same sum either way round,
-// so P stays exactly symmetric.
-template <int Size>
+// so P stays exactly symmetric (and the lower triangle alone holds all of it).
+template <int Size, StoredPart Part>
 void addSymmetricRank2(double* __restrict p, Eigen::Index size, const double* __restrict k,
                        const double* __restrict u) {
     const Eigen::Index n = updateSize<Size>(size);
     for (Eigen::Index c = 0; c < n; ++c) {
-        for (Eigen::Index r = 0; r < n; ++r) {
+        for (Eigen::Index r = Part == StoredPart::Lower ? c : 0; r < n; ++r) {
             p[c * n + r] += u[c] * k[r] + k[c] * u[r];
+        }
+    }
+}
+
+// P += m m^T, exactly symmetric.
+template <int Size, StoredPart Part>
+void addSymmetricRank1(double* __restrict p, Eigen::Index size, const double* __restrict m) {
+    const Eigen::Index n = updateSize<Size>(size);
+    for (Eigen::Index c = 0; c < n; ++c) {
+        for (Eigen::Index r = Part == StoredPart::Lower ? c : 0; r < n; ++r) {
+            p[c * n + r] += m[c] * m[r];
+        }
+    }
+}
+
+// The upper triangle from the lower one, for readers of the whole P.
+template <int Size> void mirrorLowerTriangle(double* __restrict p, Eigen::Index size) {
+    const Eigen::Index n = updateSize<Size>(size);
+    for (Eigen::Index c = 0; c < n; ++c) {
+        for (Eigen::Index r = c + 1; r < n; ++r) {
+            p[r * n + c] = p[c * n + r];
         }
     }
 }
@@ -43,13 +84,11 @@ void addSymmetricRank2(double* __restrict p, Eigen::Index size, const double* __
 // Joseph form (I - k h^T) P (I - k h^T)^T + r k k^T for h = e_j, expanded:
 // P - k a^T - a k^T + s k k^T with a = P e_j, s = a_j + r, k = a / s; applied as the
 // symmetric rank-2 update P + k u^T + u k^T with u = s k / 2 - a.
-template <int Size>
+template <int Size, StoredPart Part = StoredPart::Full>
 ScalarInnovation josephUpdate(double* __restrict p, double* __restrict x, Eigen::Index size,
                               Eigen::Index j, double z, double r, UpdateScratch scratch) {
     const Eigen::Index n = updateSize<Size>(size);
-    for (Eigen::Index i = 0; i < n; ++i) {
-        scratch.a[i] = p[j * n + i];
-    }
+    readColumn<Size, Part>(p, n, j, scratch.a);
     const double s = scratch.a[j] + r;
     const double sInverse = 1.0 / s; // one division, not one per state
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -60,7 +99,7 @@ ScalarInnovation josephUpdate(double* __restrict p, double* __restrict x, Eigen:
         x[i] += scratch.k[i] * innovation;
         scratch.u[i] = 0.5 * s * scratch.k[i] - scratch.a[i];
     }
-    addSymmetricRank2<Size>(p, n, scratch.k, scratch.u);
+    addSymmetricRank2<Size, Part>(p, n, scratch.k, scratch.u);
     return {s, innovation * innovation * sInverse};
 }
 
@@ -69,16 +108,14 @@ ScalarInnovation josephUpdate(double* __restrict p, double* __restrict x, Eigen:
 // P e_j, s0 = alpha_j + r: a = alpha + q e_j, s = s0 + q, k = a / s, and the Joseph form becomes P
 // - k alpha^T - alpha k^T + s0 k k^T + q m m^T with m = (I - k e_j^T) e_j = (s0 e_j - alpha) / s:
 // every term is bounded, nothing of size q cancels.
-template <int Size>
+template <int Size, StoredPart Part = StoredPart::Full>
 ScalarInnovation josephUpdateWithRateIncrement(double* __restrict p, double* __restrict x,
                                                Eigen::Index size, Eigen::Index j, double z,
                                                double r, double q, double sqrtQ,
                                                UpdateScratch scratch) {
     const Eigen::Index n = updateSize<Size>(size);
     const double* alpha = scratch.a;
-    for (Eigen::Index i = 0; i < n; ++i) {
-        scratch.a[i] = p[j * n + i];
-    }
+    readColumn<Size, Part>(p, n, j, scratch.a);
     const double s0 = alpha[j] + r;
     const double sInverse = 1.0 / (s0 + q);
     for (Eigen::Index i = 0; i < n; ++i) {
@@ -90,7 +127,7 @@ ScalarInnovation josephUpdateWithRateIncrement(double* __restrict p, double* __r
         x[i] += scratch.k[i] * innovation;
         scratch.u[i] = 0.5 * s0 * scratch.k[i] - alpha[i];
     }
-    addSymmetricRank2<Size>(p, n, scratch.k, scratch.u);
+    addSymmetricRank2<Size, Part>(p, n, scratch.k, scratch.u);
     // Not e_j - k: its j-th entry 1 - (alpha_j + q) / s would cancel to nothing. q m m^T as
     // (sqrt(q) m)(sqrt(q) m)^T: exactly symmetric. u is spent, so m takes its place.
     double* __restrict m = scratch.u;
@@ -101,11 +138,7 @@ ScalarInnovation josephUpdateWithRateIncrement(double* __restrict p, double* __r
     for (Eigen::Index i = 0; i < n; ++i) {
         m[i] *= sqrtQ;
     }
-    for (Eigen::Index c = 0; c < n; ++c) {
-        for (Eigen::Index r2 = 0; r2 < n; ++r2) {
-            p[c * n + r2] += m[c] * m[r2];
-        }
-    }
+    addSymmetricRank1<Size, Part>(p, n, m);
     return {s0 + q, innovation * innovation * sInverse};
 }
 
