@@ -1,8 +1,9 @@
-// The scalar Joseph updates on the lower triangle of P (what the dense filter runs) against the
-// same updates on the whole P (what the covariance blocks run, the dense filter's form before):
-// k_i u_j + u_i k_j is one sum either way round, so the two must give the same bits, not merely
-// close numbers. Runs the recursion of the direct model's dense filter (predict, N - 1
-// plain updates, the rate update absorbing a huge q) on random covariances.
+// The scalar Joseph updates on the lower triangle of P (what the dense filter runs beyond 8
+// gyros) against the same updates on the whole P (what the covariance blocks run, and the dense
+// filter's form before and at fixed sizes): k_i u_j + u_i k_j is one sum either way round, so
+// the two must give the same bits, not merely close numbers. Runs the recursion of the direct
+// model's dense filter (predict, N - 1 plain updates, the rate update absorbing a huge q) on
+// random covariances.
 
 #include "core/filters/scalar_joseph_update.hpp"
 
