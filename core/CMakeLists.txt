@@ -8,19 +8,26 @@ function(vgyro_core_library name folder)
   target_include_directories(vgyro_${name} PUBLIC "${PROJECT_SOURCE_DIR}")
   target_link_libraries(vgyro_${name} PUBLIC Eigen3::Eigen ${ARGN} PRIVATE vgyro_build_options)
   if(NOT name STREQUAL "model")
-    target_precompile_headers(vgyro_${name} REUSE_FROM vgyro_model)
+    vgyro_reuse_core_pch(vgyro_${name})
   endif()
 endfunction()
 
-# vgyro_reuse_core_pch(target): the target's sources get the core's precompiled header (Eigen
-# and the standard headers of core/precompiled.hpp), built once by vgyro_model. Only for
-# targets compiled with the core's flags (not the Qt ones, whose -fPIC differs).
+# The core's precompiled header (Eigen and the standard headers of core/precompiled.hpp),
+# built once by vgyro_model, with clang (the sanitizer build) only: GCC 12 reports false
+# -Warray-bounds errors in std::string concatenations through its precompiled header that
+# the same sources without it, or with the header included as text, do not have.
+# vgyro_reuse_core_pch(target): the target's sources get it. Only for targets compiled with
+# the core's flags (not the Qt ones, whose -fPIC differs).
 function(vgyro_reuse_core_pch target)
-  target_precompile_headers(${target} REUSE_FROM vgyro_model)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    target_precompile_headers(${target} REUSE_FROM vgyro_model)
+  endif()
 endfunction()
 
 vgyro_core_library(model model)
-target_precompile_headers(vgyro_model PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/precompiled.hpp")
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  target_precompile_headers(vgyro_model PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/precompiled.hpp")
+endif()
 vgyro_core_library(sim sim vgyro::model)
 vgyro_core_library(io io vgyro::model)
 # GLOBAL: the MAT file tests write their fixtures with matio directly.
