@@ -455,8 +455,9 @@ TEST(RecordFaults, ACounterWrapGoesOnAndABoardResetStartsASegment) {
 }
 
 // The unplug: the "device path" is a symlink to a pty's slave, as /dev/serial/by-id/...
-// names a USB adapter; the board goes away (its master closes) and comes back as a new pty
-// that the symlink then names.
+// names a USB adapter; the board goes away (its master closes and the link vanishes, as the
+// by-id link does, so a pty number another test reuses is never opened in its place) and
+// comes back as a new pty that the symlink then names.
 class PluggedBoard {
 public:
     explicit PluggedBoard(fs::path devicePath)
@@ -465,7 +466,10 @@ public:
     }
     const fs::path& devicePath() const { return devicePath_; }
     bool write(std::span<const std::uint8_t> bytes) const { return pty_->write(bytes); }
-    void unplug() { pty_.reset(); }
+    void unplug() {
+        pty_.reset();
+        fs::remove(devicePath_);
+    }
     // A new pty, named by the symlink in one step (rename over it).
     void plugIn() {
         pty_ = std::make_unique<test::PtyPair>();
