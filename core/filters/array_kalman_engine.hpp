@@ -243,7 +243,11 @@ private:
     // change / (1 - ratio) with ratio the shrink of the change between checks: switch
     // when that is below the tolerance, or when the change is down to the rounding noise
     // of P's largest entries. Slow bias modes make the ratio close to 1 and so wait longer.
-    void checkConvergence() {
+    // Not inlined: it runs once per kGainCheckInterval samples, and the flattened per-sample
+    // loop (kalman_engine.cpp) would otherwise copy it and the switch to the steady state (a
+    // Cholesky factor, triangular solves) into each of its target clones, which tripled the
+    // build time of the engine.
+    [[gnu::noinline]] void checkConvergence() {
         const GainSummary summary =
             blocks_ ? blocks_->gainSummary(noiseVariance_) : denseGainSummary();
         const double scale = summary.largestGain;

@@ -498,7 +498,7 @@ public:
             throw CsvError(source_, 0, 0,
                            "segment " + std::to_string(*options_.segment) +
                                " asked for, the file has " + std::to_string(data_.segmentCount) +
-                               " (board resets + 1)");
+                               " (the first, and one after each board reset or reopened port)");
         }
         if (data_.sampleCount < capacity_) { // skipped lines
             // Same rows, fewer columns: Eigen shrinks with realloc, which keeps the data in

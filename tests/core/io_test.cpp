@@ -838,8 +838,10 @@ TEST(CsvReader, AFileWithBoardResetsIsReadOneSegmentAtATime) {
     }
     CsvReadOptions beyond;
     beyond.segment = 4;
-    expectCsvError([&] { parseCsv(text, "rec.csv", beyond); }, 0, 0,
-                   "rec.csv: segment 4 asked for, the file has 3 (board resets + 1)");
+    expectCsvError(
+        [&] { parseCsv(text, "rec.csv", beyond); }, 0, 0,
+        "rec.csv: segment 4 asked for, the file has 3 (the first, and one after each board "
+        "reset or reopened port)");
     beyond.segment = 0;
     expectCsvError([&] { parseCsv(text, "rec.csv", beyond); }, 0, 0,
                    "rec.csv: segment must be 1 or more, got 0");
