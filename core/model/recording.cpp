@@ -37,10 +37,12 @@ void Recording::validate() const {
                                     " channel names for " + std::to_string(gyroCount()) +
                                     " channels");
     }
-    // One pass over the samples in the usual case: NaN fails the comparison and infinity
-    // exceeds the bound; only a failure looks again to say which.
+    // One vectorised pass over the samples in the usual case (a maximum, not a test per
+    // value): NaN propagates into the maximum and fails the comparison, infinity exceeds the
+    // bound; only a failure looks again to say which.
     const auto withinBound = [](const auto& values) {
-        return (values.array().abs() <= kMaxValueMagnitude).all();
+        return values.size() == 0 ||
+               values.array().abs().template maxCoeff<Eigen::PropagateNaN>() <= kMaxValueMagnitude;
     };
     if (withinBound(ratesDps) && withinBound(timeS) &&
         (!referenceDps || withinBound(*referenceDps))) {

@@ -265,6 +265,35 @@ Recording twoGyroRecording(Eigen::Index samples, double fsHz) {
     return recording;
 }
 
+TEST(RecordingValidation, FindsANonFiniteOrOverlargeValueAtAnyPositionOfAnyArray) {
+    Recording base = twoGyroRecording(7, 10.0); // odd lengths: the vectorised pass's tail too
+    base.referenceDps = Eigen::VectorXd::Constant(7, 1.0);
+    EXPECT_NO_THROW(base.validate());
+    for (const double bad : {std::nan(""), kInf, -kInf, 2e100, -2e100}) {
+        for (Eigen::Index k = 0; k < 7; ++k) {
+            for (int array = 0; array < 4; ++array) {
+                Recording broken = base;
+                double& value = array < 2   ? broken.ratesDps(array, k)
+                                : array < 3 ? broken.timeS(k)
+                                            : (*broken.referenceDps)(k);
+                value = bad;
+                const std::string expected = std::isfinite(bad) ? "beyond" : "NaN or infinite";
+                try {
+                    broken.validate();
+                    ADD_FAILURE() << "no error for " << bad << " at " << k << " in " << array;
+                } catch (const std::invalid_argument& error) {
+                    EXPECT_NE(std::string(error.what()).find(expected), std::string::npos)
+                        << error.what();
+                }
+            }
+        }
+    }
+    // The bound itself is allowed.
+    Recording atBound = base;
+    atBound.ratesDps(1, 6) = -1e100;
+    EXPECT_NO_THROW(atBound.validate());
+}
+
 TEST(ReferenceValues, NoneGivesNothing) {
     EXPECT_FALSE(referenceValues(ReferenceSignal::none(), twoGyroRecording(10, 10.0)));
 }
