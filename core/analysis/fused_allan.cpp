@@ -20,17 +20,27 @@ void appendFusedAllanCurves(std::vector<ChannelAllanCurve>& curves, const Record
             " gyros) does not match the recording (" + std::to_string(recording.gyroCount()) +
             " gyros) or its sample rate differs");
     }
-    // The differencing model and its curve on a thread of their own meanwhile (a future's
-    // destructor waits for it if the direct model throws).
-    std::future<AllanCurve> differencing = std::async(std::launch::async, [&] {
+    // The differencing model on a thread of its own meanwhile (a future's destructor waits
+    // for it if the direct model throws).
+    std::future<Eigen::VectorXd> differencing = std::async(std::launch::async, [&] {
         DifferencingFilter filter(array, options);
-        return overlappingAllanDeviation(runFilter(filter, recording), recording.fsHz,
-                                         allanOptions);
+        return runFilter(filter, recording);
     });
     DirectFilter direct(array, qOmega, options);
+    const Eigen::VectorXd directDps = runFilter(direct, recording);
+    appendFusedAllanCurves(curves, directDps, differencing.get(), recording.fsHz, allanOptions);
+}
+
+void appendFusedAllanCurves(std::vector<ChannelAllanCurve>& curves,
+                            const Eigen::VectorXd& directDps,
+                            const Eigen::VectorXd& differencingDps, double fsHz,
+                            const AllanOptions& allanOptions) {
+    // The differencing curve on a thread of its own meanwhile.
+    std::future<AllanCurve> differencing = std::async(std::launch::async, [&] {
+        return overlappingAllanDeviation(differencingDps, fsHz, allanOptions);
+    });
     curves.push_back(
-        {std::string(kDirectFusedLabel),
-         overlappingAllanDeviation(runFilter(direct, recording), recording.fsHz, allanOptions)});
+        {std::string(kDirectFusedLabel), overlappingAllanDeviation(directDps, fsHz, allanOptions)});
     curves.push_back({std::string(kDifferencingFusedLabel), differencing.get()});
 }
 

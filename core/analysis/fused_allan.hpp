@@ -25,6 +25,14 @@ void appendFusedAllanCurves(std::vector<ChannelAllanCurve>& curves, const Record
                             const GyroArrayModel& array, double qOmega,
                             const FilterOptions& options, const AllanOptions& allanOptions = {});
 
+// The same curves of estimates the caller already has (a fusion result's, over the whole
+// recording at fsHz): the filters are not run again. Throws std::invalid_argument as
+// overlappingAllanDeviation.
+void appendFusedAllanCurves(std::vector<ChannelAllanCurve>& curves,
+                            const Eigen::VectorXd& directDps,
+                            const Eigen::VectorXd& differencingDps, double fsHz,
+                            const AllanOptions& allanOptions = {});
+
 // recordingAllanCurves (every gyro, then kMeanOfGyrosLabel), then appendFusedAllanCurves.
 std::vector<ChannelAllanCurve> fusedAllanCurves(const Recording& recording,
                                                 const GyroArrayModel& array, double qOmega,

@@ -88,7 +88,8 @@ SampleSpan checkedSpan(const Recording& recording, const std::optional<SampleSpa
 
 FusionReportBuilder::FusionReportBuilder(const Recording& recording,
                                          const ReferenceSignal& reference,
-                                         const std::optional<SampleSpan>& span)
+                                         const std::optional<SampleSpan>& span,
+                                         std::shared_ptr<const Eigen::VectorXd> wholeReferenceDps)
     : recording_(&recording)
     , reference_(reference)
     , span_(checkedSpan(recording, span)) {
@@ -97,11 +98,25 @@ FusionReportBuilder::FusionReportBuilder(const Recording& recording,
     const bool whole = span_.first == 0 && span_.count == recording.sampleCount();
     const Recording part = whole ? Recording{} : slice(recording, span_);
     const Recording& statistics = whole ? recording : part;
-    referenceDps_ = std::make_shared<const std::optional<Eigen::VectorXd>>(
-        referenceValues(reference, statistics));
-    individual_ = individualGyroRows(statistics, *referenceDps_, reference);
+    if (whole && wholeReferenceDps) {
+        if (wholeReferenceDps->size() != recording.sampleCount()) {
+            throw std::invalid_argument(
+                "the reference has " + std::to_string(wholeReferenceDps->size()) +
+                " samples, the recording " + std::to_string(recording.sampleCount()));
+        }
+        referenceDps_ = std::move(wholeReferenceDps);
+    } else if (auto values = referenceValues(reference, statistics)) {
+        // A span's values evaluated over the span (not a segment of the whole), as they
+        // always were: the figures keep their bits.
+        referenceDps_ = std::make_shared<const Eigen::VectorXd>(std::move(*values));
+    }
+    individual_ = individualGyroRows(statistics, referenceRef(), reference);
     baseline_ = noiseBaseline(individual_);
-    report_.hasReference = referenceDps_->has_value();
+    report_.hasReference = referenceDps_ != nullptr;
+}
+
+ReferenceValuesRef FusionReportBuilder::referenceRef() const {
+    return referenceDps_ ? ReferenceValuesRef(*referenceDps_) : std::nullopt;
 }
 
 EstimateRow
@@ -113,7 +128,7 @@ FusionReportBuilder::describe(std::string label, std::optional<double> qOmega,
             " samples, the recording " + std::to_string(recording_->sampleCount()));
     }
     return describeEstimate(std::move(label), qOmega, estimateDps.segment(span_.first, span_.count),
-                            recording_->timeS.segment(span_.first, span_.count), *referenceDps_,
+                            recording_->timeS.segment(span_.first, span_.count), referenceRef(),
                             reference_, baseline_);
 }
 

@@ -60,8 +60,11 @@ class FusionReportBuilder {
 public:
     // Throws std::invalid_argument when the recording is invalid, the span does not lie
     // inside it, or the reference cannot be evaluated (see referenceValues).
+    // wholeReferenceDps, when given, holds the reference's values over the whole recording
+    // (a caller's shared copy): a whole-recording span uses it instead of evaluating its own.
     FusionReportBuilder(const Recording& recording, const ReferenceSignal& reference,
-                        const std::optional<SampleSpan>& span);
+                        const std::optional<SampleSpan>& span,
+                        std::shared_ptr<const Eigen::VectorXd> wholeReferenceDps = nullptr);
 
     // Throws std::invalid_argument when an estimate's length is not the recording's.
     void addDirect(double qOmega, const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
@@ -88,8 +91,9 @@ private:
     const Recording* recording_;
     ReferenceSignal reference_;
     SampleSpan span_;
-    // Over the span, shared by copies of the builder; holds nothing without a reference.
-    std::shared_ptr<const std::optional<Eigen::VectorXd>> referenceDps_;
+    // Over the span, shared by copies of the builder; null without a reference.
+    std::shared_ptr<const Eigen::VectorXd> referenceDps_;
+    ReferenceValuesRef referenceRef() const;
     std::vector<EstimateRow> individual_;
     NoiseBaseline baseline_;
     FusionReport report_;

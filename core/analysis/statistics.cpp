@@ -52,7 +52,7 @@ struct ReferenceEvaluator {
 EstimateRow measureEstimate(std::string label, std::optional<double> qOmega,
                             const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
                             const Eigen::Ref<const Eigen::VectorXd>& timeS,
-                            const std::optional<Eigen::VectorXd>& referenceDps,
+                            const ReferenceValuesRef& referenceDps,
                             const ReferenceSignal& reference) {
     if (estimateDps.size() != timeS.size()) {
         throw std::invalid_argument("estimate '" + label + "' has " +
@@ -189,6 +189,20 @@ std::optional<Eigen::VectorXd> referenceValues(const ReferenceSignal& reference,
     return std::visit(ReferenceEvaluator{recording}, reference.kind);
 }
 
+std::shared_ptr<const Eigen::VectorXd>
+sharedReferenceValues(const ReferenceSignal& reference,
+                      const std::shared_ptr<const Recording>& recording) {
+    if (std::holds_alternative<ReferenceSignal::RecordingColumn>(reference.kind)) {
+        recording->validate();
+        if (!recording->referenceDps) {
+            throw std::invalid_argument("the recording has no reference column");
+        }
+        return {recording, &*recording->referenceDps};
+    }
+    std::optional<Eigen::VectorXd> values = referenceValues(reference, *recording);
+    return values ? std::make_shared<const Eigen::VectorXd>(std::move(*values)) : nullptr;
+}
+
 double reductionFactor(double individualStdDps, double fusedStdDps) {
     if (!(individualStdDps >= 0.0) || !(fusedStdDps >= 0.0) || !std::isfinite(individualStdDps) ||
         !std::isfinite(fusedStdDps)) {
@@ -203,7 +217,7 @@ double reductionFactor(double individualStdDps, double fusedStdDps) {
 EstimateRow describeEstimate(std::string label, std::optional<double> qOmega,
                              const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
                              const Eigen::Ref<const Eigen::VectorXd>& timeS,
-                             const std::optional<Eigen::VectorXd>& referenceDps,
+                             const ReferenceValuesRef& referenceDps,
                              const ReferenceSignal& reference, const NoiseBaseline& baseline) {
     EstimateRow row =
         measureEstimate(std::move(label), qOmega, estimateDps, timeS, referenceDps, reference);
@@ -212,7 +226,7 @@ EstimateRow describeEstimate(std::string label, std::optional<double> qOmega,
 }
 
 std::vector<EstimateRow> individualGyroRows(const Recording& recording,
-                                            const std::optional<Eigen::VectorXd>& referenceDps,
+                                            const ReferenceValuesRef& referenceDps,
                                             const ReferenceSignal& reference) {
     recording.validate();
     std::vector<EstimateRow> rows;

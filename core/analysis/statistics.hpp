@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <cstddef>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -84,6 +85,16 @@ struct ReferenceSignal {
 std::optional<Eigen::VectorXd> referenceValues(const ReferenceSignal& reference,
                                                const Recording& recording);
 
+// The same values as one shared vector, null for None: for RecordingColumn the recording's own
+// column (no copy: the pointer keeps the recording alive). Throws as referenceValues.
+std::shared_ptr<const Eigen::VectorXd>
+sharedReferenceValues(const ReferenceSignal& reference,
+                      const std::shared_ptr<const Recording>& recording);
+
+// Reference values [deg/s] for the statistics, wherever they are stored; nullopt without a
+// reference.
+using ReferenceValuesRef = std::optional<Eigen::Ref<const Eigen::VectorXd>>;
+
 // The true rate of a turntable swing: a sinusoid fitted to the recording's reference column,
 // or to the mean of the gyros when it has none, at the best frequency in
 // minFrequencyHz..maxFrequencyHz. Throws as fitSineEstimatedFrequency.
@@ -124,7 +135,7 @@ struct EstimateRow {
 EstimateRow describeEstimate(std::string label, std::optional<double> qOmega,
                              const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
                              const Eigen::Ref<const Eigen::VectorXd>& timeS,
-                             const std::optional<Eigen::VectorXd>& referenceDps,
+                             const ReferenceValuesRef& referenceDps,
                              const ReferenceSignal& reference, const NoiseBaseline& baseline);
 
 inline constexpr std::string_view kIndividualAverageLabel = "individual (average)";
@@ -135,7 +146,7 @@ inline constexpr std::string_view kMeanOfGyrosLabel = "mean of gyros";
 // kMeanOfGyrosLabel for the plain average of the channels, all with reductions against the
 // baseline they define. Throws as describeEstimate and when the recording is invalid.
 std::vector<EstimateRow> individualGyroRows(const Recording& recording,
-                                            const std::optional<Eigen::VectorXd>& referenceDps,
+                                            const ReferenceValuesRef& referenceDps,
                                             const ReferenceSignal& reference);
 
 // The baseline defined by the rows of individualGyroRows. Throws std::invalid_argument when

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <future>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 namespace vgyro {
 
@@ -25,9 +27,11 @@ std::string directLabel(double qOmega) {
     return label.str();
 }
 
-std::shared_ptr<const Eigen::VectorXd> errorOf(const Eigen::VectorXd& estimateDps,
-                                               const Eigen::VectorXd& referenceDps) {
-    return std::make_shared<const Eigen::VectorXd>(estimateDps - referenceDps);
+// The plot summary of estimate - reference, computed as it is read (the error is not stored).
+SeriesSummaryPtr errorSummary(const Eigen::VectorXd& timeS, const Eigen::VectorXd& estimateDps,
+                              const Eigen::VectorXd& referenceDps) {
+    return summarize(SeriesView{nullptr, timeS.data(), estimateDps.data(), estimateDps.size(), 1,
+                                referenceDps.data()});
 }
 
 // Calls step(first, count) for consecutive blocks of the recording's samples, asking
@@ -64,22 +68,14 @@ ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording&
 }
 
 void attachReference(FusionResult& result, const ReferenceSignal& resolved) {
-    const Recording& recording = *result.request.recording;
     result.resolvedReference = resolved;
-    if (auto reference = referenceValues(resolved, recording)) {
-        result.referenceDps = std::make_shared<const Eigen::VectorXd>(std::move(*reference));
-        result.directErrorDps = errorOf(*result.directDps, *result.referenceDps);
-        result.differencingErrorDps = errorOf(*result.differencingDps, *result.referenceDps);
-        if (result.adaptiveDps) {
-            result.adaptiveErrorDps = errorOf(*result.adaptiveDps, *result.referenceDps);
-        }
-    }
+    result.referenceDps = sharedReferenceValues(resolved, result.request.recording);
 }
 
 FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& bandwidth) {
     const FusionRequest& request = result.request;
     FusionReportBuilder builder(*request.recording, result.resolvedReference,
-                                request.statisticsSpan);
+                                request.statisticsSpan, result.referenceDps);
     builder.addDirect(request.qOmega, *result.directDps, bandwidth);
     builder.addDifferencing(*result.differencingDps);
     if (result.adaptiveDps) {
@@ -126,9 +122,8 @@ const FusionComputation::EstimateError& FusionComputation::cachedError(
     std::optional<EstimateError>& cache, const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
     const std::shared_ptr<const Eigen::VectorXd>& referenceDps, const Eigen::VectorXd& timeS) {
     if (!cache || cache->estimateDps != estimateDps || cache->referenceDps != referenceDps) {
-        auto errorDps = errorOf(*estimateDps, *referenceDps);
-        SeriesSummaryPtr summary = summarize(timeS, *errorDps);
-        cache = EstimateError{estimateDps, referenceDps, std::move(errorDps), std::move(summary)};
+        cache = EstimateError{estimateDps, referenceDps,
+                              errorSummary(timeS, *estimateDps, *referenceDps)};
     }
     return *cache;
 }
@@ -185,16 +180,12 @@ FusionComputation::referenceSeries(const FusionRequest& request) {
                                resolveReference(request.reference, *recording_),
                                nullptr,
                                nullptr,
-                               nullptr,
                                {},
                                nullptr};
-        if (auto values = referenceValues(series.resolved, *recording_)) {
-            series.valuesDps = std::make_shared<const Eigen::VectorXd>(std::move(*values));
-            series.differencingErrorDps = errorOf(*differencingDps_, *series.valuesDps);
+        series.valuesDps = sharedReferenceValues(series.resolved, recording_);
+        if (series.valuesDps) {
             series.valuesSummary = summarize(recording_->timeS, *series.valuesDps);
             series.gyroErrorSummaries = gyroErrorSummaries(*recording_, *series.valuesDps);
-            series.differencingErrorSummary =
-                summarize(recording_->timeS, *series.differencingErrorDps);
         }
         reference_ = std::move(series);
     }
@@ -202,13 +193,14 @@ FusionComputation::referenceSeries(const FusionRequest& request) {
 }
 
 const FusionReportBuilder& FusionComputation::statisticsBase(const FusionRequest& request,
-                                                             const ReferenceSignal& resolved) {
+                                                             const ReferenceSeries& reference) {
     if (!statistics_ || !(statistics_->choice == request.reference) ||
         statistics_->span != request.statisticsSpan) {
         statistics_.reset();
         statistics_.emplace(
             StatisticsBase{request.reference, request.statisticsSpan,
-                           FusionReportBuilder(*recording_, resolved, request.statisticsSpan),
+                           FusionReportBuilder(*recording_, reference.resolved,
+                                               request.statisticsSpan, reference.valuesDps),
                            std::nullopt, std::nullopt});
     }
     return statistics_->builder;
@@ -269,19 +261,32 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
             return runAdaptive(request, superseded);
         });
     }
-    std::future<std::shared_ptr<const Eigen::VectorXd>> differencing;
+    using SummarisedSeries = std::pair<std::shared_ptr<const Eigen::VectorXd>, SeriesSummaryPtr>;
+    std::future<SummarisedSeries> differencing;
     if (!differencingDps_) {
         differencing = std::async(std::launch::async, [&request, &superseded] {
             runBehindTheGuiThread();
             DifferencingFilter filter(*request.array, request.options);
-            return std::make_shared<const Eigen::VectorXd>(
+            auto estimate = std::make_shared<const Eigen::VectorXd>(
                 runFilterInBlocks(filter, *request.recording, superseded));
+            SeriesSummaryPtr summary = summarize(request.recording->timeS, *estimate);
+            return SummarisedSeries{std::move(estimate), std::move(summary)};
         });
     }
+    // The reference's series and the gyros' statistics need no estimate: made on a thread of
+    // their own while the models run (it alone touches reference_ and statistics_ until get()).
+    std::future<const FusionReportBuilder*> statistics =
+        std::async(std::launch::async, [this, &request] {
+            runBehindTheGuiThread();
+            return &statisticsBase(request, referenceSeries(request));
+        });
     result->directDps = directEstimate(request, superseded);
+    if (!directSummary_) {
+        directSummary_ = summarize(recording.timeS, *directDps_);
+    }
+    result->summaries.directDps = directSummary_;
     if (differencing.valid()) {
-        differencingDps_ = differencing.get();
-        differencingSummary_ = summarize(recording.timeS, *differencingDps_);
+        std::tie(differencingDps_, differencingSummary_) = differencing.get();
     }
     if (adaptive.valid()) {
         adaptive_ = adaptive.get();
@@ -295,48 +300,46 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         result->summaries.adaptiveQOmegaDegH = adaptive_->qOmegaSummary;
     }
 
-    const ReferenceSeries& reference = referenceSeries(request);
+    const FusionReportBuilder& base = *statistics.get();
+    ReferenceSeries& reference = *reference_;
     result->resolvedReference = reference.resolved;
-    // The direct model's row on a thread of its own (it only reads the base) while this one
-    // makes the plot summaries, the errors and the Bode curves; a future's destructor waits
-    // for it if this thread throws.
-    const FusionReportBuilder& base = statisticsBase(request, reference.resolved);
+    // The estimates' rows on threads of their own (they only read the base) while this one
+    // makes the error summaries and the Bode curves; a future's destructor waits for them if
+    // this thread throws.
     std::future<EstimateRow> directRow =
         std::async(std::launch::async, [&base, &request, directDps = result->directDps] {
             runBehindTheGuiThread();
             return base.describe("direct", request.qOmega, *directDps);
         });
-    if (!directSummary_) {
-        directSummary_ = summarize(recording.timeS, *directDps_);
-    }
-    result->summaries.directDps = directSummary_;
+    std::future<void> keptRows = std::async(std::launch::async, [this, &base, &result] {
+        runBehindTheGuiThread();
+        keptRow(statistics_->differencing, base, "differencing", result->differencingDps);
+        if (result->adaptiveDps) {
+            keptRow(statistics_->adaptive, base, "adaptive", result->adaptiveDps);
+        }
+    });
     if (reference.valuesDps) {
+        if (!reference.differencingErrorSummary) {
+            reference.differencingErrorSummary =
+                errorSummary(recording.timeS, *differencingDps_, *reference.valuesDps);
+        }
         result->referenceDps = reference.valuesDps;
-        result->differencingErrorDps = reference.differencingErrorDps;
-        const EstimateError& directError =
-            cachedError(directError_, result->directDps, reference.valuesDps, recording.timeS);
-        result->directErrorDps = directError.errorDps;
         result->summaries.referenceDps = reference.valuesSummary;
         result->summaries.gyroErrorsDps = reference.gyroErrorSummaries;
         result->summaries.differencingErrorDps = reference.differencingErrorSummary;
-        result->summaries.directErrorDps = directError.summary;
+        result->summaries.directErrorDps =
+            cachedError(directError_, result->directDps, reference.valuesDps, recording.timeS)
+                .summary;
         if (result->adaptiveDps) {
-            const EstimateError& adaptiveError = cachedError(adaptiveError_, result->adaptiveDps,
-                                                             reference.valuesDps, recording.timeS);
-            result->adaptiveErrorDps = adaptiveError.errorDps;
-            result->summaries.adaptiveErrorDps = adaptiveError.summary;
+            result->summaries.adaptiveErrorDps = cachedError(adaptiveError_, result->adaptiveDps,
+                                                             reference.valuesDps, recording.timeS)
+                                                     .summary;
         }
     }
 
     const DirectResponse& current = directResponse(request, request.qOmega);
     result->bandwidth = current.bandwidth;
     result->dcGain = directDcGainTheory(*request.array, request.qOmega);
-
-    const EstimateRow& differencingRow =
-        keptRow(statistics_->differencing, base, "differencing", result->differencingDps);
-    const EstimateRow* adaptiveRow =
-        result->adaptiveDps ? &keptRow(statistics_->adaptive, base, "adaptive", result->adaptiveDps)
-                            : nullptr;
 
     for (int decade = -kNeighbourDecades; decade <= kNeighbourDecades; ++decade) {
         const double q = request.qOmega * std::pow(10.0, decade);
@@ -359,9 +362,10 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
 
     FusionReportBuilder builder = base;
     builder.addDirect(directRow.get(), result->bandwidth);
-    builder.addDifferencing(differencingRow);
-    if (adaptiveRow != nullptr) {
-        builder.addAdaptive(*adaptiveRow);
+    keptRows.get();
+    builder.addDifferencing(statistics_->differencing->row);
+    if (result->adaptiveDps) {
+        builder.addAdaptive(statistics_->adaptive->row);
     }
     result->report = builder.finish(*request.array);
     result->elapsedMs =

@@ -44,12 +44,13 @@ private:
                                                           const Superseded& superseded);
     const DirectResponse& directResponse(const FusionRequest& request, double qOmega);
 
-    // The reference of this revision: resolved, its values and the gyros' errors [deg/s].
+    // The reference of this revision: resolved, its values (shared with the statistics) and
+    // the summaries of the errors that do not depend on q_omega [deg/s] (the differencing
+    // model's once that model has run).
     struct ReferenceSeries {
         ReferenceChoice choice;
         ReferenceSignal resolved;
         std::shared_ptr<const Eigen::VectorXd> valuesDps;
-        std::shared_ptr<const Eigen::VectorXd> differencingErrorDps;
         SeriesSummaryPtr valuesSummary;
         std::vector<SeriesSummaryPtr> gyroErrorSummaries;
         SeriesSummaryPtr differencingErrorSummary;
@@ -74,8 +75,9 @@ private:
                                       const FusionReportBuilder& builder, const std::string& label,
                                       const std::shared_ptr<const Eigen::VectorXd>& estimateDps);
     const ReferenceSeries& referenceSeries(const FusionRequest& request);
+    // The builder shares the reference's values.
     const FusionReportBuilder& statisticsBase(const FusionRequest& request,
-                                              const ReferenceSignal& resolved);
+                                              const ReferenceSeries& reference);
 
     std::uint64_t dataRevision_ = 0;
     std::shared_ptr<const Recording> recording_; // of this revision (the builders point into it)
@@ -100,15 +102,14 @@ private:
     };
     static AdaptiveRun runAdaptive(const FusionRequest& request, const Superseded& superseded);
     std::optional<AdaptiveRun> adaptive_;
-    // estimate - reference [deg/s] of a current estimate and reference values (a span change
-    // reuses it).
+    // The plot summary of estimate - reference [deg/s] of a current estimate and reference
+    // values (a span change reuses it).
     struct EstimateError {
         std::shared_ptr<const Eigen::VectorXd> estimateDps;
         std::shared_ptr<const Eigen::VectorXd> referenceDps;
-        std::shared_ptr<const Eigen::VectorXd> errorDps;
         SeriesSummaryPtr summary;
     };
-    // The error of estimateDps, from cache when it holds that estimate's and reference's.
+    // The error summary of estimateDps, from cache when it holds that estimate's and reference's.
     static const EstimateError&
     cachedError(std::optional<EstimateError>& cache,
                 const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
@@ -122,8 +123,8 @@ private:
 // std::invalid_argument as fittedSineReference.
 ReferenceSignal resolveReference(const ReferenceChoice& choice, const Recording& recording);
 
-// Fills in result.resolvedReference and, when it has values, the reference and error series
-// of result's recording and estimates. Throws std::invalid_argument as referenceValues.
+// Fills in result.resolvedReference and its values over result's recording (null without
+// any). Throws std::invalid_argument as referenceValues.
 void attachReference(FusionResult& result, const ReferenceSignal& resolved);
 
 // The statistics of result's estimates over its request's span, with the bandwidth given.

@@ -46,17 +46,14 @@ struct FusionResult {
     // Full-length series [deg/s], one value per sample of the recording.
     std::shared_ptr<const Eigen::VectorXd> directDps;
     std::shared_ptr<const Eigen::VectorXd> differencingDps;
-    std::shared_ptr<const Eigen::VectorXd> referenceDps; // null without a reference
+    // Null without a reference; the recording's own column when the reference is that
+    // column (not a copy). No error estimate - reference is stored (a full-length series
+    // each): estimateErrorView and gyroErrorView draw them from these series.
+    std::shared_ptr<const Eigen::VectorXd> referenceDps;
     // The adaptive model's estimate and its effective q_omega [deg/h] per sample; null when
     // the request does not run it.
     std::shared_ptr<const Eigen::VectorXd> adaptiveDps;
     std::shared_ptr<const Eigen::VectorXd> adaptiveQOmegaDegH;
-    // estimate - reference [deg/s]; null without a reference. A gyro's error is not stored
-    // (N x K values, as many as the recording's rates): gyroErrorView draws it from the
-    // rates and referenceDps.
-    std::shared_ptr<const Eigen::VectorXd> directErrorDps;
-    std::shared_ptr<const Eigen::VectorXd> differencingErrorDps;
-    std::shared_ptr<const Eigen::VectorXd> adaptiveErrorDps; // also null without the model
     ReferenceSignal resolvedReference; // FittedSine replaced by the fitted sinusoid
     FusionReport report;               // statistics over request.statisticsSpan
     DirectBandwidth bandwidth;         // of the request's q_omega
@@ -72,6 +69,17 @@ using FusionResultPtr = std::shared_ptr<const FusionResult>;
 // Gyro `gyro`'s rate - reference [deg/s] over the recording's time stamps, computed as it is
 // read (keeps the result alive); empty without a reference.
 SeriesView gyroErrorView(const FusionResultPtr& result, int gyro);
+
+enum class FusedModel { Direct, Differencing, Adaptive };
+
+// The model's estimate [deg/s], null when the result has none (the adaptive model not run).
+const std::shared_ptr<const Eigen::VectorXd>& estimateOf(const FusionResult& result,
+                                                         FusedModel model);
+
+// The model's estimate - reference [deg/s] over the recording's time stamps, computed as it is
+// read (the same bits as a stored difference; keeps the result alive); empty without a
+// reference or without the estimate.
+SeriesView estimateErrorView(const FusionResultPtr& result, FusedModel model);
 
 // The adaptive model's estimate [deg/s] and effective q_omega [deg/h] per sample.
 struct AdaptiveSeries {

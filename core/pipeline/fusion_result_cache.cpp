@@ -22,9 +22,14 @@ public:
         }
     }
     void add(const FusionResult& r) {
+        // A reference that is the recording's own column is the recording's memory, which
+        // the cache does not hold alone.
+        const Recording& recording = *r.request.recording;
+        if (recording.referenceDps) {
+            seen_.insert(&*recording.referenceDps);
+        }
         for (const auto* series : {&r.directDps, &r.differencingDps, &r.referenceDps,
-                                   &r.adaptiveDps, &r.adaptiveQOmegaDegH, &r.directErrorDps,
-                                   &r.differencingErrorDps, &r.adaptiveErrorDps}) {
+                                   &r.adaptiveDps, &r.adaptiveQOmegaDegH}) {
             add(*series);
         }
         const FusionSummaries& s = r.summaries;

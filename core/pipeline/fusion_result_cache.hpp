@@ -2,7 +2,8 @@
 // Recent fusion results by everything that determines them, so that moving back to a recent
 // q_omega shows its picture without filtering again. Bounded: at most maxEntries results and
 // maxBytes of the series they keep alive (each distinct buffer counted once: results of one
-// revision share the differencing model, the reference and the gyros' errors); the least
+// revision share the differencing model and the reference; errors are views, not stored, and
+// a reference that is the recording's own column is not counted); the least
 // recently used go first, the newest always stays (it is the one on screen). One recording at
 // a time: a result of another recording drops the others (a reload makes a new recording, so
 // they could never be asked for again). Used from one thread (the GUI's).
@@ -23,9 +24,9 @@ bool sameFusionInputs(const FusionRequest& a, const FusionRequest& b);
 class FusionResultCache {
 public:
     // 16 results: the positions of a slow drag and its way back. 256 MB: an hour of six gyros
-    // at 200 Hz with a reference holds about 52 MB shared by all q_omega and 12.5 MB per
-    // q_omega (the direct estimate and its error), so 16 fit; a 12 h recording keeps only the
-    // newest (its memory target is 1.5 times the data).
+    // at 200 Hz holds about 23 MB shared by all q_omega (the differencing and the adaptive
+    // model's series) and 6.2 MB per q_omega (the direct estimate), so 16 fit; a 12 h
+    // recording keeps only the newest (its memory target is 1.5 times the data).
     static constexpr std::size_t kMaxEntries = 16;
     static constexpr std::size_t kMaxBytes = std::size_t{256} << 20;
 

@@ -109,11 +109,8 @@ FusionResultPtr decimateToColumns(const FusionResultPtr& full, int columns) {
     display->directDps = decimated(full->directDps, spans);
     display->differencingDps = decimated(full->differencingDps, spans);
     display->referenceDps = decimated(full->referenceDps, spans);
-    display->directErrorDps = decimated(full->directErrorDps, spans);
-    display->differencingErrorDps = decimated(full->differencingErrorDps, spans);
     display->adaptiveDps = decimated(full->adaptiveDps, spans);
     display->adaptiveQOmegaDegH = decimated(full->adaptiveQOmegaDegH, spans);
-    display->adaptiveErrorDps = decimated(full->adaptiveErrorDps, spans);
     return display;
 }
 

@@ -97,12 +97,16 @@ void writeFusedCsv(const std::string& path, const std::vector<FusionResultPtr>& 
         Eigen::VectorXd(
             recording.ratesDps.middleCols(part.first, part.count).colwise().mean().transpose()));
     if (first.referenceDps) {
+        const auto error = [&](const Eigen::VectorXd& estimateDps) {
+            return Eigen::VectorXd(estimateDps.segment(part.first, part.count) -
+                                   first.referenceDps->segment(part.first, part.count));
+        };
         for (const FusionResultPtr& result : results) {
-            data.emplace_back(directName(*result, "_error_dps"), segment(*result->directErrorDps));
+            data.emplace_back(directName(*result, "_error_dps"), error(*result->directDps));
         }
-        data.emplace_back("differencing_error_dps", segment(*first.differencingErrorDps));
-        if (first.adaptiveErrorDps) {
-            data.emplace_back("adaptive_error_dps", segment(*first.adaptiveErrorDps));
+        data.emplace_back("differencing_error_dps", error(*first.differencingDps));
+        if (first.adaptiveDps) {
+            data.emplace_back("adaptive_error_dps", error(*first.adaptiveDps));
         }
     }
     std::vector<CsvColumn> columns;

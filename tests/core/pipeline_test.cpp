@@ -5,6 +5,7 @@
 // batch filters; the files made from results; the adaptive model in each of them; the cache of
 // recent results (hits equal fresh runs, other inputs miss, the bounds evict the least recent).
 
+#include "core/analysis/fused_allan.hpp"
 #include "core/analysis/fusion_report.hpp"
 #include "core/filters/adaptive_direct_filter.hpp"
 #include "core/filters/differencing_filter.hpp"
@@ -18,9 +19,11 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -46,13 +49,177 @@ TEST(FusionComputation, TableMatchesTheCoreReport) {
     EXPECT_EQ(result->dcGain, directDcGainTheory(*swing.array, 1e4));
     // Errors are estimate - reference, sample by sample.
     const Eigen::Index k = swing.recording->sampleCount() / 2;
-    EXPECT_EQ((*result->directErrorDps)(k),
-              (*result->directDps)(k) - (*swing.recording->referenceDps)(k));
+    const SeriesView directError = estimateErrorView(result, FusedModel::Direct);
+    ASSERT_EQ(directError.count, swing.recording->sampleCount());
+    EXPECT_EQ(directError.xAt(k), swing.recording->timeS(k));
+    EXPECT_EQ(directError.yAt(k), (*result->directDps)(k) - (*swing.recording->referenceDps)(k));
     const SeriesView gyroError = gyroErrorView(result, 2);
     ASSERT_EQ(gyroError.count, swing.recording->sampleCount());
     EXPECT_EQ(gyroError.xAt(k), swing.recording->timeS(k));
     EXPECT_EQ(gyroError.yAt(k),
               swing.recording->ratesDps(2, k) - (*swing.recording->referenceDps)(k));
+}
+
+TEST(FusionComputation, TheModelErrorsAreViewsOfOneSharedReference) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    FusionComputation computation;
+    FusionRequest request = swing.request(1e4);
+    request.adaptive = AdaptiveOptions{};
+    const FusionResultPtr result = computation.run(request, 1, {});
+    // The reference is the recording's own column, not a copy of it.
+    ASSERT_NE(result->referenceDps, nullptr);
+    EXPECT_EQ(result->referenceDps->data(), recording.referenceDps->data());
+
+    // Each model's error, sample by sample, is its estimate minus the reference column.
+    DirectFilter direct(*swing.array, 1e4, {});
+    DifferencingFilter differencing(*swing.array, {});
+    AdaptiveDirectFilter adaptive(*swing.array, AdaptiveOptions{}, {});
+    const std::pair<FusedModel, Eigen::VectorXd> expected[] = {
+        {FusedModel::Direct, runFilter(direct, recording) - *recording.referenceDps},
+        {FusedModel::Differencing, runFilter(differencing, recording) - *recording.referenceDps},
+        {FusedModel::Adaptive, runFilter(adaptive, recording) - *recording.referenceDps}};
+    for (const auto& [model, errorDps] : expected) {
+        const SeriesView view = estimateErrorView(result, model);
+        ASSERT_EQ(view.count, recording.sampleCount());
+        Eigen::Index differing = 0;
+        for (Eigen::Index k = 0; k < view.count; ++k) {
+            differing += (view.xAt(k) != recording.timeS(k) || view.yAt(k) != errorDps(k)) ? 1 : 0;
+        }
+        EXPECT_EQ(differing, 0) << static_cast<int>(model);
+    }
+
+    // Without a reference there is no error; without the adaptive model, no adaptive error.
+    FusionRequest none = swing.request(1e4);
+    none.reference.kind = ReferenceSignal::none();
+    FusionComputation other;
+    const FusionResultPtr withoutReference = other.run(none, 2, {});
+    EXPECT_TRUE(estimateErrorView(withoutReference, FusedModel::Direct).empty());
+    EXPECT_TRUE(estimateErrorView(withoutReference, FusedModel::Adaptive).empty());
+}
+
+TEST(FusionComputation, AComputedReferenceIsSharedWithTheStatistics) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    FusionRequest request = swing.request(1e4);
+    request.reference.kind = ReferenceSignal::sine(30.0, 0.25, 0.5, 1.0);
+    FusionComputation computation;
+    const FusionResultPtr result = computation.run(request, 1, {});
+    ASSERT_NE(result->referenceDps, nullptr);
+    const Eigen::VectorXd values =
+        *referenceValues(ReferenceSignal::sine(30.0, 0.25, 0.5, 1.0), recording);
+    EXPECT_TRUE(*result->referenceDps == values);
+    // The rows are those of the statistics evaluating the reference themselves.
+    FusionReportBuilder own(recording, ReferenceSignal::sine(30.0, 0.25, 0.5, 1.0), std::nullopt);
+    EXPECT_EQ(rowLabelled(result->report, "direct").error->errorStdDps,
+              own.describe("direct", 1e4, *result->directDps).error->errorStdDps);
+    const FusionReport ownReport = own.finish(*swing.array);
+    for (const EstimateRow& row : ownReport.rows) {
+        EXPECT_EQ(rowLabelled(result->report, row.label).error->rmsErrorDps, row.error->rmsErrorDps)
+            << row.label;
+    }
+    // A reference of another length is refused.
+    EXPECT_THROW(FusionReportBuilder(recording, ReferenceSignal::sine(30.0, 0.25, 0.5, 1.0),
+                                     std::nullopt,
+                                     std::make_shared<const Eigen::VectorXd>(values.head(10))),
+                 std::invalid_argument);
+}
+
+TEST(FusionComputation, TheAllanCurvesOfTheResultsEstimatesAreThoseOfTheFiltersRunAgain) {
+    const Swing swing;
+    const Recording& recording = *swing.recording;
+    FusionComputation computation;
+    const FusionResultPtr result = computation.run(swing.request(1e4), 1, {});
+    std::vector<ChannelAllanCurve> fromResult;
+    appendFusedAllanCurves(fromResult, *result->directDps, *result->differencingDps,
+                           recording.fsHz);
+    std::vector<ChannelAllanCurve> fromFilters;
+    appendFusedAllanCurves(fromFilters, recording, *swing.array, 1e4, {});
+    ASSERT_EQ(fromResult.size(), 2U);
+    ASSERT_EQ(fromFilters.size(), 2U);
+    for (std::size_t i = 0; i < 2; ++i) {
+        EXPECT_EQ(fromResult[i].label, fromFilters[i].label);
+        EXPECT_EQ(fromResult[i].curve.tauS, fromFilters[i].curve.tauS);
+        EXPECT_EQ(fromResult[i].curve.adevDps, fromFilters[i].curve.adevDps);
+    }
+}
+
+TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
+    // 1000 samples (a partial last bin) of a 3-row matrix with NaN, infinities, ties and a
+    // non-finite time stamp; viewed plainly, as a strided row and minus a subtrahend.
+    constexpr std::ptrdiff_t n = 1000;
+    Eigen::VectorXd timeS = Eigen::VectorXd::LinSpaced(n, 0.0, 99.9);
+    timeS(70) = std::nan("");
+    Eigen::MatrixXd rows(3, n);
+    Eigen::VectorXd subtrahend(n);
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        for (Eigen::Index r = 0; r < 3; ++r) {
+            rows(r, i) = std::round(10.0 * std::sin(0.37 * static_cast<double>(i) +
+                                                    static_cast<double>(r))) /
+                         4.0;
+        }
+        subtrahend(i) = 0.01 * static_cast<double>(i % 7);
+    }
+    rows(1, 5) = std::nan("");
+    rows(1, 130) = std::numeric_limits<double>::infinity();
+    for (std::ptrdiff_t i = 192; i < 256; ++i) {
+        rows(1, i) = std::nan(""); // a bin without a finite sample
+    }
+    const auto expectBruteForce = [&](const SeriesView& view, const auto& yAt) {
+        const SeriesSummaryPtr summary = summarize(view);
+        std::vector<SeriesPoint> envelope;
+        double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
+        for (std::ptrdiff_t bin = 0; bin < n; bin += 64) {
+            std::vector<std::ptrdiff_t> finite;
+            for (std::ptrdiff_t i = bin; i < std::min(bin + 64, n); ++i) {
+                if (std::isfinite(yAt(i)) && std::isfinite(timeS(i))) {
+                    finite.push_back(i);
+                }
+            }
+            if (finite.empty()) {
+                continue;
+            }
+            std::ptrdiff_t low = finite.front(), high = finite.front();
+            for (const std::ptrdiff_t i : finite) {
+                low = yAt(i) < yAt(low) ? i : low; // the first of equal lowest values
+                high = yAt(i) > yAt(high) ? i : high;
+            }
+            envelope.push_back({timeS(std::min(low, high)), yAt(std::min(low, high))});
+            envelope.push_back({timeS(std::max(low, high)), yAt(std::max(low, high))});
+            minX = std::min(minX, timeS(finite.front()));
+            maxX = std::max(maxX, timeS(finite.back()));
+            minY = std::min(minY, yAt(low));
+            maxY = std::max(maxY, yAt(high));
+        }
+        ASSERT_EQ(summary->envelope.size(), envelope.size());
+        for (std::size_t p = 0; p < envelope.size(); ++p) {
+            EXPECT_EQ(summary->envelope[p].x, envelope[p].x) << p;
+            EXPECT_EQ(summary->envelope[p].y, envelope[p].y) << p;
+        }
+        EXPECT_FALSE(summary->bounds.empty);
+        EXPECT_EQ(summary->bounds.minX, minX);
+        EXPECT_EQ(summary->bounds.maxX, maxX);
+        EXPECT_EQ(summary->bounds.minY, minY);
+        EXPECT_EQ(summary->bounds.maxY, maxY);
+    };
+    const Eigen::VectorXd plain = rows.row(1).transpose();
+    expectBruteForce(SeriesView{nullptr, timeS.data(), plain.data(), n, 1},
+                     [&](std::ptrdiff_t i) { return plain(i); });
+    expectBruteForce(SeriesView{nullptr, timeS.data(), rows.data() + 1, n, 3},
+                     [&](std::ptrdiff_t i) { return rows(1, i); });
+    expectBruteForce(SeriesView{nullptr, timeS.data(), rows.data() + 2, n, 3, subtrahend.data()},
+                     [&](std::ptrdiff_t i) { return rows(2, i) - subtrahend(i); });
+    // The rows summarised together (on every core) are each row's own summary.
+    const std::vector<SeriesSummaryPtr> all = summarizeRows(timeS, rows);
+    ASSERT_EQ(all.size(), 3U);
+    for (Eigen::Index r = 0; r < 3; ++r) {
+        const SeriesSummaryPtr one =
+            summarize(SeriesView{nullptr, timeS.data(), rows.data() + r, n, 3});
+        ASSERT_EQ(all[static_cast<std::size_t>(r)]->envelope.size(), one->envelope.size());
+        for (std::size_t p = 0; p < one->envelope.size(); ++p) {
+            EXPECT_EQ(all[static_cast<std::size_t>(r)]->envelope[p].y, one->envelope[p].y);
+        }
+    }
 }
 
 TEST(FusionComputation, MovingQOmegaReRunsTheDirectModelOnly) {
@@ -100,8 +267,8 @@ TEST(FusionComputation, EverySeriesComesWithItsPlotSummary) {
     expectBounds(summaries.directDps, *first->directDps);
     expectBounds(summaries.differencingDps, *first->differencingDps);
     expectBounds(summaries.referenceDps, *first->referenceDps);
-    expectBounds(summaries.directErrorDps, *first->directErrorDps);
-    expectBounds(summaries.differencingErrorDps, *first->differencingErrorDps);
+    expectBounds(summaries.directErrorDps, *first->directDps - *recording.referenceDps);
+    expectBounds(summaries.differencingErrorDps, *first->differencingDps - *recording.referenceDps);
     EXPECT_EQ(static_cast<int>(summaries.gyroErrorsDps.size()), recording.gyroCount());
     for (int gyro = 0; gyro < recording.gyroCount(); ++gyro) {
         const Eigen::VectorXd errorDps =
@@ -125,7 +292,7 @@ TEST(FusionComputation, ASpanChangeReusesBothEstimates) {
     const FusionResultPtr part = computation.run(zoomed, 2, {});
     EXPECT_TRUE(part->directDps == whole->directDps);
     EXPECT_TRUE(part->differencingDps == whole->differencingDps);
-    EXPECT_TRUE(part->directErrorDps == whole->directErrorDps);
+    EXPECT_TRUE(part->summaries.directErrorDps == whole->summaries.directErrorDps);
     EXPECT_EQ(rowLabelled(part->report, "direct").error->sampleCount, std::size_t{2000});
     // A new data revision runs both again.
     FusionRequest changed = swing.request(1e4);
@@ -300,8 +467,8 @@ TEST(LiveComputation, BlocksGiveTheBatchFiltersEstimates) {
     DifferencingFilter differencing(*swing.array, {});
     EXPECT_LE(maxAbsDifference(*frame->directDps, runFilter(direct, recording)), 1e-9);
     EXPECT_LE(maxAbsDifference(*frame->differencingDps, runFilter(differencing, recording)), 1e-9);
-    ASSERT_NE(frame->directErrorDps, nullptr);
-    EXPECT_EQ((*frame->directErrorDps)(100),
+    ASSERT_FALSE(estimateErrorView(frame, FusedModel::Direct).empty());
+    EXPECT_EQ(estimateErrorView(frame, FusedModel::Direct).yAt(100),
               (*frame->directDps)(100) - (*recording.referenceDps)(100));
     EXPECT_EQ(live.samplesReceived(), static_cast<std::uint64_t>(recording.sampleCount()));
 
@@ -423,8 +590,9 @@ TEST(LiveComputation, TheAdaptiveModelRunsIncrementallyToo) {
     // Blocks of any size give the filter's bits (docs/adaptive-model.md).
     EXPECT_EQ(maxAbsDifference(*frame->adaptiveDps, estimateDps), 0.0);
     EXPECT_EQ(maxAbsDifference(*frame->adaptiveQOmegaDegH, qOmegaDegH), 0.0);
-    ASSERT_NE(frame->adaptiveErrorDps, nullptr);
-    EXPECT_EQ((*frame->adaptiveErrorDps)(50), estimateDps(50) - (*recording.referenceDps)(50));
+    ASSERT_FALSE(estimateErrorView(frame, FusedModel::Adaptive).empty());
+    EXPECT_EQ(estimateErrorView(frame, FusedModel::Adaptive).yAt(50),
+              estimateDps(50) - (*recording.referenceDps)(50));
     EXPECT_EQ(frame->request.adaptive, options);
 
     const FusionResultPtr statistics = live.makeStatistics();
@@ -513,7 +681,7 @@ TEST(ResultFiles, FusedCsvHasEveryColumnAndTheProvenance) {
     EXPECT_EQ(rows[5][3], (*results[1]->directDps)(15));
     EXPECT_EQ(rows[19][4], (*results[0]->differencingDps)(29));
     EXPECT_DOUBLE_EQ(rows[0][5], recording.ratesDps.col(10).mean());
-    EXPECT_EQ(rows[7][8], (*results[0]->differencingErrorDps)(17));
+    EXPECT_EQ(rows[7][8], (*results[0]->differencingDps)(17) - (*recording.referenceDps)(17));
 }
 
 TEST(FusionComputation, TheAdaptiveSeriesIsTheFilterRunDirectly) {
@@ -533,8 +701,9 @@ TEST(FusionComputation, TheAdaptiveSeriesIsTheFilterRunDirectly) {
     EXPECT_EQ(maxAbsDifference(*result->adaptiveQOmegaDegH, qOmegaDegH), 0.0);
 
     const Eigen::Index k = recording.sampleCount() / 3;
-    ASSERT_NE(result->adaptiveErrorDps, nullptr);
-    EXPECT_EQ((*result->adaptiveErrorDps)(k), estimateDps(k) - (*recording.referenceDps)(k));
+    const SeriesView adaptiveError = estimateErrorView(result, FusedModel::Adaptive);
+    ASSERT_EQ(adaptiveError.count, recording.sampleCount());
+    EXPECT_EQ(adaptiveError.yAt(k), estimateDps(k) - (*recording.referenceDps)(k));
     const EstimateRow& row = rowLabelled(result->report, "adaptive");
     EXPECT_FALSE(row.qOmega.has_value());
     EXPECT_NEAR(row.error->errorStdDps, errorSigmaDps(estimateDps, *recording.referenceDps), 1e-12);
@@ -566,7 +735,7 @@ TEST(FusionComputation, AQOmegaMoveDoesNotReRunTheAdaptiveModel) {
     const FusionResultPtr second = computation.run(adaptiveRequest(swing, 1e3), 2, {});
     EXPECT_TRUE(second->adaptiveDps == first->adaptiveDps); // the same buffer
     EXPECT_TRUE(second->adaptiveQOmegaDegH == first->adaptiveQOmegaDegH);
-    EXPECT_TRUE(second->adaptiveErrorDps == first->adaptiveErrorDps);
+    EXPECT_TRUE(second->summaries.adaptiveErrorDps == first->summaries.adaptiveErrorDps);
     EXPECT_TRUE(second->directDps != first->directDps);
 
     // Other options re-run it, with their own result.
@@ -610,7 +779,7 @@ TEST(ResultFiles, FusedCsvHasTheAdaptiveColumnsAndOptions) {
     ASSERT_EQ(row.size(), 10U);
     EXPECT_EQ(row[4], (*result->adaptiveDps)(40));
     EXPECT_EQ(row[5], (*result->adaptiveQOmegaDegH)(40));
-    EXPECT_EQ(row[9], (*result->adaptiveErrorDps)(40));
+    EXPECT_EQ(row[9], (*result->adaptiveDps)(40) - (*swing.recording->referenceDps)(40));
 }
 
 TEST(Sweep, TheAdaptiveModelAddsItsRowAndOneModelRun) {
@@ -667,7 +836,7 @@ TEST(FusionResultCache, AHitEqualsAFreshComputationOfTheSameInputs) {
     EXPECT_EQ(cached->request.qOmega, 1e4);
     EXPECT_TRUE(*cached->directDps == *computed->directDps);
     EXPECT_TRUE(*cached->differencingDps == *computed->differencingDps);
-    EXPECT_TRUE(*cached->directErrorDps == *computed->directErrorDps);
+    EXPECT_TRUE(*cached->referenceDps == *computed->referenceDps);
     ASSERT_EQ(cached->report.rows.size(), computed->report.rows.size());
     for (std::size_t i = 0; i < computed->report.rows.size(); ++i) {
         EXPECT_EQ(cached->report.rows[i].label, computed->report.rows[i].label);
@@ -746,6 +915,24 @@ TEST(FusionResultCache, TheByteBoundCountsSharedSeriesOnce) {
     tiny.insert(syntheticResult(swing, 2.0, samples, shared));
     EXPECT_EQ(tiny.size(), 1U);
     EXPECT_TRUE(tiny.find(swing.request(2.0)) != nullptr);
+}
+
+TEST(FusionResultCache, ARealResultCountsItsEstimatesAndSummariesNotItsErrorsOrReference) {
+    const Swing swing;
+    FusionComputation computation;
+    FusionResultCache cache;
+    const FusionResultPtr result = computation.run(swing.request(1e4), 1, {});
+    cache.insert(result);
+    const Recording& recording = *swing.recording;
+    const auto samples = static_cast<std::size_t>(recording.sampleCount());
+    // Stored: the direct and the differencing estimate. The reference is the recording's
+    // column and the errors are views: none of them is the cache's.
+    const std::size_t series = 2 * samples * sizeof(double);
+    // Every summary holds two points per bin of 64 finite samples: the direct, differencing,
+    // reference, two model errors and one error per gyro.
+    const std::size_t bins = (samples + 63) / 64;
+    const auto summaries = static_cast<std::size_t>(5 + recording.gyroCount());
+    EXPECT_EQ(cache.bytes(), series + summaries * 2 * bins * sizeof(SeriesPoint));
 }
 
 TEST(FusionResultCache, AResultOfAnotherRecordingDropsTheOthers) {

@@ -94,7 +94,7 @@ private slots:
         QCOMPARE(window.timeView()->qOmegaPlot()->curveTitles(),
                  QStringList{QStringLiteral("adaptive")});
         // The mean bias 0.25 deg/s stays in every fused estimate; the errors are about it.
-        QVERIFY(shown->directErrorDps);
+        QVERIFY(!estimateErrorView(shown, FusedModel::Direct).empty());
         QTRY_VERIFY_WITH_TIMEOUT(window.statisticsModel()->rowCount() > 0, 5000);
         QCOMPARE(window.statisticsModel()->data(window.statisticsModel()->index(0, 0)).toString(),
                  QStringLiteral("direct"));

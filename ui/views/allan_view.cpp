@@ -31,13 +31,15 @@ QColor channelColor(const std::string& label, int index, int gyroCount) {
     return PlotStyle::channelColor(index < gyroCount ? index : 0);
 }
 
-AllanOutcome computeAllan(const FusionRequest& request) {
+AllanOutcome computeAllan(const FusionResult& result) {
     AllanOutcome outcome;
     try {
-        const Recording& recording = *request.recording;
+        const Recording& recording = *result.request.recording;
         outcome.gyroCount = recording.gyroCount();
-        outcome.curves =
-            fusedAllanCurves(recording, *request.array, request.qOmega, request.options);
+        // The fused curves of the result's own estimates: the filters ran once, for the plots.
+        outcome.curves = recordingAllanCurves(recording);
+        appendFusedAllanCurves(outcome.curves, *result.directDps, *result.differencingDps,
+                               recording.fsHz);
         for (const ChannelAllanCurve& channel : outcome.curves) {
             outcome.fits.push_back(fitNoise(channel.curve));
         }
@@ -128,18 +130,18 @@ AllanView::AllanView(QWidget* parent)
 
 AllanView::~AllanView() = default;
 
-void AllanView::compute(const FusionRequest& request) {
+void AllanView::compute(const FusionResultPtr& result) {
     if (tasks_.busy()) {
-        pending_ = request; // the newest wins once the running one is done
+        pending_ = result; // the newest wins once the running one is done
         return;
     }
     status_->setText(QStringLiteral("computing the Allan deviation of %1 samples ...")
-                         .arg(request.recording->sampleCount()));
-    tasks_.run([request] { return computeAllan(request); },
+                         .arg(result->request.recording->sampleCount()));
+    tasks_.run([result] { return computeAllan(*result); },
                [this](AllanOutcome outcome) {
                    outcome_ = std::move(outcome);
                    if (pending_) {
-                       compute(*std::exchange(pending_, std::nullopt));
+                       compute(std::exchange(pending_, nullptr));
                        return;
                    }
                    showOutcome();
@@ -153,12 +155,12 @@ void AllanView::follow(const FusionResultPtr& result) {
     const std::pair key{result->request.dataRevision, result->request.qOmega};
     if (follows_ != key) {
         follows_ = key;
-        compute(result->request);
+        compute(result);
     }
 }
 
 bool AllanView::isComputing() const {
-    return tasks_.busy() || pending_.has_value();
+    return tasks_.busy() || pending_ != nullptr;
 }
 
 void AllanView::showOutcome() {

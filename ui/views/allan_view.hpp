@@ -39,11 +39,11 @@ public:
     explicit AllanView(QWidget* parent = nullptr);
     ~AllanView() override;
 
-    // Computes the curves of the request's recording, fused with its array, options and
-    // q_omega (the last request the window made).
-    void compute(const FusionRequest& request);
-    // compute() for the result's request when its data or q_omega differ from the last one
-    // followed (the curves cost a second on long records); nothing for a null result.
+    // Computes the curves of the result's recording and of its two fused estimates (the
+    // direct model's at the result's q_omega and the differencing model's).
+    void compute(const FusionResultPtr& result);
+    // compute() for the result when its data or q_omega differ from the last one followed
+    // (the curves cost a second on long records); nothing for a null result.
     void follow(const FusionResultPtr& result);
     bool isComputing() const;
     AllanPlot* plot() const { return plot_; }
@@ -76,7 +76,7 @@ private:
     QPushButton* apply_;
     QCheckBox* withCorrelation_;
     TaskThread tasks_;
-    std::optional<FusionRequest> pending_; // asked for while a run was going
+    FusionResultPtr pending_; // asked for while a run was going
     AllanOutcome outcome_;
     std::vector<NoiseFitOptions> fitOptions_; // per channel: dragged regions
 };

@@ -210,14 +210,15 @@ void TimeSeriesView::showFused() {
         errors.push_back(
             {gyroTitle, gyroErrorView(result_, gyro), gyroColor, 1.0, true, gyroErrorSummary});
         errors.push_back({QStringLiteral("differencing"),
-                          vectorOver(recording, r.differencingErrorDps),
+                          estimateErrorView(result_, FusedModel::Differencing),
                           PlotStyle::roleColor(SeriesRole::Differencing), estimateWidthPx_, true,
                           r.summaries.differencingErrorDps});
-        errors.push_back({QStringLiteral("direct"), vectorOver(recording, r.directErrorDps),
+        errors.push_back({QStringLiteral("direct"), estimateErrorView(result_, FusedModel::Direct),
                           PlotStyle::roleColor(SeriesRole::Direct), estimateWidthPx_, true,
                           r.summaries.directErrorDps});
-        if (r.adaptiveErrorDps) {
-            errors.push_back({QStringLiteral("adaptive"), vectorOver(recording, r.adaptiveErrorDps),
+        if (r.adaptiveDps) {
+            errors.push_back({QStringLiteral("adaptive"),
+                              estimateErrorView(result_, FusedModel::Adaptive),
                               PlotStyle::roleColor(SeriesRole::Adaptive), estimateWidthPx_, true,
                               r.summaries.adaptiveErrorDps});
         }
