@@ -3,7 +3,8 @@
 // slider to a new value and back to a recent one (cached), each to the repainted plots and
 // table, the Tuning tab's 41 points plus the refined optimum (issue 11: <= 3 s), while a 1 ms
 // timer measures how long the GUI thread's event loop was blocked (counter gui_max_block_ms).
-// Wall time (UseManualTime); the CPU column is the GUI thread's.
+// Wall time (UseManualTime); the CPU column is the GUI thread's (also counter gui_cpu_ms;
+// worker_cpu_ms is every other thread's: the fusion worker and its helpers).
 #include "bench/qt_benchmark_main.hpp"
 #include "core/io/csv_writer.hpp"
 #include "core/io/noise_header.hpp"
@@ -21,6 +22,7 @@
 #include <QTimer>
 #include <algorithm>
 #include <benchmark/benchmark.h>
+#include <ctime>
 #include <sys/resource.h>
 
 namespace {
@@ -128,16 +130,28 @@ double processCpuMs() {
     return ms(usage.ru_utime) + ms(usage.ru_stime);
 }
 
+// CPU time of the calling thread so far [ms].
+double threadCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
+}
+
 // What the slider steps of one benchmark cost.
 struct StepCosts {
     double worstBlockMs = 0.0;
     double processCpuMs = 0.0;
+    double guiCpuMs = 0.0;
     int steps = 0;
 
     void report(benchmark::State& state) const {
+        const auto perStep = [this](double ms) { return ms / static_cast<double>(steps); };
         state.counters["gui_max_block_ms"] = worstBlockMs;
         // GUI thread, fusion worker and its helper threads, per step.
-        state.counters["process_cpu_ms"] = processCpuMs / static_cast<double>(steps);
+        state.counters["process_cpu_ms"] = perStep(processCpuMs);
+        state.counters["gui_cpu_ms"] = perStep(guiCpuMs);
+        // Every other thread: the fusion worker and the threads it starts.
+        state.counters["worker_cpu_ms"] = perStep(processCpuMs - guiCpuMs);
     }
 };
 
@@ -146,11 +160,13 @@ struct StepCosts {
 double stepSlider(QSlider& slider, ui::MainWindow& window, int ticks, StepCosts& costs) {
     EventLoopMonitor monitor;
     const double cpuBefore = processCpuMs();
+    const double guiCpuBefore = threadCpuMs();
     QElapsedTimer clock;
     clock.start();
     slider.setValue(slider.value() + ticks);
     waitForPaintedPicture(window);
     const double wallS = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
+    costs.guiCpuMs += threadCpuMs() - guiCpuBefore;
     costs.processCpuMs += processCpuMs() - cpuBefore;
     costs.worstBlockMs = std::max(costs.worstBlockMs, monitor.maxGapMs());
     ++costs.steps;
