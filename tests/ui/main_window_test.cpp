@@ -2,6 +2,7 @@
 // slider (and back to a recent q_omega), open a bad file, export, save and reopen a session,
 // switch the adaptive model.
 
+#include "core/analysis/frequency_response.hpp"
 #include "core/analysis/fusion_report.hpp"
 #include "core/filters/adaptive_direct_filter.hpp"
 #include "core/filters/differencing_filter.hpp"
@@ -28,8 +29,10 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QMessageBox>
+#include <QPen>
 #include <QProcess>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -39,6 +42,7 @@
 #include <QXmlStreamReader>
 #include <QtTest>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_marker.h>
 #include <qwt_scale_engine.h>
 #include <qwt_text.h>
 
@@ -68,6 +72,39 @@ void waitForPicture(MainWindow& window) {
     QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() && !window.isBusy(), kTimeoutMs);
 }
 
+// The swing file's array as its header describes it (what the window's model panel holds).
+GyroArrayModel swingArrayModel(double fsHz) {
+    const auto noise = noiseFromHeader(readHeaderParameters(kSwingFile.toStdString()), 6).value();
+    std::vector<GyroNoise> gyros;
+    for (std::size_t i = 0; i < 6; ++i) {
+        gyros.push_back({units::arwToDpsPerSqrtHz(noise.arwDegPerSqrtHour[i]),
+                         units::rrwToDpsPerSqrtS(noise.rrwDegPerHourPerSqrtHour[i])});
+    }
+    return GyroArrayModel(gyros, fsHz);
+}
+
+// Moves the slider by `ticks` and waits for the new picture.
+void stepSlider(MainWindow& window, int ticks) {
+    auto* slider = window.filterPanel()->findChild<QSlider*>();
+    QVERIFY(slider);
+    const FusionResultPtr before = window.lastResult();
+    slider->setValue(slider->value() + ticks);
+    QTRY_VERIFY_WITH_TIMEOUT(window.lastResult() != before && !window.isBusy(), kTimeoutMs);
+}
+
+// Counts the layout requests a widget receives (what a changed title asks of a plot).
+class LayoutRequestCounter : public QObject {
+public:
+    explicit LayoutRequestCounter(QObject* watched) { watched->installEventFilter(this); }
+    int count = 0;
+
+protected:
+    bool eventFilter(QObject*, QEvent* event) override {
+        count += event->type() == QEvent::LayoutRequest ? 1 : 0;
+        return false;
+    }
+};
+
 } // namespace
 
 class MainWindowTest : public QObject {
@@ -84,15 +121,8 @@ private slots:
 
         // The core's own report for the same file, parameters from its header.
         const CsvReadResult csv = readCsvFile(kSwingFile.toStdString(), {});
-        const auto noise =
-            noiseFromHeader(readHeaderParameters(kSwingFile.toStdString()), 6).value();
-        std::vector<GyroNoise> gyros;
-        for (std::size_t i = 0; i < 6; ++i) {
-            gyros.push_back({units::arwToDpsPerSqrtHz(noise.arwDegPerSqrtHour[i]),
-                             units::rrwToDpsPerSqrtS(noise.rrwDegPerHourPerSqrtHour[i])});
-        }
         // The three models run here directly (the adaptive one is on by default).
-        const GyroArrayModel array(gyros, csv.recording.fsHz);
+        const GyroArrayModel array = swingArrayModel(csv.recording.fsHz);
         const double qOmega = window.filterPanel()->qOmega();
         DirectFilter direct(array, qOmega, {});
         DifferencingFilter differencing(array, {});
@@ -208,6 +238,91 @@ private slots:
             window.timeView()->fusedPlot()->curve(QStringLiteral("direct"));
         QVERIFY(direct);
         QCOMPARE(seriesViewOf(*direct)->y, before->directDps->data());
+    }
+
+    void theBodeCurvesFollowMovesMadeWhileTheTabWasHidden() {
+        MainWindow window;
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        BodePlot& plot = *window.bodePlot();
+        QVERIFY(!plot.isVisible()); // the Time tab is in view
+        for (const int ticks : {10, 10, -35}) {
+            stepSlider(window, ticks);
+            QVERIFY(plot.hasPendingChanges()); // kept, not built, while nobody sees them
+        }
+        const GyroArrayModel array = swingArrayModel(window.source()->recording->fsHz);
+        // The direct model's responses at q and two decades either side, strong at q, then
+        // the differencing model's, computed here from the model for the shown frequencies.
+        const auto checkCurves = [&] {
+            const double q = window.filterPanel()->qOmega();
+            QCOMPARE(plot.responseCount(), 6);
+            for (int i = 0; i < 5; ++i) {
+                const double qi = q * std::pow(10.0, i - 2);
+                const QwtPlotCurve& magnitude = *plot.magnitudeCurve(i);
+                const QwtPlotCurve& phase = *plot.phaseCurve(i);
+                QVERIFY2(magnitude.title().text().startsWith(QStringLiteral("direct q_omega=")),
+                         qPrintable(magnitude.title().text()));
+                QCOMPARE(magnitude.title().text().mid(15).toDouble(),
+                         QString::number(qi, 'g', 4).toDouble());
+                QCOMPARE(magnitude.pen().widthF(), i == 2 ? 2.0 : 1.0); // strong at q only
+                std::vector<double> frequencyHz;
+                const int points = static_cast<int>(magnitude.dataSize());
+                for (int k = 0; k < points; ++k) {
+                    frequencyHz.push_back(magnitude.sample(k).x());
+                }
+                QVERIFY(frequencyHz.size() > 100);
+                const DiscreteResponse response = discreteDirectResponse(array, qi, {});
+                const BodeCurve expected = vgyro::bode(response, frequencyHz);
+                for (int k = 0; k < points; ++k) {
+                    const auto at = static_cast<std::size_t>(k);
+                    QVERIFY(std::abs(magnitude.sample(k).y() - expected.magnitudeDb[at]) < 1e-9);
+                    QVERIFY(std::abs(phase.sample(k).y() - expected.phaseDeg[at]) < 1e-9);
+                }
+                if (i == 2) {
+                    QCOMPARE(plot.bandwidthMarkers().size(), std::size_t{1});
+                    QCOMPARE(plot.bandwidthMarkers()[0]->xValue(), bandwidthHz(response).value());
+                }
+            }
+            QCOMPARE(plot.magnitudeCurve(5)->title().text(), QStringLiteral("differencing"));
+        };
+        window.showTab(QStringLiteral("bode"));
+        QVERIFY(plot.isVisible());
+        QVERIFY(!plot.hasPendingChanges()); // built when shown
+        checkCurves();
+        if (QTest::currentTestFailed()) {
+            return;
+        }
+        // In view, a move rebuilds them at once.
+        stepSlider(window, 50);
+        QVERIFY(!plot.hasPendingChanges());
+        checkCurves();
+    }
+
+    void theFusedPlotShowsTheSlidersQOmega() {
+        MainWindow window;
+        window.show();
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        TimePlot& fused = *window.timeView()->fusedPlot();
+        const LayoutRequestCounter layouts(&fused);
+        // Up, down, back to the first q_omega (a recent result) and a decade up.
+        for (const int ticks : {10, -9, -1, 100}) {
+            stepSlider(window, ticks);
+            const double q = window.filterPanel()->qOmega();
+            const QString note = fused.canvasNote();
+            QVERIFY(fused.isCanvasNoteShown());
+            const QRegularExpressionMatch match =
+                QRegularExpression(QStringLiteral("^direct: q_omega = (\\S+) deg/h$")).match(note);
+            QVERIFY2(match.hasMatch(), qPrintable(note));
+            QVERIFY2(std::abs(match.captured(1).toDouble() / q - 1.0) < 5e-4, qPrintable(note));
+            QCOMPARE(fused.title().text(), QStringLiteral("Fused rates"));
+            QCoreApplication::processEvents(); // a posted layout request would arrive now
+        }
+        QVERIFY(window.lastResult()->request.qOmega == window.filterPanel()->qOmega());
+        // The note changes no size: the plot was not laid out again.
+        QCOMPARE(layouts.count, 0);
     }
 
     void keysStepQOmegaByDecades() {

@@ -208,7 +208,7 @@ void OfflineController::showResult(const FusionResultPtr& result) {
         }
     }
     views_.bode->setResponses(std::move(curves));
-    views_.bode->setBandwidthMarkers(markers);
+    views_.bode->setBandwidthMarkers(std::move(markers));
     const Recording& recording = *source_->recording;
     const std::optional<SampleSpan>& span = result->request.statisticsSpan;
     showStatistics(result,

@@ -204,6 +204,41 @@ void BodePlot::setResponses(std::vector<BodeCurveSpec> responses) {
     for (const BodeCurveSpec& spec : responses) {
         checkSpec(spec);
     }
+    pending_.responses = std::move(responses);
+    if (isVisible()) {
+        buildPending();
+    }
+}
+
+void BodePlot::setBandwidthMarkers(std::vector<BandwidthMarker> markers) {
+    for (const BandwidthMarker& marker : markers) {
+        if (!(marker.frequencyHz > 0.0) || !std::isfinite(marker.frequencyHz)) {
+            throw std::invalid_argument("bandwidth marker '" + marker.label.toStdString() +
+                                        "': frequency " + std::to_string(marker.frequencyHz) +
+                                        " Hz cannot be shown on a log axis (expected > 0)");
+        }
+    }
+    pending_.markers = std::move(markers);
+    if (isVisible()) {
+        buildPending();
+    }
+}
+
+void BodePlot::showEvent(QShowEvent* event) {
+    buildPending(); // before the first paint of the plots
+    QWidget::showEvent(event);
+}
+
+void BodePlot::buildPending() const {
+    if (pending_.responses) {
+        buildResponses(*std::exchange(pending_.responses, std::nullopt));
+    }
+    if (pending_.markers) {
+        buildMarkers(*std::exchange(pending_.markers, std::nullopt));
+    }
+}
+
+void BodePlot::buildResponses(std::vector<BodeCurveSpec> responses) const {
     QHash<QString, bool> shownBefore;
     for (const QwtPlotCurve* curve : magnitudeCurves_) {
         shownBefore.insert(curve->title().text(), curve->isVisible());
@@ -234,14 +269,7 @@ void BodePlot::setResponses(std::vector<BodeCurveSpec> responses) {
     syncing_ = false;
 }
 
-void BodePlot::setBandwidthMarkers(const std::vector<BandwidthMarker>& markers) {
-    for (const BandwidthMarker& marker : markers) {
-        if (!(marker.frequencyHz > 0.0) || !std::isfinite(marker.frequencyHz)) {
-            throw std::invalid_argument("bandwidth marker '" + marker.label.toStdString() +
-                                        "': frequency " + std::to_string(marker.frequencyHz) +
-                                        " Hz cannot be shown on a log axis (expected > 0)");
-        }
-    }
+void BodePlot::buildMarkers(const std::vector<BandwidthMarker>& markers) const {
     for (std::vector<QwtPlotMarker*>* list : {&markers_, &phaseMarkers_}) {
         for (QwtPlotMarker* marker : *list) {
             marker->detach();
@@ -259,27 +287,38 @@ void BodePlot::setBandwidthMarkers(const std::vector<BandwidthMarker>& markers) 
     phase_->replot();
 }
 
+int BodePlot::responseCount() const {
+    buildPending();
+    return static_cast<int>(magnitudeCurves_.size());
+}
+
 const QwtPlotCurve* BodePlot::magnitudeCurve(int index) const {
+    buildPending();
     return magnitudeCurves_.at(static_cast<std::size_t>(index));
 }
 
 const QwtPlotCurve* BodePlot::phaseCurve(int index) const {
+    buildPending();
     return phaseCurves_.at(static_cast<std::size_t>(index));
 }
 
 std::vector<const QwtPlotMarker*> BodePlot::bandwidthMarkers() const {
+    buildPending();
     return {markers_.begin(), markers_.end()};
 }
 
 InteractivePlot* BodePlot::magnitudePlot() const {
+    buildPending();
     return magnitude_;
 }
 
 InteractivePlot* BodePlot::phasePlot() const {
+    buildPending();
     return phase_;
 }
 
 InteractivePlot* BodePlot::currentPlot() const {
+    buildPending();
     return static_cast<InteractivePlot*>(clicked_->current()); // it watches only these two
 }
 
@@ -301,6 +340,7 @@ void BodePlot::resetZoom() {
 }
 
 QString BodePlot::readoutAtFrequency(double frequencyHz) const {
+    buildPending();
     QString text = QStringLiteral("f = %1 Hz").arg(frequencyHz, 0, 'g', 4);
     for (std::size_t c = 0; c < magnitudeCurves_.size(); ++c) {
         const QwtPlotCurve* magnitude = magnitudeCurves_[c];

@@ -6,12 +6,16 @@
 // response in both. The current q_omega is drawn strong, neighbouring decades faint.
 // Vertical markers label bandwidths (labelled on the magnitude plot, lines on both). Exports
 // take one QwtPlot each: magnitudePlot() ("bode") and phasePlot() ("bode-phase").
+// While the plot is hidden (another tab in view), new responses and markers are only kept:
+// the curves are built when it is shown or read (every q_omega move replaces them all, and
+// nobody looks at them meanwhile).
 
 #include "ui/plots/interactive_plot.hpp"
 
 #include <QColor>
 #include <QString>
 #include <QWidget>
+#include <optional>
 #include <vector>
 
 class QwtPlotCurve;
@@ -51,9 +55,13 @@ public:
     void setResponses(std::vector<BodeCurveSpec> responses);
     // Replaces the bandwidth markers; markers at a frequency <= 0 or not finite are refused
     // (std::invalid_argument) since a log axis cannot show them.
-    void setBandwidthMarkers(const std::vector<BandwidthMarker>& markers);
+    void setBandwidthMarkers(std::vector<BandwidthMarker> markers);
+    // True while responses or markers wait for the plot to be shown or read, for tests.
+    bool hasPendingChanges() const { return pending_.responses || pending_.markers; }
 
-    int responseCount() const { return static_cast<int>(magnitudeCurves_.size()); }
+    // The readers below build what waits first.
+
+    int responseCount() const;
     const QwtPlotCurve* magnitudeCurve(int index) const;
     const QwtPlotCurve* phaseCurve(int index) const;
     // The labelled markers of the magnitude plot.
@@ -76,19 +84,34 @@ public:
 public Q_SLOTS:
     void resetZoom();
 
+protected:
+    void showEvent(QShowEvent* event) override;
+
 private:
+    // What setResponses and setBandwidthMarkers left for later.
+    struct Pending {
+        std::optional<std::vector<BodeCurveSpec>> responses;
+        std::optional<std::vector<BandwidthMarker>> markers;
+    };
+
     void followFrequency(BodeAxisPlot& from, BodeAxisPlot& to);
     void followVisibility(const BodeAxisPlot& from, const QwtPlotItem* curve, bool shown);
+    // Builds the curves and markers that wait (const: the readers build on demand).
+    void buildPending() const;
+    void buildResponses(std::vector<BodeCurveSpec> responses) const;
+    void buildMarkers(const std::vector<BandwidthMarker>& markers) const;
 
     BodeAxisPlot* magnitude_;
     BodeAxisPlot* phase_;
     CanvasAligner* aligner_;
     LastClickedPlot* clicked_;
-    std::vector<QwtPlotCurve*> magnitudeCurves_;
-    std::vector<QwtPlotCurve*> phaseCurves_;
-    std::vector<QwtPlotMarker*> markers_; // labelled, on the magnitude plot
-    std::vector<QwtPlotMarker*> phaseMarkers_;
-    bool syncing_ = false; // one plot follows the other
+    // Built from the responses and markers on demand (buildPending), hence mutable.
+    mutable std::vector<QwtPlotCurve*> magnitudeCurves_;
+    mutable std::vector<QwtPlotCurve*> phaseCurves_;
+    mutable std::vector<QwtPlotMarker*> markers_; // labelled, on the magnitude plot
+    mutable std::vector<QwtPlotMarker*> phaseMarkers_;
+    mutable Pending pending_;
+    mutable bool syncing_ = false; // one plot follows the other
 };
 
 } // namespace vgyro::ui

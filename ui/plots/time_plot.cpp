@@ -1,6 +1,7 @@
 #include "ui/plots/time_plot.hpp"
 
 #include "ui/plots/curve_layer.hpp"
+#include "ui/plots/plot_style.hpp"
 #include "ui/plots/series_data.hpp"
 
 #include <QHash>
@@ -11,7 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <qwt_painter.h>
+#include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
+#include <qwt_plot_textlabel.h>
 #include <qwt_scale_div.h>
 #include <qwt_scale_engine.h>
 #include <qwt_scale_map.h>
@@ -26,6 +29,10 @@ namespace {
 constexpr double kYTickSpacingLines = 1.5;
 constexpr int kMinYSteps = 2;
 constexpr int kMaxYSteps = 8;
+// The canvas note: its background lets the curves behind show a little, as the readout's.
+constexpr int kNoteBackgroundAlpha = 225;
+constexpr int kNoteMarginPx = 4;
+constexpr double kNoteZ = 900.0; // above the curves, below the empty-state text
 
 // A curve over an ascending time axis that maps only the samples inside the visible time
 // range (and one beyond each end, so the line reaches the canvas edges): a zoom into a few
@@ -126,7 +133,12 @@ private:
 
 TimePlot::TimePlot(const QString& yQuantity, const QString& yUnit, QWidget* parent)
     : InteractivePlot(parent)
-    , yUnit_(yUnit) {
+    , yUnit_(yUnit)
+    , note_(new QwtPlotTextLabel()) {
+    note_->setZ(kNoteZ);
+    note_->setMargin(kNoteMarginPx);
+    note_->setVisible(false);
+    note_->attach(this);
     setTimeAxisTitleShown(true);
     setAxisTitle(QwtAxis::YLeft, QStringLiteral("%1 [%2]").arg(yQuantity, yUnit));
     setYFollowsVisibleX(true); // a linked zoom in time shows the curves, not a flat line
@@ -147,6 +159,34 @@ SeriesData* seriesDataOf(TimeCurve& spec) {
 }
 
 } // namespace
+
+void TimePlot::setCanvasNote(const QString& text) {
+    if (text == canvasNote()) {
+        return; // a live frame sets the same note again
+    }
+    QwtText label(text);
+    label.setFont(font());
+    label.setColor(palette().color(QPalette::WindowText));
+    label.setBackgroundBrush(
+        PlotStyle::withAlpha(PlotStyle::canvasBackground(), kNoteBackgroundAlpha));
+    label.setBorderPen(QPen(PlotStyle::guideColor()));
+    label.setBorderRadius(0.0);
+    label.setRenderFlags(Qt::AlignLeft | Qt::AlignTop);
+    note_->setText(label);
+    note_->setVisible(!text.isEmpty());
+    // The canvas alone: the scales and the layout do not depend on the note.
+    if (auto* plotCanvas = qobject_cast<QwtPlotCanvas*>(canvas())) {
+        plotCanvas->replot();
+    }
+}
+
+QString TimePlot::canvasNote() const {
+    return note_->text().text();
+}
+
+bool TimePlot::isCanvasNoteShown() const {
+    return note_->isVisible() && !canvasNote().isEmpty();
+}
 
 void TimePlot::setTimeAxisTitleShown(bool shown) {
     QwtText title = axisTitle(QwtAxis::XBottom); // keeps its font

@@ -21,6 +21,7 @@
 #include <vector>
 
 class QwtPlotCurve;
+class QwtPlotTextLabel;
 
 namespace vgyro::ui {
 
@@ -55,6 +56,13 @@ public:
     // True when the curve's last drawing on the canvas blended a kept image (CurveLayer), for
     // tests.
     bool curveDrawnFromImage(const QString& title) const;
+
+    // A line in the canvas' top left corner, on a background of its own (empty: none). Where
+    // the title would lay the whole plot out again at each change, this repaints the canvas
+    // only: for what changes with every q_omega step (the direct model's q_omega).
+    void setCanvasNote(const QString& text);
+    QString canvasNote() const;
+    bool isCanvasNoteShown() const;
 
     // Stacked above another time plot on screen, the time axis title is left to the plot
     // below, for canvas height; an exported plot stands alone and has it (plot_export).
@@ -94,6 +102,7 @@ private:
     void replaceCurves(std::vector<TimeCurve> curves);
 
     QString yUnit_;
+    QwtPlotTextLabel* note_;            // owned by the plot
     std::vector<QwtPlotCurve*> curves_; // in setCurves order, owned as plot entries
     bool settingTimeRange_ = false;
 };

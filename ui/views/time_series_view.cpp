@@ -146,6 +146,8 @@ void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording,
     estimateWidthPx_ = kEstimateWidthPx;
     setRecording(std::move(recording), std::move(channelSummaries));
     result_.reset();
+    gyroError_ = {};
+    fused_->setCanvasNote({});
     fused_->setCurves({});
     errors_->setCurves({});
     qOmega_->setCurves({});
@@ -173,8 +175,6 @@ void TimeSeriesView::showFused() {
     const FusionResult& r = *result_;
     const int gyro = std::max(0, comparedGyro_->currentIndex());
     const QString gyroTitle = channelTitle(recording, gyro);
-    const QString directTitle =
-        QStringLiteral("direct (q_omega=%1)").arg(r.request.qOmega, 0, 'g', 4);
     const QColor gyroColor = PlotStyle::withAlpha(PlotStyle::channelColor(gyro), 160);
     // Titles without q_omega keep their visibility while the slider moves.
     std::vector<TimeCurve> fused;
@@ -198,7 +198,9 @@ void TimeSeriesView::showFused() {
                          PlotStyle::roleColor(SeriesRole::Adaptive), estimateWidthPx_, true,
                          r.summaries.adaptiveDps});
     }
-    fused_->setTitle(QStringLiteral("Fused rates - %1").arg(directTitle));
+    // On the canvas, not in the title: a new title would lay the plot out at every step.
+    fused_->setCanvasNote(
+        QStringLiteral("direct: q_omega = %1 deg/h").arg(r.request.qOmega, 0, 'g', 4));
     fused_->setCurves(std::move(fused));
 
     std::vector<TimeCurve> errors;
@@ -207,8 +209,14 @@ void TimeSeriesView::showFused() {
         const SeriesSummaryPtr gyroErrorSummary = gyroIndex < r.summaries.gyroErrorsDps.size()
                                                       ? r.summaries.gyroErrorsDps[gyroIndex]
                                                       : nullptr;
-        errors.push_back(
-            {gyroTitle, gyroErrorView(result_, gyro), gyroColor, 1.0, true, gyroErrorSummary});
+        // The view drawn last while it reads the same rates and reference (a q_omega move):
+        // the curve keeps its data and so its kept image.
+        const SeriesView gyroError = gyroErrorView(result_, gyro);
+        if (gyroError_.x != gyroError.x || gyroError_.y != gyroError.y ||
+            gyroError_.subtrahend != gyroError.subtrahend) {
+            gyroError_ = gyroError;
+        }
+        errors.push_back({gyroTitle, gyroError_, gyroColor, 1.0, true, gyroErrorSummary});
         errors.push_back({QStringLiteral("differencing"),
                           vectorOver(recording, r.differencingErrorDps),
                           PlotStyle::roleColor(SeriesRole::Differencing), estimateWidthPx_, true,

@@ -68,6 +68,9 @@ private:
     std::shared_ptr<const Recording> recording_;
     std::vector<SeriesSummaryPtr> channelSummaries_; // of recording_, or empty
     FusionResultPtr result_;
+    // The gyro's error drawn last; it keeps the result it was made of (and so the rates and
+    // the reference it reads) alive.
+    SeriesView gyroError_;
     // The pen of the reference and the estimates, a little heavier than the raw gyros'.
     static constexpr double kEstimateWidthPx = 1.5;
     double estimateWidthPx_ = kEstimateWidthPx;
