@@ -122,13 +122,26 @@ FusionComputation::AdaptiveRun FusionComputation::runAdaptive(const FusionReques
     return run;
 }
 
+bool FusionComputation::holdsError(const std::optional<EstimateError>& cache,
+                                   const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
+                                   const std::shared_ptr<const Eigen::VectorXd>& referenceDps) {
+    return cache && cache->estimateDps == estimateDps && cache->referenceDps == referenceDps;
+}
+
+FusionComputation::EstimateError
+FusionComputation::estimateError(const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
+                                 const std::shared_ptr<const Eigen::VectorXd>& referenceDps,
+                                 const Eigen::VectorXd& timeS) {
+    auto errorDps = errorOf(*estimateDps, *referenceDps);
+    SeriesSummaryPtr summary = summarize(timeS, *errorDps);
+    return EstimateError{estimateDps, referenceDps, std::move(errorDps), std::move(summary)};
+}
+
 const FusionComputation::EstimateError& FusionComputation::cachedError(
     std::optional<EstimateError>& cache, const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
     const std::shared_ptr<const Eigen::VectorXd>& referenceDps, const Eigen::VectorXd& timeS) {
-    if (!cache || cache->estimateDps != estimateDps || cache->referenceDps != referenceDps) {
-        auto errorDps = errorOf(*estimateDps, *referenceDps);
-        SeriesSummaryPtr summary = summarize(timeS, *errorDps);
-        cache = EstimateError{estimateDps, referenceDps, std::move(errorDps), std::move(summary)};
+    if (!holdsError(cache, estimateDps, referenceDps)) {
+        cache = estimateError(estimateDps, referenceDps, timeS);
     }
     return *cache;
 }
@@ -297,15 +310,24 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
 
     const ReferenceSeries& reference = referenceSeries(request);
     result->resolvedReference = reference.resolved;
-    // The direct model's row on a thread of its own (it only reads the base) while this one
-    // makes the plot summaries, the errors and the Bode curves; a future's destructor waits
-    // for it if this thread throws.
+    // The direct model's row and its error (with the error's summary) on threads of their
+    // own (they only read the base, the estimate and the reference) while this one makes the
+    // estimate's summary and the Bode curves: each is a pass over every sample. A future's
+    // destructor waits for it if this thread throws.
     const FusionReportBuilder& base = statisticsBase(request, reference.resolved);
     std::future<EstimateRow> directRow =
         std::async(std::launch::async, [&base, &request, directDps = result->directDps] {
             runBehindTheGuiThread();
             return base.describe("direct", request.qOmega, *directDps);
         });
+    std::future<EstimateError> directError;
+    if (reference.valuesDps && !holdsError(directError_, result->directDps, reference.valuesDps)) {
+        directError =
+            std::async(std::launch::async, [&recording, &reference, directDps = result->directDps] {
+                runBehindTheGuiThread();
+                return estimateError(directDps, reference.valuesDps, recording.timeS);
+            });
+    }
     if (!directSummary_) {
         directSummary_ = summarize(recording.timeS, *directDps_);
     }
@@ -313,13 +335,14 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     if (reference.valuesDps) {
         result->referenceDps = reference.valuesDps;
         result->differencingErrorDps = reference.differencingErrorDps;
-        const EstimateError& directError =
-            cachedError(directError_, result->directDps, reference.valuesDps, recording.timeS);
-        result->directErrorDps = directError.errorDps;
+        if (directError.valid()) {
+            directError_ = directError.get();
+        }
+        result->directErrorDps = directError_->errorDps;
         result->summaries.referenceDps = reference.valuesSummary;
         result->summaries.gyroErrorsDps = reference.gyroErrorSummaries;
         result->summaries.differencingErrorDps = reference.differencingErrorSummary;
-        result->summaries.directErrorDps = directError.summary;
+        result->summaries.directErrorDps = directError_->summary;
         if (result->adaptiveDps) {
             const EstimateError& adaptiveError = cachedError(adaptiveError_, result->adaptiveDps,
                                                              reference.valuesDps, recording.timeS);

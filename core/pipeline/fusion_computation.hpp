@@ -108,6 +108,12 @@ private:
         std::shared_ptr<const Eigen::VectorXd> errorDps;
         SeriesSummaryPtr summary;
     };
+    static bool holdsError(const std::optional<EstimateError>& cache,
+                           const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
+                           const std::shared_ptr<const Eigen::VectorXd>& referenceDps);
+    static EstimateError estimateError(const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
+                                       const std::shared_ptr<const Eigen::VectorXd>& referenceDps,
+                                       const Eigen::VectorXd& timeS);
     // The error of estimateDps, from cache when it holds that estimate's and reference's.
     static const EstimateError&
     cachedError(std::optional<EstimateError>& cache,
