@@ -118,12 +118,25 @@ FusionComputation::AdaptiveRun FusionComputation::runAdaptive(const FusionReques
     return run;
 }
 
+bool FusionComputation::holdsError(const std::optional<EstimateError>& cache,
+                                   const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
+                                   const std::shared_ptr<const Eigen::VectorXd>& referenceDps) {
+    return cache && cache->estimateDps == estimateDps && cache->referenceDps == referenceDps;
+}
+
+FusionComputation::EstimateError
+FusionComputation::estimateError(const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
+                                 const std::shared_ptr<const Eigen::VectorXd>& referenceDps,
+                                 const Eigen::VectorXd& timeS) {
+    return EstimateError{estimateDps, referenceDps,
+                         errorSummary(timeS, *estimateDps, *referenceDps)};
+}
+
 const FusionComputation::EstimateError& FusionComputation::cachedError(
     std::optional<EstimateError>& cache, const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
     const std::shared_ptr<const Eigen::VectorXd>& referenceDps, const Eigen::VectorXd& timeS) {
-    if (!cache || cache->estimateDps != estimateDps || cache->referenceDps != referenceDps) {
-        cache = EstimateError{estimateDps, referenceDps,
-                              errorSummary(timeS, *estimateDps, *referenceDps)};
+    if (!holdsError(cache, estimateDps, referenceDps)) {
+        cache = estimateError(estimateDps, referenceDps, timeS);
     }
     return *cache;
 }
@@ -281,10 +294,6 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
             return &statisticsBase(request, referenceSeries(request));
         });
     result->directDps = directEstimate(request, superseded);
-    if (!directSummary_) {
-        directSummary_ = summarize(recording.timeS, *directDps_);
-    }
-    result->summaries.directDps = directSummary_;
     if (differencing.valid()) {
         std::tie(differencingDps_, differencingSummary_) = differencing.get();
     }
@@ -303,9 +312,10 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     const FusionReportBuilder& base = *statistics.get();
     ReferenceSeries& reference = *reference_;
     result->resolvedReference = reference.resolved;
-    // The estimates' rows on threads of their own (they only read the base) while this one
-    // makes the error summaries and the Bode curves; a future's destructor waits for them if
-    // this thread throws.
+    // The estimates' rows and the direct model's error summary on threads of their own (they
+    // only read the base, the estimates and the reference) while this one makes the direct
+    // estimate's summary, the other error summaries and the Bode curves: each is a pass over
+    // every sample. A future's destructor waits for it if this thread throws.
     std::future<EstimateRow> directRow =
         std::async(std::launch::async, [&base, &request, directDps = result->directDps] {
             runBehindTheGuiThread();
@@ -318,6 +328,18 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
             keptRow(statistics_->adaptive, base, "adaptive", result->adaptiveDps);
         }
     });
+    std::future<EstimateError> directError;
+    if (reference.valuesDps && !holdsError(directError_, result->directDps, reference.valuesDps)) {
+        directError =
+            std::async(std::launch::async, [&recording, &reference, directDps = result->directDps] {
+                runBehindTheGuiThread();
+                return estimateError(directDps, reference.valuesDps, recording.timeS);
+            });
+    }
+    if (!directSummary_) {
+        directSummary_ = summarize(recording.timeS, *directDps_);
+    }
+    result->summaries.directDps = directSummary_;
     if (reference.valuesDps) {
         if (!reference.differencingErrorSummary) {
             reference.differencingErrorSummary =
@@ -327,9 +349,10 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
         result->summaries.referenceDps = reference.valuesSummary;
         result->summaries.gyroErrorsDps = reference.gyroErrorSummaries;
         result->summaries.differencingErrorDps = reference.differencingErrorSummary;
-        result->summaries.directErrorDps =
-            cachedError(directError_, result->directDps, reference.valuesDps, recording.timeS)
-                .summary;
+        if (directError.valid()) {
+            directError_ = directError.get();
+        }
+        result->summaries.directErrorDps = directError_->summary;
         if (result->adaptiveDps) {
             result->summaries.adaptiveErrorDps = cachedError(adaptiveError_, result->adaptiveDps,
                                                              reference.valuesDps, recording.timeS)
