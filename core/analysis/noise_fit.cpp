@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace vgyro {
 namespace {
@@ -15,6 +18,8 @@ namespace {
 // Flicker (bias instability) ADEV plateau = sqrt(2 ln 2 / pi) B = 0.664 B (IEEE Std 952).
 constexpr double kBiasInstabilityFactor = 0.664;
 constexpr double kRrwReadTauS = 3.0;
+// First differences per block of the ARW correlation's sums: 16 gyros take 256 KiB.
+constexpr Eigen::Index kDifferenceBlock = 2048;
 
 void requirePositiveFinite(double value, const char* what, std::size_t index) {
     if (!(value > 0.0) || !std::isfinite(value)) {
@@ -193,9 +198,8 @@ biasInstabilityOf(const AllanCurve& curve, const std::vector<double>& slopes, do
 }
 
 // Root sum of squares of a centred channel; 0 would make its correlations 0 / 0.
-double channelNorm(const Eigen::VectorXd& centred, const Recording& recording, Eigen::Index i) {
-    const double norm = centred.norm();
-    if (!(norm > 0.0)) {
+double channelNorm(double sumOfSquares, const Recording& recording, Eigen::Index i) {
+    if (!(sumOfSquares > 0.0)) {
         throw std::invalid_argument(
             "ARW correlation: channel " + std::to_string(i + 1) +
             " has no sample-to-sample change (constant or too short)" +
@@ -203,7 +207,70 @@ double channelNorm(const Eigen::VectorXd& centred, const Recording& recording, E
                  ? std::string()
                  : " ('" + recording.channelNames[static_cast<std::size_t>(i)] + "')"));
     }
-    return norm;
+    return std::sqrt(sumOfSquares);
+}
+
+// A sum of many equally sized matrices, added pairwise: level l holds the sum of 2^l of them,
+// so each of b terms goes through about log2(b) additions, not up to b as in a running sum.
+class PairwiseMatrixSum {
+public:
+    void add(Eigen::MatrixXd term) {
+        for (std::optional<Eigen::MatrixXd>& level : levels_) {
+            if (!level) {
+                level = std::move(term);
+                return;
+            }
+            term += *level;
+            level.reset();
+        }
+        levels_.emplace_back(std::move(term));
+    }
+    // The levels from the smallest up (empty sum: a rows x cols zero).
+    Eigen::MatrixXd total(Eigen::Index rows, Eigen::Index cols) const {
+        Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(rows, cols);
+        for (const std::optional<Eigen::MatrixXd>& level : levels_) {
+            if (level) {
+                sum += *level;
+            }
+        }
+        return sum;
+    }
+
+private:
+    std::vector<std::optional<Eigen::MatrixXd>> levels_;
+};
+
+// Scatter matrix sum_t (d_t - m)(d_t - m)^T of the first differences d_t = y_{t+1} - y_t about
+// their mean m, without holding them: blocks of kDifferenceBlock differences, each shifted by
+// c = (y_last - y_first) / (K - 1) (the mean of the exact differences, so the shifted ones are
+// centred to rounding), give sum (d - c)(d - c)^T and sum (d - c), added pairwise over the
+// blocks; the exact shift-free result is then sum (d - c)(d - c)^T - s s^T / (K - 1) with
+// s = sum (d - c), a correction of the order of the rounding. Each entry carries at most about
+// (kDifferenceBlock + log2(blocks) + 4) roundings of the sum of |(d_i - c_i)(d_j - c_j)|.
+Eigen::MatrixXd differenceScatter(const Eigen::MatrixXd& rates) {
+    const Eigen::Index gyros = rates.rows();
+    const Eigen::Index differences = rates.cols() - 1;
+    if (differences < 1) {
+        return Eigen::MatrixXd::Zero(gyros, gyros);
+    }
+    const Eigen::VectorXd shift =
+        (rates.col(differences) - rates.col(0)) / static_cast<double>(differences);
+    PairwiseMatrixSum products;
+    PairwiseMatrixSum sums;
+    Eigen::MatrixXd block(gyros, kDifferenceBlock);
+    for (Eigen::Index first = 0; first < differences; first += kDifferenceBlock) {
+        const Eigen::Index length = std::min(kDifferenceBlock, differences - first);
+        auto shifted = block.leftCols(length);
+        shifted = rates.middleCols(first + 1, length) - rates.middleCols(first, length);
+        shifted.colwise() -= shift;
+        Eigen::MatrixXd product(gyros, gyros);
+        product.noalias() = shifted * shifted.transpose();
+        products.add(std::move(product));
+        sums.add(shifted.rowwise().sum());
+    }
+    const Eigen::VectorXd offset = sums.total(gyros, 1);
+    return products.total(gyros, gyros) -
+           offset * offset.transpose() / static_cast<double>(differences);
 }
 
 } // namespace
@@ -267,18 +334,12 @@ NoiseFit fitNoise(const AllanCurve& curve, const NoiseFitOptions& options) {
 
 Eigen::MatrixXd arwCorrelation(const Recording& recording) {
     recording.validate();
-    const Eigen::Index k = recording.sampleCount();
-    // Rows = gyros, columns = first differences y_{k+1} - y_k, each row centred.
-    Eigen::MatrixXd differences =
-        recording.ratesDps.rightCols(k - 1) - recording.ratesDps.leftCols(k - 1);
-    differences.colwise() -= differences.rowwise().mean();
+    const Eigen::MatrixXd scatter = differenceScatter(recording.ratesDps);
     Eigen::VectorXd inverseNorms(recording.gyroCount());
     for (Eigen::Index i = 0; i < inverseNorms.size(); ++i) {
-        inverseNorms(i) = 1.0 / channelNorm(differences.row(i).transpose(), recording, i);
+        inverseNorms(i) = 1.0 / channelNorm(scatter(i, i), recording, i);
     }
-    Eigen::MatrixXd correlation = inverseNorms.asDiagonal() *
-                                  (differences * differences.transpose()) *
-                                  inverseNorms.asDiagonal();
+    Eigen::MatrixXd correlation = inverseNorms.asDiagonal() * scatter * inverseNorms.asDiagonal();
     correlation.diagonal().setOnes(); // exactly 1, not 1 +- rounding
     correlation = 0.5 * (correlation + correlation.transpose()).eval();
     validateCorrelationMatrix(correlation, recording.gyroCount());

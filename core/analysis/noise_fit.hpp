@@ -94,7 +94,8 @@ NoiseFit fitNoise(const AllanCurve& curve, const NoiseFitOptions& options = {});
 // Correlation matrix of the gyros' white rate noise, from the first differences of the
 // rates: differencing keeps the correlation of white noise and removes the slow bias drift
 // (the random-walk increments left over are tiny next to the white noise on a static
-// record). Throws std::invalid_argument when the recording is invalid, a channel's
+// record). Streamed in blocks of differences (memory O(N^2) beside the rates, not N x K).
+// Throws std::invalid_argument when the recording is invalid, a channel's
 // differences are all zero, or the estimate is not a valid (positive definite) correlation
 // matrix.
 Eigen::MatrixXd arwCorrelation(const Recording& recording);

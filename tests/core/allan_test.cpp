@@ -657,6 +657,71 @@ TEST(ArwCorrelation, CorrelatedArrayGivesItsCorrelationBack) {
     EXPECT_EQ(estimate, estimate.transpose());
 }
 
+// The correlation of the first differences by a plain two-pass sum in long double (64-bit
+// mantissa): the mean of the differences, then the centred products.
+Eigen::MatrixXd twoPassDifferenceCorrelation(const Eigen::MatrixXd& rates) {
+    const Eigen::Index gyros = rates.rows();
+    const Eigen::Index count = rates.cols() - 1;
+    const auto difference = [&](Eigen::Index i, Eigen::Index t) {
+        return static_cast<long double>(rates(i, t + 1)) - static_cast<long double>(rates(i, t));
+    };
+    std::vector<long double> mean(static_cast<std::size_t>(gyros), 0.0L);
+    for (Eigen::Index i = 0; i < gyros; ++i) {
+        for (Eigen::Index t = 0; t < count; ++t) {
+            mean[static_cast<std::size_t>(i)] += difference(i, t);
+        }
+        mean[static_cast<std::size_t>(i)] /= static_cast<long double>(count);
+    }
+    std::vector<long double> scatter(static_cast<std::size_t>(gyros * gyros), 0.0L);
+    for (Eigen::Index t = 0; t < count; ++t) {
+        for (Eigen::Index i = 0; i < gyros; ++i) {
+            const long double di = difference(i, t) - mean[static_cast<std::size_t>(i)];
+            for (Eigen::Index j = 0; j < gyros; ++j) {
+                scatter[static_cast<std::size_t>(i * gyros + j)] +=
+                    di * (difference(j, t) - mean[static_cast<std::size_t>(j)]);
+            }
+        }
+    }
+    Eigen::MatrixXd correlation(gyros, gyros);
+    for (Eigen::Index i = 0; i < gyros; ++i) {
+        for (Eigen::Index j = 0; j < gyros; ++j) {
+            const auto at = [&](Eigen::Index a, Eigen::Index b) {
+                return scatter[static_cast<std::size_t>(a * gyros + b)];
+            };
+            correlation(i, j) = static_cast<double>(at(i, j) / std::sqrt(at(i, i) * at(j, j)));
+        }
+    }
+    return correlation;
+}
+
+TEST(ArwCorrelation, StreamedSumsMatchATwoPassLongDoubleReference) {
+    // Unequal correlations 0.9^|i - j|, a large rate offset (250 deg/s) and a strong RRW drift,
+    // 210,000 samples: 103 blocks of differences, the last one partial.
+    const int gyros = 6;
+    Eigen::MatrixXd rho(gyros, gyros);
+    for (int i = 0; i < gyros; ++i) {
+        for (int j = 0; j < gyros; ++j) {
+            rho(i, j) = std::pow(0.9, std::abs(i - j));
+        }
+    }
+    std::vector<GyroNoise> noise;
+    for (int i = 0; i < gyros; ++i) {
+        noise.push_back({units::arwToDpsPerSqrtHz(4.0 + i), units::rrwToDpsPerSqrtS(3000.0)});
+    }
+    const GyroArrayModel array(noise, 100.0, rho);
+    const Recording recording =
+        simulateArray({array, RateProfile::constant(250.0), 2100.0, 21, {}});
+    const Eigen::MatrixXd estimate = arwCorrelation(recording);
+    const Eigen::MatrixXd reference = twoPassDifferenceCorrelation(recording.ratesDps);
+    // Each sum entry is off by at most (2048 + log2(103) + 4) roundings of sum |d_i d_j| <=
+    // |d_i| |d_j| (Cauchy-Schwarz), and the correlation by at most twice that relative to 1;
+    // the long-double reference's own error is 2^11 times smaller per rounding.
+    const double tolerance =
+        2.0 * (2048.0 + 7.0 + 4.0) * std::numeric_limits<double>::epsilon() / 2.0;
+    EXPECT_LE((estimate - reference).cwiseAbs().maxCoeff(), tolerance);
+    EXPECT_LT((estimate - rho).cwiseAbs().maxCoeff(), 0.01); // and it is the model's correlation
+}
+
 TEST(ArwCorrelation, IdenticalChannelsAreNotPositiveDefinite) {
     Recording recording;
     recording.fsHz = 10.0;
