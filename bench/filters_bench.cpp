@@ -67,7 +67,7 @@ BENCHMARK(BM_DifferencingTimeVarying)->Unit(benchmark::kMillisecond);
 // gyros (as above: ARW 6.2 deg/sqrt(h), RRW 100 deg/h/sqrt(h)) run on covariance blocks, O(N) per
 // sample; different ones (ARW 5 to 8 deg/sqrt(h), RRW 100 to 300 deg/h/sqrt(h), evenly spread) on
 // the dense covariance, O(N^3). Arguments: N, and 1 for identical or 0 for different gyros; 60 s at
-// 200 Hz (identical) or 5 s (different).
+// 200 Hz (identical), 5 s (different) or 0.25 s (256 different, about 5 ms a sample).
 GyroArrayModel largeArray(int gyroCount, bool identical) {
     if (identical) {
         return GyroArrayModel::identical(gyroCount, 200.0, 6.2, 100.0);
@@ -85,7 +85,7 @@ const Recording& largeRecording(int gyroCount, bool identical) {
     const auto key = std::make_pair(gyroCount, identical);
     auto found = recordings.find(key);
     if (found == recordings.end()) {
-        const double durationS = identical ? 60.0 : 5.0;
+        const double durationS = identical ? 60.0 : (gyroCount > 64 ? 0.25 : 5.0);
         found = recordings
                     .emplace(key, simulateArray({largeArray(gyroCount, identical),
                                                  RateProfile::swingFromAngle(40.0, 0.25),
@@ -117,6 +117,7 @@ BENCHMARK(BM_DirectTimeVaryingLargeArray)
     ->Args({64, 1})
     ->Args({256, 1})
     ->Args({64, 0})
+    ->Args({256, 0})
     ->Args({6, 0})
     ->Unit(benchmark::kMillisecond);
 

@@ -47,6 +47,18 @@ void readColumn(const double* __restrict p, Eigen::Index size, Eigen::Index j,
     }
 }
 
+// The column loops below run over rows first .. n - 1 in runs of kRowRun rows, then one by one.
+// GCC's -O2 vectoriser (its very-cheap cost model) widens only a loop it can replace whole, which
+// a run's fixed trip count allows and a run-time one (with a scalar remainder) does not: the
+// triangle's columns of n - c rows stayed scalar. (Written out in each loop: through a lambda GCC
+// 12 does not vectorise them in the target clones.) Each entry gets the same operations either
+// way, so the same bits.
+inline constexpr Eigen::Index kRowRun = 8;
+
+inline Eigen::Index endOfRuns(Eigen::Index first, Eigen::Index n) {
+    return first + (n - first) / kRowRun * kRowRun;
+}
+
 // P += k u^T + u k^T, column by column. k_i u_j + u_i k_j is the same sum either way round,
 // so P stays exactly symmetric (and the lower triangle alone holds all of it).
 template <int Size, StoredPart Part>
@@ -54,8 +66,18 @@ void addSymmetricRank2(double* __restrict p, Eigen::Index size, const double* __
                        const double* __restrict u) {
     const Eigen::Index n = updateSize<Size>(size);
     for (Eigen::Index c = 0; c < n; ++c) {
-        for (Eigen::Index r = Part == StoredPart::Lower ? c : 0; r < n; ++r) {
-            p[c * n + r] += u[c] * k[r] + k[c] * u[r];
+        double* __restrict column = p + c * n;
+        const double uc = u[c];
+        const double kc = k[c];
+        const Eigen::Index first = Part == StoredPart::Lower ? c : 0;
+        const Eigen::Index runsEnd = endOfRuns(first, n);
+        for (Eigen::Index run = first; run < runsEnd; run += kRowRun) {
+            for (Eigen::Index r = run; r < run + kRowRun; ++r) {
+                column[r] += uc * k[r] + kc * u[r];
+            }
+        }
+        for (Eigen::Index r = runsEnd; r < n; ++r) {
+            column[r] += uc * k[r] + kc * u[r];
         }
     }
 }
@@ -65,8 +87,17 @@ template <int Size, StoredPart Part>
 void addSymmetricRank1(double* __restrict p, Eigen::Index size, const double* __restrict m) {
     const Eigen::Index n = updateSize<Size>(size);
     for (Eigen::Index c = 0; c < n; ++c) {
-        for (Eigen::Index r = Part == StoredPart::Lower ? c : 0; r < n; ++r) {
-            p[c * n + r] += m[c] * m[r];
+        double* __restrict column = p + c * n;
+        const double mc = m[c];
+        const Eigen::Index first = Part == StoredPart::Lower ? c : 0;
+        const Eigen::Index runsEnd = endOfRuns(first, n);
+        for (Eigen::Index run = first; run < runsEnd; run += kRowRun) {
+            for (Eigen::Index r = run; r < run + kRowRun; ++r) {
+                column[r] += mc * m[r];
+            }
+        }
+        for (Eigen::Index r = runsEnd; r < n; ++r) {
+            column[r] += mc * m[r];
         }
     }
 }

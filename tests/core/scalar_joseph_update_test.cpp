@@ -3,7 +3,7 @@
 // filter's form before and at fixed sizes): k_i u_j + u_i k_j is one sum either way round, so
 // the two must give the same bits, not merely close numbers. Runs the recursion of the direct
 // model's dense filter (predict, N - 1 plain updates, the rate update absorbing a huge q) on
-// random covariances.
+// random covariances. And the rank updates' vectorisable loops against plain ones, bit for bit.
 
 #include "core/filters/scalar_joseph_update.hpp"
 
@@ -120,9 +120,49 @@ template <int Size> void expectSameBits(Eigen::Index n, unsigned seed) {
 }
 
 TEST(ScalarJosephUpdate, LowerTriangleGivesTheBitsOfTheWholeCovariance) {
-    expectSameBits<8>(8, 1);               // fixed size, as the padded N = 6 and 7 direct models
-    expectSameBits<Eigen::Dynamic>(9, 2);  // run-time size
-    expectSameBits<Eigen::Dynamic>(65, 3); // N = 64 gyros
+    expectSameBits<8>(8, 1);                // fixed size, as the padded N = 6 and 7 direct models
+    expectSameBits<Eigen::Dynamic>(9, 2);   // run-time size
+    expectSameBits<Eigen::Dynamic>(65, 3);  // N = 64 gyros
+    expectSameBits<Eigen::Dynamic>(257, 4); // N = 256 gyros
+}
+
+// The rank updates' loops (runs of kRowRun rows, then a tail) against one plain loop per entry:
+// the same bits at every size, whatever the split of a column into runs and tail.
+template <StoredPart Part> void expectPlainLoopBits(Eigen::Index n, std::mt19937& random) {
+    SCOPED_TRACE("n = " + std::to_string(n) + (Part == StoredPart::Lower ? ", lower" : ", full"));
+    std::normal_distribution<double> normal;
+    const auto randomVector = [&] {
+        Eigen::VectorXd v(n);
+        for (Eigen::Index i = 0; i < n; ++i) {
+            v(i) = normal(random);
+        }
+        return v;
+    };
+    const Eigen::VectorXd k = randomVector();
+    const Eigen::VectorXd u = randomVector();
+    const Eigen::MatrixXd p0 = randomCovariance(n, random, 1.0);
+    Eigen::MatrixXd rank2 = p0;
+    Eigen::MatrixXd rank1 = p0;
+    addSymmetricRank2<Eigen::Dynamic, Part>(rank2.data(), n, k.data(), u.data());
+    addSymmetricRank1<Eigen::Dynamic, Part>(rank1.data(), n, k.data());
+    for (Eigen::Index c = 0; c < n; ++c) {
+        for (Eigen::Index r = 0; r < n; ++r) {
+            const bool kept = Part == StoredPart::Full || r >= c;
+            const double plain2 = kept ? p0(r, c) + (u(c) * k(r) + k(c) * u(r)) : p0(r, c);
+            const double plain1 = kept ? p0(r, c) + k(c) * k(r) : p0(r, c);
+            ASSERT_TRUE(sameBits(rank2(r, c), plain2)) << "P(" << r << ", " << c << ")";
+            ASSERT_TRUE(sameBits(rank1(r, c), plain1)) << "P(" << r << ", " << c << ")";
+        }
+    }
+}
+
+TEST(ScalarJosephUpdate, RankUpdatesGiveThePlainLoopsBits) {
+    std::mt19937 random(5);
+    for (Eigen::Index n = 1; n <= 3 * kRowRun + 1; ++n) {
+        expectPlainLoopBits<StoredPart::Full>(n, random);
+        expectPlainLoopBits<StoredPart::Lower>(n, random);
+    }
+    expectPlainLoopBits<StoredPart::Lower>(257, random);
 }
 
 TEST(ScalarJosephUpdate, MirrorCopiesTheLowerTriangleUpward) {
