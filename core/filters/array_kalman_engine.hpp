@@ -34,6 +34,7 @@
 #include "core/filters/scalar_measurement_model.hpp"
 
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -76,6 +77,9 @@ public:
         scratchK_.resize(states);
         scratchU_.resize(states);
         z_.resize(measurementCount());
+        if constexpr (kTransformBlock > 1) {
+            measurements_.resize(measurementCount(), kTransformBlock);
+        }
         reset();
     }
 
@@ -119,11 +123,22 @@ public:
     void process(const Eigen::Ref<const Eigen::MatrixXd>& readings,
                  Eigen::Ref<Eigen::VectorXd> estimate) {
         const Eigen::Index count = readings.cols();
-        for (Eigen::Index k = 0; k < count; ++k) {
-            const ReadingMap y(readings.col(k).data(), readings.rows());
-            estimate(k) =
-                steady_ ? steadyStep<WithLikelihood>(y) : timeVaryingStep<WithLikelihood>(y);
-            ++samples_;
+        Eigen::Index k = 0;
+        while (k < count) {
+            if (steady_) {
+                estimate(k) =
+                    steadyStep<WithLikelihood>(ReadingMap(readings.col(k).data(), readings.rows()));
+                ++samples_;
+                ++k;
+                continue;
+            }
+            const Eigen::Index length = std::min(kTransformBlock, count - k);
+            transformReadings(readings, k, length);
+            for (Eigen::Index i = 0; i < length && !steady_; ++i, ++k) {
+                estimate(k) = timeVaryingStep<WithLikelihood>(
+                    ReadingMap(readings.col(k).data(), readings.rows()), measurement(i));
+                ++samples_;
+            }
         }
     }
 
@@ -190,11 +205,32 @@ private:
         }
     }
 
-    template <bool WithLikelihood> double timeVaryingStep(const ReadingMap& y) {
-        z_.noalias() = transform_ * y;
+    // z = T y of the samples first .. first + length - 1: at run-time sizes one matrix product
+    // for the block (T is read once, not once a sample), else the sample's own product.
+    void transformReadings(const Eigen::Ref<const Eigen::MatrixXd>& readings, Eigen::Index first,
+                           Eigen::Index length) {
+        if constexpr (kTransformBlock > 1) {
+            measurements_.leftCols(length).noalias() =
+                transform_ * readings.middleCols(first, length);
+        } else {
+            z_.noalias() = transform_ * ReadingMap(readings.col(first).data(), readings.rows());
+        }
+    }
+
+    // z of sample i of the block transformReadings last did.
+    const double* measurement(Eigen::Index i) const {
+        if constexpr (kTransformBlock > 1) {
+            return measurements_.col(i).data();
+        } else {
+            return z_.data();
+        }
+    }
+
+    template <bool WithLikelihood>
+    double timeVaryingStep(const ReadingMap& y, const double* __restrict z) {
         if (blocks_) {
             blocks_->addProcessCovariance();
-            blocks_->updateAll(z_.data(), rateIncrementVariance_, rateIncrementRoot_);
+            blocks_->updateAll(z, rateIncrementVariance_, rateIncrementRoot_);
             for (Eigen::Index j = 0; j < measurementCount(); ++j) {
                 addToLikelihood<WithLikelihood>(blocks_->innovation(j)); // in measurement order
             }
@@ -204,9 +240,9 @@ private:
                 addToLikelihood<WithLikelihood>(
                     j == rateState_
                         ? josephUpdateWithRateIncrement<S, kDensePart>(
-                              p_.data(), x_.data(), stateCount(), j, z_(j), noiseVariance_(j),
+                              p_.data(), x_.data(), stateCount(), j, z[j], noiseVariance_(j),
                               rateIncrementVariance_, rateIncrementRoot_, scratch())
-                        : josephUpdate<S, kDensePart>(p_.data(), x_.data(), stateCount(), j, z_(j),
+                        : josephUpdate<S, kDensePart>(p_.data(), x_.data(), stateCount(), j, z[j],
                                                       noiseVariance_(j), scratch()));
             }
         }
@@ -337,6 +373,9 @@ private:
     // 2.9 M samples/s full, 2.0 M on the triangle). Both give the same bits.
     static constexpr StoredPart kDensePart =
         S == Eigen::Dynamic ? StoredPart::Lower : StoredPart::Full;
+    // Samples whose readings are transformed by one matrix product at run-time sizes (at N = 256
+    // about 5 times cheaper than a matrix-vector product a sample); fixed sizes keep theirs.
+    static constexpr Eigen::Index kTransformBlock = N == Eigen::Dynamic ? 64 : 1;
     static constexpr long long kGainCheckInterval = 16;
     static constexpr double kRelativeGainTolerance = 1e-12;
     static constexpr int kQuietChecksToConverge = 4;
@@ -360,7 +399,8 @@ private:
     StateVector x_;
     StateMatrix p_;
     std::optional<CovarianceBlocks> blocks_;
-    MeasurementVector z_;
+    MeasurementVector z_;          // z = T y of one sample (fixed sizes)
+    Eigen::MatrixXd measurements_; // z of a block of samples (run-time sizes)
     StateVector scratchA_;
     StateVector scratchK_;
     StateVector scratchU_;

@@ -172,6 +172,39 @@ TEST(CovarianceBlocks, MatchTheDenseFilterForIdenticalGyros) {
     }
 }
 
+// At run-time sizes the engine transforms the readings of 64 samples by one matrix product; fed
+// one sample a call it runs a matrix-vector product per sample, as it did before. Both must
+// agree to 1e-12 relative, including the switch to the steady state, on blocks and dense.
+TEST(ArrayKalmanEngine, BlockTransformMatchesOneSampleAtATime) {
+    std::vector<double> arw;
+    std::vector<double> rrw;
+    for (int i = 0; i < 12; ++i) {
+        arw.push_back(5.0 + 0.25 * i);
+        rrw.push_back(4000.0 + 300.0 * i);
+    }
+    for (const GyroArrayModel& array : {identicalSpec(10, 6.0, 6000.0, 0.0, 100.0).model(),
+                                        test::ArraySpec{arw, rrw, 0.0, 100.0}.model()}) {
+        SCOPED_TRACE(std::to_string(array.gyroCount()) + " gyros");
+        const Eigen::MatrixXd rates = simulated(array, 300.0);
+        const ScalarMeasurementModel model = directModel(array, 1e4, {});
+        const auto whole = makeKalmanEngine(model, true, CovarianceLayout::Automatic);
+        const auto single = makeKalmanEngine(model, true, CovarianceLayout::Automatic);
+        Eigen::VectorXd wholeEstimate(rates.cols());
+        Eigen::VectorXd singleEstimate(rates.cols());
+        whole->processWithLikelihood(rates, wholeEstimate);
+        for (Eigen::Index k = 0; k < rates.cols(); ++k) {
+            single->processWithLikelihood(rates.middleCols(k, 1), singleEstimate.segment(k, 1));
+        }
+        EXPECT_LT(relativeTo(wholeEstimate, singleEstimate), 1e-12);
+        EXPECT_NEAR(whole->innovationCost(), single->innovationCost(),
+                    1e-12 * std::abs(single->innovationCost()));
+        EXPECT_GE(single->steadySinceSample(), 0);
+        EXPECT_EQ(whole->steadySinceSample(), single->steadySinceSample());
+        EXPECT_LT(relativeTo(whole->state(), single->state()), 1e-12);
+        EXPECT_LT(relativeTo(whole->covariance(), single->covariance()), 1e-12);
+    }
+}
+
 TEST(CovarianceBlocks, MatchTheDenseFilterFromAZeroInitialCovariance) {
     // The paper's start, P0 = 0: the blocks then come from Q alone.
     const GyroArrayModel array = identicalSpec(6, 6.0, 6000.0, 0.0, 100.0).model();
