@@ -19,6 +19,14 @@ option(VGYRO_BUILD_FUZZERS "Build the libFuzzer targets (clang; the asan preset)
 
 include(VgyroWarnings)
 
+# LLVM's linker where there is one (scripts/install-deps installs it): GNU ld took 2.5 s of CPU
+# to link one Qt test with its line tables, lld 0.4 s, and a build links about sixty programs.
+include(CheckLinkerFlag)
+check_linker_flag(CXX "-fuse-ld=lld" VGYRO_HAS_LLD)
+if(VGYRO_HAS_LLD)
+  add_link_options("-fuse-ld=lld")
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
