@@ -9,6 +9,7 @@
 #include <cstring>
 #include <future>
 #include <limits>
+#include <math.h> // lgamma_r
 #include <sstream>
 #include <stdexcept>
 #include <thread>
@@ -230,6 +231,14 @@ void appendPoint(AllanCurve& curve, long long m, double fsHz, double avarDps2, d
     curve.upperDps.push_back(adevDps * std::sqrt(edf / chiSquareQuantile(kOneSigmaTail, edf)));
 }
 
+// ln Gamma(a) for a > 0. std::lgamma also writes the sign of Gamma to the global signgam, a
+// data race when curves are computed on several threads (ThreadSanitizer reports it);
+// lgamma_r (glibc, POSIX.1-2008 XSI) returns the same value with the sign in a local.
+double logGamma(double a) {
+    int sign = 0;
+    return ::lgamma_r(a, &sign);
+}
+
 // Regularized lower incomplete gamma P(a, x) for a > 0, x >= 0 (Numerical Recipes 6.2).
 double regularizedLowerGamma(double a, double x) {
     if (x <= 0.0) {
@@ -237,7 +246,7 @@ double regularizedLowerGamma(double a, double x) {
     }
     constexpr double kEpsilon = 1e-15;
     constexpr int kMaxTerms = 100000;
-    const double logPrefactor = -x + a * std::log(x) - std::lgamma(a);
+    const double logPrefactor = -x + a * std::log(x) - logGamma(a);
     if (x < a + 1.0) {
         // Series: P = e^-x x^a / Gamma(a) * sum_k x^k / (a (a+1) ... (a+k)).
         double term = 1.0 / a;
