@@ -48,6 +48,38 @@ struct ReferenceEvaluator {
     }
 };
 
+void requireSameLength(const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
+                       const Eigen::Ref<const Eigen::VectorXd>& referenceDps) {
+    if (estimateDps.size() != referenceDps.size()) {
+        throw std::invalid_argument("error statistics: " + std::to_string(estimateDps.size()) +
+                                    " estimate samples for " + std::to_string(referenceDps.size()) +
+                                    " reference samples");
+    }
+}
+
+[[noreturn]] void throwNotFinite() {
+    throw std::invalid_argument("error statistics: samples contain NaN or infinite values");
+}
+
+// The error figures of an estimate already checked (at least 2 finite samples, as many as the
+// finite reference's) whose mean is known: each is a pass over the samples.
+ErrorStatistics checkedErrorStatistics(const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
+                                       double estimateMeanDps,
+                                       const Eigen::Ref<const Eigen::VectorXd>& referenceDps) {
+    // Expressions, not a stored error series: an hour of samples is megabytes per copy.
+    const auto errorDps = estimateDps.array() - referenceDps.array();
+    ErrorStatistics statistics;
+    statistics.meanDps = estimateMeanDps;
+    statistics.meanErrorDps = errorDps.mean();
+    const double varianceDps2 = (errorDps - statistics.meanErrorDps).square().mean();
+    statistics.errorStdDps = std::sqrt(varianceDps2);
+    // mean(e^2) = var(e) + mean(e)^2, a sum of two non-negative terms: nothing cancels.
+    statistics.rmsErrorDps =
+        std::sqrt(varianceDps2 + statistics.meanErrorDps * statistics.meanErrorDps);
+    statistics.sampleCount = static_cast<std::size_t>(estimateDps.size());
+    return statistics;
+}
+
 // Mean, error and sine figures; reductions come later, once the baseline is known.
 EstimateRow measureEstimate(std::string label, std::optional<double> qOmega,
                             const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
@@ -70,7 +102,11 @@ EstimateRow measureEstimate(std::string label, std::optional<double> qOmega,
     row.qOmega = qOmega;
     row.meanDps = estimateDps.mean();
     if (referenceDps) {
-        row.error = errorStatistics(estimateDps, *referenceDps);
+        requireSameLength(estimateDps, *referenceDps);
+        if (!referenceDps->allFinite()) {
+            throwNotFinite();
+        }
+        row.error = checkedErrorStatistics(estimateDps, row.meanDps, *referenceDps); // mean once
     }
     if (const ReferenceSignal::Sine* sine = reference.asSine()) {
         row.sine = fitSine(timeS, estimateDps, sine->frequencyHz);
@@ -138,29 +174,14 @@ EstimateRow averageRow(const std::vector<EstimateRow>& gyroRows) {
 
 ErrorStatistics errorStatistics(const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
                                 const Eigen::Ref<const Eigen::VectorXd>& referenceDps) {
-    if (estimateDps.size() != referenceDps.size()) {
-        throw std::invalid_argument("error statistics: " + std::to_string(estimateDps.size()) +
-                                    " estimate samples for " + std::to_string(referenceDps.size()) +
-                                    " reference samples");
-    }
+    requireSameLength(estimateDps, referenceDps);
     if (estimateDps.size() < 2) {
         throw std::invalid_argument("error statistics need at least 2 samples");
     }
     if (!estimateDps.allFinite() || !referenceDps.allFinite()) {
-        throw std::invalid_argument("error statistics: samples contain NaN or infinite values");
+        throwNotFinite();
     }
-    // Expressions, not a stored error series: an hour of samples is megabytes per copy.
-    const auto errorDps = estimateDps.array() - referenceDps.array();
-    ErrorStatistics statistics;
-    statistics.meanDps = estimateDps.mean();
-    statistics.meanErrorDps = errorDps.mean();
-    const double varianceDps2 = (errorDps - statistics.meanErrorDps).square().mean();
-    statistics.errorStdDps = std::sqrt(varianceDps2);
-    // mean(e^2) = var(e) + mean(e)^2, a sum of two non-negative terms: nothing cancels.
-    statistics.rmsErrorDps =
-        std::sqrt(varianceDps2 + statistics.meanErrorDps * statistics.meanErrorDps);
-    statistics.sampleCount = static_cast<std::size_t>(estimateDps.size());
-    return statistics;
+    return checkedErrorStatistics(estimateDps, estimateDps.mean(), referenceDps);
 }
 
 SampleSpan sampleSpanForTime(const Eigen::Ref<const Eigen::VectorXd>& timeS, double startS,
