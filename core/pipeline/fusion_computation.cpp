@@ -6,7 +6,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <future>
+#include <mutex>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -45,6 +47,47 @@ void forEachBlock(const Recording& recording, const FusionComputation::Supersede
         step(first, std::min(kBlockSamples, recording.sampleCount() - first));
     }
 }
+
+// The filter's output in estimate block by block, telling written(end) after each block.
+void writeInBlocks(FusionFilter& filter, const Recording& recording,
+                   const FusionComputation::Superseded& superseded, Eigen::VectorXd& estimate,
+                   const auto& written) {
+    forEachBlock(recording, superseded, [&](Eigen::Index first, Eigen::Index count) {
+        filter.process(recording.ratesDps.middleCols(first, count), estimate.segment(first, count));
+        written(first + count);
+    });
+}
+
+// How far a writer (a filter's thread) has written a series, for a thread that follows it.
+class WrittenEnd {
+public:
+    void publish(Eigen::Index end) {
+        {
+            const std::lock_guard lock(mutex_);
+            end_ = end;
+        }
+        changed_.notify_all();
+    }
+    void close() {
+        {
+            const std::lock_guard lock(mutex_);
+            closed_ = true;
+        }
+        changed_.notify_all();
+    }
+    // The end once beyond `known`, or -1 when the writer closed without going further.
+    Eigen::Index after(Eigen::Index known) {
+        std::unique_lock lock(mutex_);
+        changed_.wait(lock, [&] { return end_ > known || closed_; });
+        return end_ > known ? end_ : -1;
+    }
+
+private:
+    std::mutex mutex_;
+    std::condition_variable changed_;
+    Eigen::Index end_ = 0;
+    bool closed_ = false;
+};
 
 // Each gyro's rate - reference summarised as it is computed, never stored.
 std::vector<SeriesSummaryPtr> gyroErrorSummaries(const Recording& recording,
@@ -87,9 +130,7 @@ FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& ban
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded) {
     Eigen::VectorXd estimate(recording.sampleCount());
-    forEachBlock(recording, superseded, [&](Eigen::Index first, Eigen::Index count) {
-        filter.process(recording.ratesDps.middleCols(first, count), estimate.segment(first, count));
-    });
+    writeInBlocks(filter, recording, superseded, estimate, [](Eigen::Index) {});
     return estimate;
 }
 
@@ -174,14 +215,60 @@ void FusionComputation::resetFor(const FusionRequest& request) {
     valid_ = true;
 }
 
-std::shared_ptr<const Eigen::VectorXd>
-FusionComputation::directEstimate(const FusionRequest& request, const Superseded& superseded) {
-    if (!directDps_ || directQOmega_ != request.qOmega) {
-        DirectFilter direct(*request.array, request.qOmega, request.options);
-        directDps_ = std::make_shared<const Eigen::VectorXd>(
-            runFilterInBlocks(direct, *request.recording, superseded));
-        directQOmega_ = request.qOmega;
-        directSummary_.reset(); // made in run(), beside the statistics
+std::shared_ptr<const Eigen::VectorXd> FusionComputation::directEstimate(
+    const FusionRequest& request, const Superseded& superseded,
+    const std::shared_future<const FusionReportBuilder*>& statistics) {
+    if (directDps_ && directQOmega_ == request.qOmega) {
+        return directDps_;
+    }
+    const Recording& recording = *request.recording;
+    auto estimate = std::make_shared<Eigen::VectorXd>(recording.sampleCount());
+    // The plot summaries of the estimate and of its error follow the filter block by block on
+    // a thread of their own (the second core), so they are ready right after it.
+    struct Summaries {
+        SeriesSummaryPtr estimate;
+        std::shared_ptr<const Eigen::VectorXd> referenceDps;
+        SeriesSummaryPtr error;
+    };
+    WrittenEnd written;
+    std::future<Summaries> summaries = std::async(std::launch::async, [&] {
+        runBehindTheGuiThread();
+        statistics.wait(); // the reference's values are made beside the statistics base
+        Summaries made{nullptr, reference_ ? reference_->valuesDps : nullptr, nullptr};
+        const SeriesView view{nullptr, recording.timeS.data(), estimate->data(), estimate->size(),
+                              1};
+        SummaryBuilder estimateSummary(view);
+        std::optional<SummaryBuilder> errorSummary;
+        if (made.referenceDps) {
+            errorSummary.emplace(
+                SeriesView{nullptr, view.x, view.y, view.count, 1, made.referenceDps->data()});
+        }
+        for (Eigen::Index end = 0; (end = written.after(estimateSummary.end())) >= 0;) {
+            estimateSummary.extend(end);
+            if (errorSummary) {
+                errorSummary->extend(end);
+            }
+        }
+        made.estimate = estimateSummary.take();
+        made.error = errorSummary ? errorSummary->take() : nullptr;
+        return made;
+    });
+    struct CloseOnExit {
+        WrittenEnd& written;
+        ~CloseOnExit() { written.close(); } // before the future's destructor waits
+    } closeOnExit{written};
+
+    DirectFilter direct(*request.array, request.qOmega, request.options);
+    writeInBlocks(direct, recording, superseded, *estimate,
+                  [&written](Eigen::Index end) { written.publish(end); });
+    written.close();
+    Summaries made = summaries.get();
+    directDps_ = std::move(estimate);
+    directQOmega_ = request.qOmega;
+    directSummary_ = std::move(made.estimate);
+    directError_.reset();
+    if (made.error) {
+        directError_ = EstimateError{directDps_, made.referenceDps, std::move(made.error)};
     }
     return directDps_;
 }
@@ -288,12 +375,12 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     }
     // The reference's series and the gyros' statistics need no estimate: made on a thread of
     // their own while the models run (it alone touches reference_ and statistics_ until get()).
-    std::future<const FusionReportBuilder*> statistics =
+    const std::shared_future<const FusionReportBuilder*> statistics =
         std::async(std::launch::async, [this, &request] {
             runBehindTheGuiThread();
             return &statisticsBase(request, referenceSeries(request));
         });
-    result->directDps = directEstimate(request, superseded);
+    result->directDps = directEstimate(request, superseded, statistics);
     if (differencing.valid()) {
         std::tie(differencingDps_, differencingSummary_) = differencing.get();
     }
@@ -335,9 +422,6 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
                 runBehindTheGuiThread();
                 return estimateError(directDps, reference.valuesDps, recording.timeS);
             });
-    }
-    if (!directSummary_) {
-        directSummary_ = summarize(recording.timeS, *directDps_);
     }
     result->summaries.directDps = directSummary_;
     if (reference.valuesDps) {

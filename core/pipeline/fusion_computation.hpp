@@ -7,6 +7,7 @@
 #include "core/pipeline/fusion_result.hpp"
 
 #include <functional>
+#include <future>
 #include <map>
 #include <stdexcept>
 
@@ -40,8 +41,11 @@ private:
     };
 
     void resetFor(const FusionRequest& request);
-    std::shared_ptr<const Eigen::VectorXd> directEstimate(const FusionRequest& request,
-                                                          const Superseded& superseded);
+    // The direct model's estimate for request.qOmega with its summary and, once the statistics
+    // base (beside which the reference is made) is ready, its error's summary.
+    std::shared_ptr<const Eigen::VectorXd>
+    directEstimate(const FusionRequest& request, const Superseded& superseded,
+                   const std::shared_future<const FusionReportBuilder*>& statistics);
     const DirectResponse& directResponse(const FusionRequest& request, double qOmega);
 
     // The reference of this revision: resolved, its values (shared with the statistics) and

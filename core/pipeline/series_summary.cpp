@@ -4,6 +4,8 @@
 #include <cmath>
 #include <future>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <thread>
 
 namespace vgyro {
@@ -25,27 +27,21 @@ SeriesBounds finiteBounds(const SeriesView& view) {
 
 namespace {
 
-// The summary of count samples (x[i], yAt(i)); yAt inlined per kind of view, and the lowest
-// and highest value of a bin kept beside their index rather than read again.
+// Appends the bins of samples [first, end) (x[i], yAt(i)) to envelope and widens bounds; yAt
+// inlined per kind of view, and the lowest and highest value of a bin kept beside their index
+// rather than read again.
 template <typename YAt>
-SeriesSummaryPtr summarizeSamples(const double* x, std::ptrdiff_t count, const YAt& yAt) {
-    auto summary = std::make_shared<SeriesSummary>();
-    constexpr double inf = std::numeric_limits<double>::infinity();
-    double minX = inf;
-    double maxX = -inf;
-    double minY = inf;
-    double maxY = -inf;
-    summary->envelope.reserve(
-        static_cast<std::size_t>(2 * (count / SeriesSummary::kEnvelopeBin + 1)));
-    for (std::ptrdiff_t bin = 0; bin < count; bin += SeriesSummary::kEnvelopeBin) {
-        const std::ptrdiff_t end = std::min(bin + SeriesSummary::kEnvelopeBin, count);
+void summarizeSamples(const double* x, std::ptrdiff_t first, std::ptrdiff_t end, const YAt& yAt,
+                      std::vector<SeriesPoint>& envelope, SeriesBounds& bounds) {
+    for (std::ptrdiff_t bin = first; bin < end; bin += SeriesSummary::kEnvelopeBin) {
+        const std::ptrdiff_t binEnd = std::min(bin + SeriesSummary::kEnvelopeBin, end);
         std::ptrdiff_t low = -1;
         std::ptrdiff_t high = -1;
-        std::ptrdiff_t first = -1;
+        std::ptrdiff_t firstFinite = -1;
         std::ptrdiff_t last = -1;
         double lowY = 0.0;
         double highY = 0.0;
-        for (std::ptrdiff_t i = bin; i < end; ++i) {
+        for (std::ptrdiff_t i = bin; i < binEnd; ++i) {
             const double y = yAt(i);
             if (!std::isfinite(y) || !std::isfinite(x[i])) {
                 continue;
@@ -58,43 +54,73 @@ SeriesSummaryPtr summarizeSamples(const double* x, std::ptrdiff_t count, const Y
                 high = i;
                 highY = y;
             }
-            first = first < 0 ? i : first;
+            firstFinite = firstFinite < 0 ? i : firstFinite;
             last = i;
         }
         if (low < 0) {
             continue;
         }
         if (low <= high) {
-            summary->envelope.push_back({x[low], lowY});
-            summary->envelope.push_back({x[high], highY});
+            envelope.push_back({x[low], lowY});
+            envelope.push_back({x[high], highY});
         } else {
-            summary->envelope.push_back({x[high], highY});
-            summary->envelope.push_back({x[low], lowY});
+            envelope.push_back({x[high], highY});
+            envelope.push_back({x[low], lowY});
         }
-        minX = std::min(minX, x[first]);
-        maxX = std::max(maxX, x[last]);
-        minY = std::min(minY, lowY);
-        maxY = std::max(maxY, highY);
+        bounds.minX = std::min(bounds.minX, x[firstFinite]);
+        bounds.maxX = std::max(bounds.maxX, x[last]);
+        bounds.minY = std::min(bounds.minY, lowY);
+        bounds.maxY = std::max(bounds.maxY, highY);
     }
-    if (minX <= maxX) {
-        summary->bounds = {minX, maxX, minY, maxY, false};
-    }
-    return summary;
 }
 
 } // namespace
 
+SummaryBuilder::SummaryBuilder(const SeriesView& view)
+    : view_(view)
+    , summary_(std::make_shared<SeriesSummary>()) {
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    bounds_ = {inf, -inf, inf, -inf, true};
+    summary_->envelope.reserve(
+        static_cast<std::size_t>(2 * (view.count / SeriesSummary::kEnvelopeBin + 1)));
+}
+
+void SummaryBuilder::extend(std::ptrdiff_t end) {
+    if (end < end_ || end > view_.count ||
+        (end != view_.count && end % SeriesSummary::kEnvelopeBin != 0)) {
+        throw std::invalid_argument("summary of " + std::to_string(view_.count) +
+                                    " samples: cannot extend from " + std::to_string(end_) +
+                                    " to " + std::to_string(end) + " (ends are multiples of " +
+                                    std::to_string(SeriesSummary::kEnvelopeBin) + ")");
+    }
+    const double* const y = view_.y;
+    const std::ptrdiff_t stride = view_.yStride;
+    std::vector<SeriesPoint>& envelope = summary_->envelope;
+    if (const double* const subtrahend = view_.subtrahend) {
+        summarizeSamples(
+            view_.x, end_, end, [=](std::ptrdiff_t i) { return y[i * stride] - subtrahend[i]; },
+            envelope, bounds_);
+    } else if (stride == 1) {
+        summarizeSamples(
+            view_.x, end_, end, [=](std::ptrdiff_t i) { return y[i]; }, envelope, bounds_);
+    } else {
+        summarizeSamples(
+            view_.x, end_, end, [=](std::ptrdiff_t i) { return y[i * stride]; }, envelope, bounds_);
+    }
+    end_ = end;
+}
+
+SeriesSummaryPtr SummaryBuilder::take() {
+    if (bounds_.minX <= bounds_.maxX) {
+        summary_->bounds = {bounds_.minX, bounds_.maxX, bounds_.minY, bounds_.maxY, false};
+    }
+    return std::move(summary_);
+}
+
 SeriesSummaryPtr summarize(const SeriesView& view) {
-    const double* const y = view.y;
-    const std::ptrdiff_t stride = view.yStride;
-    if (const double* const subtrahend = view.subtrahend) {
-        return summarizeSamples(view.x, view.count,
-                                [=](std::ptrdiff_t i) { return y[i * stride] - subtrahend[i]; });
-    }
-    if (stride == 1) {
-        return summarizeSamples(view.x, view.count, [=](std::ptrdiff_t i) { return y[i]; });
-    }
-    return summarizeSamples(view.x, view.count, [=](std::ptrdiff_t i) { return y[i * stride]; });
+    SummaryBuilder builder(view);
+    builder.extend(view.count);
+    return builder.take();
 }
 
 SeriesSummaryPtr summarize(const Eigen::VectorXd& timeS, const Eigen::VectorXd& values) {

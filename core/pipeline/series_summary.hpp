@@ -40,6 +40,27 @@ using SeriesSummaryPtr = std::shared_ptr<const SeriesSummary>;
 SeriesBounds finiteBounds(const SeriesView& view);
 
 SeriesSummaryPtr summarize(const SeriesView& view);
+
+// The summary of a series made as it is written (a filter's output block by block), so it is
+// ready right after the last block: extend() with the samples known up to each block's end,
+// then take(). Every end but the series' own is a multiple of kEnvelopeBin, so the bins are
+// those of summarize(view), and so are the bits (min and max do not depend on the order).
+class SummaryBuilder {
+public:
+    explicit SummaryBuilder(const SeriesView& view);
+    // Summarises the samples from the last end to `end` (at most view.count); throws
+    // std::invalid_argument when end splits a bin or goes back.
+    void extend(std::ptrdiff_t end);
+    std::ptrdiff_t end() const { return end_; }
+    // The summary of the samples up to end(); the builder is spent.
+    SeriesSummaryPtr take();
+
+private:
+    SeriesView view_;
+    std::ptrdiff_t end_ = 0;
+    std::shared_ptr<SeriesSummary> summary_;
+    SeriesBounds bounds_;
+};
 // Of values over the time stamps timeS (the same length).
 SeriesSummaryPtr summarize(const Eigen::VectorXd& timeS, const Eigen::VectorXd& values);
 // One summary per row of the N x K matrix `rows` over the K time stamps timeS.

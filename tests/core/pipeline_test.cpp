@@ -165,8 +165,7 @@ TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
     for (std::ptrdiff_t i = 192; i < 256; ++i) {
         rows(1, i) = std::nan(""); // a bin without a finite sample
     }
-    const auto expectBruteForce = [&](const SeriesView& view, const auto& yAt) {
-        const SeriesSummaryPtr summary = summarize(view);
+    const auto expectBruteForceOf = [&](const SeriesSummaryPtr& summary, const auto& yAt) {
         std::vector<SeriesPoint> envelope;
         double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
         for (std::ptrdiff_t bin = 0; bin < n; bin += 64) {
@@ -202,6 +201,18 @@ TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
         EXPECT_EQ(summary->bounds.minY, minY);
         EXPECT_EQ(summary->bounds.maxY, maxY);
     };
+    // Whole, and as a filter's output is summarised while written: block ends of 128, 192
+    // (the all-NaN bin), 640 and the series' end.
+    const auto expectBruteForce = [&](const SeriesView& view, const auto& yAt) {
+        expectBruteForceOf(summarize(view), yAt);
+        SummaryBuilder builder(view);
+        for (const std::ptrdiff_t end : {std::ptrdiff_t{128}, std::ptrdiff_t{192},
+                                         std::ptrdiff_t{192}, std::ptrdiff_t{640}, n}) {
+            builder.extend(end);
+            EXPECT_EQ(builder.end(), end);
+        }
+        expectBruteForceOf(builder.take(), yAt);
+    };
     const Eigen::VectorXd plain = rows.row(1).transpose();
     expectBruteForce(SeriesView{nullptr, timeS.data(), plain.data(), n, 1},
                      [&](std::ptrdiff_t i) { return plain(i); });
@@ -219,6 +230,50 @@ TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
         for (std::size_t p = 0; p < one->envelope.size(); ++p) {
             EXPECT_EQ(all[static_cast<std::size_t>(r)]->envelope[p].y, one->envelope[p].y);
         }
+    }
+}
+
+TEST(SeriesSummary, ABuilderRefusesEndsThatSplitABinOrGoBack) {
+    const Eigen::VectorXd timeS = Eigen::VectorXd::LinSpaced(200, 0.0, 1.99);
+    SummaryBuilder builder(SeriesView{nullptr, timeS.data(), timeS.data(), 200, 1});
+    EXPECT_THROW(builder.extend(100), std::invalid_argument); // not a multiple of 64
+    builder.extend(128);
+    EXPECT_THROW(builder.extend(64), std::invalid_argument);  // back
+    EXPECT_THROW(builder.extend(256), std::invalid_argument); // beyond the 200 samples
+    builder.extend(200);
+    const SeriesSummaryPtr summary = builder.take();
+    EXPECT_EQ(summary->envelope.size(), 8U); // 4 bins, their first and last sample (ascending)
+    EXPECT_EQ(summary->envelope.back().y, timeS(199));
+    EXPECT_EQ(summary->bounds.maxY, timeS(199));
+}
+
+TEST(FusionComputation, TheDirectSummariesMadeBesideTheFilterAreThoseOfTheWholeSeries) {
+    // An hour at 200 Hz: 44 filter blocks of 16384 samples, the last one partial.
+    const FusionRequest request = vgyro::test::longStaticRequest();
+    FusionComputation computation;
+    for (const double qOmega : {1e4, 3e2}) {
+        FusionRequest moved = request;
+        moved.qOmega = qOmega;
+        moved.reference.kind = ReferenceSignal::constant(0.0); // static: the rate is zero
+        const FusionResultPtr result = computation.run(moved, 1, {});
+        const Recording& recording = *request.recording;
+        const Eigen::VectorXd errorDps = *result->directDps - *result->referenceDps;
+        const auto expectSame = [](const SeriesSummary& made, const SeriesSummary& whole) {
+            ASSERT_EQ(made.envelope.size(), whole.envelope.size());
+            for (std::size_t p = 0; p < whole.envelope.size(); ++p) {
+                ASSERT_EQ(made.envelope[p].x, whole.envelope[p].x) << p;
+                ASSERT_EQ(made.envelope[p].y, whole.envelope[p].y) << p;
+            }
+            EXPECT_EQ(made.bounds.minY, whole.bounds.minY);
+            EXPECT_EQ(made.bounds.maxY, whole.bounds.maxY);
+            EXPECT_EQ(made.bounds.minX, whole.bounds.minX);
+            EXPECT_EQ(made.bounds.maxX, whole.bounds.maxX);
+        };
+        expectSame(*result->summaries.directDps, *summarize(recording.timeS, *result->directDps));
+        expectSame(*result->summaries.directErrorDps, *summarize(recording.timeS, errorDps));
+        // And the bounds are those of the series (an independent reduction).
+        EXPECT_EQ(result->summaries.directErrorDps->bounds.maxY, errorDps.maxCoeff());
+        EXPECT_EQ(result->summaries.directDps->bounds.minY, result->directDps->minCoeff());
     }
 }
 
