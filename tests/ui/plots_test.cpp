@@ -10,6 +10,7 @@
 #include "ui/plots/canvas_aligner.hpp"
 #include "ui/plots/curve_layer.hpp"
 #include "ui/plots/plot_style.hpp"
+#include "ui/plots/polyline_stroke.hpp"
 #include "ui/plots/series_data.hpp"
 #include "ui/plots/time_axis_group.hpp"
 #include "ui/plots/time_plot.hpp"
@@ -17,6 +18,7 @@
 #include <QImage>
 #include <QPainter>
 #include <QPen>
+#include <QPicture>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QVBoxLayout>
@@ -28,6 +30,7 @@
 #include <qwt_interval_symbol.h>
 #include <qwt_legend.h>
 #include <qwt_legend_label.h>
+#include <qwt_painter.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_intervalcurve.h>
@@ -515,6 +518,77 @@ private Q_SLOTS:
         // Past the end of "short" only "direct" has a value.
         QCOMPARE(plot.readoutText(QPointF(7.001, 0.0)),
                  QStringLiteral("t = 7.001 s\ndirect: 14 deg/s"));
+    }
+
+    void aWidePolylineStrokedAsSegmentsDiffersOnlyAtAFewCornerPixels() {
+        // An envelope as the time plots draw it: a low and a high point per pixel column,
+        // spans of 5 to 25 px over a slow swing, 1100 columns, the 1.5 px pen of the estimates.
+        QPolygonF envelope;
+        for (int column = 0; column < 1100; ++column) {
+            const double c = static_cast<double>(column);
+            double low = 200.0 + 80.0 * std::sin(0.05 * c) + 30.0 * std::sin(1.7 * c);
+            double high = low + 5.0 + 20.0 * std::abs(std::sin(0.9 * c));
+            if (column % 2 == 1) {
+                std::swap(low, high);
+            }
+            envelope << QPointF(c + 0.3, low) << QPointF(c + 0.3, high);
+        }
+        const QPen pen(QColor(200, 30, 30), 1.5);
+        const auto render = [&](const auto& stroke) {
+            QImage image(1200, 500, QImage::Format_ARGB32_Premultiplied);
+            image.fill(Qt::transparent);
+            QPainter painter(&image);
+            painter.setPen(pen);
+            stroke(painter);
+            return image;
+        };
+        const QImage asBefore =
+            render([&](QPainter& p) { QwtPainter::drawPolyline(&p, envelope); });
+        const QImage asSegments =
+            render([&](QPainter& p) { vgyro::ui::strokePolyline(p, envelope); });
+        const QRgb red = QColor(200, 30, 30).rgba();
+        const auto inkedInBoth = [&](int x, int y) {
+            return x >= 0 && y >= 0 && x < asBefore.width() && y < asBefore.height() &&
+                   qAlpha(asBefore.pixel(x, y)) != 0 && qAlpha(asSegments.pixel(x, y)) != 0;
+        };
+        long inked = 0;
+        long differing = 0;
+        long detached = 0; // differing pixels without a neighbour inked in both images
+        for (int y = 0; y < asBefore.height(); ++y) {
+            for (int x = 0; x < asBefore.width(); ++x) {
+                const QRgb before = asBefore.pixel(x, y);
+                const QRgb now = asSegments.pixel(x, y);
+                QVERIFY(now == red || qAlpha(now) == 0); // the pen's colour or nothing
+                inked += qAlpha(before) != 0 ? 1 : 0;
+                if (before == now) {
+                    continue;
+                }
+                ++differing;
+                bool touches = false;
+                for (int dy = -1; dy <= 1; ++dy) {
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        touches = touches || inkedInBoth(x + dx, y + dy);
+                    }
+                }
+                detached += touches ? 0 : 1;
+            }
+        }
+        // Each differing pixel is at the edge of the stroke both draw: the line moves by at
+        // most a pixel there, and in few places.
+        QVERIFY(inked > 40000);
+        QVERIFY2(static_cast<double>(differing) <= 0.005 * static_cast<double>(inked),
+                 qPrintable(QStringLiteral("%1 of %2 pixels differ").arg(differing).arg(inked)));
+        QCOMPARE(detached, 0L);
+        // A vector device (an export) gets the polyline itself, joins and all.
+        QPicture picture;
+        {
+            QPainter recorder(&picture);
+            recorder.setPen(pen);
+            vgyro::ui::strokePolyline(recorder, envelope);
+        }
+        const QImage replayed = render([&](QPainter& p) { p.drawPicture(0, 0, picture); });
+        const QImage polyline = render([&](QPainter& p) { p.drawPolyline(envelope); });
+        QCOMPARE(replayed, polyline);
     }
 
     void decimationKeepsASingleSampleSpike() {

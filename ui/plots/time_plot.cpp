@@ -2,6 +2,7 @@
 
 #include "ui/plots/curve_layer.hpp"
 #include "ui/plots/plot_style.hpp"
+#include "ui/plots/polyline_stroke.hpp"
 #include "ui/plots/series_data.hpp"
 
 #include <QHash>
@@ -11,7 +12,6 @@
 #include <QResizeEvent>
 #include <algorithm>
 #include <cmath>
-#include <qwt_painter.h>
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_textlabel.h>
@@ -123,7 +123,7 @@ private:
             flush();
         }
         painter->setPen(pen());
-        QwtPainter::drawPolyline(painter, polyline);
+        strokePolyline(*painter, polyline);
     }
 
     mutable CurveLayer layer_; // drawing is const in Qwt; the layer only remembers it
