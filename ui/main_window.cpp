@@ -131,6 +131,9 @@ void MainWindow::connectFlows() {
         }
         setWindowTitle(QStringLiteral("vgyro - %1").arg(source.title));
         flow_ = offline_;
+        if (plots_->showsAllan()) {
+            computeAllan();
+        }
         emit sourceLoaded();
     });
     connect(offline_, &OfflineController::loadFailed, this, [this](const QString& message) {
@@ -350,6 +353,10 @@ void MainWindow::applyLiveOnlySession(const Session& session) {
 // ------------------------------------------------------------------------- views, exports
 
 void MainWindow::computeAllan() {
+    // The channel curves need no filter: they start while a new recording's filters run.
+    if (flow_ == offline_ && offline_->source() && !offline_->lastResult()) {
+        allanView()->prepare(offline_->source()->recording);
+    }
     allanView()->follow(lastResult());
 }
 

@@ -3,6 +3,7 @@
 // switch the adaptive model.
 
 #include "core/analysis/frequency_response.hpp"
+#include "core/analysis/fused_allan.hpp"
 #include "core/analysis/fusion_report.hpp"
 #include "core/filters/adaptive_direct_filter.hpp"
 #include "core/filters/differencing_filter.hpp"
@@ -643,6 +644,46 @@ private slots:
         for (const double arw : applied.arwDegPerSqrtHour) {
             QVERIFY2(std::abs(arw - 6.2) < 0.1 * 6.2, qPrintable(QString::number(arw)));
         }
+    }
+
+    void theAllanChannelCurvesStartAtLoadAndStayAcrossQOmega() {
+        MainWindow window;
+        window.show();
+        QVERIFY(window.showTab(QStringLiteral("allan")));
+        bool computingAtLoad = false;
+        connect(&window, &MainWindow::sourceLoaded, this,
+                [&] { computingAtLoad = window.allanView()->isComputing(); });
+        QSignalSpy computed(window.allanView(), &AllanView::computed);
+        window.simulate(QStringLiteral("static"), 7);
+        waitForPicture(window);
+        QTRY_COMPARE_WITH_TIMEOUT(computed.count(), 1, kTimeoutMs);
+        // Started when the data came, before the filters' first result.
+        QVERIFY(computingAtLoad);
+        const std::shared_ptr<const Recording> recording = window.source()->recording;
+        const auto n = static_cast<std::size_t>(recording->gyroCount());
+        const auto expectCurves = [&](const FusionResult& result) {
+            std::vector<ChannelAllanCurve> expected = recordingAllanCurves(*recording);
+            appendFusedAllanCurves(expected, *result.directDps, *result.differencingDps,
+                                   recording->fsHz);
+            const std::vector<ChannelAllanCurve>& curves = window.allanView()->outcome().curves;
+            QCOMPARE(curves.size(), n + 3);
+            for (std::size_t i = 0; i < curves.size(); ++i) {
+                QCOMPARE(curves[i].label, expected[i].label);
+                QCOMPARE(curves[i].curve.tauS, expected[i].curve.tauS);
+                QCOMPARE(curves[i].curve.adevDps, expected[i].curve.adevDps);
+            }
+        };
+        expectCurves(*window.lastResult());
+        const std::shared_ptr<const AllanChannels> channels = window.allanView()->channels();
+        QVERIFY(channels && channels->recording.lock() == recording);
+        const std::vector<double> directBefore =
+            window.allanView()->outcome().curves[n + 1].curve.adevDps;
+        // A new q_omega: the same channel run, new fused curves.
+        window.filterPanel()->chooseQOmega(window.lastResult()->request.qOmega * 10.0);
+        QTRY_COMPARE_WITH_TIMEOUT(computed.count(), 2, kTimeoutMs);
+        QCOMPARE(window.allanView()->channels().get(), channels.get());
+        expectCurves(*window.lastResult());
+        QVERIFY(window.allanView()->outcome().curves[n + 1].curve.adevDps != directBefore);
     }
 
     void aPresetSimulatesAndShows() {

@@ -31,25 +31,51 @@ QColor channelColor(const std::string& label, int index, int gyroCount) {
     return PlotStyle::channelColor(index < gyroCount ? index : 0);
 }
 
-AllanOutcome computeAllan(const FusionResult& result) {
-    AllanOutcome outcome;
+std::shared_ptr<const AllanChannels>
+computeChannels(const std::shared_ptr<const Recording>& recording) {
+    auto channels = std::make_shared<AllanChannels>();
+    channels->recording = recording;
     try {
-        const Recording& recording = *result.request.recording;
-        outcome.gyroCount = recording.gyroCount();
-        // The fused curves of the result's own estimates: the filters ran once, for the plots.
-        outcome.curves = recordingAllanCurves(recording);
-        appendFusedAllanCurves(outcome.curves, *result.directDps, *result.differencingDps,
-                               recording.fsHz);
-        for (const ChannelAllanCurve& channel : outcome.curves) {
-            outcome.fits.push_back(fitNoise(channel.curve));
+        channels->curves = recordingAllanCurves(*recording);
+        for (const ChannelAllanCurve& channel : channels->curves) {
+            channels->fits.push_back(fitNoise(channel.curve));
         }
         try {
-            outcome.correlation = arwCorrelation(recording);
+            channels->correlation = arwCorrelation(*recording);
         } catch (const std::invalid_argument&) {
             // Not a valid correlation (e.g. identical channels): offer none.
         }
     } catch (const std::exception& error) {
+        channels->curves.clear();
+        channels->fits.clear();
+        channels->error = QString::fromUtf8(error.what());
+    }
+    return channels;
+}
+
+// The recording's curves, then those of the result's own estimates (the filters ran once,
+// for the plots), with their fits.
+AllanOutcome computeAllan(const FusionResult& result, const AllanChannels& channels) {
+    AllanOutcome outcome;
+    outcome.gyroCount = result.request.recording->gyroCount();
+    if (!channels.error.isEmpty()) {
+        outcome.error = channels.error;
+        return outcome;
+    }
+    try {
+        std::vector<ChannelAllanCurve> fused;
+        appendFusedAllanCurves(fused, *result.directDps, *result.differencingDps,
+                               result.request.recording->fsHz);
+        outcome.curves = channels.curves;
+        outcome.fits = channels.fits;
+        for (ChannelAllanCurve& channel : fused) {
+            outcome.fits.push_back(fitNoise(channel.curve));
+            outcome.curves.push_back(std::move(channel));
+        }
+        outcome.correlation = channels.correlation;
+    } catch (const std::exception& error) {
         outcome.curves.clear();
+        outcome.fits.clear();
         outcome.error = QString::fromUtf8(error.what());
     }
     return outcome;
@@ -130,22 +156,64 @@ AllanView::AllanView(QWidget* parent)
 
 AllanView::~AllanView() = default;
 
-void AllanView::compute(const FusionResultPtr& result) {
-    if (tasks_.busy()) {
-        pending_ = result; // the newest wins once the running one is done
+bool AllanView::hasChannelsOf(const std::shared_ptr<const Recording>& recording) const {
+    // By owner, not address: a freed recording's address may come back for a new one.
+    return channels_ && !channels_->recording.owner_before(recording) &&
+           !recording.owner_before(channels_->recording);
+}
+
+void AllanView::prepare(const std::shared_ptr<const Recording>& recording) {
+    if (!recording || wanted_.recording == recording) {
         return;
     }
-    status_->setText(QStringLiteral("computing the Allan deviation of %1 samples ...")
-                         .arg(result->request.recording->sampleCount()));
-    tasks_.run([result] { return computeAllan(*result); },
-               [this](AllanOutcome outcome) {
-                   outcome_ = std::move(outcome);
-                   if (pending_) {
-                       compute(std::exchange(pending_, nullptr));
-                       return;
-                   }
-                   showOutcome();
-               });
+    wanted_ = {recording, nullptr};
+    start();
+}
+
+void AllanView::compute(const FusionResultPtr& result) {
+    wanted_ = {result->request.recording, result};
+    start();
+}
+
+// One run at a time: a request made while one runs waits for it, and only the newest runs.
+void AllanView::start() {
+    const Wanted wanted = wanted_;
+    const bool needsChannels = !hasChannelsOf(wanted.recording);
+    if (running_ || (!needsChannels && (!wanted.result || wanted.result == shown_))) {
+        return;
+    }
+    running_ = true;
+    if (wanted.result) {
+        status_->setText(QStringLiteral("computing the Allan deviation of %1 samples ...")
+                             .arg(wanted.recording->sampleCount()));
+    }
+    struct Run {
+        std::shared_ptr<const AllanChannels> channels;
+        std::optional<AllanOutcome> outcome;
+    };
+    tasks_.run(
+        [wanted, channels = needsChannels ? nullptr : channels_] {
+            Run run{channels ? channels : computeChannels(wanted.recording), std::nullopt};
+            if (wanted.result) {
+                run.outcome = computeAllan(*wanted.result, *run.channels);
+            }
+            return run;
+        },
+        [this, wanted](Run run) {
+            running_ = false;
+            channels_ = std::move(run.channels);
+            if (run.outcome) {
+                outcome_ = std::move(*run.outcome);
+                shown_ = wanted.result;
+            }
+            if (wanted_.recording != wanted.recording || wanted_.result != wanted.result) {
+                start(); // asked for while this one ran: the newest wins
+                return;
+            }
+            if (run.outcome) {
+                showOutcome();
+            }
+        });
 }
 
 void AllanView::follow(const FusionResultPtr& result) {
@@ -160,7 +228,7 @@ void AllanView::follow(const FusionResultPtr& result) {
 }
 
 bool AllanView::isComputing() const {
-    return tasks_.busy() || pending_ != nullptr;
+    return running_ || (wanted_.result && wanted_.result != shown_);
 }
 
 void AllanView::showOutcome() {

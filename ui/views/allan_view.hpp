@@ -11,6 +11,7 @@
 
 #include <QWidget>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -33,14 +34,28 @@ struct AllanOutcome {
     QString error;
 };
 
+// The recording's own curves (every gyro, then their mean), their fits and the ARW
+// correlation: they do not depend on the filters, so one run serves every q_omega.
+struct AllanChannels {
+    std::weak_ptr<const Recording> recording; // weak: a replaced recording is freed
+    std::vector<ChannelAllanCurve> curves;
+    std::vector<NoiseFit> fits;
+    std::optional<Eigen::MatrixXd> correlation;
+    QString error;
+};
+
 class AllanView : public QWidget {
     Q_OBJECT
 public:
     explicit AllanView(QWidget* parent = nullptr);
     ~AllanView() override;
 
-    // Computes the curves of the result's recording and of its two fused estimates (the
-    // direct model's at the result's q_omega and the differencing model's).
+    // Starts the channel curves of a recording (while its filters run); nothing when they
+    // are done or under way for it. A newer recording or result supersedes a queued one.
+    void prepare(const std::shared_ptr<const Recording>& recording);
+    // Computes the curves of the result's recording (kept from prepare() or an earlier result
+    // of the same recording) and of its two fused estimates (the direct model's at the
+    // result's q_omega and the differencing model's).
     void compute(const FusionResultPtr& result);
     // compute() for the result when its data or q_omega differ from the last one followed
     // (the curves cost a second on long records); nothing for a null result.
@@ -52,6 +67,8 @@ public:
     static constexpr const char* kNoFlatRegion = "no flat region";
     static constexpr int kBiasInstabilityColumn = 3;
     const AllanOutcome& outcome() const { return outcome_; }
+    // The channel part of the outcome (null before the first run), kept across q_omega.
+    const std::shared_ptr<const AllanChannels>& channels() const { return channels_; }
 
 signals:
     // "Apply to array model": the fitted noise of each gyro in data-sheet units (an RRW is
@@ -65,6 +82,13 @@ signals:
 private:
     // The data revision and q_omega of the last result followed.
     std::optional<std::pair<std::uint64_t, double>> follows_;
+    // What is asked for: the newest recording and, once its filters ran, its result.
+    struct Wanted {
+        std::shared_ptr<const Recording> recording;
+        FusionResultPtr result;
+    };
+    bool hasChannelsOf(const std::shared_ptr<const Recording>& recording) const;
+    void start();
     void showOutcome();
     void fillTable();
     void refit(int channel, int term, const TauBounds& bounds);
@@ -76,7 +100,10 @@ private:
     QPushButton* apply_;
     QCheckBox* withCorrelation_;
     TaskThread tasks_;
-    FusionResultPtr pending_; // asked for while a run was going
+    Wanted wanted_;
+    bool running_ = false;
+    FusionResultPtr shown_; // the result outcome_ belongs to
+    std::shared_ptr<const AllanChannels> channels_;
     AllanOutcome outcome_;
     std::vector<NoiseFitOptions> fitOptions_; // per channel: dragged regions
 };
