@@ -137,12 +137,78 @@ CovarianceBlocks::CovarianceBlocks(const std::vector<std::vector<int>>& groups,
     scratchA_.resize(static_cast<std::size_t>(largest));
     scratchK_.resize(static_cast<std::size_t>(largest));
     scratchU_.resize(static_cast<std::size_t>(largest));
+    for (const int j : otherMeasured_) {
+        const auto block = static_cast<std::size_t>(blockOfState_[static_cast<std::size_t>(j)]);
+        const auto measuredInBlock =
+            std::count_if(stateOrder_.begin() + blocks_[block].stateOffset,
+                          stateOrder_.begin() + blocks_[block].stateOffset + blocks_[block].size,
+                          [&](int state) { return state < noiseVariance.size(); });
+        std::optional<SettledGain>& settled = settled_.emplace_back();
+        if (measuredInBlock == 1) {
+            const auto size = static_cast<std::size_t>(blocks_[block].size);
+            settled.emplace();
+            settled->block = static_cast<int>(block);
+            settled->local = indexInBlock_[static_cast<std::size_t>(j)];
+            settled->rateIncrement = j == rateState;
+            settled->column.resize(size);
+            settled->gain.resize(size);
+            settled->rank2Term.resize(size * size);
+            settled->rank1Term.resize(size * size);
+        }
+    }
+}
+
+void CovarianceBlocks::noteUpdate(SettledGain& settled, double q, double r) {
+    const Block& block = blocks_[static_cast<std::size_t>(settled.block)];
+    const double* p = covariance_.data() + block.covarianceOffset;
+    const auto n = static_cast<std::size_t>(block.size);
+    const auto local = static_cast<std::size_t>(settled.local);
+    const double* column = p + local * n;
+    const bool same = settled.columnKnown && std::equal(column, column + n, settled.column.begin());
+    std::copy(column, column + n, settled.column.begin());
+    settled.columnKnown = true;
+    settled.settled = same;
+    if (!same) {
+        return;
+    }
+    // The scratch holds this update's terms: a = P e_j (the prior column), k, and u, or for the
+    // rate increment sqrt(q) m in u's place, u then again from a and k as the update made it.
+    const double* a = scratchA_.data();
+    const double* k = scratchK_.data();
+    std::vector<double> u(n);
+    const double s0 = a[local] + r;
+    for (std::size_t i = 0; i < n; ++i) {
+        u[i] = settled.rateIncrement ? 0.5 * s0 * k[i] - a[i] : scratchU_[i];
+    }
+    const double* m = scratchU_.data();
+    for (std::size_t c = 0; c < n; ++c) {
+        for (std::size_t row = 0; row < n; ++row) {
+            settled.rank2Term[c * n + row] = u[c] * k[row] + k[c] * u[row];
+            settled.rank1Term[c * n + row] = m[c] * m[row];
+        }
+    }
+    std::copy(k, k + n, settled.gain.begin());
+    const double s = settled.rateIncrement ? s0 + q : s0;
+    settled.variance = s;
+    settled.inverseVariance = 1.0 / s;
+    settled.q = q;
+}
+
+int CovarianceBlocks::settledBlockCount() const {
+    return static_cast<int>(std::count_if(settled_.begin(), settled_.end(),
+                                          [](const auto& s) { return s && s->settled; }));
 }
 
 void CovarianceBlocks::assign(const Eigen::Ref<const Eigen::MatrixXd>& covariance,
                               const Eigen::Ref<const Eigen::VectorXd>& state) {
     forEachEntry([&](int r, int c, std::size_t entry) { covariance_[entry] = covariance(r, c); });
     lastGain_.assign(covariance_.size(), 0.0);
+    for (std::optional<SettledGain>& settled : settled_) {
+        if (settled) {
+            settled->settled = false;
+            settled->columnKnown = false;
+        }
+    }
     assignState(state);
 }
 

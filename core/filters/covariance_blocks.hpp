@@ -59,6 +59,8 @@ public:
     // q the rate increment variance and sqrtQ its root. The measured states that are blocks of
     // their own go first, in one loop over contiguous entries (for identical gyros all but one:
     // their divisions overlap); the blocks are independent, so the order does not change a bit.
+    // A block with one measured state whose gain has settled (SettledGain) repeats its last
+    // update's terms instead of computing them again: the same bits.
     void updateAll(const double* z, double q, double sqrtQ);
     // Measurement j's innovation in the last updateAll, for the likelihood.
     ScalarInnovation innovation(Eigen::Index j) const {
@@ -74,6 +76,8 @@ public:
     void copyCovarianceTo(Eigen::Ref<Eigen::MatrixXd> covariance) const;
     void copyStateTo(Eigen::Ref<Eigen::VectorXd> state) const;
     int blockCount() const { return static_cast<int>(blocks_.size()); }
+    // How many blocks run on a settled gain now.
+    int settledBlockCount() const;
 
 private:
     struct Block {
@@ -95,6 +99,35 @@ private:
     template <typename Update> ScalarInnovation onBlockOf(int j, Update&& update);
     UpdateScratch scratch() { return {scratchA_.data(), scratchK_.data(), scratchU_.data()}; }
 
+    // The update of a block with one measured state reads P only in that state's column (and row,
+    // the same numbers): its gain k, the u of the rank-2 term and the m of the rate increment's
+    // rank-1 term (scalar_joseph_update.hpp) are functions of that column, q and var(v). When an
+    // update leaves the column bitwise as the previous one did, every later update at the same q
+    // computes the same k, u and m again, and the column stays as it is: the gain has settled in
+    // floating point. The block then keeps the column, adds the same terms to its other entries
+    // (Q, then u k^T + k u^T, then q m m^T, each as the update adds it) and updates x with k,
+    // which gives the bits of the full update without its chain of dependent operations (the
+    // direct model's common mode and mean bias: 6 gyros at 200 Hz, q_omega = 1e4, settle after
+    // 150 samples, the time-varying filter runs until about 300,000). Another q brings the full
+    // update back.
+    struct SettledGain {
+        int block = 0; // in blocks_
+        int local = 0; // the measured state, in the block
+        bool rateIncrement = false;
+        bool settled = false;
+        bool columnKnown = false;
+        double q = 0.0;        // the rate increment variance it settled at
+        double variance = 0.0; // s of the innovation
+        double inverseVariance = 0.0;
+        std::vector<double> column;    // the measured column after the last update
+        std::vector<double> gain;      // k
+        std::vector<double> rank2Term; // per entry of the block (column-major)
+        std::vector<double> rank1Term; // the same, with a rate increment
+    };
+    // After the full update of settled.block: settles when the column came out as before.
+    void noteUpdate(SettledGain& settled, double q, double r);
+    ScalarInnovation settledUpdate(const SettledGain& settled, double z);
+
     std::vector<Block> blocks_;
     std::vector<int> stateOrder_;    // the states, block by block
     std::vector<int> blockOfState_;  // per model state
@@ -108,7 +141,8 @@ private:
     std::vector<int> scalarStates_;
     std::vector<double> scalarNoise_;
     std::vector<double> scalarZ_;
-    std::vector<int> otherMeasured_; // the other measured states, ascending
+    std::vector<int> otherMeasured_;                  // the other measured states, ascending
+    std::vector<std::optional<SettledGain>> settled_; // per otherMeasured_: one measured state
     std::vector<double> noiseVariance_;
     int rateState_;
     std::vector<ScalarInnovation> innovations_; // per measurement
@@ -170,12 +204,48 @@ inline void CovarianceBlocks::updateAll(const double* z, double q, double sqrtQ)
         innovations_[static_cast<std::size_t>(scalarStates_[i])] = {s, innovation * innovation *
                                                                            sInverse};
     }
-    for (const int j : otherMeasured_) {
+    for (std::size_t o = 0; o < otherMeasured_.size(); ++o) {
+        const int j = otherMeasured_[o];
         const auto m = static_cast<std::size_t>(j);
+        std::optional<SettledGain>& settled = settled_[o];
+        if (settled && settled->settled && (!settled->rateIncrement || q == settled->q)) {
+            innovations_[m] = settledUpdate(*settled, z[m]);
+            continue;
+        }
         innovations_[m] = j == rateState_
                               ? updateWithRateIncrement(j, z[m], noiseVariance_[m], q, sqrtQ)
                               : update(j, z[m], noiseVariance_[m]);
+        if (settled) {
+            noteUpdate(*settled, q, noiseVariance_[m]);
+        }
     }
+}
+
+inline ScalarInnovation CovarianceBlocks::settledUpdate(const SettledGain& settled, double z) {
+    const Block& block = blocks_[static_cast<std::size_t>(settled.block)];
+    double* __restrict p = covariance_.data() + block.covarianceOffset;
+    double* __restrict x = state_.data() + block.stateOffset;
+    const Eigen::Index n = block.size;
+    const Eigen::Index local = settled.local;
+    const double innovation = z - x[local];
+    for (Eigen::Index i = 0; i < n; ++i) {
+        x[i] += settled.gain[static_cast<std::size_t>(i)] * innovation;
+    }
+    // P + Q came in (addProcessCovariance): the column goes back to its settled value.
+    for (Eigen::Index c = 0; c < n; ++c) {
+        for (Eigen::Index r = 0; r < n; ++r) {
+            const auto entry = static_cast<std::size_t>(c * n + r);
+            if (r == local || c == local) {
+                p[entry] = settled.column[static_cast<std::size_t>(r == local ? c : r)];
+                continue;
+            }
+            p[entry] += settled.rank2Term[entry];
+            if (settled.rateIncrement) {
+                p[entry] += settled.rank1Term[entry];
+            }
+        }
+    }
+    return {settled.variance, innovation * innovation * settled.inverseVariance};
 }
 
 inline void CovarianceBlocks::addProcessCovariance() {

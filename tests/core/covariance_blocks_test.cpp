@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -202,6 +203,109 @@ TEST(ArrayKalmanEngine, BlockTransformMatchesOneSampleAtATime) {
         EXPECT_EQ(whole->steadySinceSample(), single->steadySinceSample());
         EXPECT_LT(relativeTo(whole->state(), single->state()), 1e-12);
         EXPECT_LT(relativeTo(whole->covariance(), single->covariance()), 1e-12);
+    }
+}
+
+// Every block must get the bits of the scalar_joseph_update.hpp update on its own P and x, sample
+// by sample: also once a gain has settled (the block then repeats the terms of its last update),
+// and after q changes (the full update comes back and settles again).
+TEST(CovarianceBlocks, EveryBlockGetsTheBitsOfItsOwnJosephUpdate) {
+    for (int n : {2, 3, 6, 10}) {
+        const GyroArrayModel array = identicalSpec(n, 6.0, 6000.0, 0.0, 100.0).model();
+        // Whether a block settles within the run: the direct model's common mode at q_omega =
+        // 1e4 (within some 100 samples), not at q_omega = 1 (after some 10^5); the differencing
+        // model has no block of more than one state.
+        struct Case {
+            ScalarMeasurementModel model;
+            int settledBlocks;
+        };
+        for (const auto& [model, settledBlocks] :
+             {Case{directModel(array, 1e4, {}), 1}, Case{directModel(array, 1.0, {}), 0},
+              Case{differencingModel(array, {}), 0}}) {
+            SCOPED_TRACE(std::to_string(n) + " gyros, " + std::to_string(model.stateCount()) +
+                         " states, q " + std::to_string(model.rateIncrementVariance));
+            const Eigen::Index states = model.stateCount();
+            const Eigen::Index measured = model.measurementCount();
+            Eigen::VectorXd x0 = Eigen::VectorXd::Zero(states);
+            for (Eigen::Index i = 0; i < states; ++i) {
+                x0(i) = 0.1 * std::cos(0.7 * static_cast<double>(i));
+            }
+            std::optional<detail::CovarianceBlocks> blocks = detail::CovarianceBlocks::find(
+                model.processCovariance, model.initialCovariance, model.outputFromState,
+                model.noiseVariance, model.rateState);
+            if (n == 2 && model.rateState >= 0) {
+                EXPECT_FALSE(blocks); // a 2 x 2 block of 3 states: the dense filter is as fast
+                continue;
+            }
+            ASSERT_TRUE(blocks);
+            blocks->assign(model.initialCovariance, x0);
+            // The reference: each group's own dense P and x, updated one measurement at a time.
+            struct Group {
+                std::vector<int> states;
+                Eigen::MatrixXd p, q;
+                Eigen::VectorXd x;
+            };
+            std::vector<Group> groups;
+            for (const std::vector<int>& group : groupsOf(model)) {
+                groups.push_back({group, model.initialCovariance(group, group),
+                                  model.processCovariance(group, group), x0(group)});
+            }
+            std::vector<double> a(static_cast<std::size_t>(states));
+            std::vector<double> k(a.size());
+            std::vector<double> u(a.size());
+            const detail::UpdateScratch scratch{a.data(), k.data(), u.data()};
+            Eigen::VectorXd z(measured);
+            int mostSettled = 0;
+            constexpr int kSamples = 4000;
+            for (int sample = 0; sample < kSamples; ++sample) {
+                // q ten times larger for the second half.
+                const double q = model.rateIncrementVariance * (sample < kSamples / 2 ? 1.0 : 10.0);
+                const double sqrtQ = std::sqrt(q);
+                for (Eigen::Index j = 0; j < measured; ++j) {
+                    z(j) = std::sin(0.01 * sample + static_cast<double>(j)) +
+                           (sample % 7 == 0 ? 3.0 : 0.0);
+                }
+                blocks->addProcessCovariance();
+                blocks->updateAll(z.data(), q, sqrtQ);
+                mostSettled = std::max(mostSettled, blocks->settledBlockCount());
+                for (Group& g : groups) {
+                    g.p += g.q;
+                    const auto size = static_cast<Eigen::Index>(g.states.size());
+                    for (Eigen::Index local = 0; local < size; ++local) {
+                        const int j = g.states[static_cast<std::size_t>(local)];
+                        if (j >= measured) {
+                            continue;
+                        }
+                        const detail::ScalarInnovation expected =
+                            j == model.rateState
+                                ? detail::josephUpdateWithRateIncrement<Eigen::Dynamic>(
+                                      g.p.data(), g.x.data(), size, local, z(j),
+                                      model.noiseVariance(j), q, sqrtQ, scratch)
+                                : detail::josephUpdate<Eigen::Dynamic>(
+                                      g.p.data(), g.x.data(), size, local, z(j),
+                                      model.noiseVariance(j), scratch);
+                        ASSERT_EQ(blocks->innovation(j).variance, expected.variance);
+                        ASSERT_EQ(blocks->innovation(j).normalisedSquare,
+                                  expected.normalisedSquare);
+                    }
+                }
+                Eigen::MatrixXd p(states, states);
+                Eigen::VectorXd x(states);
+                blocks->copyCovarianceTo(p);
+                blocks->copyStateTo(x);
+                for (const Group& g : groups) {
+                    for (std::size_t c = 0; c < g.states.size(); ++c) {
+                        ASSERT_EQ(x(g.states[c]), g.x(static_cast<Eigen::Index>(c)));
+                        for (std::size_t r = 0; r < g.states.size(); ++r) {
+                            ASSERT_EQ(
+                                p(g.states[r], g.states[c]),
+                                g.p(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)));
+                        }
+                    }
+                }
+            }
+            EXPECT_EQ(mostSettled, settledBlocks);
+        }
     }
 }
 
