@@ -241,6 +241,29 @@ private slots:
         QCOMPARE(seriesViewOf(*direct)->y, before->directDps->data());
     }
 
+    void stepsBackAndForthDrawTheErrorCurvesFromKeptImages() {
+        MainWindow window;
+        window.resize(1200, 800);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.openFile(kSwingFile);
+        waitForPicture(window);
+        TimePlot& errors = *window.timeView()->errorPlot();
+        const auto repaint = [&] { errors.canvas()->repaint(); };
+        repaint();
+        // Each result delivered is a new object, also from the cache, and so is each error
+        // view's owner: the plot must still know the curves it drew (a drawing is kept as an
+        // image when it comes again, and blended from the next time on).
+        for (const int ticks : {10, -10, 10, -10}) {
+            stepSlider(window, ticks);
+            repaint();
+        }
+        QVERIFY(window.lastResult()->fromCache);
+        for (const QString& title : {QStringLiteral("direct"), QStringLiteral("differencing")}) {
+            QVERIFY2(errors.curveDrawnFromImage(title), qPrintable(title));
+        }
+    }
+
     void theBodeCurvesFollowMovesMadeWhileTheTabWasHidden() {
         MainWindow window;
         window.show();

@@ -12,6 +12,7 @@
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
 #include <qwt_text.h>
@@ -146,7 +147,7 @@ void TimeSeriesView::showRecording(std::shared_ptr<const Recording> recording,
     estimateWidthPx_ = kEstimateWidthPx;
     setRecording(std::move(recording), std::move(channelSummaries));
     result_.reset();
-    gyroError_ = {};
+    recentErrorViews_.clear();
     fused_->setCanvasNote({});
     fused_->setCurves({});
     errors_->setCurves({});
@@ -209,24 +210,19 @@ void TimeSeriesView::showFused() {
         const SeriesSummaryPtr gyroErrorSummary = gyroIndex < r.summaries.gyroErrorsDps.size()
                                                       ? r.summaries.gyroErrorsDps[gyroIndex]
                                                       : nullptr;
-        // The view drawn last while it reads the same rates and reference (a q_omega move):
-        // the curve keeps its data and so its kept image.
-        const SeriesView gyroError = gyroErrorView(result_, gyro);
-        if (gyroError_.x != gyroError.x || gyroError_.y != gyroError.y ||
-            gyroError_.subtrahend != gyroError.subtrahend) {
-            gyroError_ = gyroError;
-        }
-        errors.push_back({gyroTitle, gyroError_, gyroColor, 1.0, true, gyroErrorSummary});
+        errors.push_back({gyroTitle, recentErrorView(gyroErrorView(result_, gyro)), gyroColor, 1.0,
+                          true, gyroErrorSummary});
         errors.push_back({QStringLiteral("differencing"),
-                          estimateErrorView(result_, FusedModel::Differencing),
+                          recentErrorView(estimateErrorView(result_, FusedModel::Differencing)),
                           PlotStyle::roleColor(SeriesRole::Differencing), estimateWidthPx_, true,
                           r.summaries.differencingErrorDps});
-        errors.push_back({QStringLiteral("direct"), estimateErrorView(result_, FusedModel::Direct),
+        errors.push_back({QStringLiteral("direct"),
+                          recentErrorView(estimateErrorView(result_, FusedModel::Direct)),
                           PlotStyle::roleColor(SeriesRole::Direct), estimateWidthPx_, true,
                           r.summaries.directErrorDps});
         if (r.adaptiveDps) {
             errors.push_back({QStringLiteral("adaptive"),
-                              estimateErrorView(result_, FusedModel::Adaptive),
+                              recentErrorView(estimateErrorView(result_, FusedModel::Adaptive)),
                               PlotStyle::roleColor(SeriesRole::Adaptive), estimateWidthPx_, true,
                               r.summaries.adaptiveErrorDps});
         }
@@ -240,6 +236,24 @@ void TimeSeriesView::showFused() {
                           r.summaries.adaptiveQOmegaDegH});
     }
     qOmega_->setCurves(std::move(qOmega));
+}
+
+SeriesView TimeSeriesView::recentErrorView(SeriesView view) {
+    // A kept view's owner is alive, so its arrays are: equal pointers are the same samples.
+    const auto found = std::find_if(
+        recentErrorViews_.begin(), recentErrorViews_.end(), [&](const SeriesView& kept) {
+            return kept.x == view.x && kept.y == view.y && kept.subtrahend == view.subtrahend &&
+                   kept.count == view.count && kept.yStride == view.yStride;
+        });
+    if (found != recentErrorViews_.end()) {
+        recentErrorViews_.splice(recentErrorViews_.begin(), recentErrorViews_, found);
+    } else {
+        recentErrorViews_.push_front(std::move(view));
+        if (recentErrorViews_.size() > kRecentErrorViews) {
+            recentErrorViews_.pop_back();
+        }
+    }
+    return recentErrorViews_.front();
 }
 
 void TimeSeriesView::resetZoom() {

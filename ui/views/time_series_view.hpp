@@ -7,6 +7,7 @@
 #include "core/pipeline/fusion_result.hpp"
 
 #include <QWidget>
+#include <list>
 #include <memory>
 #include <vector>
 
@@ -68,9 +69,18 @@ private:
     std::shared_ptr<const Recording> recording_;
     std::vector<SeriesSummaryPtr> channelSummaries_; // of recording_, or empty
     FusionResultPtr result_;
-    // The gyro's error drawn last; it keeps the result it was made of (and so the rates and
-    // the reference it reads) alive.
-    SeriesView gyroError_;
+    // The error views drawn lately, most recent first; each keeps the result it was made of (and
+    // so the series it reads) alive. A result's view of the same samples is replaced by the kept
+    // one, so that its curve keeps the owner its kept images are keyed on (CurveLayer): an error
+    // view's owner is the result, which is new at every delivery, also when a step back to a
+    // recent q_omega is answered from the cache. Before, the error plot stroked its direct and
+    // differencing curves again at every step.
+    // (A list: GCC 12 warns of null dereferences in a vector's moves of shared pointers.)
+    std::list<SeriesView> recentErrorViews_;
+    // Enough for the gyro's, the differencing and the adaptive model's error and the direct
+    // model's of its last CurveLayer::kRecentDrawings results.
+    static constexpr std::size_t kRecentErrorViews = 6;
+    SeriesView recentErrorView(SeriesView view);
     // The pen of the reference and the estimates, a little heavier than the raw gyros'.
     static constexpr double kEstimateWidthPx = 1.5;
     double estimateWidthPx_ = kEstimateWidthPx;
