@@ -3,6 +3,7 @@
 #include "core/analysis/frequency_response.hpp"
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
+#include "core/model/huge_pages.hpp"
 
 #include <cmath>
 #include <limits>
@@ -40,7 +41,7 @@ Table::Cell bandwidthCell(const EstimateRow& row, const std::optional<double>& b
 } // namespace
 
 Eigen::VectorXd runFilter(FusionFilter& filter, const Recording& recording) {
-    Eigen::VectorXd estimate(recording.sampleCount());
+    Eigen::VectorXd estimate = hugePagedVector(recording.sampleCount());
     filter.process(recording.ratesDps, estimate);
     return estimate;
 }

@@ -1,5 +1,7 @@
 #include "core/analysis/statistics.hpp"
 
+#include "core/model/huge_pages.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -250,16 +252,20 @@ std::vector<EstimateRow> individualGyroRows(const Recording& recording,
                                             const ReferenceValuesRef& referenceDps,
                                             const ReferenceSignal& reference) {
     recording.validate();
+    // Each channel is copied into one contiguous buffer in turn (its reductions are those of a
+    // vector; a strided row would sum in another order), the same buffer for all of them: a
+    // fresh copy per channel cost as much in page faults as the statistics themselves.
+    Eigen::VectorXd channelDps = hugePagedVector(recording.sampleCount());
     std::vector<EstimateRow> rows;
     for (int channel = 0; channel < recording.gyroCount(); ++channel) {
-        rows.push_back(measureEstimate(recording.channelLabel(channel), std::nullopt,
-                                       recording.ratesDps.row(channel).transpose(), recording.timeS,
-                                       referenceDps, reference));
+        channelDps = recording.ratesDps.row(channel).transpose();
+        rows.push_back(measureEstimate(recording.channelLabel(channel), std::nullopt, channelDps,
+                                       recording.timeS, referenceDps, reference));
     }
     rows.push_back(averageRow(rows));
-    rows.push_back(measureEstimate(std::string(kMeanOfGyrosLabel), std::nullopt,
-                                   recording.ratesDps.colwise().mean().transpose(), recording.timeS,
-                                   referenceDps, reference));
+    channelDps = recording.ratesDps.colwise().mean().transpose();
+    rows.push_back(measureEstimate(std::string(kMeanOfGyrosLabel), std::nullopt, channelDps,
+                                   recording.timeS, referenceDps, reference));
     const NoiseBaseline baseline = noiseBaseline(rows);
     for (EstimateRow& row : rows) {
         applyBaseline(row, baseline);

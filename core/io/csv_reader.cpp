@@ -5,6 +5,7 @@
 #include "core/io/segment_marker.hpp"
 #include "core/io/text_file.hpp"
 #include "core/io/text_format.hpp"
+#include "core/model/huge_pages.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -472,6 +473,9 @@ public:
         data_.gyroDps.resize(static_cast<Eigen::Index>(gyroCount_), capacity);
         data_.timeS.resize(plan.selection.time ? capacity : 0);
         data_.referenceDps.resize(plan.selection.reference ? capacity : 0);
+        adviseHugePages(data_.gyroDps);
+        adviseHugePages(data_.timeS);
+        adviseHugePages(data_.referenceDps);
     }
 
     // lines: whole lines, the first at byte blockOffset of the text.

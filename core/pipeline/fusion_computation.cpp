@@ -2,6 +2,7 @@
 
 #include "core/filters/differencing_filter.hpp"
 #include "core/filters/direct_filter.hpp"
+#include "core/model/huge_pages.hpp"
 #include "core/pipeline/background_priority.hpp"
 
 #include <chrono>
@@ -129,15 +130,15 @@ FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& ban
 
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded) {
-    Eigen::VectorXd estimate(recording.sampleCount());
+    Eigen::VectorXd estimate = hugePagedVector(recording.sampleCount());
     writeInBlocks(filter, recording, superseded, estimate, [](Eigen::Index) {});
     return estimate;
 }
 
 AdaptiveSeries runAdaptiveInBlocks(AdaptiveDirectFilter& filter, const Recording& recording,
                                    const FusionComputation::Superseded& superseded) {
-    AdaptiveSeries series{Eigen::VectorXd(recording.sampleCount()),
-                          Eigen::VectorXd(recording.sampleCount())};
+    AdaptiveSeries series{hugePagedVector(recording.sampleCount()),
+                          hugePagedVector(recording.sampleCount())};
     forEachBlock(recording, superseded, [&](Eigen::Index first, Eigen::Index count) {
         filter.process(recording.ratesDps.middleCols(first, count),
                        series.estimateDps.segment(first, count),
@@ -222,7 +223,7 @@ std::shared_ptr<const Eigen::VectorXd> FusionComputation::directEstimate(
         return directDps_;
     }
     const Recording& recording = *request.recording;
-    auto estimate = std::make_shared<Eigen::VectorXd>(recording.sampleCount());
+    auto estimate = std::make_shared<Eigen::VectorXd>(hugePagedVector(recording.sampleCount()));
     // The plot summaries of the estimate and of its error follow the filter block by block on
     // a thread of their own (the second core), so they are ready right after it.
     struct Summaries {

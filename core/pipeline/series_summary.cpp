@@ -1,5 +1,7 @@
 #include "core/pipeline/series_summary.hpp"
 
+#include "core/model/huge_pages.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <future>
@@ -81,8 +83,9 @@ SummaryBuilder::SummaryBuilder(const SeriesView& view)
     , summary_(std::make_shared<SeriesSummary>()) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     bounds_ = {inf, -inf, inf, -inf, true};
-    summary_->envelope.reserve(
-        static_cast<std::size_t>(2 * (view.count / SeriesSummary::kEnvelopeBin + 1)));
+    std::vector<SeriesPoint>& envelope = summary_->envelope;
+    envelope.reserve(static_cast<std::size_t>(2 * (view.count / SeriesSummary::kEnvelopeBin + 1)));
+    adviseHugePages(envelope.data(), envelope.capacity() * sizeof(SeriesPoint));
 }
 
 void SummaryBuilder::extend(std::ptrdiff_t end) {

@@ -7,6 +7,7 @@
 #include "core/io/segment_marker.hpp"
 #include "core/io/table.hpp"
 #include "core/io/text_format.hpp"
+#include "core/model/huge_pages.hpp"
 
 #include <bit>
 #include <cerrno>
@@ -1007,6 +1008,81 @@ TEST(CsvReader, AParallelParseReadsTheChosenSegmentOnly) {
         EXPECT_EQ(read.report.segmentCount, 3) << threads;
         EXPECT_EQ(read.recording.timeS[0], 0.0);
     }
+}
+
+// The kernel's transparent huge pages on request ("[madvise]" or "[always]" in sysfs), else
+// nullopt: the huge-page tests then have nothing to observe.
+std::optional<bool> hugePagesOnRequest() {
+    std::ifstream modes("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string line;
+    if (!std::getline(modes, line)) {
+        return std::nullopt;
+    }
+    return line.find("[madvise]") != std::string::npos ||
+           line.find("[always]") != std::string::npos;
+}
+
+// The kernel's "AnonHugePages" of the mappings overlapping [data, data + bytes) [kB], from
+// /proc/self/smaps (the advice splits a buffer's mapping at the huge pages' boundaries).
+long anonHugePagesKbIn(const void* data, std::size_t bytes) {
+    const auto first = reinterpret_cast<std::uintptr_t>(data);
+    const std::uintptr_t last = first + bytes;
+    std::ifstream smaps("/proc/self/smaps");
+    bool overlaps = false;
+    long kb = 0;
+    for (std::string line; std::getline(smaps, line);) {
+        std::uintptr_t begin = 0;
+        std::uintptr_t end = 0;
+        char dash = 0;
+        std::istringstream fields(line);
+        if (fields >> std::hex >> begin >> dash >> end && dash == '-') {
+            overlaps = begin < last && first < end;
+        } else if (overlaps && line.starts_with("AnonHugePages:")) {
+            kb += std::stol(line.substr(line.find(':') + 1));
+        }
+    }
+    return kb;
+}
+
+TEST(HugePages, AdvisedStorageIsBackedByThemAndKeepsItsValues) {
+    // Buffers shorter than a huge page, unaligned ones and none at all are accepted as they are.
+    adviseHugePages(nullptr, 1U << 30U);
+    std::vector<double> shortBuffer(1000, 1.5);
+    adviseHugePages(shortBuffer.data() + 1, 999 * sizeof(double));
+    EXPECT_EQ(shortBuffer[999], 1.5);
+
+    // 64 MiB: beyond glibc's largest mmap threshold (32 MiB), so a mapping of its own, never
+    // heap pages already in use.
+    constexpr std::size_t kBytes = std::size_t{64} << 20U;
+    constexpr auto kValues = static_cast<Eigen::Index>(kBytes / sizeof(double));
+    Eigen::VectorXd values = hugePagedVector(kValues);
+    ASSERT_EQ(values.size(), kValues);
+    values = Eigen::VectorXd::LinSpaced(kValues, -1.0, 1.0);
+    EXPECT_EQ(values, Eigen::VectorXd::LinSpaced(kValues, -1.0, 1.0));
+    const std::optional<bool> onRequest = hugePagesOnRequest();
+    if (!onRequest || !*onRequest) {
+        GTEST_SKIP() << "no transparent huge pages on request here";
+    }
+    // 31 whole 2 MiB runs inside: at least half of them even where free memory is fragmented.
+    EXPECT_GE(anonHugePagesKbIn(values.data(), kBytes), 16 * 2048);
+}
+
+TEST(CsvReader, StoresALongRecordingOnHugePages) {
+    const std::optional<bool> onRequest = hugePagesOnRequest();
+    if (!onRequest || !*onRequest) {
+        GTEST_SKIP() << "no transparent huge pages on request here";
+    }
+    TempDir dir;
+    const std::string path = dir.file("long.csv");
+    // 1.5 M x 3 rates: 34 MiB of samples, a mapping of its own (as above).
+    writeText(path, manyLines(1500000));
+    const CsvReadResult read = readCsvFile(path, withFs(2.0));
+    ASSERT_EQ(read.recording.sampleCount(), 1500000);
+    EXPECT_GE(anonHugePagesKbIn(read.recording.ratesDps.data(),
+                                static_cast<std::size_t>(read.recording.ratesDps.size()) *
+                                    sizeof(double)),
+              8 * 2048); // of 16 or 17 whole runs
+    EXPECT_EQ(read.recording.ratesDps(1, 1499999), 1.23456789);
 }
 
 TEST(CsvReader, ReadsAPipe) {
