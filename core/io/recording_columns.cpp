@@ -2,6 +2,7 @@
 
 #include "core/io/csv_reader.hpp"
 #include "core/io/text_format.hpp"
+#include "core/model/huge_pages.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,7 +18,10 @@ constexpr double kGapFactor = 1.5;            // a step > 1.5 T is a gap
 constexpr std::string_view kRateSuffix = "_dps";
 
 double medianStepS(const Eigen::VectorXd& timeS) {
-    Eigen::VectorXd steps = timeS.tail(timeS.size() - 1) - timeS.head(timeS.size() - 1);
+    // On huge pages: at 4 KiB a page, faulting in this copy of an overnight recording's steps
+    // (69 MB) took longer than the selection.
+    Eigen::VectorXd steps = hugePagedVector(timeS.size() - 1);
+    steps = timeS.tail(timeS.size() - 1) - timeS.head(timeS.size() - 1);
     double* const middle = steps.data() + steps.size() / 2;
     std::nth_element(steps.data(), middle, steps.data() + steps.size());
     return *middle;
