@@ -1,6 +1,7 @@
 #include "core/analysis/allan.hpp"
 
 #include "core/analysis/statistics.hpp"
+#include "core/model/huge_pages.hpp"
 #include "core/widest_simd.hpp"
 
 #include <algorithm>
@@ -291,7 +292,7 @@ public:
         , options_(options)
         , overlapping_(overlapping)
         , sizes_(allanClusterSizes(sampleCount, fsHz, options))
-        , thetaDeg_(sampleCount + 1) {}
+        , thetaDeg_(hugePagedVector(sampleCount + 1)) {}
 
     // rateAt(k) is the rate of sample k [deg/s]; spread its mean, minimum and maximum.
     template <typename RateAt> AllanCurve curve(const RateAt& rateAt, const ChannelSpread& spread) {
