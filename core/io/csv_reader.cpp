@@ -478,21 +478,33 @@ public:
         adviseHugePages(data_.referenceDps);
     }
 
-    // lines: whole lines, the first at byte blockOffset of the text.
+    // lines: whole lines, the first at byte blockOffset of the text. With several threads,
+    // this one merges each window while the others parse the next (the merge, which writes
+    // every sample into storage, was a third of the parse's time with the other cores idle).
     void parseBlock(std::string_view lines, std::size_t blockOffset) {
+        std::future<std::vector<ParsedPiece>> parsing; // the window before, to merge
         for (std::size_t begin = 0; begin < lines.size();) {
             progress_.at(blockOffset + begin);
             const std::size_t lineBreak =
                 lines.find('\n', std::min(lines.size(), begin + kParseWindowBytes));
             const std::size_t end =
                 lineBreak == std::string_view::npos ? lines.size() : lineBreak + 1;
-            const std::vector<ParsedPiece> pieces =
-                forEachPiece(splitAtLines(lines.substr(begin, end - begin), threads_),
-                             [this](std::string_view piece) { return parsePiece(piece); });
-            for (const ParsedPiece& piece : pieces) {
-                merge(piece);
+            const std::string_view window = lines.substr(begin, end - begin);
+            if (threads_ == 1) {
+                mergeAll(parseWindow(window));
+            } else {
+                // A future's destructor waits for its window if a merge throws.
+                std::future<std::vector<ParsedPiece>> next =
+                    std::async(std::launch::async, [this, window] { return parseWindow(window); });
+                if (parsing.valid()) {
+                    mergeAll(parsing.get());
+                }
+                parsing = std::move(next);
             }
             begin = end;
+        }
+        if (parsing.valid()) {
+            mergeAll(parsing.get());
         }
     }
 
@@ -516,6 +528,18 @@ public:
     }
 
 private:
+    // Runs on any thread, as parsePiece.
+    std::vector<ParsedPiece> parseWindow(std::string_view window) const {
+        return forEachPiece(splitAtLines(window, threads_),
+                            [this](std::string_view piece) { return parsePiece(piece); });
+    }
+
+    void mergeAll(const std::vector<ParsedPiece>& pieces) {
+        for (const ParsedPiece& piece : pieces) {
+            merge(piece);
+        }
+    }
+
     // Runs on any thread: reads only the parser and the options.
     ParsedPiece parsePiece(std::string_view text) const {
         using Kind = PieceEvent::Kind;

@@ -981,6 +981,57 @@ TEST(CsvReader, AParallelParseReportsTheFirstBadLineInTheSecondHalf) {
     }
 }
 
+TEST(CsvReader, WindowsMergedWhileTheNextIsParsedGiveTheSerialParse) {
+    // About 7 MB: several parse windows (2 MB each), so windows are merged while later ones
+    // are parsed; bad lines in every window.
+    std::vector<std::size_t> badLines;
+    const std::string text = parallelTestText(200000, 9001, badLines);
+    ASSERT_GT(text.size(), 6U << 20U);
+    ASSERT_EQ(badLines.size(), 22U);
+    TempDir dir;
+    const std::string path = dir.file("windows.csv");
+    writeText(path, text);
+    CsvReadOptions options;
+    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+    options.parseThreads = 1;
+    const CsvReadResult serial = parseCsv(text, path, options);
+    ASSERT_EQ(serial.recording.sampleCount(), 200000);
+    EXPECT_EQ(serial.report.skippedLines, 22U);
+    EXPECT_EQ(serial.recording.timeS[199999], 1999.99);
+    for (const std::size_t threads : {2UL, 3UL}) {
+        options.parseThreads = threads;
+        for (const CsvReadResult& parallel :
+             {parseCsv(text, path, options), readCsvFile(path, options)}) {
+            EXPECT_EQ(parallel.recording.ratesDps, serial.recording.ratesDps) << threads;
+            EXPECT_EQ(parallel.recording.timeS, serial.recording.timeS) << threads;
+            EXPECT_EQ(parallel.report.firstSkippedLineNumbers,
+                      serial.report.firstSkippedLineNumbers);
+            EXPECT_EQ(parallel.report.skippedLines, 22U);
+        }
+    }
+    // Failing at the first bad line (in the first window) whatever the later windows hold.
+    options.badLines = CsvReadOptions::BadLinePolicy::Fail;
+    const std::string message =
+        path + ":" + std::to_string(badLines.front()) + ":3: expected a number, found 'x9000'";
+    for (const std::size_t threads : {1UL, 2UL, 3UL}) {
+        options.parseThreads = threads;
+        expectCsvError([&] { parseCsv(text, path, options); }, badLines.front(), 3, message);
+        expectCsvError([&] { readCsvFile(path, options); }, badLines.front(), 3, message);
+    }
+    // And at a bad line in the last window, after clean ones.
+    std::vector<std::size_t> none;
+    std::string clean = parallelTestText(200000, 0, none);
+    const auto lastGood = static_cast<std::size_t>(std::count(clean.begin(), clean.end(), '\n'));
+    clean += "2000.01,1,oops,3\n2000.02,1,2,3\n";
+    writeText(path, clean);
+    const std::string lateMessage =
+        path + ":" + std::to_string(lastGood + 1) + ":3: expected a number, found 'oops'";
+    for (const std::size_t threads : {2UL, 3UL}) {
+        options.parseThreads = threads;
+        expectCsvError([&] { readCsvFile(path, options); }, lastGood + 1, 3, lateMessage);
+    }
+}
+
 TEST(CsvReader, AParallelParseReadsTheChosenSegmentOnly) {
     // Segment markers in the first and second half of the text; segment 2 is the middle.
     std::string text = "time_s,gyro1,gyro2\n";
