@@ -90,6 +90,30 @@ private:
     bool closed_ = false;
 };
 
+// Closes `written` when the writer leaves, before a follower's future waits for it.
+struct CloseOnExit {
+    WrittenEnd& written;
+    ~CloseOnExit() { written.close(); }
+};
+
+// The summaries of views over series a writer fills block by block (every end it publishes
+// but the last a multiple of the envelope's bin), each extended as the blocks come: they are
+// ready right after the writer, with the bins and bits of summarising the whole series.
+std::vector<SeriesSummaryPtr> summariesFollowing(WrittenEnd& written,
+                                                 const std::vector<SeriesView>& views) {
+    std::vector<SummaryBuilder> builders(views.begin(), views.end());
+    for (Eigen::Index end = 0; (end = written.after(builders.front().end())) >= 0;) {
+        for (SummaryBuilder& builder : builders) {
+            builder.extend(end);
+        }
+    }
+    std::vector<SeriesSummaryPtr> summaries;
+    for (SummaryBuilder& builder : builders) {
+        summaries.push_back(builder.take());
+    }
+    return summaries;
+}
+
 // Each gyro's rate - reference summarised as it is computed, never stored.
 std::vector<SeriesSummaryPtr> gyroErrorSummaries(const Recording& recording,
                                                  const Eigen::VectorXd& referenceDps) {
@@ -135,29 +159,46 @@ Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recordi
     return estimate;
 }
 
-AdaptiveSeries runAdaptiveInBlocks(AdaptiveDirectFilter& filter, const Recording& recording,
-                                   const FusionComputation::Superseded& superseded) {
-    AdaptiveSeries series{hugePagedVector(recording.sampleCount()),
-                          hugePagedVector(recording.sampleCount())};
-    forEachBlock(recording, superseded, [&](Eigen::Index first, Eigen::Index count) {
-        filter.process(recording.ratesDps.middleCols(first, count),
-                       series.estimateDps.segment(first, count),
-                       series.qOmegaDegH.segment(first, count));
+FusionComputation::AdaptiveOutcome
+FusionComputation::runAdaptive(const FusionRequest& request, const Superseded& superseded,
+                               const std::shared_future<const FusionReportBuilder*>& statistics) {
+    const Recording& recording = *request.recording;
+    const Eigen::Index samples = recording.sampleCount();
+    auto estimate = std::make_shared<Eigen::VectorXd>(hugePagedVector(samples));
+    auto qOmega = std::make_shared<Eigen::VectorXd>(hugePagedVector(samples));
+    // The plot summaries of both series and of the estimate's error follow the filter on a
+    // thread of their own, as the direct model's do: the bank is the longest chain of a new
+    // revision, and they are ready right after it.
+    WrittenEnd written;
+    std::future<AdaptiveOutcome> summaries = std::async(std::launch::async, [&] {
+        runBehindTheGuiThread();
+        statistics.wait(); // the reference's values are made beside the statistics base
+        const std::shared_ptr<const Eigen::VectorXd> referenceDps =
+            reference_ ? reference_->valuesDps : nullptr;
+        const double* const timeS = recording.timeS.data();
+        std::vector<SeriesView> views{SeriesView{nullptr, timeS, estimate->data(), samples, 1},
+                                      SeriesView{nullptr, timeS, qOmega->data(), samples, 1}};
+        if (referenceDps) {
+            views.push_back(
+                SeriesView{nullptr, timeS, estimate->data(), samples, 1, referenceDps->data()});
+        }
+        const std::vector<SeriesSummaryPtr> made = summariesFollowing(written, views);
+        AdaptiveOutcome outcome{{*request.adaptive, estimate, qOmega, made[0], made[1]},
+                                std::nullopt};
+        if (referenceDps) {
+            outcome.error = EstimateError{estimate, referenceDps, made[2]};
+        }
+        return outcome;
     });
-    return series;
-}
-
-FusionComputation::AdaptiveRun FusionComputation::runAdaptive(const FusionRequest& request,
-                                                              const Superseded& superseded) {
+    const CloseOnExit closeOnExit{written};
     AdaptiveDirectFilter filter(*request.array, *request.adaptive, request.options);
-    AdaptiveSeries series = runAdaptiveInBlocks(filter, *request.recording, superseded);
-    const Eigen::VectorXd& timeS = request.recording->timeS;
-    AdaptiveRun run{
-        *request.adaptive, std::make_shared<const Eigen::VectorXd>(std::move(series.estimateDps)),
-        std::make_shared<const Eigen::VectorXd>(std::move(series.qOmegaDegH)), nullptr, nullptr};
-    run.estimateSummary = summarize(timeS, *run.estimateDps);
-    run.qOmegaSummary = summarize(timeS, *run.qOmegaDegH);
-    return run;
+    forEachBlock(recording, superseded, [&](Eigen::Index first, Eigen::Index count) {
+        filter.process(recording.ratesDps.middleCols(first, count), estimate->segment(first, count),
+                       qOmega->segment(first, count));
+        written.publish(first + count);
+    });
+    written.close();
+    return summaries.get();
 }
 
 bool FusionComputation::holdsError(const std::optional<EstimateError>& cache,
@@ -238,26 +279,17 @@ std::shared_ptr<const Eigen::VectorXd> FusionComputation::directEstimate(
         Summaries made{nullptr, reference_ ? reference_->valuesDps : nullptr, nullptr};
         const SeriesView view{nullptr, recording.timeS.data(), estimate->data(), estimate->size(),
                               1};
-        SummaryBuilder estimateSummary(view);
-        std::optional<SummaryBuilder> errorSummary;
+        std::vector<SeriesView> views{view};
         if (made.referenceDps) {
-            errorSummary.emplace(
+            views.push_back(
                 SeriesView{nullptr, view.x, view.y, view.count, 1, made.referenceDps->data()});
         }
-        for (Eigen::Index end = 0; (end = written.after(estimateSummary.end())) >= 0;) {
-            estimateSummary.extend(end);
-            if (errorSummary) {
-                errorSummary->extend(end);
-            }
-        }
-        made.estimate = estimateSummary.take();
-        made.error = errorSummary ? errorSummary->take() : nullptr;
+        const std::vector<SeriesSummaryPtr> summarised = summariesFollowing(written, views);
+        made.estimate = summarised[0];
+        made.error = made.referenceDps ? summarised[1] : nullptr;
         return made;
     });
-    struct CloseOnExit {
-        WrittenEnd& written;
-        ~CloseOnExit() { written.close(); } // before the future's destructor waits
-    } closeOnExit{written};
+    const CloseOnExit closeOnExit{written};
 
     DirectFilter direct(*request.array, request.qOmega, request.options);
     writeInBlocks(direct, recording, superseded, *estimate,
@@ -353,13 +385,20 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
     auto result = std::make_shared<FusionResult>();
     result->request = request;
     result->generation = generation;
+    // The reference's series and the gyros' statistics need no estimate: made on a thread of
+    // their own while the models run (it alone touches reference_ and statistics_ until get()).
+    const std::shared_future<const FusionReportBuilder*> statistics =
+        std::async(std::launch::async, [this, &request] {
+            runBehindTheGuiThread();
+            return &statisticsBase(request, referenceSeries(request));
+        });
     // A new revision needs every model: the differencing and the adaptive one run on threads
     // of their own meanwhile (a future's destructor waits for it if another model throws).
-    std::future<AdaptiveRun> adaptive;
+    std::future<AdaptiveOutcome> adaptive;
     if (request.adaptive && !(adaptive_ && adaptive_->options == *request.adaptive)) {
-        adaptive = std::async(std::launch::async, [&request, &superseded] {
+        adaptive = std::async(std::launch::async, [this, &request, &superseded, &statistics] {
             runBehindTheGuiThread();
-            return runAdaptive(request, superseded);
+            return runAdaptive(request, superseded, statistics);
         });
     }
     using SummarisedSeries = std::pair<std::shared_ptr<const Eigen::VectorXd>, SeriesSummaryPtr>;
@@ -374,19 +413,14 @@ FusionResultPtr FusionComputation::run(const FusionRequest& request, std::uint64
             return SummarisedSeries{std::move(estimate), std::move(summary)};
         });
     }
-    // The reference's series and the gyros' statistics need no estimate: made on a thread of
-    // their own while the models run (it alone touches reference_ and statistics_ until get()).
-    const std::shared_future<const FusionReportBuilder*> statistics =
-        std::async(std::launch::async, [this, &request] {
-            runBehindTheGuiThread();
-            return &statisticsBase(request, referenceSeries(request));
-        });
     result->directDps = directEstimate(request, superseded, statistics);
     if (differencing.valid()) {
         std::tie(differencingDps_, differencingSummary_) = differencing.get();
     }
     if (adaptive.valid()) {
-        adaptive_ = adaptive.get();
+        AdaptiveOutcome outcome = adaptive.get();
+        adaptive_ = std::move(outcome.run);
+        adaptiveError_ = std::move(outcome.error);
     }
     result->differencingDps = differencingDps_;
     result->summaries.differencingDps = differencingSummary_;

@@ -104,7 +104,6 @@ private:
         SeriesSummaryPtr estimateSummary;
         SeriesSummaryPtr qOmegaSummary;
     };
-    static AdaptiveRun runAdaptive(const FusionRequest& request, const Superseded& superseded);
     std::optional<AdaptiveRun> adaptive_;
     // The plot summary of estimate - reference [deg/s] of a current estimate and reference
     // values (a span change reuses it).
@@ -127,6 +126,15 @@ private:
                 const Eigen::VectorXd& timeS);
     std::optional<EstimateError> directError_;
     std::optional<EstimateError> adaptiveError_;
+    // An adaptive run with its error's summary when the reference has values.
+    struct AdaptiveOutcome {
+        AdaptiveRun run;
+        std::optional<EstimateError> error;
+    };
+    // The adaptive model over the recording, its summaries made as it is written; its error's
+    // once the statistics base (beside which the reference is made) is ready.
+    AdaptiveOutcome runAdaptive(const FusionRequest& request, const Superseded& superseded,
+                                const std::shared_future<const FusionReportBuilder*>& statistics);
 };
 
 // The reference as a signal: a FittedSine choice fitted to the recording now. Throws
@@ -143,9 +151,5 @@ FusionReport statisticsOf(const FusionResult& result, const DirectBandwidth& ban
 // The filter over the whole recording in blocks, asking superseded between them.
 Eigen::VectorXd runFilterInBlocks(FusionFilter& filter, const Recording& recording,
                                   const FusionComputation::Superseded& superseded);
-
-// The adaptive filter over the whole recording in blocks, asking superseded between them.
-AdaptiveSeries runAdaptiveInBlocks(AdaptiveDirectFilter& filter, const Recording& recording,
-                                   const FusionComputation::Superseded& superseded);
 
 } // namespace vgyro

@@ -247,6 +247,19 @@ TEST(SeriesSummary, ABuilderRefusesEndsThatSplitABinOrGoBack) {
     EXPECT_EQ(summary->bounds.maxY, timeS(199));
 }
 
+// The summaries made as a series is written have the bins and bits of summarising it whole.
+void expectSameSummary(const SeriesSummary& made, const SeriesSummary& whole) {
+    ASSERT_EQ(made.envelope.size(), whole.envelope.size());
+    for (std::size_t p = 0; p < whole.envelope.size(); ++p) {
+        ASSERT_EQ(made.envelope[p].x, whole.envelope[p].x) << p;
+        ASSERT_EQ(made.envelope[p].y, whole.envelope[p].y) << p;
+    }
+    EXPECT_EQ(made.bounds.minY, whole.bounds.minY);
+    EXPECT_EQ(made.bounds.maxY, whole.bounds.maxY);
+    EXPECT_EQ(made.bounds.minX, whole.bounds.minX);
+    EXPECT_EQ(made.bounds.maxX, whole.bounds.maxX);
+}
+
 TEST(FusionComputation, TheDirectSummariesMadeBesideTheFilterAreThoseOfTheWholeSeries) {
     // An hour at 200 Hz: 44 filter blocks of 16384 samples, the last one partial.
     const FusionRequest request = vgyro::test::longStaticRequest();
@@ -258,22 +271,37 @@ TEST(FusionComputation, TheDirectSummariesMadeBesideTheFilterAreThoseOfTheWholeS
         const FusionResultPtr result = computation.run(moved, 1, {});
         const Recording& recording = *request.recording;
         const Eigen::VectorXd errorDps = *result->directDps - *result->referenceDps;
-        const auto expectSame = [](const SeriesSummary& made, const SeriesSummary& whole) {
-            ASSERT_EQ(made.envelope.size(), whole.envelope.size());
-            for (std::size_t p = 0; p < whole.envelope.size(); ++p) {
-                ASSERT_EQ(made.envelope[p].x, whole.envelope[p].x) << p;
-                ASSERT_EQ(made.envelope[p].y, whole.envelope[p].y) << p;
-            }
-            EXPECT_EQ(made.bounds.minY, whole.bounds.minY);
-            EXPECT_EQ(made.bounds.maxY, whole.bounds.maxY);
-            EXPECT_EQ(made.bounds.minX, whole.bounds.minX);
-            EXPECT_EQ(made.bounds.maxX, whole.bounds.maxX);
-        };
-        expectSame(*result->summaries.directDps, *summarize(recording.timeS, *result->directDps));
-        expectSame(*result->summaries.directErrorDps, *summarize(recording.timeS, errorDps));
+        expectSameSummary(*result->summaries.directDps,
+                          *summarize(recording.timeS, *result->directDps));
+        expectSameSummary(*result->summaries.directErrorDps, *summarize(recording.timeS, errorDps));
         // And the bounds are those of the series (an independent reduction).
         EXPECT_EQ(result->summaries.directErrorDps->bounds.maxY, errorDps.maxCoeff());
         EXPECT_EQ(result->summaries.directDps->bounds.minY, result->directDps->minCoeff());
+    }
+}
+
+TEST(FusionComputation, TheAdaptiveSummariesMadeBesideItsBankAreThoseOfTheWholeSeries) {
+    FusionRequest request = vgyro::test::longStaticRequest(); // 44 blocks, the last partial
+    request.adaptive = AdaptiveOptions{};
+    for (const bool withReference : {true, false}) {
+        request.reference.kind =
+            withReference ? ReferenceSignal::constant(0.25) : ReferenceSignal::none();
+        const FusionResultPtr result = FusionComputation().run(request, 1, {});
+        const Recording& recording = *request.recording;
+        expectSameSummary(*result->summaries.adaptiveDps,
+                          *summarize(recording.timeS, *result->adaptiveDps));
+        expectSameSummary(*result->summaries.adaptiveQOmegaDegH,
+                          *summarize(recording.timeS, *result->adaptiveQOmegaDegH));
+        EXPECT_EQ(result->summaries.adaptiveQOmegaDegH->bounds.maxY,
+                  result->adaptiveQOmegaDegH->maxCoeff());
+        if (!withReference) {
+            EXPECT_EQ(result->summaries.adaptiveErrorDps, nullptr);
+            continue;
+        }
+        const Eigen::VectorXd errorDps = result->adaptiveDps->array() - 0.25;
+        expectSameSummary(*result->summaries.adaptiveErrorDps,
+                          *summarize(recording.timeS, errorDps));
+        EXPECT_EQ(result->summaries.adaptiveErrorDps->bounds.minY, errorDps.minCoeff());
     }
 }
 
