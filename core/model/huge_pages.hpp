@@ -3,7 +3,7 @@
 // where the kernel gives them on request (Linux THP in "madvise" mode, Debian's default): a
 // 2 MiB run then costs one page fault and one TLB entry instead of 512 of each. On this
 // project's 2-core VM, where a page fault costs microseconds, that took the 12 h GUI open from
-// 9.4 to 6.7 s of CPU. Only how the kernel backs the memory changes, never a value.
+// 9.4 to 7.1 s of CPU. Only how the kernel backs the memory changes, never a value.
 
 #include <Eigen/Core>
 #include <cstddef>
