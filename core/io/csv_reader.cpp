@@ -33,6 +33,10 @@ constexpr std::string_view kFsCommentKey = "fs_hz";
 constexpr std::size_t kParseWindowBytes = 2U << 20U;
 // A thread's share of a window is at least this, so short texts are parsed by one thread.
 constexpr std::size_t kMinPieceBytes = 64U << 10U;
+// A file's data lines are estimated from its first block's with this margin (storage beyond
+// the last sample is never written, so it costs address space, not memory).
+constexpr double kLineEstimateMargin = 1.0 / 16.0;
+constexpr Eigen::Index kMinGrowthSamples = 1024;
 
 std::string lowercase(std::string_view text) {
     std::string lower(text);
@@ -327,13 +331,6 @@ public:
             nextReportBytes_ = bytesDone + kProgressStepBytes;
         }
     }
-    // During the first pass over a file, which only counts its lines: nothing is parsed
-    // yet, but the caller may cancel.
-    void counting() {
-        if (callback_) {
-            report(0);
-        }
-    }
     void finished() {
         if (callback_) {
             report(totalBytes_);
@@ -451,9 +448,10 @@ std::size_t countContentLinesInParallel(std::string_view text, std::string_view 
 // that the threads split between them at line breaks: every thread parses its piece into
 // rows of its own, then the pieces are merged in line order, so segments, bad lines and
 // time stamps are judged as by one thread reading the file from the top (the first bad
-// line is the one reported). Storage is sized for the content lines counted beforehand,
-// so samples are written in place and the result needs no copy; only skipped bad lines
-// leave storage to trim.
+// line is the one reported). Storage is sized for the content lines counted (a text in
+// memory) or estimated (a file) beforehand, so samples are written in place and the result
+// needs no copy; skipped bad lines and an estimate's margin leave storage to trim (untouched,
+// so not resident), and a file with more lines than estimated grows it.
 class SampleParser {
 public:
     SampleParser(const ReadPlan& plan, Eigen::Index capacity, ProgressReporter& progress,
@@ -623,6 +621,18 @@ private:
 
     bool inChosenSegment() const { return segment_ == options_.segment.value_or(1); }
 
+    // More data lines than estimated (a file whose later lines are shorter than its first
+    // block's): half as much storage again, copied unless realloc can move its pages.
+    void grow() {
+        capacity_ += capacity_ / 2 + kMinGrowthSamples;
+        data_.gyroDps.conservativeResize(Eigen::NoChange, capacity_);
+        data_.timeS.conservativeResize(plan_.selection.time ? capacity_ : 0);
+        data_.referenceDps.conservativeResize(plan_.selection.reference ? capacity_ : 0);
+        adviseHugePages(data_.gyroDps);
+        adviseHugePages(data_.timeS);
+        adviseHugePages(data_.referenceDps);
+    }
+
     void noteSegmentMarker(int number, SegmentCause cause, std::size_t lineNumber) {
         if (!options_.segment) {
             throw CsvError(source_, lineNumber, 0,
@@ -645,9 +655,8 @@ private:
     }
 
     void addSample(const double* row, std::size_t lineNumber) {
-        if (data_.sampleCount == capacity_) { // only a file that grew between the passes
-            throw CsvError(source_, lineNumber, 0,
-                           "more data lines than counted: the file changed while it was read");
+        if (data_.sampleCount == capacity_) {
+            grow();
         }
         const Eigen::Index k = data_.sampleCount++;
         if (const auto& timeColumn = plan_.selection.time) {
@@ -677,7 +686,7 @@ private:
     const std::size_t rowWidth_;
     const scan::DataLineParser parser_;
     const std::size_t threads_;
-    const Eigen::Index capacity_;
+    Eigen::Index capacity_;
     ParsedData data_;
     std::size_t nextLineNumber_;
     std::size_t previousTimeLine_ = 0;
@@ -767,6 +776,25 @@ std::string readHead(const TextFile& file, const CsvReadOptions& options) {
             return head;
         }
     }
+}
+
+// The data lines of a file of fileBytes whose start is head (whole lines, as readHead gives
+// it): counted when the head is the whole file, else the head's data lines per byte over the
+// file, with a margin (more lines than that grow the storage as they come).
+Eigen::Index estimatedDataLines(std::string_view head, const ReadPlan& plan, std::size_t fileBytes,
+                                const CsvReadOptions& options) {
+    const std::string_view data = head.substr(std::min(head.size(), plan.layout.dataOffset));
+    const std::size_t headLines =
+        countContentLinesInParallel(data, options.commentPrefix, parseThreadsOf(options));
+    if (head.size() >= fileBytes || data.empty()) {
+        return static_cast<Eigen::Index>(headLines);
+    }
+    const double linesPerByte = static_cast<double>(headLines) / static_cast<double>(data.size());
+    const double restBytes = static_cast<double>(fileBytes - head.size());
+    return static_cast<Eigen::Index>(headLines) +
+           static_cast<Eigen::Index>(
+               std::ceil(restBytes * linesPerByte * (1.0 + kLineEstimateMargin))) +
+           kMinGrowthSamples;
 }
 
 std::string locationPrefix(const std::string& file, std::size_t line, std::size_t column) {
@@ -882,26 +910,21 @@ CsvReadResult parseCsv(std::string_view text, const std::string& sourceName,
 
 CsvReadResult readCsvFile(const std::string& path, const CsvReadOptions& options) {
     const TextFile file(path);
-    if (!file.isRegular()) { // a pipe cannot be read twice
+    if (!file.isRegular()) { // its size is not known beforehand
         return parseCsv(file.readAll(), path, options);
     }
     if (options.fileBlockBytes == 0) {
         throw CsvError(path, 0, 0, "the read block size must be > 0 bytes");
     }
-    const ReadPlan plan = planRead(readHead(file, options), path, options);
+    const std::string head = readHead(file, options);
+    const ReadPlan plan = planRead(head, path, options);
     ProgressReporter progress(options, file.sizeBytes(), path);
-    // Two passes, so the samples go straight into storage of their final size: a growing
-    // buffer would need its old and its new copy at once.
-    std::size_t contentLines = 0;
+    // One pass: the samples go straight into storage of about their final size, estimated
+    // from the head (a growing buffer would need its old and its new copy at once; counting
+    // the lines first read the whole file twice).
+    SampleParser parser(plan, estimatedDataLines(head, plan, file.sizeBytes(), options), progress,
+                        path, options);
     std::string_view lines;
-    for (LineBlocks blocks(file, plan.layout.dataOffset, options.fileBlockBytes,
-                           plan.layout.dataLineNumber);
-         blocks.next(lines);) {
-        progress.counting();
-        contentLines +=
-            countContentLinesInParallel(lines, options.commentPrefix, parseThreadsOf(options));
-    }
-    SampleParser parser(plan, static_cast<Eigen::Index>(contentLines), progress, path, options);
     for (LineBlocks blocks(file, plan.layout.dataOffset, options.fileBlockBytes,
                            plan.layout.dataLineNumber);
          blocks.next(lines);) {

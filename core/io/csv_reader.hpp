@@ -82,8 +82,7 @@ struct CsvReadOptions {
     // again (core/io/segment_marker.hpp): the segment to read, 1-based. nullopt: such a
     // file is an error at its first marker.
     std::optional<int> segment;
-    // Called during parsing with bytes done and total; return false to cancel. readCsvFile
-    // first counts the file's lines, reporting 0 bytes done meanwhile.
+    // Called during parsing with bytes done and total; return false to cancel.
     std::function<bool(std::size_t bytesDone, std::size_t bytesTotal)> progress;
     // readCsvFile reads this many bytes at a time (a line cut by a block boundary is
     // carried into the next block), so the file's text is never all in memory.
@@ -166,10 +165,10 @@ struct CsvLayout {
 CsvLayout detectCsvLayout(std::string_view head, const std::string& sourceName,
                           const CsvReadOptions& options);
 
-// Reads a regular file in blocks of options.fileBlockBytes, twice: once counting its data
-// lines, then parsing them into storage of the final size, so the peak memory is the
-// samples plus one block. Other files (pipes) are read whole, then parsed. provenance is
-// "csv:" + path.
+// Reads a regular file in blocks of options.fileBlockBytes, once, into storage sized by the
+// data lines of its first block per byte (with a margin; a file with more lines grows it),
+// so the peak memory is the samples plus a block or two. Other files (pipes) are read whole,
+// then parsed. provenance is "csv:" + path.
 CsvReadResult readCsvFile(const std::string& path, const CsvReadOptions& options);
 // sourceName names the text in errors and in the provenance ("csv:" + sourceName).
 CsvReadResult parseCsv(std::string_view text, const std::string& sourceName,

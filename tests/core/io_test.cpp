@@ -1032,6 +1032,36 @@ TEST(CsvReader, WindowsMergedWhileTheNextIsParsedGiveTheSerialParse) {
     }
 }
 
+TEST(CsvReader, AFileWithShorterLinesThanItsFirstBlockGrowsItsStorage) {
+    // The first block (4 KiB) holds 40 lines of about 100 bytes; the 200,000 after them are 6
+    // bytes each: 16 times the lines its first block suggests, so the storage grows as the
+    // lines come (several times), and must end as the counted parse of the same text does.
+    const std::string zeros(30, '0');
+    std::string text;
+    for (int k = 0; k < 40; ++k) {
+        text += "1." + zeros + "1,2." + zeros + ",-3." + zeros + "5\n";
+    }
+    for (int k = 0; k < 200000; ++k) {
+        text += std::to_string(k % 10) + ",2,3\n";
+    }
+    TempDir dir;
+    const std::string path = dir.file("shorter.csv");
+    writeText(path, text);
+    CsvReadOptions options = withFs(100.0);
+    const CsvReadResult counted = parseCsv(text, path, options);
+    ASSERT_EQ(counted.recording.sampleCount(), 200040);
+    EXPECT_EQ(counted.recording.ratesDps(2, 0), -3.0);
+    EXPECT_EQ(counted.recording.ratesDps(0, 200039), 9.0);
+    for (const std::size_t blockBytes :
+         {std::size_t{4096}, std::size_t{65536}, kDefaultCsvBlockBytes}) {
+        options.fileBlockBytes = blockBytes;
+        const CsvReadResult read = readCsvFile(path, options);
+        EXPECT_EQ(read.recording.ratesDps, counted.recording.ratesDps) << blockBytes;
+        EXPECT_EQ(read.recording.timeS, counted.recording.timeS) << blockBytes;
+        EXPECT_EQ(read.report.dataLines, 200040U) << blockBytes;
+    }
+}
+
 TEST(CsvReader, AParallelParseReadsTheChosenSegmentOnly) {
     // Segment markers in the first and second half of the text; segment 2 is the middle.
     std::string text = "time_s,gyro1,gyro2\n";
