@@ -477,8 +477,9 @@ public:
     }
 
     // lines: whole lines, the first at byte blockOffset of the text. With several threads,
-    // this one merges each window while the others parse the next (the merge, which writes
-    // every sample into storage, was a third of the parse's time with the other cores idle).
+    // this one merges each window while the others parse the next (the merge writes every
+    // sample into storage; between the parses it left the other threads idle, and this one
+    // did 63 % of a 12 h file's parse).
     void parseBlock(std::string_view lines, std::size_t blockOffset) {
         std::future<std::vector<ParsedPiece>> parsing; // the window before, to merge
         for (std::size_t begin = 0; begin < lines.size();) {
