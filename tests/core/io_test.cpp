@@ -7,6 +7,7 @@
 #include "core/io/segment_marker.hpp"
 #include "core/io/table.hpp"
 #include "core/io/text_format.hpp"
+#include "core/model/huge_pages.hpp"
 
 #include <bit>
 #include <cerrno>
@@ -980,6 +981,87 @@ TEST(CsvReader, AParallelParseReportsTheFirstBadLineInTheSecondHalf) {
     }
 }
 
+TEST(CsvReader, WindowsMergedWhileTheNextIsParsedGiveTheSerialParse) {
+    // About 7 MB: several parse windows (2 MB each), so windows are merged while later ones
+    // are parsed; bad lines in every window.
+    std::vector<std::size_t> badLines;
+    const std::string text = parallelTestText(200000, 9001, badLines);
+    ASSERT_GT(text.size(), 6U << 20U);
+    ASSERT_EQ(badLines.size(), 22U);
+    TempDir dir;
+    const std::string path = dir.file("windows.csv");
+    writeText(path, text);
+    CsvReadOptions options;
+    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+    options.parseThreads = 1;
+    const CsvReadResult serial = parseCsv(text, path, options);
+    ASSERT_EQ(serial.recording.sampleCount(), 200000);
+    EXPECT_EQ(serial.report.skippedLines, 22U);
+    EXPECT_EQ(serial.recording.timeS[199999], 1999.99);
+    for (const std::size_t threads : {2UL, 3UL}) {
+        options.parseThreads = threads;
+        for (const CsvReadResult& parallel :
+             {parseCsv(text, path, options), readCsvFile(path, options)}) {
+            EXPECT_EQ(parallel.recording.ratesDps, serial.recording.ratesDps) << threads;
+            EXPECT_EQ(parallel.recording.timeS, serial.recording.timeS) << threads;
+            EXPECT_EQ(parallel.report.firstSkippedLineNumbers,
+                      serial.report.firstSkippedLineNumbers);
+            EXPECT_EQ(parallel.report.skippedLines, 22U);
+        }
+    }
+    // Failing at the first bad line (in the first window) whatever the later windows hold.
+    options.badLines = CsvReadOptions::BadLinePolicy::Fail;
+    const std::string message =
+        path + ":" + std::to_string(badLines.front()) + ":3: expected a number, found 'x9000'";
+    for (const std::size_t threads : {1UL, 2UL, 3UL}) {
+        options.parseThreads = threads;
+        expectCsvError([&] { parseCsv(text, path, options); }, badLines.front(), 3, message);
+        expectCsvError([&] { readCsvFile(path, options); }, badLines.front(), 3, message);
+    }
+    // And at a bad line in the last window, after clean ones.
+    std::vector<std::size_t> none;
+    std::string clean = parallelTestText(200000, 0, none);
+    const auto lastGood = static_cast<std::size_t>(std::count(clean.begin(), clean.end(), '\n'));
+    clean += "2000.01,1,oops,3\n2000.02,1,2,3\n";
+    writeText(path, clean);
+    const std::string lateMessage =
+        path + ":" + std::to_string(lastGood + 1) + ":3: expected a number, found 'oops'";
+    for (const std::size_t threads : {2UL, 3UL}) {
+        options.parseThreads = threads;
+        expectCsvError([&] { readCsvFile(path, options); }, lastGood + 1, 3, lateMessage);
+    }
+}
+
+TEST(CsvReader, AFileWithShorterLinesThanItsFirstBlockGrowsItsStorage) {
+    // The first block (4 KiB) holds 40 lines of about 100 bytes; the 200,000 after them are 6
+    // bytes each: 16 times the lines its first block suggests, so the storage grows as the
+    // lines come (several times), and must end as the counted parse of the same text does.
+    const std::string zeros(30, '0');
+    std::string text;
+    for (int k = 0; k < 40; ++k) {
+        text += "1." + zeros + "1,2." + zeros + ",-3." + zeros + "5\n";
+    }
+    for (int k = 0; k < 200000; ++k) {
+        text += std::to_string(k % 10) + ",2,3\n";
+    }
+    TempDir dir;
+    const std::string path = dir.file("shorter.csv");
+    writeText(path, text);
+    CsvReadOptions options = withFs(100.0);
+    const CsvReadResult counted = parseCsv(text, path, options);
+    ASSERT_EQ(counted.recording.sampleCount(), 200040);
+    EXPECT_EQ(counted.recording.ratesDps(2, 0), -3.0);
+    EXPECT_EQ(counted.recording.ratesDps(0, 200039), 9.0);
+    for (const std::size_t blockBytes :
+         {std::size_t{4096}, std::size_t{65536}, kDefaultCsvBlockBytes}) {
+        options.fileBlockBytes = blockBytes;
+        const CsvReadResult read = readCsvFile(path, options);
+        EXPECT_EQ(read.recording.ratesDps, counted.recording.ratesDps) << blockBytes;
+        EXPECT_EQ(read.recording.timeS, counted.recording.timeS) << blockBytes;
+        EXPECT_EQ(read.report.dataLines, 200040U) << blockBytes;
+    }
+}
+
 TEST(CsvReader, AParallelParseReadsTheChosenSegmentOnly) {
     // Segment markers in the first and second half of the text; segment 2 is the middle.
     std::string text = "time_s,gyro1,gyro2\n";
@@ -1007,6 +1089,81 @@ TEST(CsvReader, AParallelParseReadsTheChosenSegmentOnly) {
         EXPECT_EQ(read.report.segmentCount, 3) << threads;
         EXPECT_EQ(read.recording.timeS[0], 0.0);
     }
+}
+
+// The kernel's transparent huge pages on request ("[madvise]" or "[always]" in sysfs), else
+// nullopt: the huge-page tests then have nothing to observe.
+std::optional<bool> hugePagesOnRequest() {
+    std::ifstream modes("/sys/kernel/mm/transparent_hugepage/enabled");
+    std::string line;
+    if (!std::getline(modes, line)) {
+        return std::nullopt;
+    }
+    return line.find("[madvise]") != std::string::npos ||
+           line.find("[always]") != std::string::npos;
+}
+
+// The kernel's "AnonHugePages" of the mappings overlapping [data, data + bytes) [kB], from
+// /proc/self/smaps (the advice splits a buffer's mapping at the huge pages' boundaries).
+long anonHugePagesKbIn(const void* data, std::size_t bytes) {
+    const auto first = reinterpret_cast<std::uintptr_t>(data);
+    const std::uintptr_t last = first + bytes;
+    std::ifstream smaps("/proc/self/smaps");
+    bool overlaps = false;
+    long kb = 0;
+    for (std::string line; std::getline(smaps, line);) {
+        std::uintptr_t begin = 0;
+        std::uintptr_t end = 0;
+        char dash = 0;
+        std::istringstream fields(line);
+        if (fields >> std::hex >> begin >> dash >> end && dash == '-') {
+            overlaps = begin < last && first < end;
+        } else if (overlaps && line.starts_with("AnonHugePages:")) {
+            kb += std::stol(line.substr(line.find(':') + 1));
+        }
+    }
+    return kb;
+}
+
+TEST(HugePages, AdvisedStorageIsBackedByThemAndKeepsItsValues) {
+    // Buffers shorter than a huge page, unaligned ones and none at all are accepted as they are.
+    adviseHugePages(nullptr, 1U << 30U);
+    std::vector<double> shortBuffer(1000, 1.5);
+    adviseHugePages(shortBuffer.data() + 1, 999 * sizeof(double));
+    EXPECT_EQ(shortBuffer[999], 1.5);
+
+    // 64 MiB: beyond glibc's largest mmap threshold (32 MiB), so a mapping of its own, never
+    // heap pages already in use.
+    constexpr std::size_t kBytes = std::size_t{64} << 20U;
+    constexpr auto kValues = static_cast<Eigen::Index>(kBytes / sizeof(double));
+    Eigen::VectorXd values = hugePagedVector(kValues);
+    ASSERT_EQ(values.size(), kValues);
+    values = Eigen::VectorXd::LinSpaced(kValues, -1.0, 1.0);
+    EXPECT_EQ(values, Eigen::VectorXd::LinSpaced(kValues, -1.0, 1.0));
+    const std::optional<bool> onRequest = hugePagesOnRequest();
+    if (!onRequest || !*onRequest) {
+        GTEST_SKIP() << "no transparent huge pages on request here";
+    }
+    // 31 whole 2 MiB runs inside: at least half of them even where free memory is fragmented.
+    EXPECT_GE(anonHugePagesKbIn(values.data(), kBytes), 16 * 2048);
+}
+
+TEST(CsvReader, StoresALongRecordingOnHugePages) {
+    const std::optional<bool> onRequest = hugePagesOnRequest();
+    if (!onRequest || !*onRequest) {
+        GTEST_SKIP() << "no transparent huge pages on request here";
+    }
+    TempDir dir;
+    const std::string path = dir.file("long.csv");
+    // 1.5 M x 3 rates: 34 MiB of samples, a mapping of its own (as above).
+    writeText(path, manyLines(1500000));
+    const CsvReadResult read = readCsvFile(path, withFs(2.0));
+    ASSERT_EQ(read.recording.sampleCount(), 1500000);
+    EXPECT_GE(anonHugePagesKbIn(read.recording.ratesDps.data(),
+                                static_cast<std::size_t>(read.recording.ratesDps.size()) *
+                                    sizeof(double)),
+              8 * 2048); // of 16 or 17 whole runs
+    EXPECT_EQ(read.recording.ratesDps(1, 1499999), 1.23456789);
 }
 
 TEST(CsvReader, ReadsAPipe) {
