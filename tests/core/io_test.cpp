@@ -1103,29 +1103,42 @@ std::optional<bool> hugePagesOnRequest() {
            line.find("[always]") != std::string::npos;
 }
 
-// The kernel's "AnonHugePages" of the mappings overlapping [data, data + bytes) [kB], from
-// /proc/self/smaps (the advice splits a buffer's mapping at the huge pages' boundaries).
-long anonHugePagesKbIn(const void* data, std::size_t bytes) {
+// The bytes of [data, data + bytes) in mappings the kernel marks as advised for huge pages
+// ("hg" in their VmFlags in /proc/self/smaps: the advice splits a buffer's mapping at the huge
+// pages' boundaries). Whether the kernel then finds free 2 MiB pages depends on the machine's
+// memory; the mark is what the advice itself does.
+std::size_t hugePageAdvisedBytesIn(const void* data, std::size_t bytes) {
     const auto first = reinterpret_cast<std::uintptr_t>(data);
     const std::uintptr_t last = first + bytes;
     std::ifstream smaps("/proc/self/smaps");
-    bool overlaps = false;
-    long kb = 0;
+    std::uintptr_t overlap = 0;
+    std::size_t advised = 0;
     for (std::string line; std::getline(smaps, line);) {
         std::uintptr_t begin = 0;
         std::uintptr_t end = 0;
         char dash = 0;
         std::istringstream fields(line);
         if (fields >> std::hex >> begin >> dash >> end && dash == '-') {
-            overlaps = begin < last && first < end;
-        } else if (overlaps && line.starts_with("AnonHugePages:")) {
-            kb += std::stol(line.substr(line.find(':') + 1));
+            overlap =
+                begin < last && first < end ? std::min(end, last) - std::max(begin, first) : 0;
+        } else if (overlap > 0 && line.starts_with("VmFlags:") &&
+                   (line + ' ').find(" hg ") != std::string::npos) {
+            advised += overlap;
         }
     }
-    return kb;
+    return advised;
 }
 
-TEST(HugePages, AdvisedStorageIsBackedByThemAndKeepsItsValues) {
+// The whole 2 MiB runs inside [data, data + bytes) [bytes].
+std::size_t wholeHugePagesIn(const void* data, std::size_t bytes) {
+    constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20U;
+    const auto begin = reinterpret_cast<std::uintptr_t>(data);
+    const std::uintptr_t first = (begin + kHuge - 1) / kHuge * kHuge;
+    const std::uintptr_t end = (begin + bytes) / kHuge * kHuge;
+    return end > first ? end - first : 0;
+}
+
+TEST(HugePages, AdvisedStorageIsMarkedForThemAndKeepsItsValues) {
     // Buffers shorter than a huge page, unaligned ones and none at all are accepted as they are.
     adviseHugePages(nullptr, 1U << 30U);
     std::vector<double> shortBuffer(1000, 1.5);
@@ -1144,8 +1157,10 @@ TEST(HugePages, AdvisedStorageIsBackedByThemAndKeepsItsValues) {
     if (!onRequest || !*onRequest) {
         GTEST_SKIP() << "no transparent huge pages on request here";
     }
-    // 31 whole 2 MiB runs inside: at least half of them even where free memory is fragmented.
-    EXPECT_GE(anonHugePagesKbIn(values.data(), kBytes), 16 * 2048);
+    // 31 or 32 whole runs, all of them advised (a neighbouring advised mapping may add more).
+    const std::size_t whole = wholeHugePagesIn(values.data(), kBytes);
+    EXPECT_GE(whole, 31 * (std::size_t{2} << 20U));
+    EXPECT_GE(hugePageAdvisedBytesIn(values.data(), kBytes), whole);
 }
 
 TEST(CsvReader, StoresALongRecordingOnHugePages) {
@@ -1159,10 +1174,10 @@ TEST(CsvReader, StoresALongRecordingOnHugePages) {
     writeText(path, manyLines(1500000));
     const CsvReadResult read = readCsvFile(path, withFs(2.0));
     ASSERT_EQ(read.recording.sampleCount(), 1500000);
-    EXPECT_GE(anonHugePagesKbIn(read.recording.ratesDps.data(),
-                                static_cast<std::size_t>(read.recording.ratesDps.size()) *
-                                    sizeof(double)),
-              8 * 2048); // of 16 or 17 whole runs
+    const auto bytes = static_cast<std::size_t>(read.recording.ratesDps.size()) * sizeof(double);
+    const std::size_t whole = wholeHugePagesIn(read.recording.ratesDps.data(), bytes);
+    EXPECT_GE(whole, 16 * (std::size_t{2} << 20U));
+    EXPECT_GE(hugePageAdvisedBytesIn(read.recording.ratesDps.data(), bytes), whole);
     EXPECT_EQ(read.recording.ratesDps(1, 1499999), 1.23456789);
 }
 
