@@ -27,6 +27,14 @@ if(VGYRO_HAS_LLD)
   add_link_options("-fuse-ld=lld")
 endif()
 
+# Clang's precompiled headers are used by their .pch alone, without CMake's extra
+# "-Xclang -include -Xclang <absolute path of cmake_pch.hxx>": ccache does not make a path
+# after -Xclang relative, so every user of a header missed the cache in a clone at another
+# path. The .pch's own paths are handled by cmake/compiler-launcher, the presets' launcher.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(CMAKE_CXX_COMPILE_OPTIONS_USE_PCH -Xclang -include-pch -Xclang <PCH_FILE>)
+endif()
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(core)
