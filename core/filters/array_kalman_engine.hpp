@@ -76,9 +76,10 @@ public:
         scratchA_.resize(states);
         scratchK_.resize(states);
         scratchU_.resize(states);
-        z_.resize(measurementCount());
         if constexpr (kTransformBlock > 1) {
             measurements_.resize(measurementCount(), kTransformBlock);
+        } else {
+            z_.resize(measurementCount());
         }
         reset();
     }
@@ -403,8 +404,8 @@ private:
     StateVector x_;
     StateMatrix p_;
     std::optional<CovarianceBlocks> blocks_;
-    MeasurementVector z_;          // z = T y of one sample (fixed sizes)
-    Eigen::MatrixXd measurements_; // z of a block of samples (run-time sizes)
+    MeasurementVector z_;          // z = T y of one sample (fixed sizes only)
+    Eigen::MatrixXd measurements_; // z of a block of samples (run-time sizes only)
     StateVector scratchA_;
     StateVector scratchK_;
     StateVector scratchU_;
