@@ -2,6 +2,7 @@
 
 #include "core/model/recording.hpp"
 #include "core/pipeline/live_computation.hpp"
+#include "ui/json/json_array.hpp"
 #include "ui/json/json_fields.hpp"
 #include "ui/panels/adaptive_limits.hpp"
 #include "ui/source/mapping_json.hpp"
@@ -18,14 +19,6 @@
 namespace vgyro::ui {
 
 namespace {
-
-QJsonArray numbers(const std::vector<double>& values) {
-    QJsonArray array;
-    for (const double v : values) {
-        array.append(v);
-    }
-    return array;
-}
 
 QJsonObject originToJson(const SourceOrigin& origin, const QString& sessionDirectory) {
     QJsonObject json;
@@ -78,15 +71,15 @@ SourceOrigin originFromJson(const JsonFields& json, const QString& sessionDirect
 
 QJsonObject arrayToJson(const ArrayParameters& array) {
     QJsonObject json;
-    json[QStringLiteral("arw_deg_per_sqrt_h")] = numbers(array.arwDegPerSqrtHour);
-    json[QStringLiteral("rrw_deg_per_h_per_sqrt_h")] = numbers(array.rrwDegPerHourPerSqrtHour);
+    json[QStringLiteral("arw_deg_per_sqrt_h")] = jsonArray(array.arwDegPerSqrtHour);
+    json[QStringLiteral("rrw_deg_per_h_per_sqrt_h")] = jsonArray(array.rrwDegPerHourPerSqrtHour);
     if (array.equalCorrelation) {
         json[QStringLiteral("equal_correlation")] = *array.equalCorrelation;
     }
     if (array.correlationMatrix) {
         const Eigen::MatrixXd& c = *array.correlationMatrix;
         json[QStringLiteral("correlation_matrix")] =
-            numbers(std::vector<double>(c.data(), c.data() + c.size()));
+            jsonArray(std::vector<double>(c.data(), c.data() + c.size()));
     }
     json[QStringLiteral("initial_state")] = array.options.initialState == InitialStateMode::Zero
                                                 ? QStringLiteral("zero")

@@ -1,5 +1,7 @@
 #include "ui/source/mapping_json.hpp"
 
+#include "ui/json/json_array.hpp"
+
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <algorithm>
@@ -15,14 +17,6 @@ const std::array<std::pair<MatOrientation, const char*>, 3> kOrientations = {
     {{MatOrientation::Auto, "auto"},
      {MatOrientation::SamplesInRows, "rows"},
      {MatOrientation::SamplesInColumns, "columns"}}};
-
-QJsonArray numbers(const std::vector<double>& values) {
-    QJsonArray array;
-    for (const double v : values) {
-        array.append(v);
-    }
-    return array;
-}
 
 void readCsvFields(const JsonFields& json, ColumnMapping& mapping) {
     const auto delimiter = delimiterFromName(json.text(QStringLiteral("delimiter")).toStdString());
@@ -96,8 +90,8 @@ QJsonObject columnMappingToJsonObject(const ColumnMapping& mapping) {
     if (mapping.fsHz) {
         json[QStringLiteral("fs_hz")] = *mapping.fsHz;
     }
-    json[QStringLiteral("scale")] = numbers(mapping.scale);
-    json[QStringLiteral("offset")] = numbers(mapping.offset);
+    json[QStringLiteral("scale")] = jsonArray(mapping.scale);
+    json[QStringLiteral("offset")] = jsonArray(mapping.offset);
     return json;
 }
 
