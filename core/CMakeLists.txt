@@ -37,6 +37,9 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 find_package(ZLIB REQUIRED)
 target_link_libraries(vgyro_io PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
 vgyro_core_library(filters filters vgyro::model)
+# The engine's per-sample loops, one instantiation per array size and vector width: the
+# longest translation unit of every build, so alone, beside the unity batches.
+set_source_files_properties(filters/kalman_engine.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 find_package(Threads REQUIRED)
 vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io Threads::Threads)
 # stream reads captures into recordings with the io library's timing analysis.
