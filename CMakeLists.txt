@@ -18,6 +18,7 @@ option(VGYRO_BUILD_BENCHMARKS "Build the benchmarks (bench target)" ON)
 option(VGYRO_BUILD_FUZZERS "Build the libFuzzer targets (clang; the asan preset)" OFF)
 
 include(VgyroWarnings)
+include(VgyroUnityBuild)
 
 # LLVM's linker where there is one (scripts/install-deps installs it): GNU ld took 2.5 s of CPU
 # to link one Qt test with its line tables, lld 0.4 s, and a build links about sixty programs.

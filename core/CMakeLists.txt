@@ -10,6 +10,7 @@ function(vgyro_core_library name folder)
   if(NOT name STREQUAL "model")
     vgyro_reuse_core_pch(vgyro_${name})
   endif()
+  vgyro_unity_build(vgyro_${name})
 endfunction()
 
 # The core's precompiled header (Eigen and the standard headers of core/precompiled.hpp),
@@ -36,10 +37,10 @@ pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET GLOBAL matio)
 # zlib: the MAT structure check inflates compressed variables before matio reads them.
 find_package(ZLIB REQUIRED)
 target_link_libraries(vgyro_io PRIVATE PkgConfig::MATIO ZLIB::ZLIB)
-vgyro_core_library(filters filters vgyro::model)
 # The engine's per-sample loops, one instantiation per array size and vector width: the
 # longest translation unit of every build, so alone, beside the unity batches.
 set_source_files_properties(filters/kalman_engine.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+vgyro_core_library(filters filters vgyro::model)
 find_package(Threads REQUIRED)
 vgyro_core_library(analysis analysis vgyro::model vgyro::filters vgyro::io Threads::Threads)
 # stream reads captures into recordings with the io library's timing analysis.

@@ -22,6 +22,7 @@ add_library(vgyro_ui_stream STATIC ${vgyro_ui_stream_sources})
 add_library(vgyro::ui_stream ALIAS vgyro_ui_stream)
 target_include_directories(vgyro_ui_stream PUBLIC "${PROJECT_SOURCE_DIR}")
 target_link_libraries(vgyro_ui_stream PUBLIC vgyro::core Qt6::Core PRIVATE vgyro_build_options)
+vgyro_unity_build(vgyro_ui_stream)
 
 add_library(vgyro_ui STATIC ${vgyro_ui_sources})
 add_library(vgyro::ui ALIAS vgyro_ui)
@@ -31,3 +32,4 @@ target_link_libraries(vgyro_ui
          Qt6::SerialPort
   PRIVATE vgyro_build_options)
 target_precompile_headers(vgyro_ui PRIVATE precompiled.hpp)
+vgyro_unity_build(vgyro_ui)
