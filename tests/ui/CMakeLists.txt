@@ -2,6 +2,11 @@
 # Imported targets are directory-scoped: find Qt's test module here as well.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test Widgets)
 
+# The Qt tests' bodies drive widgets and wait for signals: what they test runs in the ui
+# library (optimised); unoptimised, they compile in about a third less CPU under the
+# sanitizers (plots_test.cpp: 11.3 s at -O1, 8.1 s at -O0, asan, without the header).
+add_compile_options(-O0)
+
 # The Qt tests' precompiled header, built once in this object library and reused by every
 # test (same compiler flags: the same libraries, Qt6::Test and the build options).
 add_library(vgyro_qt_test_pch OBJECT precompiled_header_owner.cpp)
