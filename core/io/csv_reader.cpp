@@ -517,11 +517,15 @@ public:
         }
         if (data_.sampleCount < capacity_) { // skipped lines
             // Same rows, fewer columns: Eigen shrinks with realloc, which keeps the data in
-            // place instead of copying it.
+            // place instead of copying it. An allocator that copies instead (the sanitizers')
+            // gives new memory, advised again.
             data_.gyroDps.conservativeResize(Eigen::NoChange, data_.sampleCount);
             data_.timeS.conservativeResize(plan_.selection.time ? data_.sampleCount : 0);
             data_.referenceDps.conservativeResize(plan_.selection.reference ? data_.sampleCount
                                                                             : 0);
+            adviseHugePages(data_.gyroDps);
+            adviseHugePages(data_.timeS);
+            adviseHugePages(data_.referenceDps);
         }
         return std::move(data_);
     }
