@@ -922,36 +922,52 @@ std::string parallelTestText(std::size_t samples, std::size_t badEvery,
     return text;
 }
 
-TEST(CsvReader, AParallelParseGivesTheSerialParsesSamplesAndReport) {
+// parallelTestText written to a file, and its parse by one thread that skips the bad lines:
+// what every parallel parse of it must give.
+struct SerialParseOfBadLines {
+    SerialParseOfBadLines(const TempDir& dir, const std::string& name, std::size_t samples,
+                          std::size_t badEvery)
+        : text(parallelTestText(samples, badEvery, badLines))
+        , path(dir.file(name)) {
+        writeText(path, text);
+        options.badLines = CsvReadOptions::BadLinePolicy::Skip;
+        options.parseThreads = 1;
+        serial = parseCsv(text, path, options);
+    }
     std::vector<std::size_t> badLines;
-    const std::string text = parallelTestText(60000, 3001, badLines);
-    ASSERT_GT(text.size(), 1U << 20U);
-    ASSERT_EQ(badLines.size(), 19U);
-    TempDir dir;
-    const std::string path = dir.file("parallel.csv");
-    writeText(path, text);
+    std::string text;
+    std::string path;
     CsvReadOptions options;
-    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
-    options.parseThreads = 1;
-    const CsvReadResult serial = parseCsv(text, path, options);
-    ASSERT_EQ(serial.recording.sampleCount(), 60000);
-    ASSERT_EQ(serial.report.skippedLines, 19U);
-    EXPECT_EQ(serial.report.firstSkippedLineNumbers,
-              std::vector<std::size_t>(badLines.begin(), badLines.begin() + 10));
-    EXPECT_EQ(serial.recording.timeS[59999], 599.99);
+    CsvReadResult serial;
+};
+
+TEST(CsvReader, AParallelParseGivesTheSerialParsesSamplesAndReport) {
+    TempDir dir;
+    const SerialParseOfBadLines reference(dir, "parallel.csv", 60000, 3001);
+    CsvReadOptions options = reference.options;
+    ASSERT_GT(reference.text.size(), 1U << 20U);
+    ASSERT_EQ(reference.badLines.size(), 19U);
+    ASSERT_EQ(reference.serial.recording.sampleCount(), 60000);
+    ASSERT_EQ(reference.serial.report.skippedLines, 19U);
+    EXPECT_EQ(
+        reference.serial.report.firstSkippedLineNumbers,
+        std::vector<std::size_t>(reference.badLines.begin(), reference.badLines.begin() + 10));
+    EXPECT_EQ(reference.serial.recording.timeS[59999], 599.99);
     for (const std::size_t threads : {2UL, 3UL, kMaxCsvParseThreads}) {
         options.parseThreads = threads;
         for (const std::size_t blockBytes : {std::size_t{300000}, kDefaultCsvBlockBytes}) {
             options.fileBlockBytes = blockBytes;
-            for (const CsvReadResult& parallel :
-                 {parseCsv(text, path, options), readCsvFile(path, options)}) {
-                EXPECT_EQ(parallel.recording.ratesDps, serial.recording.ratesDps) << threads;
-                EXPECT_EQ(parallel.recording.timeS, serial.recording.timeS) << threads;
-                EXPECT_EQ(*parallel.recording.referenceDps, *serial.recording.referenceDps);
-                EXPECT_EQ(parallel.report.skippedLines, serial.report.skippedLines);
+            for (const CsvReadResult& parallel : {parseCsv(reference.text, reference.path, options),
+                                                  readCsvFile(reference.path, options)}) {
+                EXPECT_EQ(parallel.recording.ratesDps, reference.serial.recording.ratesDps)
+                    << threads;
+                EXPECT_EQ(parallel.recording.timeS, reference.serial.recording.timeS) << threads;
+                EXPECT_EQ(*parallel.recording.referenceDps,
+                          *reference.serial.recording.referenceDps);
+                EXPECT_EQ(parallel.report.skippedLines, reference.serial.report.skippedLines);
                 EXPECT_EQ(parallel.report.firstSkippedLineNumbers,
-                          serial.report.firstSkippedLineNumbers);
-                EXPECT_EQ(parallel.report.maxTimeJitterS, serial.report.maxTimeJitterS);
+                          reference.serial.report.firstSkippedLineNumbers);
+                EXPECT_EQ(parallel.report.maxTimeJitterS, reference.serial.report.maxTimeJitterS);
                 EXPECT_EQ(parallel.report.fsHz, 100.0);
             }
         }
@@ -984,51 +1000,47 @@ TEST(CsvReader, AParallelParseReportsTheFirstBadLineInTheSecondHalf) {
 TEST(CsvReader, WindowsMergedWhileTheNextIsParsedGiveTheSerialParse) {
     // About 7 MB: several parse windows (2 MB each), so windows are merged while later ones
     // are parsed; bad lines in every window.
-    std::vector<std::size_t> badLines;
-    const std::string text = parallelTestText(200000, 9001, badLines);
-    ASSERT_GT(text.size(), 6U << 20U);
-    ASSERT_EQ(badLines.size(), 22U);
     TempDir dir;
-    const std::string path = dir.file("windows.csv");
-    writeText(path, text);
-    CsvReadOptions options;
-    options.badLines = CsvReadOptions::BadLinePolicy::Skip;
-    options.parseThreads = 1;
-    const CsvReadResult serial = parseCsv(text, path, options);
-    ASSERT_EQ(serial.recording.sampleCount(), 200000);
-    EXPECT_EQ(serial.report.skippedLines, 22U);
-    EXPECT_EQ(serial.recording.timeS[199999], 1999.99);
+    const SerialParseOfBadLines reference(dir, "windows.csv", 200000, 9001);
+    CsvReadOptions options = reference.options;
+    ASSERT_GT(reference.text.size(), 6U << 20U);
+    ASSERT_EQ(reference.badLines.size(), 22U);
+    ASSERT_EQ(reference.serial.recording.sampleCount(), 200000);
+    EXPECT_EQ(reference.serial.report.skippedLines, 22U);
+    EXPECT_EQ(reference.serial.recording.timeS[199999], 1999.99);
     for (const std::size_t threads : {2UL, 3UL}) {
         options.parseThreads = threads;
-        for (const CsvReadResult& parallel :
-             {parseCsv(text, path, options), readCsvFile(path, options)}) {
-            EXPECT_EQ(parallel.recording.ratesDps, serial.recording.ratesDps) << threads;
-            EXPECT_EQ(parallel.recording.timeS, serial.recording.timeS) << threads;
+        for (const CsvReadResult& parallel : {parseCsv(reference.text, reference.path, options),
+                                              readCsvFile(reference.path, options)}) {
+            EXPECT_EQ(parallel.recording.ratesDps, reference.serial.recording.ratesDps) << threads;
+            EXPECT_EQ(parallel.recording.timeS, reference.serial.recording.timeS) << threads;
             EXPECT_EQ(parallel.report.firstSkippedLineNumbers,
-                      serial.report.firstSkippedLineNumbers);
+                      reference.serial.report.firstSkippedLineNumbers);
             EXPECT_EQ(parallel.report.skippedLines, 22U);
         }
     }
     // Failing at the first bad line (in the first window) whatever the later windows hold.
     options.badLines = CsvReadOptions::BadLinePolicy::Fail;
-    const std::string message =
-        path + ":" + std::to_string(badLines.front()) + ":3: expected a number, found 'x9000'";
+    const std::string message = reference.path + ":" + std::to_string(reference.badLines.front()) +
+                                ":3: expected a number, found 'x9000'";
     for (const std::size_t threads : {1UL, 2UL, 3UL}) {
         options.parseThreads = threads;
-        expectCsvError([&] { parseCsv(text, path, options); }, badLines.front(), 3, message);
-        expectCsvError([&] { readCsvFile(path, options); }, badLines.front(), 3, message);
+        expectCsvError([&] { parseCsv(reference.text, reference.path, options); },
+                       reference.badLines.front(), 3, message);
+        expectCsvError([&] { readCsvFile(reference.path, options); }, reference.badLines.front(), 3,
+                       message);
     }
     // And at a bad line in the last window, after clean ones.
     std::vector<std::size_t> none;
     std::string clean = parallelTestText(200000, 0, none);
     const auto lastGood = static_cast<std::size_t>(std::count(clean.begin(), clean.end(), '\n'));
     clean += "2000.01,1,oops,3\n2000.02,1,2,3\n";
-    writeText(path, clean);
+    writeText(reference.path, clean);
     const std::string lateMessage =
-        path + ":" + std::to_string(lastGood + 1) + ":3: expected a number, found 'oops'";
+        reference.path + ":" + std::to_string(lastGood + 1) + ":3: expected a number, found 'oops'";
     for (const std::size_t threads : {2UL, 3UL}) {
         options.parseThreads = threads;
-        expectCsvError([&] { readCsvFile(path, options); }, lastGood + 1, 3, lateMessage);
+        expectCsvError([&] { readCsvFile(reference.path, options); }, lastGood + 1, 3, lateMessage);
     }
 }
 
