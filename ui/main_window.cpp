@@ -8,9 +8,7 @@
 #include "ui/panels/array_model_panel.hpp"
 #include "ui/panels/filter_panel.hpp"
 #include "ui/panels/reference_panel.hpp"
-#include "ui/plots/allan_plot.hpp"
 #include "ui/plots/bode_plot.hpp"
-#include "ui/plots/time_plot.hpp"
 #include "ui/session/session.hpp"
 #include "ui/source/recent_files.hpp"
 #include "ui/source/source_opener.hpp"
@@ -23,18 +21,17 @@
 #include "ui/window/main_menus.hpp"
 #include "ui/window/plot_tabs.hpp"
 #include "ui/window/source_toolbar.hpp"
+#include "ui/window/warning_box.hpp"
+#include "ui/window/window_session.hpp"
 #include "ui/window/window_settings.hpp"
 
 #include <QAction>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFileInfo>
-#include <QFormLayout>
 #include <QLabel>
 #include <QMenuBar>
-#include <QMessageBox>
 #include <QStatusBar>
 #include <QTimer>
 
@@ -78,12 +75,8 @@ MainWindow::MainWindow(QWidget* parent)
 MainWindow::~MainWindow() = default;
 
 void MainWindow::createDocks(QDoubleSpinBox* liveWindow) {
-    auto* live = new QWidget;
-    auto* liveLayout = new QFormLayout(live);
-    liveLayout->setContentsMargins(0, 0, 0, 0);
-    liveLayout->addRow(livePanel_);
-    liveLayout->addRow(QStringLiteral("plot window"), liveWindow);
-    DockColumn column = createDockColumn(*this, {filterPanel_, referencePanel_, arrayPanel_, live});
+    DockColumn column = createDockColumn(
+        *this, {filterPanel_, referencePanel_, arrayPanel_, livePanel_, liveWindow});
     defaultDockSizes_ = std::move(column.defaultSizes);
     auto* showLive = new QAction(this);
     connect(showLive, &QAction::triggered, this, [dock = column.live] {
@@ -290,22 +283,14 @@ void MainWindow::simulate(const QString& scenarioName, std::uint64_t seed) {
 // ----------------------------------------------------------------------------- sessions
 
 Session MainWindow::session() const {
-    Session s;
-    if (source() && !isLive()) {
-        s.origin = source()->origin;
-    }
-    s.array = arrayPanel_->parameters();
-    s.qOmega = filterPanel_->qOmega();
-    const AdaptiveModelBox& adaptive = *filterPanel_->adaptiveModel();
-    s.adaptive = AdaptiveSession{adaptive.enabled(), adaptive.options()};
-    s.referenceMode = referencePanel_->mode();
-    s.referenceValues = referencePanel_->values();
-    if (offline_->viewedSpan()) {
-        s.view = timeView()->rawPlot()->visibleTimeRange();
-    }
-    s.comparedGyro = timeView()->comparedGyro();
-    s.live = LiveSession{livePanel_->fields(), live_->windowS()};
-    return s;
+    // Without a recording, or while streaming, a live-only session.
+    const bool recorded = source() && !isLive();
+    return gatherSession(sessionParts(), recorded ? std::optional(source()->origin) : std::nullopt,
+                         offline_->viewedSpan().has_value());
+}
+
+WindowSessionParts MainWindow::sessionParts() const {
+    return {arrayPanel_, filterPanel_, referencePanel_, livePanel_, live_, timeView()};
 }
 
 void MainWindow::saveSession(const QString& path) const {
@@ -322,32 +307,16 @@ void MainWindow::openSession(const QString& path) {
         emit loadFailed(QString::fromUtf8(error.what()));
         return;
     }
-    if (session.live) {
-        livePanel_->setFields(session.live->fields);
-        live_->setWindowS(session.live->windowS);
-    }
+    applyLiveSettings(sessionParts(), session);
     if (session.origin) {
         loadOffline(*session.origin, QFileInfo(path).fileName(), session);
         return;
     }
-    applyLiveOnlySession(session);
+    applyLiveOnlySession(sessionParts(), session);
     statusBar()->showMessage(
         QStringLiteral("live session %1: Connect in the Source panel's live tab to start")
             .arg(QFileInfo(path).fileName()),
         8000);
-}
-
-void MainWindow::applyLiveOnlySession(const Session& session) {
-    // What needs no data now; the per-gyro noise waits for the stream's gyro count.
-    filterPanel_->setQOmega(session.qOmega);
-    if (session.adaptive) {
-        filterPanel_->adaptiveModel()->setChoice(session.adaptive->enabled,
-                                                 session.adaptive->options);
-    }
-    referencePanel_->setValues(session.referenceValues);
-    referencePanel_->setMode(session.referenceMode);
-    arrayPanel_->setFilterOptions(session.array.options);
-    live_->setPendingArray(session.array);
 }
 
 // ------------------------------------------------------------------------- views, exports
@@ -378,11 +347,7 @@ void MainWindow::showSweepDialog() {
 // ---------------------------------------------------------------------------- dialogs
 
 void MainWindow::showError(const QString& title, const QString& text) {
-    // Not modal to the event loop: the window keeps running and tests can read the box.
-    auto* box = new QMessageBox(QMessageBox::Warning, title, text, QMessageBox::Ok, this);
-    box->setAttribute(Qt::WA_DeleteOnClose);
-    box->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    box->open();
+    openWarning(this, title, text);
 }
 
 void MainWindow::chooseSessionToSave() {

@@ -43,6 +43,7 @@ class SourceToolBar;
 class TableModel;
 class TimeSeriesView;
 struct Session;
+struct WindowSessionParts;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -121,7 +122,7 @@ private:
     void restoreSettings();
     void saveSettings() const;
     void showError(const QString& title, const QString& text);
-    void applyLiveOnlySession(const Session& session);
+    WindowSessionParts sessionParts() const;
     void loadOffline(const SourceOrigin& origin, const QString& what,
                      std::optional<Session> session);
     void chooseSessionToSave();

@@ -68,8 +68,13 @@ DockColumn createDockColumn(QMainWindow& window, const DockPanels& panels) {
                                   QStringLiteral("referenceDock"), panels.reference);
     QDockWidget* array =
         dock(window, QStringLiteral("Array model"), QStringLiteral("arrayDock"), panels.array);
+    auto* liveRows = new QWidget;
+    auto* liveLayout = new QFormLayout(liveRows);
+    liveLayout->setContentsMargins(0, 0, 0, 0);
+    liveLayout->addRow(panels.live);
+    liveLayout->addRow(QStringLiteral("plot window"), panels.liveWindow);
     QDockWidget* live = dock(window, QStringLiteral("Live (serial port or replay)"),
-                             QStringLiteral("liveDock"), panels.live);
+                             QStringLiteral("liveDock"), liveRows);
     window.tabifyDockWidget(array, live);
     array->raise();
     auto sizes = [&window, panels, filter, reference, array] {

@@ -17,6 +17,7 @@ struct DockPanels {
     QWidget* reference = nullptr;
     QWidget* array = nullptr;
     QWidget* live = nullptr;
+    QWidget* liveWindow = nullptr; // the live plot's window length, a row below the live panel
 };
 
 struct DockColumn {
