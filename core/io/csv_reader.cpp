@@ -468,12 +468,7 @@ public:
         , threads_(parseThreadsOf(options))
         , capacity_(capacity)
         , nextLineNumber_(plan.layout.dataLineNumber) {
-        data_.gyroDps.resize(static_cast<Eigen::Index>(gyroCount_), capacity);
-        data_.timeS.resize(plan.selection.time ? capacity : 0);
-        data_.referenceDps.resize(plan.selection.reference ? capacity : 0);
-        adviseHugePages(data_.gyroDps);
-        adviseHugePages(data_.timeS);
-        adviseHugePages(data_.referenceDps);
+        resizeStorage(capacity);
     }
 
     // lines: whole lines, the first at byte blockOffset of the text. With several threads,
@@ -489,7 +484,9 @@ public:
             const std::size_t end =
                 lineBreak == std::string_view::npos ? lines.size() : lineBreak + 1;
             const std::string_view window = lines.substr(begin, end - begin);
-            if (threads_ == 1) {
+            if (threads_ == 1 || (!parsing.valid() && end == lines.size())) {
+                // One window: nothing to merge while it is parsed (a file read in small
+                // blocks, a short text), so no thread for it.
                 mergeAll(parseWindow(window));
             } else {
                 // A future's destructor waits for its window if a merge throws.
@@ -516,16 +513,7 @@ public:
                                " (the first, and one after each board reset or reopened port)");
         }
         if (data_.sampleCount < capacity_) { // skipped lines
-            // Same rows, fewer columns: Eigen shrinks with realloc, which keeps the data in
-            // place instead of copying it. An allocator that copies instead (the sanitizers')
-            // gives new memory, advised again.
-            data_.gyroDps.conservativeResize(Eigen::NoChange, data_.sampleCount);
-            data_.timeS.conservativeResize(plan_.selection.time ? data_.sampleCount : 0);
-            data_.referenceDps.conservativeResize(plan_.selection.reference ? data_.sampleCount
-                                                                            : 0);
-            adviseHugePages(data_.gyroDps);
-            adviseHugePages(data_.timeS);
-            adviseHugePages(data_.referenceDps);
+            resizeStorage(data_.sampleCount);
         }
         return std::move(data_);
     }
@@ -630,9 +618,17 @@ private:
     // block's): half as much storage again, copied unless realloc can move its pages.
     void grow() {
         capacity_ += capacity_ / 2 + kMinGrowthSamples;
-        data_.gyroDps.conservativeResize(Eigen::NoChange, capacity_);
-        data_.timeS.conservativeResize(plan_.selection.time ? capacity_ : 0);
-        data_.referenceDps.conservativeResize(plan_.selection.reference ? capacity_ : 0);
+        resizeStorage(capacity_);
+    }
+
+    // Storage for `samples` samples, keeping those written: same rows, so Eigen resizes with
+    // realloc, which keeps the data in place when it shrinks (a file's skipped lines and
+    // estimate's margin) instead of copying it. Advised for huge pages each time: an
+    // allocator that copies instead (the sanitizers') gives new memory.
+    void resizeStorage(Eigen::Index samples) {
+        data_.gyroDps.conservativeResize(static_cast<Eigen::Index>(gyroCount_), samples);
+        data_.timeS.conservativeResize(plan_.selection.time ? samples : 0);
+        data_.referenceDps.conservativeResize(plan_.selection.reference ? samples : 0);
         adviseHugePages(data_.gyroDps);
         adviseHugePages(data_.timeS);
         adviseHugePages(data_.referenceDps);
