@@ -90,7 +90,8 @@ protected:
 void BM_FormatCsv(benchmark::State& state) {
     const vgyro::Recording& rec = recording();
     std::vector<vgyro::CsvColumn> columns;
-    columns.emplace_back("time_s", rec.timeS);
+    const Eigen::VectorXd timeS = rec.timeS.values(); // a column views an array
+    columns.emplace_back("time_s", timeS);
     for (Eigen::Index i = 0; i < rec.ratesDps.rows(); ++i) {
         columns.emplace_back("gyro_dps", rec.ratesDps, i);
     }

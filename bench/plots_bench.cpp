@@ -47,7 +47,7 @@ std::shared_ptr<const Recording> hourOfSixGyros() {
 }
 
 vgyro::SeriesView gyroView(const std::shared_ptr<const Recording>& recording, int gyro) {
-    return {recording, recording->timeS.data(), recording->ratesDps.data() + gyro,
+    return {recording, recording->timeS.ref(), recording->ratesDps.data() + gyro,
             recording->sampleCount(), recording->ratesDps.rows()};
 }
 
@@ -95,8 +95,8 @@ void BM_UndecimatedCurveReplot(benchmark::State& state) {
     ui::PlotStyle::apply(plot);
     auto* curve = new QwtPlotCurve(QStringLiteral("gyro1"));
     const Eigen::VectorXd rate = recording->ratesDps.row(0).transpose();
-    curve->setRawSamples(recording->timeS.data(), rate.data(),
-                         static_cast<int>(recording->sampleCount()));
+    const Eigen::VectorXd timeS = recording->timeS.values(); // raw samples are arrays
+    curve->setRawSamples(timeS.data(), rate.data(), static_cast<int>(recording->sampleCount()));
     curve->attach(&plot);
     runReplots(state, plot);
 }

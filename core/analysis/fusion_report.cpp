@@ -128,9 +128,14 @@ FusionReportBuilder::describe(std::string label, std::optional<double> qOmega,
             "the " + label + " estimate has " + std::to_string(estimateDps.size()) +
             " samples, the recording " + std::to_string(recording_->sampleCount()));
     }
+    // A stored time axis is copied for a span only, not for the whole recording.
+    const TimeAxis& allS = recording_->timeS;
+    std::optional<TimeAxis> spanS;
+    if (span_.first != 0 || span_.count != allS.size()) {
+        spanS = allS.segment(span_.first, span_.count);
+    }
     return describeEstimate(std::move(label), qOmega, estimateDps.segment(span_.first, span_.count),
-                            recording_->timeS.segment(span_.first, span_.count), referenceRef(),
-                            reference_, baseline_);
+                            spanS ? *spanS : allS, referenceRef(), reference_, baseline_);
 }
 
 void FusionReportBuilder::addRow(EstimateRow row, std::optional<double> bandwidthHz) {

@@ -38,8 +38,10 @@ struct ReferenceEvaluator {
             throw std::invalid_argument("reference sine frequency must be > 0 Hz and finite");
         }
         const double omegaRadPerS = 2.0 * std::numbers::pi * sine.frequencyHz;
+        Eigen::VectorXd scratch;
+        const Eigen::VectorXd& timeS = recording.timeS.valuesIn(scratch);
         return (sine.offsetDps +
-                sine.amplitudeDps * (omegaRadPerS * recording.timeS.array() + sine.phaseRad).sin())
+                sine.amplitudeDps * (omegaRadPerS * timeS.array() + sine.phaseRad).sin())
             .matrix();
     }
     std::optional<Eigen::VectorXd> operator()(const ReferenceSignal::RecordingColumn&) const {
@@ -85,8 +87,7 @@ ErrorStatistics checkedErrorStatistics(const Eigen::Ref<const Eigen::VectorXd>& 
 // Mean, error and sine figures; reductions come later, once the baseline is known.
 EstimateRow measureEstimate(std::string label, std::optional<double> qOmega,
                             const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
-                            const Eigen::Ref<const Eigen::VectorXd>& timeS,
-                            const ReferenceValuesRef& referenceDps,
+                            const TimeAxis& timeS, const ReferenceValuesRef& referenceDps,
                             const ReferenceSignal& reference) {
     if (estimateDps.size() != timeS.size()) {
         throw std::invalid_argument("estimate '" + label + "' has " +
@@ -111,7 +112,8 @@ EstimateRow measureEstimate(std::string label, std::optional<double> qOmega,
         row.error = checkedErrorStatistics(estimateDps, row.meanDps, *referenceDps); // mean once
     }
     if (const ReferenceSignal::Sine* sine = reference.asSine()) {
-        row.sine = fitSine(timeS, estimateDps, sine->frequencyHz);
+        Eigen::VectorXd scratch;
+        row.sine = fitSine(timeS.valuesIn(scratch), estimateDps, sine->frequencyHz);
     }
     return row;
 }
@@ -186,24 +188,23 @@ ErrorStatistics errorStatistics(const Eigen::Ref<const Eigen::VectorXd>& estimat
     return checkedErrorStatistics(estimateDps, estimateDps.mean(), referenceDps);
 }
 
-SampleSpan sampleSpanForTime(const Eigen::Ref<const Eigen::VectorXd>& timeS, double startS,
-                             double endS) {
+SampleSpan sampleSpanForTime(const TimeAxis& timeS, double startS, double endS) {
     requireFinite(startS, "span start");
     requireFinite(endS, "span end");
     if (startS > endS) {
         throw std::invalid_argument("span start " + std::to_string(startS) +
                                     " s is after its end " + std::to_string(endS) + " s");
     }
-    if (!timeS.allFinite() || !std::is_sorted(timeS.begin(), timeS.end())) {
+    if (!timeS.allFinite() || !timeS.isNonDecreasing()) {
         throw std::invalid_argument("time stamps must be finite and non-decreasing");
     }
-    const auto firstIt = std::lower_bound(timeS.begin(), timeS.end(), startS);
-    const auto endIt = std::upper_bound(firstIt, timeS.end(), endS);
-    if (firstIt == endIt) {
+    const std::ptrdiff_t first = lowerBoundIndex(timeS.ref(), timeS.size(), startS);
+    const std::ptrdiff_t end = upperBoundIndex(timeS.ref(), timeS.size(), endS);
+    if (first >= end) {
         throw std::invalid_argument("no sample between " + std::to_string(startS) + " s and " +
                                     std::to_string(endS) + " s");
     }
-    return {firstIt - timeS.begin(), endIt - firstIt};
+    return {first, end - first};
 }
 
 std::optional<Eigen::VectorXd> referenceValues(const ReferenceSignal& reference,
@@ -239,8 +240,7 @@ double reductionFactor(double individualStdDps, double fusedStdDps) {
 
 EstimateRow describeEstimate(std::string label, std::optional<double> qOmega,
                              const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
-                             const Eigen::Ref<const Eigen::VectorXd>& timeS,
-                             const ReferenceValuesRef& referenceDps,
+                             const TimeAxis& timeS, const ReferenceValuesRef& referenceDps,
                              const ReferenceSignal& reference, const NoiseBaseline& baseline) {
     EstimateRow row =
         measureEstimate(std::move(label), qOmega, estimateDps, timeS, referenceDps, reference);
@@ -292,8 +292,9 @@ ReferenceSignal fittedSineReference(const Recording& recording, double minFreque
     const Eigen::VectorXd target = recording.referenceDps
                                        ? *recording.referenceDps
                                        : Eigen::VectorXd(recording.ratesDps.colwise().mean());
-    const SineFit fit =
-        fitSineEstimatedFrequency(recording.timeS, target, minFrequencyHz, maxFrequencyHz);
+    Eigen::VectorXd scratch;
+    const SineFit fit = fitSineEstimatedFrequency(recording.timeS.valuesIn(scratch), target,
+                                                  minFrequencyHz, maxFrequencyHz);
     return ReferenceSignal::sine(fit.amplitudeDps, fit.frequencyHz, fit.phaseRad, fit.offsetDps);
 }
 

@@ -40,8 +40,7 @@ struct SampleSpan {
 // The samples with startS <= t <= endS on non-decreasing time stamps (a Recording's timeS).
 // Throws std::invalid_argument when the bounds are not finite, startS > endS, the time
 // stamps decrease somewhere, or no sample falls in the span.
-SampleSpan sampleSpanForTime(const Eigen::Ref<const Eigen::VectorXd>& timeS, double startS,
-                             double endS);
+SampleSpan sampleSpanForTime(const TimeAxis& timeS, double startS, double endS);
 
 // What the true rate is.
 struct ReferenceSignal {
@@ -134,8 +133,7 @@ struct EstimateRow {
 // sizes differ, n < 2 or a value is not finite.
 EstimateRow describeEstimate(std::string label, std::optional<double> qOmega,
                              const Eigen::Ref<const Eigen::VectorXd>& estimateDps,
-                             const Eigen::Ref<const Eigen::VectorXd>& timeS,
-                             const ReferenceValuesRef& referenceDps,
+                             const TimeAxis& timeS, const ReferenceValuesRef& referenceDps,
                              const ReferenceSignal& reference, const NoiseBaseline& baseline);
 
 inline constexpr std::string_view kIndividualAverageLabel = "individual (average)";

@@ -721,8 +721,12 @@ CsvReadResult assembleResult(const ReadPlan& plan, ParsedData data, const std::s
     recording.fsHz = timing.fsHz;
     recording.ratesDps = std::move(data.gyroDps);
     applyCalibration(recording.ratesDps, options.scale, options.offset);
-    recording.timeS =
-        selection.time ? std::move(data.timeS) : Recording::uniformTimeS(sampleCount, timing.fsHz);
+    if (selection.time) {
+        recording.timeS = std::move(data.timeS);
+        recording.timeS.compact(timing.fsHz); // most logs are sampled evenly: 8 bytes a sample less
+    } else {
+        recording.timeS = Recording::uniformTimeS(sampleCount, timing.fsHz);
+    }
     if (selection.reference) {
         recording.referenceDps = std::move(data.referenceDps);
     }

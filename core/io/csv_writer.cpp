@@ -104,7 +104,8 @@ void writeRecordingCsv(const std::string& path, const Recording& recording,
 
     const std::vector<std::string> names = recordingColumnNames(recording);
     std::vector<CsvColumn> columns;
-    columns.emplace_back(names.front(), recording.timeS);
+    Eigen::VectorXd scratch;
+    columns.emplace_back(names.front(), recording.timeS.valuesIn(scratch));
     for (Eigen::Index i = 0; i < recording.ratesDps.rows(); ++i) {
         columns.emplace_back(names[static_cast<std::size_t>(i + 1)], recording.ratesDps, i);
     }

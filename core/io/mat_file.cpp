@@ -598,10 +598,13 @@ Recording assembleRecording(const SignalTable& table, const ColumnSelection& sel
     Recording recording;
     recording.fsHz = timing.fsHz;
     const Eigen::Index sampleCount = table.samples.rows();
-    recording.timeS =
-        selection.time
-            ? Eigen::VectorXd(table.samples.col(static_cast<Eigen::Index>(*selection.time)))
-            : Recording::uniformTimeS(sampleCount, timing.fsHz);
+    if (selection.time) {
+        recording.timeS =
+            Eigen::VectorXd(table.samples.col(static_cast<Eigen::Index>(*selection.time)));
+        recording.timeS.compact(timing.fsHz);
+    } else {
+        recording.timeS = Recording::uniformTimeS(sampleCount, timing.fsHz);
+    }
     recording.ratesDps.resize(static_cast<Eigen::Index>(selection.gyros.size()), sampleCount);
     for (std::size_t i = 0; i < selection.gyros.size(); ++i) {
         const std::size_t column = selection.gyros[i];
@@ -813,7 +816,7 @@ void checkVariableName(const std::string& name) {
 Eigen::MatrixXd sampleRows(const Recording& recording, Eigen::Index columnCount) {
     const Eigen::Index gyros = recording.ratesDps.rows();
     Eigen::MatrixXd samples(recording.sampleCount(), columnCount);
-    samples.col(0) = recording.timeS;
+    samples.col(0) = recording.timeS.values();
     samples.middleCols(1, gyros) = recording.ratesDps.transpose();
     if (recording.referenceDps) {
         samples.col(gyros + 1) = *recording.referenceDps;

@@ -44,7 +44,7 @@ void Recording::validate() const {
         return values.size() == 0 ||
                values.array().abs().template maxCoeff<Eigen::PropagateNaN>() <= kMaxValueMagnitude;
     };
-    if (withinBound(ratesDps) && withinBound(timeS) &&
+    if (withinBound(ratesDps) && timeS.maxAbsS() <= kMaxValueMagnitude &&
         (!referenceDps || withinBound(*referenceDps))) {
         return;
     }
@@ -61,9 +61,8 @@ std::string Recording::channelLabel(int channel) const {
                                 : channelNames[static_cast<std::size_t>(channel)];
 }
 
-Eigen::VectorXd Recording::uniformTimeS(Eigen::Index sampleCount, double fsHz) {
-    return Eigen::VectorXd::NullaryExpr(
-        sampleCount, [fsHz](Eigen::Index k) { return static_cast<double>(k) / fsHz; });
+TimeAxis Recording::uniformTimeS(Eigen::Index sampleCount, double fsHz) {
+    return TimeAxis::uniform(sampleCount, fsHz);
 }
 
 std::vector<std::string> Recording::defaultChannelNames(int gyroCount) {

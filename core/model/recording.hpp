@@ -3,6 +3,8 @@
 // an optional reference (true) rate. Rates are stored sample-major (an N x K column-major
 // matrix, one column per sample) so the filters read memory linearly.
 
+#include "core/model/time_axis.hpp"
+
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -23,7 +25,7 @@ std::optional<std::string> gyroCountProblem(std::size_t gyroCount);
 
 struct Recording {
     double fsHz = 0.0;
-    Eigen::VectorXd timeS;                       // K time stamps [s]
+    TimeAxis timeS;                              // K time stamps [s]
     Eigen::MatrixXd ratesDps;                    // N x K gyro rates [deg/s]
     std::optional<Eigen::VectorXd> referenceDps; // K reference rates [deg/s]
     std::vector<std::string> channelNames;       // N names, e.g. "gyro1"
@@ -39,7 +41,7 @@ struct Recording {
     // value is not finite or over kMaxValueMagnitude.
     void validate() const;
     // Evenly spaced time stamps t_k = k / fs.
-    static Eigen::VectorXd uniformTimeS(Eigen::Index sampleCount, double fsHz);
+    static TimeAxis uniformTimeS(Eigen::Index sampleCount, double fsHz);
     static std::vector<std::string> defaultChannelNames(int gyroCount);
 };
 

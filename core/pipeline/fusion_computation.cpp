@@ -31,9 +31,9 @@ std::string directLabel(double qOmega) {
 }
 
 // The plot summary of estimate - reference, computed as it is read (the error is not stored).
-SeriesSummaryPtr errorSummary(const Eigen::VectorXd& timeS, const Eigen::VectorXd& estimateDps,
+SeriesSummaryPtr errorSummary(const TimeAxis& timeS, const Eigen::VectorXd& estimateDps,
                               const Eigen::VectorXd& referenceDps) {
-    return summarize(SeriesView{nullptr, timeS.data(), estimateDps.data(), estimateDps.size(), 1,
+    return summarize(SeriesView{nullptr, timeS.ref(), estimateDps.data(), estimateDps.size(), 1,
                                 referenceDps.data()});
 }
 
@@ -120,7 +120,7 @@ std::vector<SeriesSummaryPtr> gyroErrorSummaries(const Recording& recording,
     std::vector<SeriesSummaryPtr> summaries;
     for (int gyro = 0; gyro < recording.gyroCount(); ++gyro) {
         summaries.push_back(summarize(
-            SeriesView{nullptr, recording.timeS.data(), recording.ratesDps.data() + gyro,
+            SeriesView{nullptr, recording.timeS.ref(), recording.ratesDps.data() + gyro,
                        recording.sampleCount(), recording.gyroCount(), referenceDps.data()}));
     }
     return summaries;
@@ -175,7 +175,7 @@ FusionComputation::runAdaptive(const FusionRequest& request, const Superseded& s
         statistics.wait(); // the reference's values are made beside the statistics base
         const std::shared_ptr<const Eigen::VectorXd> referenceDps =
             reference_ ? reference_->valuesDps : nullptr;
-        const double* const timeS = recording.timeS.data();
+        const AxisRef timeS = recording.timeS.ref();
         std::vector<SeriesView> views{SeriesView{nullptr, timeS, estimate->data(), samples, 1},
                                       SeriesView{nullptr, timeS, qOmega->data(), samples, 1}};
         if (referenceDps) {
@@ -210,14 +210,14 @@ bool FusionComputation::holdsError(const std::optional<EstimateError>& cache,
 FusionComputation::EstimateError
 FusionComputation::estimateError(const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
                                  const std::shared_ptr<const Eigen::VectorXd>& referenceDps,
-                                 const Eigen::VectorXd& timeS) {
+                                 const TimeAxis& timeS) {
     return EstimateError{estimateDps, referenceDps,
                          errorSummary(timeS, *estimateDps, *referenceDps)};
 }
 
 const FusionComputation::EstimateError& FusionComputation::cachedError(
     std::optional<EstimateError>& cache, const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
-    const std::shared_ptr<const Eigen::VectorXd>& referenceDps, const Eigen::VectorXd& timeS) {
+    const std::shared_ptr<const Eigen::VectorXd>& referenceDps, const TimeAxis& timeS) {
     if (!holdsError(cache, estimateDps, referenceDps)) {
         cache = estimateError(estimateDps, referenceDps, timeS);
     }
@@ -277,7 +277,7 @@ std::shared_ptr<const Eigen::VectorXd> FusionComputation::directEstimate(
         runBehindTheGuiThread();
         statistics.wait(); // the reference's values are made beside the statistics base
         Summaries made{nullptr, reference_ ? reference_->valuesDps : nullptr, nullptr};
-        const SeriesView view{nullptr, recording.timeS.data(), estimate->data(), estimate->size(),
+        const SeriesView view{nullptr, recording.timeS.ref(), estimate->data(), estimate->size(),
                               1};
         std::vector<SeriesView> views{view};
         if (made.referenceDps) {

@@ -117,13 +117,12 @@ private:
                            const std::shared_ptr<const Eigen::VectorXd>& referenceDps);
     static EstimateError estimateError(const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
                                        const std::shared_ptr<const Eigen::VectorXd>& referenceDps,
-                                       const Eigen::VectorXd& timeS);
+                                       const TimeAxis& timeS);
     // The error summary of estimateDps, from cache when it holds that estimate's and reference's.
     static const EstimateError&
     cachedError(std::optional<EstimateError>& cache,
                 const std::shared_ptr<const Eigen::VectorXd>& estimateDps,
-                const std::shared_ptr<const Eigen::VectorXd>& referenceDps,
-                const Eigen::VectorXd& timeS);
+                const std::shared_ptr<const Eigen::VectorXd>& referenceDps, const TimeAxis& timeS);
     std::optional<EstimateError> directError_;
     std::optional<EstimateError> adaptiveError_;
     // An adaptive run with its error's summary when the reference has values.

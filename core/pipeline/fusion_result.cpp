@@ -8,7 +8,7 @@ SeriesView gyroErrorView(const FusionResultPtr& result, int gyro) {
     }
     const Recording& recording = *result->request.recording;
     return {result,
-            recording.timeS.data(),
+            recording.timeS.ref(),
             recording.ratesDps.data() + gyro,
             recording.sampleCount(),
             recording.gyroCount(),
@@ -34,7 +34,7 @@ SeriesView estimateErrorView(const FusionResultPtr& result, FusedModel model) {
         return {};
     }
     return {result,
-            result->request.recording->timeS.data(),
+            result->request.recording->timeS.ref(),
             estimate->data(),
             estimate->size(),
             1,

@@ -16,7 +16,7 @@ struct ColumnSpan {
     double secondTimeS = 0.0;
 };
 
-std::vector<ColumnSpan> columnSpans(const Eigen::VectorXd& timeS, int columns) {
+std::vector<ColumnSpan> columnSpans(const TimeAxis& timeS, int columns) {
     const double startS = timeS(0);
     const double widthS = (timeS(timeS.size() - 1) - startS) / columns;
     std::vector<ColumnSpan> spans;
@@ -95,11 +95,12 @@ FusionResultPtr decimateToColumns(const FusionResultPtr& full, int columns) {
     }
     const std::vector<ColumnSpan> spans = columnSpans(samples.timeS, columns);
     auto recording = std::make_shared<Recording>(samples);
-    recording->timeS.resize(static_cast<Eigen::Index>(2 * spans.size()));
+    Eigen::VectorXd timeS(static_cast<Eigen::Index>(2 * spans.size()));
     for (std::size_t c = 0; c < spans.size(); ++c) {
-        recording->timeS(static_cast<Eigen::Index>(2 * c)) = spans[c].firstTimeS;
-        recording->timeS(static_cast<Eigen::Index>(2 * c + 1)) = spans[c].secondTimeS;
+        timeS(static_cast<Eigen::Index>(2 * c)) = spans[c].firstTimeS;
+        timeS(static_cast<Eigen::Index>(2 * c + 1)) = spans[c].secondTimeS;
     }
+    recording->timeS = std::move(timeS);
     recording->ratesDps = decimateRows(samples.ratesDps, spans);
     if (samples.referenceDps) {
         recording->referenceDps = decimateVector(*samples.referenceDps, spans);

@@ -75,7 +75,7 @@ void writeFusedCsv(const std::string& path, const std::vector<FusionResultPtr>& 
     };
     // The columns view these vectors; they live until the file is written.
     std::vector<std::pair<std::string, Eigen::VectorXd>> data;
-    data.emplace_back("time_s", segment(recording.timeS));
+    data.emplace_back("time_s", recording.timeS.segment(part.first, part.count).values());
     if (first.referenceDps) {
         data.emplace_back("reference_dps", segment(*first.referenceDps));
     }

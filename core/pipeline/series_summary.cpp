@@ -33,7 +33,7 @@ namespace {
 // inlined per kind of view, and the lowest and highest value of a bin kept beside their index
 // rather than read again.
 template <typename YAt>
-void summarizeSamples(const double* x, std::ptrdiff_t first, std::ptrdiff_t end, const YAt& yAt,
+void summarizeSamples(const AxisRef& x, std::ptrdiff_t first, std::ptrdiff_t end, const YAt& yAt,
                       std::vector<SeriesPoint>& envelope, SeriesBounds& bounds) {
     for (std::ptrdiff_t bin = first; bin < end; bin += SeriesSummary::kEnvelopeBin) {
         const std::ptrdiff_t binEnd = std::min(bin + SeriesSummary::kEnvelopeBin, end);
@@ -45,7 +45,8 @@ void summarizeSamples(const double* x, std::ptrdiff_t first, std::ptrdiff_t end,
         double highY = 0.0;
         for (std::ptrdiff_t i = bin; i < binEnd; ++i) {
             const double y = yAt(i);
-            if (!std::isfinite(y) || !std::isfinite(x[i])) {
+            // A uniform axis (no stored values) is finite throughout.
+            if (!std::isfinite(y) || (x.values != nullptr && !std::isfinite(x.values[i]))) {
                 continue;
             }
             if (low < 0 || y < lowY) {
@@ -63,14 +64,14 @@ void summarizeSamples(const double* x, std::ptrdiff_t first, std::ptrdiff_t end,
             continue;
         }
         if (low <= high) {
-            envelope.push_back({x[low], lowY});
-            envelope.push_back({x[high], highY});
+            envelope.push_back({x(low), lowY});
+            envelope.push_back({x(high), highY});
         } else {
-            envelope.push_back({x[high], highY});
-            envelope.push_back({x[low], lowY});
+            envelope.push_back({x(high), highY});
+            envelope.push_back({x(low), lowY});
         }
-        bounds.minX = std::min(bounds.minX, x[firstFinite]);
-        bounds.maxX = std::max(bounds.maxX, x[last]);
+        bounds.minX = std::min(bounds.minX, x(firstFinite));
+        bounds.maxX = std::max(bounds.maxX, x(last));
         bounds.minY = std::min(bounds.minY, lowY);
         bounds.maxY = std::max(bounds.maxY, highY);
     }
@@ -126,13 +127,12 @@ SeriesSummaryPtr summarize(const SeriesView& view) {
     return builder.take();
 }
 
-SeriesSummaryPtr summarize(const Eigen::VectorXd& timeS, const Eigen::VectorXd& values) {
+SeriesSummaryPtr summarize(const TimeAxis& timeS, const Eigen::VectorXd& values) {
     return summarize(
-        SeriesView{nullptr, timeS.data(), values.data(), std::min(timeS.size(), values.size()), 1});
+        SeriesView{nullptr, timeS.ref(), values.data(), std::min(timeS.size(), values.size()), 1});
 }
 
-std::vector<SeriesSummaryPtr> summarizeRows(const Eigen::VectorXd& timeS,
-                                            const Eigen::MatrixXd& rows) {
+std::vector<SeriesSummaryPtr> summarizeRows(const TimeAxis& timeS, const Eigen::MatrixXd& rows) {
     // Row r on thread r % threads: each summary is made as by one thread, on every core.
     std::vector<SeriesSummaryPtr> summaries(static_cast<std::size_t>(rows.rows()));
     const auto threads = static_cast<Eigen::Index>(std::clamp<long long>(
@@ -140,7 +140,7 @@ std::vector<SeriesSummaryPtr> summarizeRows(const Eigen::VectorXd& timeS,
     const auto rowsOfThread = [&](Eigen::Index thread) {
         for (Eigen::Index row = thread; row < rows.rows(); row += threads) {
             summaries[static_cast<std::size_t>(row)] =
-                summarize(SeriesView{nullptr, timeS.data(), rows.data() + row,
+                summarize(SeriesView{nullptr, timeS.ref(), rows.data() + row,
                                      std::min(timeS.size(), rows.cols()), rows.rows()});
         }
     };

@@ -62,9 +62,8 @@ private:
     SeriesBounds bounds_;
 };
 // Of values over the time stamps timeS (the same length).
-SeriesSummaryPtr summarize(const Eigen::VectorXd& timeS, const Eigen::VectorXd& values);
+SeriesSummaryPtr summarize(const TimeAxis& timeS, const Eigen::VectorXd& values);
 // One summary per row of the N x K matrix `rows` over the K time stamps timeS.
-std::vector<SeriesSummaryPtr> summarizeRows(const Eigen::VectorXd& timeS,
-                                            const Eigen::MatrixXd& rows);
+std::vector<SeriesSummaryPtr> summarizeRows(const TimeAxis& timeS, const Eigen::MatrixXd& rows);
 
 } // namespace vgyro

@@ -30,20 +30,19 @@ SeriesView SeriesView::owning(std::vector<double> x, std::vector<double> y) {
     return view;
 }
 
-std::ptrdiff_t nearestSampleIndex(const double* x, std::ptrdiff_t count, double at) {
+std::ptrdiff_t nearestSampleIndex(const AxisRef& x, std::ptrdiff_t count, double at) {
     if (count <= 0) {
         return -1;
     }
-    const double* const end = x + count;
-    const double* const above = std::lower_bound(x, end, at);
-    if (above == x) {
+    const std::ptrdiff_t above = lowerBoundIndex(x, count, at);
+    if (above == 0) {
         return 0;
     }
-    if (above == end) {
+    if (above == count) {
         return count - 1;
     }
-    const double* const below = above - 1;
-    return (at - *below <= *above - at) ? below - x : above - x;
+    const std::ptrdiff_t below = above - 1;
+    return (at - x(below) <= x(above) - at) ? below : above;
 }
 
 } // namespace vgyro

@@ -118,7 +118,7 @@ Recording ArraySimulator::nextBlock(Eigen::Index sampleCount) {
     const Eigen::Index n = biasDps_.size();
     Recording block;
     block.fsHz = fsHz_;
-    block.timeS.resize(sampleCount);
+    block.timeS = TimeAxis::uniform(sampleCount, fsHz_, static_cast<double>(nextSampleIndex_));
     block.ratesDps.resize(n, sampleCount);
     block.referenceDps = Eigen::VectorXd(sampleCount);
     block.channelNames = Recording::defaultChannelNames(static_cast<int>(n));
@@ -126,9 +126,7 @@ Recording ArraySimulator::nextBlock(Eigen::Index sampleCount) {
 
     Eigen::VectorXd z(n);
     for (Eigen::Index k = 0; k < sampleCount; ++k) {
-        const double timeS = static_cast<double>(nextSampleIndex_ + k) / fsHz_;
-        const double omegaDps = input_.rateDps(timeS);
-        block.timeS(k) = timeS;
+        const double omegaDps = input_.rateDps(block.timeS(k));
         (*block.referenceDps)(k) = omegaDps;
         for (Eigen::Index i = 0; i < n; ++i) {
             z(i) = normal_.next();

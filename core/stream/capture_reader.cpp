@@ -115,7 +115,7 @@ std::size_t fileBytes(const std::string& path) {
     return error ? 0 : static_cast<std::size_t>(bytes);
 }
 
-void checkIncreasing(const std::string& path, const Eigen::VectorXd& timeS) {
+void checkIncreasing(const std::string& path, const TimeAxis& timeS) {
     for (Eigen::Index k = 1; k < timeS.size(); ++k) {
         if (!(timeS[k] > timeS[k - 1])) {
             throw CaptureError(path, "time stamps not increasing at sample " +
@@ -158,10 +158,12 @@ CaptureReadResult readCapture(const std::string& path, const FrameFormat& format
     samples.moveInto(recording, path, fsHz);
     checkIncreasing(path, recording.timeS);
     try {
-        recording.fsHz = analyseTiming(recording.timeS, fsHz).fsHz;
+        Eigen::VectorXd scratch;
+        recording.fsHz = analyseTiming(recording.timeS.valuesIn(scratch), fsHz).fsHz;
     } catch (const TimingError& error) {
         throw CaptureError(path, error.what());
     }
+    recording.timeS.compact(recording.fsHz); // without dropped frames, the frame index / fs
     recording.channelNames = Recording::defaultChannelNames(format.gyroCount);
     recording.provenance = "capture:" + path + ":" + format.spec();
     try {

@@ -1,4 +1,5 @@
 # One GoogleTest program per core area.
+vgyro_add_test(time_axis_test.cpp vgyro::model)
 vgyro_add_test(sim_test.cpp vgyro::sim)
 vgyro_add_test(io_test.cpp vgyro::io)
 vgyro_add_test(statistics_test.cpp vgyro::analysis)

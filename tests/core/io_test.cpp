@@ -255,6 +255,33 @@ INSTANTIATE_TEST_SUITE_P(Separators, CsvDelimiterTest,
                                            DelimiterCase{"   ", Delimiter::Whitespace},
                                            DelimiterCase{" \t ", Delimiter::Tab}));
 
+// A log's evenly spaced stamps are kept as the rule t_k = k / fs (8 bytes a sample less), with
+// the bits the text parses to; a log with a dropped line keeps its stamps.
+TEST(CsvReader, EvenStampsAreKeptAsTheRuleWithTheParsedBits) {
+    std::string even = "time_s,a,b\n";
+    std::string dropped = even;
+    std::vector<double> parsedS;
+    for (int k = 0; k < 400; ++k) {
+        const std::string stamp = std::to_string(k / 100) + "." + (k % 100 < 10 ? "0" : "") +
+                                  std::to_string(k % 100); // k / 100 Hz as text
+        const std::string line = stamp + "," + std::to_string(k) + ",1\n";
+        even += line;
+        dropped += k == 123 ? "" : line;
+        parsedS.push_back(std::stod(stamp));
+    }
+    const CsvReadResult evenRead = parseCsv(even, "mem", {});
+    EXPECT_TRUE(evenRead.recording.timeS.isUniform());
+    EXPECT_NEAR(evenRead.recording.fsHz, 100.0, 1e-9); // 1 / the median step: ulps off 100
+    const Eigen::Map<const Eigen::VectorXd> expectedS(parsedS.data(), 400);
+    EXPECT_EQ(evenRead.recording.timeS.values(), expectedS);
+
+    const CsvReadResult droppedRead = parseCsv(dropped, "mem", {});
+    EXPECT_FALSE(droppedRead.recording.timeS.isUniform());
+    ASSERT_EQ(droppedRead.recording.sampleCount(), 399);
+    EXPECT_EQ(droppedRead.recording.timeS(122), parsedS[122]);
+    EXPECT_EQ(droppedRead.recording.timeS(123), parsedS[124]);
+}
+
 TEST(CsvReader, SemicolonWinsOverDecimalCommas) {
     // A European export: ';' separates fields, ',' would be the decimal separator.
     expectCsvError([] { parseCsv("a;b\n1,5;2,5\n", "mem", withFs(1.0)); }, 2, 1,

@@ -471,7 +471,7 @@ namespace {
 // The samples first .. first + count - 1 of a recording as a live block.
 LiveBlock blockOf(const Recording& recording, Eigen::Index first, Eigen::Index count) {
     LiveBlock block;
-    block.timeS = recording.timeS.segment(first, count);
+    block.timeS = recording.timeS.segment(first, count).values();
     block.ratesDps = recording.ratesDps.middleCols(first, count);
     if (recording.referenceDps) {
         block.referenceDps = recording.referenceDps->segment(first, count);

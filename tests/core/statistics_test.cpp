@@ -107,7 +107,7 @@ TEST(ErrorStatistics, RejectsBadInput) {
 // ---- sine fit ----------------------------------------------------------------------------
 
 TEST(SineFit, RecoversNoiselessSineAtKnownFrequency) {
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(1000, 100.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(1000, 100.0).values();
     const Eigen::VectorXd value = sineValues(timeS, 2.5, 0.7, -2.0, 1.25);
     const SineFit fit = fitSine(timeS, value, 0.7);
     EXPECT_NEAR(fit.amplitudeDps, 2.5, 1e-9);
@@ -119,7 +119,7 @@ TEST(SineFit, RecoversNoiselessSineAtKnownFrequency) {
 
 TEST(SineFit, PhaseRefersToTimeZeroForALateRecord) {
     // Time stamps from 1000 s on: the phase is still that of sin(2 pi f t + phase).
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(2000, 200.0).array() + 1000.0;
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(2000, 200.0).values().array() + 1000.0;
     const Eigen::VectorXd value = sineValues(timeS, 50.0, 0.159155, 3.1, 0.0);
     const SineFit fit = fitSine(timeS, value, 0.159155);
     EXPECT_NEAR(fit.amplitudeDps, 50.0, 1e-9);
@@ -128,7 +128,7 @@ TEST(SineFit, PhaseRefersToTimeZeroForALateRecord) {
 }
 
 TEST(SineFit, NegativeAmplitudeBecomesHalfTurnOfPhase) {
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(500, 50.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(500, 50.0).values();
     const Eigen::VectorXd value = sineValues(timeS, -1.0, 1.0, 0.5, 0.0);
     const SineFit fit = fitSine(timeS, value, 1.0);
     EXPECT_NEAR(fit.amplitudeDps, 1.0, 1e-9);
@@ -136,7 +136,7 @@ TEST(SineFit, NegativeAmplitudeBecomesHalfTurnOfPhase) {
 }
 
 TEST(SineFit, EstimatesFrequencyFromAWideRange) {
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(2000, 50.0); // 40 s
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(2000, 50.0).values(); // 40 s
     const Eigen::VectorXd value = sineValues(timeS, 62.8, 0.25, 0.3, 0.7);
     const SineFit fit = fitSineEstimatedFrequency(timeS, value, 0.05, 5.0);
     EXPECT_NEAR(fit.frequencyHz, 0.25, 0.25 * 1e-6);
@@ -148,7 +148,7 @@ TEST(SineFit, EstimatesFrequencyFromAWideRange) {
 TEST(SineFit, EstimatedFrequencyIsTheGlobalBestInTheRange) {
     // A strong 2 Hz sine and a weaker 0.3 Hz one: the full range finds 2 Hz, a range that
     // excludes it finds 0.3 Hz. Each leaks a little into the other's fit, hence 1e-3.
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(3000, 100.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(3000, 100.0).values();
     const Eigen::VectorXd value =
         sineValues(timeS, 1.0, 2.0, 0.0, 0.0) + sineValues(timeS, 0.6, 0.3, 1.0, 0.0);
     EXPECT_NEAR(fitSineEstimatedFrequency(timeS, value, 0.05, 5.0).frequencyHz, 2.0, 1e-3);
@@ -159,7 +159,7 @@ TEST(SineFit, NoisyAmplitudeWithinThreeStandardErrors) {
     // Theory: for n samples of white noise sigma, std of the amplitude is sigma sqrt(2 / n).
     constexpr Eigen::Index kSamples = 4000;
     constexpr double kSigma = 0.5;
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(kSamples, 100.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(kSamples, 100.0).values();
     GaussianNoise noise(12345);
     const Eigen::VectorXd value =
         sineValues(timeS, 3.0, 0.5, 0.8, -1.0) + noise.vector(kSamples, kSigma);
@@ -177,7 +177,7 @@ TEST(SineFit, AmplitudeScatterMatchesTheory) {
     constexpr Eigen::Index kSamples = 500;
     constexpr int kTrials = 400;
     constexpr double kSigma = 0.2;
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(kSamples, 100.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(kSamples, 100.0).values();
     const Eigen::VectorXd clean = sineValues(timeS, 1.0, 2.0, 0.0, 0.0);
     GaussianNoise noise(777);
     Eigen::VectorXd amplitudes(kTrials);
@@ -191,7 +191,7 @@ TEST(SineFit, AmplitudeScatterMatchesTheory) {
 }
 
 TEST(SineFit, RejectsBadInput) {
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(10, 10.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(10, 10.0).values();
     const Eigen::VectorXd value = Eigen::VectorXd::Ones(10);
     EXPECT_THROW(fitSine(timeS.head(2), value.head(2), 1.0), std::invalid_argument);
     EXPECT_THROW(fitSine(timeS, value.head(9), 1.0), std::invalid_argument);
@@ -202,12 +202,12 @@ TEST(SineFit, RejectsBadInput) {
     withNaN(3) = kNaN;
     EXPECT_THROW(fitSine(timeS, withNaN, 1.0), std::invalid_argument);
     // Five samples 1 s apart at 0.5 Hz all sit on zeros of the sine about their centre.
-    EXPECT_THROW(fitSine(Recording::uniformTimeS(5, 1.0), Eigen::VectorXd::Ones(5), 0.5),
+    EXPECT_THROW(fitSine(Recording::uniformTimeS(5, 1.0).values(), Eigen::VectorXd::Ones(5), 0.5),
                  std::invalid_argument);
 }
 
 TEST(SineFit, EstimatedFrequencyRejectsBadRanges) {
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(100, 10.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(100, 10.0).values();
     const Eigen::VectorXd value = sineValues(timeS, 1.0, 1.0, 0.0, 0.0);
     EXPECT_THROW(fitSineEstimatedFrequency(timeS, value, 0.0, 2.0), std::invalid_argument);
     EXPECT_THROW(fitSineEstimatedFrequency(timeS, value, 2.0, 2.0), std::invalid_argument);
@@ -230,7 +230,7 @@ TEST(WrapPhase, MapsIntoHalfOpenInterval) {
 // ---- sample spans ------------------------------------------------------------------------
 
 TEST(SampleSpan, SelectsSamplesInsideTheSpanInclusive) {
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(100, 10.0); // 0, 0.1, ..., 9.9 s
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(100, 10.0).values(); // 0, 0.1, ..., 9.9 s
     const SampleSpan both = sampleSpanForTime(timeS, 1.0, 2.0);
     EXPECT_EQ(both.first, 10);
     EXPECT_EQ(both.count, 11);
@@ -246,7 +246,7 @@ TEST(SampleSpan, SelectsSamplesInsideTheSpanInclusive) {
 }
 
 TEST(SampleSpan, RejectsEmptyAndInvalidSpans) {
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(100, 10.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(100, 10.0).values();
     EXPECT_THROW(sampleSpanForTime(timeS, -5.0, -1.0), std::invalid_argument);
     EXPECT_THROW(sampleSpanForTime(timeS, 1.01, 1.02), std::invalid_argument);
     EXPECT_THROW(sampleSpanForTime(timeS, 2.0, 1.0), std::invalid_argument);
@@ -273,10 +273,12 @@ TEST(RecordingValidation, FindsANonFiniteOrOverlargeValueAtAnyPositionOfAnyArray
         for (Eigen::Index k = 0; k < 7; ++k) {
             for (int array = 0; array < 4; ++array) {
                 Recording broken = base;
+                Eigen::VectorXd timeS = base.timeS.values(); // stored stamps, one of them bad
                 double& value = array < 2   ? broken.ratesDps(array, k)
-                                : array < 3 ? broken.timeS(k)
+                                : array < 3 ? timeS(k)
                                             : (*broken.referenceDps)(k);
                 value = bad;
+                broken.timeS = timeS;
                 const std::string expected = std::isfinite(bad) ? "beyond" : "NaN or infinite";
                 try {
                     broken.validate();
@@ -542,7 +544,7 @@ TEST(FusionReportBuilder, RejectsSpansOutsideAndShortEstimates) {
 }
 
 TEST(DescribeEstimate, WithoutReferenceHasOnlyTheMean) {
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(4, 10.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(4, 10.0).values();
     const EstimateRow row =
         describeEstimate("differencing", std::nullopt, Eigen::Vector4d(1.0, 2.0, 3.0, 6.0), timeS,
                          std::nullopt, ReferenceSignal::none(), {0.3, 0.2});
@@ -554,7 +556,7 @@ TEST(DescribeEstimate, WithoutReferenceHasOnlyTheMean) {
 }
 
 TEST(DescribeEstimate, RejectsBadInput) {
-    const Eigen::VectorXd timeS = Recording::uniformTimeS(4, 10.0);
+    const Eigen::VectorXd timeS = Recording::uniformTimeS(4, 10.0).values();
     const ReferenceSignal none = ReferenceSignal::none();
     EXPECT_THROW(
         describeEstimate("x", std::nullopt, Eigen::Vector3d::Zero(), timeS, std::nullopt, none, {}),

@@ -42,7 +42,7 @@ Recording simulated(double durationS) {
 // Samples first .. first + count - 1 of a recording as the block a source delivers.
 LiveBlock blockOf(const Recording& r, Eigen::Index first, Eigen::Index count) {
     LiveBlock block;
-    block.timeS = r.timeS.segment(first, count);
+    block.timeS = r.timeS.segment(first, count).values();
     block.ratesDps = r.ratesDps.middleCols(first, count);
     block.referenceDps = r.referenceDps->segment(first, count);
     for (Eigen::Index k = first; k < first + count; ++k) {
@@ -210,16 +210,17 @@ private Q_SLOTS:
         const auto n = static_cast<Eigen::Index>(kept.size());
         auto recording = std::make_shared<Recording>();
         recording->fsHz = 100.0;
-        recording->timeS.resize(n);
+        Eigen::VectorXd timeS(n);
         recording->ratesDps.resize(2, n);
         Eigen::VectorXd direct(n);
         for (Eigen::Index j = 0; j < n; ++j) {
             const auto k = static_cast<double>(kept[static_cast<std::size_t>(j)]);
-            recording->timeS(j) = k / 100.0;
+            timeS(j) = k / 100.0;
             recording->ratesDps(0, j) = std::sin(0.05 * k);
             recording->ratesDps(1, j) = -k; // falling: the high value comes first
             direct(j) = j == 5 ? std::nan("") : std::cos(0.3 * k);
         }
+        recording->timeS = timeS;
         recording->channelNames = Recording::defaultChannelNames(2);
         auto full = std::make_shared<FusionResult>();
         full->request.recording = recording;

@@ -68,13 +68,13 @@ std::shared_ptr<const SwingResults> fuseSwing() {
 
 SeriesView vectorView(const std::shared_ptr<const SwingResults>& results,
                       const Eigen::VectorXd& values) {
-    return {results, results->recording.timeS.data(), values.data(), values.size(), 1};
+    return {results, results->recording.timeS.ref(), values.data(), values.size(), 1};
 }
 
 // Row `gyro` of the N x K column-major rate matrix: stride N.
 SeriesView gyroView(const std::shared_ptr<const SwingResults>& results, int gyro) {
     const Eigen::MatrixXd& rates = results->recording.ratesDps;
-    return {results, results->recording.timeS.data(), rates.data() + gyro, rates.cols(),
+    return {results, results->recording.timeS.ref(), rates.data() + gyro, rates.cols(),
             rates.rows()};
 }
 
@@ -151,7 +151,8 @@ private Q_SLOTS:
         for (vgyro::ui::TimePlot* plot : {&raw, &fused, &errors}) {
             plot->resize(1000, 500);
             plot->replot();
-            QCOMPARE(plot->visibleTimeRange().t1S, results->recording.timeS.tail(1)(0));
+            QCOMPARE(plot->visibleTimeRange().t1S,
+                     results->recording.timeS(results->recording.timeS.size() - 1));
             group.addPlot(plot);
         }
         exportAndCheck(raw, QStringLiteral("time-raw.png"));

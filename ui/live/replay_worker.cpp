@@ -74,7 +74,7 @@ public:
         for (std::size_t k = 0; k < block_->sampleIndex.size(); ++k) {
             block_->sampleIndex[k] = k;
         }
-        block_->timeS = std::move(recording.timeS);
+        block_->timeS = std::move(recording.timeS).intoValues();
         block_->ratesDps = std::move(recording.ratesDps);
         block_->referenceDps = std::move(recording.referenceDps);
         pendingCounts_.bytes = static_cast<std::uint64_t>(QFileInfo(path).size());

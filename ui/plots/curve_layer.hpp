@@ -34,7 +34,7 @@ public:
     // owner watched, not kept alive), the pen and where the axes map it.
     struct Key {
         std::weak_ptr<const void> owner;
-        const double* x = nullptr;
+        AxisRef x;
         const double* y = nullptr;
         std::ptrdiff_t count = 0;
         std::ptrdiff_t yStride = 1;

@@ -82,8 +82,8 @@ std::optional<std::pair<double, double>> yRangeOver(const QwtPlotCurve& curve, d
                           : std::pair{y, y};
         }
     };
-    const double* first = std::lower_bound(view->x, view->x + view->count, x0);
-    const double* last = std::upper_bound(first, view->x + view->count, x1);
+    const std::ptrdiff_t first = lowerBoundIndex(view->x, view->count, x0);
+    const std::ptrdiff_t last = upperBoundIndex(view->x, view->count, x1);
     const SeriesSummary* summary = seriesSummaryOf(curve);
     constexpr std::ptrdiff_t scanLimit = 64 * SeriesSummary::kEnvelopeBin;
     if (summary != nullptr && last - first > scanLimit) {
@@ -95,8 +95,8 @@ std::optional<std::pair<double, double>> yRangeOver(const QwtPlotCurve& curve, d
         }
         return range;
     }
-    for (const double* x = first; x != last; ++x) {
-        take(*x, view->yAt(x - view->x), x0, x1);
+    for (std::ptrdiff_t i = first; i < last; ++i) {
+        take(view->xAt(i), view->yAt(i), x0, x1);
     }
     return range;
 }

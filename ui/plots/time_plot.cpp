@@ -64,12 +64,10 @@ protected:
         const SeriesView* view = seriesViewOf(*this);
         const SeriesSummary* summary = seriesSummaryOf(*this);
         if (view != nullptr && !view->empty()) {
-            const double* const begin = view->x;
-            const double* const end = view->x + view->count;
             const double t0 = std::min(xMap.s1(), xMap.s2());
             const double t1 = std::max(xMap.s1(), xMap.s2());
-            const auto first = static_cast<int>(std::lower_bound(begin, end, t0) - begin) - 1;
-            const auto last = static_cast<int>(std::upper_bound(begin, end, t1) - begin);
+            const auto first = static_cast<int>(lowerBoundIndex(view->x, view->count, t0)) - 1;
+            const auto last = static_cast<int>(upperBoundIndex(view->x, view->count, t1));
             from = std::max(from, first);
             to = to < 0 ? last : std::min(to, last);
             to = std::min(to, static_cast<int>(view->count) - 1);

@@ -25,7 +25,7 @@ namespace {
 // A whole series over the recording's time stamps, kept alive by `owner`.
 SeriesView over(const Recording& recording, const std::shared_ptr<const void>& owner,
                 const double* values, qsizetype stride = 1) {
-    return {owner, recording.timeS.data(), values, recording.sampleCount(), stride};
+    return {owner, recording.timeS.ref(), values, recording.sampleCount(), stride};
 }
 
 SeriesView vectorOver(const Recording& recording, const std::shared_ptr<const Eigen::VectorXd>& v) {
