@@ -12,8 +12,9 @@ namespace vgyro {
 // Where a series reads its x from, without owning it: stored values, or the uniform rule.
 struct AxisRef {
     AxisRef() = default;
+    // Implicit: a plain array of x values is an axis.
     AxisRef(const double* storedValues)
-        : values(storedValues) {} // NOLINT: a plain array
+        : values(storedValues) {}
     AxisRef(double first, double rate)
         : firstIndex(first)
         , rateHz(rate) {}
@@ -37,9 +38,9 @@ class TimeAxis {
 public:
     TimeAxis() = default;
     // Stored stamps (implicit: any vector of stamps is a time axis).
-    TimeAxis(Eigen::VectorXd stampsS); // NOLINT(google-explicit-constructor)
+    TimeAxis(Eigen::VectorXd stampsS);
     template <typename Derived>
-    TimeAxis(const Eigen::DenseBase<Derived>& stampsS) // NOLINT(google-explicit-constructor)
+    TimeAxis(const Eigen::DenseBase<Derived>& stampsS)
         : stored_(stampsS) {}
     // t_k = (firstIndex + k) / fsHz for k = 0 .. count - 1; firstIndex a whole number.
     static TimeAxis uniform(Eigen::Index count, double fsHz, double firstIndex = 0.0);
