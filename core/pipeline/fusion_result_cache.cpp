@@ -18,7 +18,7 @@ public:
     }
     void add(const SeriesSummaryPtr& summary) {
         if (summary && seen_.insert(summary.get()).second) {
-            total_ += summary->envelope.size() * sizeof(SeriesPoint);
+            total_ += summary->envelope.size() * sizeof(EnvelopeBin);
         }
     }
     void add(const FusionResult& r) {

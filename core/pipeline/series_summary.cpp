@@ -1,7 +1,5 @@
 #include "core/pipeline/series_summary.hpp"
 
-#include "core/model/huge_pages.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <future>
@@ -27,6 +25,42 @@ SeriesBounds finiteBounds(const SeriesView& view) {
     return bounds.empty ? SeriesBounds{} : bounds;
 }
 
+std::ptrdiff_t SeriesSummary::envelopeSampleBefore(std::ptrdiff_t i) const {
+    // Back over the bins without a finite sample (a gap of NaN) to the nearest one with.
+    const auto bins = static_cast<std::ptrdiff_t>(envelope.size());
+    for (std::ptrdiff_t bin = std::min(bins, (i + kEnvelopeBin - 1) / kEnvelopeBin) - 1; bin >= 0;
+         --bin) {
+        const EnvelopeBin& extremes = envelope[static_cast<std::size_t>(bin)];
+        if (extremes.empty()) {
+            continue;
+        }
+        if (const std::ptrdiff_t later = bin * kEnvelopeBin + extremes.later; later < i) {
+            return later;
+        }
+        if (const std::ptrdiff_t earlier = bin * kEnvelopeBin + extremes.earlier; earlier < i) {
+            return earlier;
+        }
+    }
+    return -1;
+}
+
+std::ptrdiff_t SeriesSummary::envelopeSampleFrom(std::ptrdiff_t i) const {
+    const auto bins = static_cast<std::ptrdiff_t>(envelope.size());
+    for (std::ptrdiff_t bin = std::max<std::ptrdiff_t>(i, 0) / kEnvelopeBin; bin < bins; ++bin) {
+        const EnvelopeBin& extremes = envelope[static_cast<std::size_t>(bin)];
+        if (extremes.empty()) {
+            continue;
+        }
+        if (const std::ptrdiff_t earlier = bin * kEnvelopeBin + extremes.earlier; earlier >= i) {
+            return earlier;
+        }
+        if (const std::ptrdiff_t later = bin * kEnvelopeBin + extremes.later; later >= i) {
+            return later;
+        }
+    }
+    return -1;
+}
+
 namespace {
 
 // Appends the bins of samples [first, end) (x[i], yAt(i)) to envelope and widens bounds; yAt
@@ -34,7 +68,7 @@ namespace {
 // rather than read again.
 template <typename YAt>
 void summarizeSamples(const double* x, std::ptrdiff_t first, std::ptrdiff_t end, const YAt& yAt,
-                      std::vector<SeriesPoint>& envelope, SeriesBounds& bounds) {
+                      std::vector<EnvelopeBin>& envelope, SeriesBounds& bounds) {
     for (std::ptrdiff_t bin = first; bin < end; bin += SeriesSummary::kEnvelopeBin) {
         const std::ptrdiff_t binEnd = std::min(bin + SeriesSummary::kEnvelopeBin, end);
         std::ptrdiff_t low = -1;
@@ -60,15 +94,11 @@ void summarizeSamples(const double* x, std::ptrdiff_t first, std::ptrdiff_t end,
             last = i;
         }
         if (low < 0) {
+            envelope.emplace_back();
             continue;
         }
-        if (low <= high) {
-            envelope.push_back({x[low], lowY});
-            envelope.push_back({x[high], highY});
-        } else {
-            envelope.push_back({x[high], highY});
-            envelope.push_back({x[low], lowY});
-        }
+        envelope.push_back({static_cast<std::uint8_t>(std::min(low, high) - bin),
+                            static_cast<std::uint8_t>(std::max(low, high) - bin)});
         bounds.minX = std::min(bounds.minX, x[firstFinite]);
         bounds.maxX = std::max(bounds.maxX, x[last]);
         bounds.minY = std::min(bounds.minY, lowY);
@@ -83,9 +113,8 @@ SummaryBuilder::SummaryBuilder(const SeriesView& view)
     , summary_(std::make_shared<SeriesSummary>()) {
     constexpr double inf = std::numeric_limits<double>::infinity();
     bounds_ = {inf, -inf, inf, -inf, true};
-    std::vector<SeriesPoint>& envelope = summary_->envelope;
-    envelope.reserve(static_cast<std::size_t>(2 * (view.count / SeriesSummary::kEnvelopeBin + 1)));
-    adviseHugePages(envelope.data(), envelope.capacity() * sizeof(SeriesPoint));
+    summary_->envelope.reserve(static_cast<std::size_t>(
+        (view.count + SeriesSummary::kEnvelopeBin - 1) / SeriesSummary::kEnvelopeBin));
 }
 
 void SummaryBuilder::extend(std::ptrdiff_t end) {
@@ -98,7 +127,7 @@ void SummaryBuilder::extend(std::ptrdiff_t end) {
     }
     const double* const y = view_.y;
     const std::ptrdiff_t stride = view_.yStride;
-    std::vector<SeriesPoint>& envelope = summary_->envelope;
+    std::vector<EnvelopeBin>& envelope = summary_->envelope;
     if (const double* const subtrahend = view_.subtrahend) {
         summarizeSamples(
             view_.x, end_, end, [=](std::ptrdiff_t i) { return y[i * stride] - subtrahend[i]; },

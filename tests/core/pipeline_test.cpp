@@ -27,6 +27,8 @@
 #include <memory>
 #include <sstream>
 #include <thread>
+#include <utility>
+#include <vector>
 
 using namespace vgyro;
 using vgyro::test::rowLabelled;
@@ -144,9 +146,20 @@ TEST(FusionComputation, TheAllanCurvesOfTheResultsEstimatesAreThoseOfTheFiltersR
     }
 }
 
+// The x and y of the samples a summary's envelope names, read through the view, in order.
+std::vector<std::pair<double, double>> envelopePoints(const SeriesSummary& summary,
+                                                      const SeriesView& view) {
+    std::vector<std::pair<double, double>> points;
+    summary.forEachEnvelopeSample(view, 0, view.count, [&](std::ptrdiff_t i) {
+        points.emplace_back(view.xAt(i), view.yAt(i));
+    });
+    return points;
+}
+
 TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
-    // 1000 samples (a partial last bin) of a 3-row matrix with NaN, infinities, ties and a
-    // non-finite time stamp; viewed plainly, as a strided row and minus a subtrahend.
+    // 1000 samples (a partial last bin) of a 3-row matrix with NaN, infinities, ties, a
+    // non-finite time stamp, a bin without a finite sample, one with a single finite sample and
+    // a constant one; viewed plainly, as a strided row and minus a subtrahend.
     constexpr std::ptrdiff_t n = 1000;
     Eigen::VectorXd timeS = Eigen::VectorXd::LinSpaced(n, 0.0, 99.9);
     timeS(70) = std::nan("");
@@ -162,13 +175,20 @@ TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
     }
     rows(1, 5) = std::nan("");
     rows(1, 130) = std::numeric_limits<double>::infinity();
-    for (std::ptrdiff_t i = 192; i < 256; ++i) {
-        rows(1, i) = std::nan(""); // a bin without a finite sample
+    for (std::ptrdiff_t i = 192; i < 320; ++i) {
+        rows(1, i) = i == 300 ? 1.5 : std::nan(""); // a bin without, one with one finite sample
     }
-    const auto expectBruteForceOf = [&](const SeriesSummaryPtr& summary, const auto& yAt) {
-        std::vector<SeriesPoint> envelope;
+    for (std::ptrdiff_t i = 320; i < 384; ++i) {
+        rows(1, i) = 2.5; // both extremes are the bin's first sample
+    }
+    const auto expectBruteForceOf = [&](const SeriesSummaryPtr& summary, const SeriesView& view,
+                                        const auto& yAt) {
+        std::vector<std::pair<double, double>> points;
         double minX = 1e300, maxX = -1e300, minY = 1e300, maxY = -1e300;
+        ASSERT_EQ(summary->envelope.size(), static_cast<std::size_t>((n + 63) / 64));
+        EXPECT_TRUE(summary->envelopeCovers(n));
         for (std::ptrdiff_t bin = 0; bin < n; bin += 64) {
+            const EnvelopeBin& made = summary->envelope[static_cast<std::size_t>(bin / 64)];
             std::vector<std::ptrdiff_t> finite;
             for (std::ptrdiff_t i = bin; i < std::min(bin + 64, n); ++i) {
                 if (std::isfinite(yAt(i)) && std::isfinite(timeS(i))) {
@@ -176,6 +196,7 @@ TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
                 }
             }
             if (finite.empty()) {
+                EXPECT_TRUE(made.empty()) << bin;
                 continue;
             }
             std::ptrdiff_t low = finite.front(), high = finite.front();
@@ -183,18 +204,19 @@ TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
                 low = yAt(i) < yAt(low) ? i : low; // the first of equal lowest values
                 high = yAt(i) > yAt(high) ? i : high;
             }
-            envelope.push_back({timeS(std::min(low, high)), yAt(std::min(low, high))});
-            envelope.push_back({timeS(std::max(low, high)), yAt(std::max(low, high))});
+            EXPECT_EQ(made.earlier, std::min(low, high) - bin) << bin;
+            EXPECT_EQ(made.later, std::max(low, high) - bin) << bin;
+            points.emplace_back(timeS(std::min(low, high)), yAt(std::min(low, high)));
+            if (low != high) {
+                points.emplace_back(timeS(std::max(low, high)), yAt(std::max(low, high)));
+            }
             minX = std::min(minX, timeS(finite.front()));
             maxX = std::max(maxX, timeS(finite.back()));
             minY = std::min(minY, yAt(low));
             maxY = std::max(maxY, yAt(high));
         }
-        ASSERT_EQ(summary->envelope.size(), envelope.size());
-        for (std::size_t p = 0; p < envelope.size(); ++p) {
-            EXPECT_EQ(summary->envelope[p].x, envelope[p].x) << p;
-            EXPECT_EQ(summary->envelope[p].y, envelope[p].y) << p;
-        }
+        // The samples it names, read through the view, are the brute force's, bit for bit.
+        EXPECT_EQ(envelopePoints(*summary, view), points);
         EXPECT_FALSE(summary->bounds.empty);
         EXPECT_EQ(summary->bounds.minX, minX);
         EXPECT_EQ(summary->bounds.maxX, maxX);
@@ -204,14 +226,14 @@ TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
     // Whole, and as a filter's output is summarised while written: block ends of 128, 192
     // (the all-NaN bin), 640 and the series' end.
     const auto expectBruteForce = [&](const SeriesView& view, const auto& yAt) {
-        expectBruteForceOf(summarize(view), yAt);
+        expectBruteForceOf(summarize(view), view, yAt);
         SummaryBuilder builder(view);
         for (const std::ptrdiff_t end : {std::ptrdiff_t{128}, std::ptrdiff_t{192},
                                          std::ptrdiff_t{192}, std::ptrdiff_t{640}, n}) {
             builder.extend(end);
             EXPECT_EQ(builder.end(), end);
         }
-        expectBruteForceOf(builder.take(), yAt);
+        expectBruteForceOf(builder.take(), view, yAt);
     };
     const Eigen::VectorXd plain = rows.row(1).transpose();
     expectBruteForce(SeriesView{nullptr, timeS.data(), plain.data(), n, 1},
@@ -224,13 +246,61 @@ TEST(SeriesSummary, EqualsABruteForceEnvelopeForEveryKindOfView) {
     const std::vector<SeriesSummaryPtr> all = summarizeRows(timeS, rows);
     ASSERT_EQ(all.size(), 3U);
     for (Eigen::Index r = 0; r < 3; ++r) {
-        const SeriesSummaryPtr one =
-            summarize(SeriesView{nullptr, timeS.data(), rows.data() + r, n, 3});
-        ASSERT_EQ(all[static_cast<std::size_t>(r)]->envelope.size(), one->envelope.size());
-        for (std::size_t p = 0; p < one->envelope.size(); ++p) {
-            EXPECT_EQ(all[static_cast<std::size_t>(r)]->envelope[p].y, one->envelope[p].y);
-        }
+        const SeriesView row{nullptr, timeS.data(), rows.data() + r, n, 3};
+        EXPECT_EQ(envelopePoints(*all[static_cast<std::size_t>(r)], row),
+                  envelopePoints(*summarize(row), row));
     }
+}
+
+TEST(SeriesSummary, EmptyAndOneSampleBinsAndAPartialLastBinRoundTrip) {
+    // Bin 0 without a finite sample; bin 1 with one, at offset 17; bin 2 constant (its first
+    // sample is both extremes); a last bin of 5 samples, highest at offset 1, lowest at 3.
+    constexpr std::ptrdiff_t n = 3 * 64 + 5;
+    const double nan = std::nan("");
+    std::vector<double> timeS(n);
+    std::vector<double> y(n, nan);
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        timeS[static_cast<std::size_t>(i)] = 0.5 * static_cast<double>(i);
+    }
+    y[64 + 17] = -3.0;
+    std::fill(y.begin() + 128, y.begin() + 192, 7.25);
+    const std::vector<double> last = {0.0, 4.0, 1.0, -2.0, 0.5};
+    std::copy(last.begin(), last.end(), y.begin() + 192);
+    const SeriesView view = SeriesView::owning(timeS, y);
+    const SeriesSummaryPtr summary = summarize(view);
+
+    ASSERT_EQ(summary->envelope.size(), 4U);
+    EXPECT_TRUE(summary->envelopeCovers(n));
+    EXPECT_FALSE(summary->envelopeCovers(n + 64)); // another view's bins
+    EXPECT_TRUE(summary->envelope[0].empty());
+    EXPECT_EQ(summary->envelope[1].earlier, 17);
+    EXPECT_EQ(summary->envelope[1].later, 17);
+    EXPECT_EQ(summary->envelope[2].earlier, 0);
+    EXPECT_EQ(summary->envelope[2].later, 0);
+    EXPECT_EQ(summary->envelope[3].earlier, 1);
+    EXPECT_EQ(summary->envelope[3].later, 3);
+    const std::vector<std::pair<double, double>> expected = {
+        {0.5 * 81, -3.0}, {0.5 * 128, 7.25}, {0.5 * 193, 4.0}, {0.5 * 195, -2.0}};
+    EXPECT_EQ(envelopePoints(*summary, view), expected);
+    EXPECT_EQ(summary->bounds.minX, 0.5 * 81);
+    EXPECT_EQ(summary->bounds.maxX, 0.5 * 196);
+    EXPECT_EQ(summary->bounds.minY, -3.0);
+    EXPECT_EQ(summary->bounds.maxY, 7.25);
+
+    // The neighbours a plot takes beyond its visible samples skip the empty bin.
+    EXPECT_EQ(summary->envelopeSampleBefore(81), -1);
+    EXPECT_EQ(summary->envelopeSampleBefore(82), 81);
+    EXPECT_EQ(summary->envelopeSampleBefore(192), 128);
+    EXPECT_EQ(summary->envelopeSampleBefore(195), 193);
+    EXPECT_EQ(summary->envelopeSampleBefore(n), 195);
+    EXPECT_EQ(summary->envelopeSampleFrom(0), 81);
+    EXPECT_EQ(summary->envelopeSampleFrom(82), 128);
+    EXPECT_EQ(summary->envelopeSampleFrom(194), 195);
+    EXPECT_EQ(summary->envelopeSampleFrom(196), -1);
+    // A range inside bins: only its own samples.
+    std::vector<std::ptrdiff_t> inside;
+    summary->forEachEnvelopeSample(view, 81, 194, [&](std::ptrdiff_t i) { inside.push_back(i); });
+    EXPECT_EQ(inside, (std::vector<std::ptrdiff_t>{81, 128, 193}));
 }
 
 TEST(SeriesSummary, ABuilderRefusesEndsThatSplitABinOrGoBack) {
@@ -242,17 +312,18 @@ TEST(SeriesSummary, ABuilderRefusesEndsThatSplitABinOrGoBack) {
     EXPECT_THROW(builder.extend(256), std::invalid_argument); // beyond the 200 samples
     builder.extend(200);
     const SeriesSummaryPtr summary = builder.take();
-    EXPECT_EQ(summary->envelope.size(), 8U); // 4 bins, their first and last sample (ascending)
-    EXPECT_EQ(summary->envelope.back().y, timeS(199));
+    ASSERT_EQ(summary->envelope.size(), 4U); // 4 bins, their first and last sample (ascending)
+    EXPECT_EQ(summary->envelope.back().earlier, 0);
+    EXPECT_EQ(summary->envelope.back().later, 199 - 192);
     EXPECT_EQ(summary->bounds.maxY, timeS(199));
 }
 
 // The summaries made as a series is written have the bins and bits of summarising it whole.
 void expectSameSummary(const SeriesSummary& made, const SeriesSummary& whole) {
     ASSERT_EQ(made.envelope.size(), whole.envelope.size());
-    for (std::size_t p = 0; p < whole.envelope.size(); ++p) {
-        ASSERT_EQ(made.envelope[p].x, whole.envelope[p].x) << p;
-        ASSERT_EQ(made.envelope[p].y, whole.envelope[p].y) << p;
+    for (std::size_t b = 0; b < whole.envelope.size(); ++b) {
+        ASSERT_EQ(made.envelope[b].earlier, whole.envelope[b].earlier) << b;
+        ASSERT_EQ(made.envelope[b].later, whole.envelope[b].later) << b;
     }
     EXPECT_EQ(made.bounds.minY, whole.bounds.minY);
     EXPECT_EQ(made.bounds.maxY, whole.bounds.maxY);
@@ -1011,11 +1082,11 @@ TEST(FusionResultCache, ARealResultCountsItsEstimatesAndSummariesNotItsErrorsOrR
     // Stored: the direct and the differencing estimate. The reference is the recording's
     // column and the errors are views: none of them is the cache's.
     const std::size_t series = 2 * samples * sizeof(double);
-    // Every summary holds two points per bin of 64 finite samples: the direct, differencing,
+    // Every summary holds two 1-byte offsets per bin of 64 samples: the direct, differencing,
     // reference, two model errors and one error per gyro.
     const std::size_t bins = (samples + 63) / 64;
     const auto summaries = static_cast<std::size_t>(5 + recording.gyroCount());
-    EXPECT_EQ(cache.bytes(), series + summaries * 2 * bins * sizeof(SeriesPoint));
+    EXPECT_EQ(cache.bytes(), series + summaries * bins * 2);
 }
 
 TEST(FusionResultCache, AResultOfAnotherRecordingDropsTheOthers) {

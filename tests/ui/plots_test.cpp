@@ -213,7 +213,7 @@ private Q_SLOTS:
 
         QCOMPARE(vgyro::ui::toRect(summary->bounds),
                  QRectF(QPointF(0.0, -40.0), QPointF(time->back(), 50.0)));
-        QCOMPARE(static_cast<qsizetype>(summary->envelope.size()), 2 * 6);
+        QCOMPARE(static_cast<qsizetype>(summary->envelope.size()), 6);
         for (qsizetype b = 0; b < 6; ++b) {
             double low = std::numeric_limits<double>::infinity();
             double high = -low;
@@ -224,11 +224,12 @@ private Q_SLOTS:
                     high = std::max(high, y);
                 }
             }
-            const vgyro::SeriesPoint& a = summary->envelope[static_cast<std::size_t>(2 * b)];
-            const vgyro::SeriesPoint& c = summary->envelope[static_cast<std::size_t>(2 * b + 1)];
-            QVERIFY(a.x <= c.x); // in time order within the bin
-            QCOMPARE(std::min(a.y, c.y), low);
-            QCOMPARE(std::max(a.y, c.y), high);
+            const vgyro::EnvelopeBin& extremes = summary->envelope[static_cast<std::size_t>(b)];
+            QVERIFY(extremes.earlier <= extremes.later); // in time order within the bin
+            const double a = view.yAt(b * bin + extremes.earlier);
+            const double c = view.yAt(b * bin + extremes.later);
+            QCOMPARE(std::min(a, c), low);
+            QCOMPARE(std::max(a, c), high);
         }
         // A given summary supplies the adapter's bounds; none leaves a series without any.
         QCOMPARE(vgyro::ui::SeriesData(view, summary).boundingRect(),
@@ -238,7 +239,8 @@ private Q_SLOTS:
             vgyro::summarize(SeriesView::owning({0.0, 1.0}, {nan, nan}));
         QVERIFY(none->bounds.empty);
         QVERIFY(vgyro::ui::toRect(none->bounds).width() < 0.0);
-        QVERIFY(none->envelope.empty());
+        QCOMPARE(none->envelope.size(), 1U); // one bin, without a finite sample
+        QVERIFY(none->envelope.front().empty());
     }
 
     void nearestSampleIsFoundByBinarySearch() {

@@ -86,13 +86,15 @@ std::optional<std::pair<double, double>> yRangeOver(const QwtPlotCurve& curve, d
     const double* last = std::upper_bound(first, view->x + view->count, x1);
     const SeriesSummary* summary = seriesSummaryOf(curve);
     constexpr std::ptrdiff_t scanLimit = 64 * SeriesSummary::kEnvelopeBin;
-    if (summary != nullptr && last - first > scanLimit) {
-        const auto byX = [](const SeriesPoint& p, double x) { return p.x < x; };
-        const auto& envelope = summary->envelope;
-        for (auto p = std::lower_bound(envelope.begin(), envelope.end(), x0, byX);
-             p != envelope.end() && p->x <= x1; ++p) {
-            take(p->x, p->y, x0, x1);
+    if (summary != nullptr && summary->envelopeCovers(view->count) && last - first > scanLimit) {
+        if (first == view->x && last == view->x + view->count) {
+            // Every sample: the envelope's extremes are the bounds' (the same bits).
+            const SeriesBounds& bounds = summary->bounds;
+            return bounds.empty ? std::nullopt : std::optional{std::pair{bounds.minY, bounds.maxY}};
         }
+        summary->forEachEnvelopeSample(
+            *view, first - view->x, last - view->x,
+            [&](std::ptrdiff_t i) { take(view->xAt(i), view->yAt(i), x0, x1); });
         return range;
     }
     for (const double* x = first; x != last; ++x) {

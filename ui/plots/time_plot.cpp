@@ -74,8 +74,9 @@ protected:
             to = to < 0 ? last : std::min(to, last);
             to = std::min(to, static_cast<int>(view->count) - 1);
             const double pixels = std::abs(xMap.p2() - xMap.p1());
-            if (summary != nullptr && to - from > SeriesSummary::kEnvelopeBin * pixels) {
-                drawEnvelope(painter, xMap, yMap, summary->envelope, t0, t1);
+            if (summary != nullptr && summary->envelopeCovers(view->count) &&
+                to - from > SeriesSummary::kEnvelopeBin * pixels) {
+                drawEnvelope(painter, xMap, yMap, *view, *summary, t0, t1);
                 return;
             }
         }
@@ -84,12 +85,15 @@ protected:
 
 private:
     void drawEnvelope(QPainter* painter, const QwtScaleMap& xMap, const QwtScaleMap& yMap,
-                      const std::vector<SeriesPoint>& envelope, double t0, double t1) const {
-        const auto byTime = [](const SeriesPoint& p, double t) { return p.x < t; };
-        auto first = std::lower_bound(envelope.begin(), envelope.end(), t0, byTime);
-        auto last = std::lower_bound(first, envelope.end(), t1, byTime);
-        first = first == envelope.begin() ? first : first - 1;
-        last = last == envelope.end() ? last : last + 1;
+                      const SeriesView& view, const SeriesSummary& summary, double t0,
+                      double t1) const {
+        // The envelope's samples from t0 to t1 and one beyond each end (the nearest with a
+        // finite value), so the line reaches the canvas edges.
+        const double* const x = view.x;
+        const std::ptrdiff_t atT0 = std::lower_bound(x, x + view.count, t0) - x;
+        const std::ptrdiff_t atT1 = std::lower_bound(x + atT0, x + view.count, t1) - x;
+        const std::ptrdiff_t before = summary.envelopeSampleBefore(atT0);
+        const std::ptrdiff_t after = summary.envelopeSampleFrom(atT1);
         // At most the lowest and the highest point of every pixel column: a thick pen
         // strokes a few thousand segments, not the whole envelope.
         QPolygonF polyline;
@@ -100,25 +104,27 @@ private:
         bool lowFirst = true;
         bool open = false;
         const auto flush = [&] { polyline << (lowFirst ? low : high) << (lowFirst ? high : low); };
-        for (auto p = first; p != last; ++p) {
-            const QPointF pixel(xMap.transform(p->x), yMap.transform(p->y));
-            const long c = std::lround(std::floor(pixel.x()));
-            if (!open || c != column) {
-                if (open) {
-                    flush();
+        summary.forEachEnvelopeSample(
+            view, before < 0 ? atT0 : before, after < 0 ? view.count : after + 1,
+            [&](std::ptrdiff_t i) {
+                const QPointF pixel(xMap.transform(view.xAt(i)), yMap.transform(view.yAt(i)));
+                const long c = std::lround(std::floor(pixel.x()));
+                if (!open || c != column) {
+                    if (open) {
+                        flush();
+                    }
+                    column = c;
+                    low = high = pixel;
+                    lowFirst = true;
+                    open = true;
+                } else if (pixel.y() > low.y()) { // screen y grows downwards: a lower value
+                    low = pixel;
+                    lowFirst = false;
+                } else if (pixel.y() < high.y()) {
+                    high = pixel;
+                    lowFirst = true;
                 }
-                column = c;
-                low = high = pixel;
-                lowFirst = true;
-                open = true;
-            } else if (pixel.y() > low.y()) { // screen y grows downwards: larger y, lower value
-                low = pixel;
-                lowFirst = false;
-            } else if (pixel.y() < high.y()) {
-                high = pixel;
-                lowFirst = true;
-            }
-        }
+            });
         if (open) {
             flush();
         }
