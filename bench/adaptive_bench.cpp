@@ -57,7 +57,7 @@ BENCHMARK(BM_AdaptiveDirect)->Arg(1)->Arg(2)->Arg(4)->Unit(benchmark::kMilliseco
 void BM_AdaptiveDirectWithQOmega(benchmark::State& state) {
     const Recording& rec = hourOfSixGyros();
     Eigen::VectorXd out(rec.sampleCount());
-    Eigen::VectorXd qOmegaDegH(rec.sampleCount());
+    Eigen::VectorXf qOmegaDegH(rec.sampleCount());
     for (auto _ : state) {
         AdaptiveDirectFilter filter(array());
         filter.process(rec.ratesDps, out, qOmegaDegH);

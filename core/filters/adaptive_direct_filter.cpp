@@ -156,7 +156,7 @@ void AdaptiveDirectFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& rate
 
 void AdaptiveDirectFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
                                    Eigen::Ref<Eigen::VectorXd> estimateDps,
-                                   Eigen::Ref<Eigen::VectorXd> qOmegaDegH) {
+                                   Eigen::Ref<Eigen::VectorXf> qOmegaDegH) {
     checkFusionBlock(kModelName, gyroCount_, ratesDps, estimateDps.size());
     checkFusionBlock(std::string(kModelName) + " q_omega", gyroCount_, ratesDps, qOmegaDegH.size());
     if (!prepareBlock(ratesDps)) {
@@ -164,7 +164,7 @@ void AdaptiveDirectFilter::process(const Eigen::Ref<const Eigen::MatrixXd>& rate
     }
     for (Eigen::Index k = 0; k < ratesDps.cols(); ++k) {
         estimateDps(k) = bank_.step(commonReadingDps_(k));
-        qOmegaDegH(k) = bank_.qOmegaDegH();
+        qOmegaDegH(k) = static_cast<float>(bank_.qOmegaDegH());
     }
     samples_ += ratesDps.cols();
 }

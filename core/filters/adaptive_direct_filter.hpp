@@ -66,9 +66,11 @@ public:
     void process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
                  Eigen::Ref<Eigen::VectorXd> estimateDps) override;
     // The same, and qOmegaDegH receives the effective q_omega [deg/h] after each sample: the
-    // probability-weighted geometric mean of the bank (K entries).
+    // probability-weighted geometric mean of the bank (K entries), rounded to float32. It is a
+    // diagnostic read on a log axis, where 7 significant digits are more than it means, and a
+    // full-length series of it costs half as much (35 MB less for 12 h at 200 Hz).
     void process(const Eigen::Ref<const Eigen::MatrixXd>& ratesDps,
-                 Eigen::Ref<Eigen::VectorXd> estimateDps, Eigen::Ref<Eigen::VectorXd> qOmegaDegH);
+                 Eigen::Ref<Eigen::VectorXd> estimateDps, Eigen::Ref<Eigen::VectorXf> qOmegaDegH);
     void reset() override;
     int gyroCount() const override { return gyroCount_; }
     // The mix never settles to one constant gain: no steady-state form.

@@ -30,4 +30,10 @@ Eigen::VectorXd hugePagedVector(Eigen::Index size) {
     return storage;
 }
 
+Eigen::VectorXf hugePagedFloatVector(Eigen::Index size) {
+    Eigen::VectorXf storage(size);
+    adviseHugePages(storage);
+    return storage;
+}
+
 } // namespace vgyro

@@ -21,5 +21,6 @@ template <typename Derived> void adviseHugePages(Eigen::PlainObjectBase<Derived>
 
 // Uninitialised storage of the given size, advised as above.
 Eigen::VectorXd hugePagedVector(Eigen::Index size);
+Eigen::VectorXf hugePagedFloatVector(Eigen::Index size);
 
 } // namespace vgyro

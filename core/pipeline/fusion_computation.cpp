@@ -165,7 +165,7 @@ FusionComputation::runAdaptive(const FusionRequest& request, const Superseded& s
     const Recording& recording = *request.recording;
     const Eigen::Index samples = recording.sampleCount();
     auto estimate = std::make_shared<Eigen::VectorXd>(hugePagedVector(samples));
-    auto qOmega = std::make_shared<Eigen::VectorXd>(hugePagedVector(samples));
+    auto qOmega = std::make_shared<Eigen::VectorXf>(hugePagedFloatVector(samples));
     // The plot summaries of both series and of the estimate's error follow the filter on a
     // thread of their own, as the direct model's do: the bank is the longest chain of a new
     // revision, and they are ready right after it.
@@ -176,8 +176,9 @@ FusionComputation::runAdaptive(const FusionRequest& request, const Superseded& s
         const std::shared_ptr<const Eigen::VectorXd> referenceDps =
             reference_ ? reference_->valuesDps : nullptr;
         const AxisRef timeS = recording.timeS.ref();
-        std::vector<SeriesView> views{SeriesView{nullptr, timeS, estimate->data(), samples, 1},
-                                      SeriesView{nullptr, timeS, qOmega->data(), samples, 1}};
+        std::vector<SeriesView> views{
+            SeriesView{nullptr, timeS, estimate->data(), samples, 1},
+            SeriesView::ofFloats(nullptr, timeS, qOmega->data(), samples)};
         if (referenceDps) {
             views.push_back(
                 SeriesView{nullptr, timeS, estimate->data(), samples, 1, referenceDps->data()});

@@ -100,7 +100,7 @@ private:
     struct AdaptiveRun {
         AdaptiveOptions options;
         std::shared_ptr<const Eigen::VectorXd> estimateDps;
-        std::shared_ptr<const Eigen::VectorXd> qOmegaDegH;
+        std::shared_ptr<const Eigen::VectorXf> qOmegaDegH;
         SeriesSummaryPtr estimateSummary;
         SeriesSummaryPtr qOmegaSummary;
     };

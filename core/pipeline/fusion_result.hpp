@@ -50,10 +50,10 @@ struct FusionResult {
     // column (not a copy). No error estimate - reference is stored (a full-length series
     // each): estimateErrorView and gyroErrorView draw them from these series.
     std::shared_ptr<const Eigen::VectorXd> referenceDps;
-    // The adaptive model's estimate and its effective q_omega [deg/h] per sample; null when
-    // the request does not run it.
+    // The adaptive model's estimate and its effective q_omega [deg/h] per sample (float32,
+    // see AdaptiveDirectFilter::process); null when the request does not run it.
     std::shared_ptr<const Eigen::VectorXd> adaptiveDps;
-    std::shared_ptr<const Eigen::VectorXd> adaptiveQOmegaDegH;
+    std::shared_ptr<const Eigen::VectorXf> adaptiveQOmegaDegH;
     ReferenceSignal resolvedReference; // FittedSine replaced by the fitted sinusoid
     FusionReport report;               // statistics over request.statisticsSpan
     DirectBandwidth bandwidth;         // of the request's q_omega
@@ -84,7 +84,7 @@ SeriesView estimateErrorView(const FusionResultPtr& result, FusedModel model);
 // The adaptive model's estimate [deg/s] and effective q_omega [deg/h] per sample.
 struct AdaptiveSeries {
     Eigen::VectorXd estimateDps;
-    Eigen::VectorXd qOmegaDegH;
+    Eigen::VectorXf qOmegaDegH; // float32, see AdaptiveDirectFilter::process
 };
 
 } // namespace vgyro

@@ -13,7 +13,7 @@ class DistinctBytes {
 public:
     template <typename Matrix> void add(const std::shared_ptr<const Matrix>& series) {
         if (series && seen_.insert(series.get()).second) {
-            total_ += static_cast<std::size_t>(series->size()) * sizeof(double);
+            total_ += static_cast<std::size_t>(series->size()) * sizeof(typename Matrix::Scalar);
         }
     }
     void add(const SeriesSummaryPtr& summary) {
@@ -28,10 +28,11 @@ public:
         if (recording.referenceDps) {
             seen_.insert(&*recording.referenceDps);
         }
-        for (const auto* series : {&r.directDps, &r.differencingDps, &r.referenceDps,
-                                   &r.adaptiveDps, &r.adaptiveQOmegaDegH}) {
+        for (const auto* series :
+             {&r.directDps, &r.differencingDps, &r.referenceDps, &r.adaptiveDps}) {
             add(*series);
         }
+        add(r.adaptiveQOmegaDegH);
         const FusionSummaries& s = r.summaries;
         for (const SeriesSummaryPtr* summary :
              {&s.directDps, &s.differencingDps, &s.referenceDps, &s.directErrorDps,

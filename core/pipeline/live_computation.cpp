@@ -144,7 +144,7 @@ void LiveComputation::filterPending() {
             differencing_->process(pending.ratesDps, differencing);
             if (adaptiveFilter_) {
                 adaptive = AdaptiveSeries{Eigen::VectorXd(pending.sampleCount()),
-                                          Eigen::VectorXd(pending.sampleCount())};
+                                          Eigen::VectorXf(pending.sampleCount())};
                 adaptiveFilter_->process(pending.ratesDps, adaptive->estimateDps,
                                          adaptive->qOmegaDegH);
             }

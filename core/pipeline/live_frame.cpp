@@ -40,22 +40,23 @@ std::vector<ColumnSpan> columnSpans(const TimeAxis& timeS, int columns) {
 
 // values[k * stride] of every sample decimated: per column the lowest and the highest finite
 // value in time order, written to out[2 c * outStride] and out[(2 c + 1) * outStride].
-void decimateSeries(const double* values, Eigen::Index stride, const std::vector<ColumnSpan>& spans,
-                    double* out, Eigen::Index outStride) {
+template <typename Scalar>
+void decimateSeries(const Scalar* values, Eigen::Index stride, const std::vector<ColumnSpan>& spans,
+                    Scalar* out, Eigen::Index outStride) {
     for (std::size_t c = 0; c < spans.size(); ++c) {
         Eigen::Index low = -1;
         Eigen::Index high = -1;
         for (Eigen::Index k = spans[c].begin; k < spans[c].end; ++k) {
-            const double v = values[k * stride];
+            const Scalar v = values[k * stride];
             if (!std::isfinite(v)) {
                 continue;
             }
             low = (low < 0 || v < values[low * stride]) ? k : low;
             high = (high < 0 || v > values[high * stride]) ? k : high;
         }
-        const double nan = std::numeric_limits<double>::quiet_NaN();
-        const double lowValue = low < 0 ? nan : values[low * stride];
-        const double highValue = high < 0 ? nan : values[high * stride];
+        const Scalar nan = std::numeric_limits<Scalar>::quiet_NaN();
+        const Scalar lowValue = low < 0 ? nan : values[low * stride];
+        const Scalar highValue = high < 0 ? nan : values[high * stride];
         const bool lowFirst = low <= high;
         const auto at = static_cast<Eigen::Index>(2 * c);
         out[at * outStride] = lowFirst ? lowValue : highValue;
@@ -63,9 +64,9 @@ void decimateSeries(const double* values, Eigen::Index stride, const std::vector
     }
 }
 
-Eigen::VectorXd decimateVector(const Eigen::VectorXd& values,
-                               const std::vector<ColumnSpan>& spans) {
-    Eigen::VectorXd out(static_cast<Eigen::Index>(2 * spans.size()));
+template <typename Vector>
+Vector decimateVector(const Vector& values, const std::vector<ColumnSpan>& spans) {
+    Vector out(static_cast<Eigen::Index>(2 * spans.size()));
     decimateSeries(values.data(), 1, spans, out.data(), 1);
     return out;
 }
@@ -79,9 +80,10 @@ Eigen::MatrixXd decimateRows(const Eigen::MatrixXd& rows, const std::vector<Colu
     return out;
 }
 
-std::shared_ptr<const Eigen::VectorXd> decimated(const std::shared_ptr<const Eigen::VectorXd>& v,
-                                                 const std::vector<ColumnSpan>& spans) {
-    return v ? std::make_shared<const Eigen::VectorXd>(decimateVector(*v, spans)) : nullptr;
+template <typename Vector>
+std::shared_ptr<const Vector> decimated(const std::shared_ptr<const Vector>& v,
+                                        const std::vector<ColumnSpan>& spans) {
+    return v ? std::make_shared<const Vector>(decimateVector(*v, spans)) : nullptr;
 }
 
 } // namespace

@@ -62,7 +62,7 @@ void LiveHistory::startSegment(double resetAfterS) {
 void LiveHistory::appendEstimates(const Eigen::VectorXd& directDps,
                                   const Eigen::VectorXd& differencingDps,
                                   const AdaptiveSeries* adaptive) {
-    const auto append = [](std::vector<double>& to, const Eigen::VectorXd& values) {
+    const auto append = [](auto& to, const auto& values) {
         to.insert(to.end(), values.data(), values.data() + values.size());
     };
     append(directDps_, directDps);
@@ -86,7 +86,7 @@ void LiveHistory::trim() {
     }
     // Drop the oldest half at once: amortised O(1) per sample.
     const auto drop = static_cast<std::size_t>(size() - maxSamples_ / 2);
-    const auto erase = [](std::vector<double>& v, std::size_t n) {
+    const auto erase = [](auto& v, std::size_t n) {
         v.erase(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(std::min(n, v.size())));
     };
     erase(timeS_, drop);
@@ -124,9 +124,10 @@ FusionResultPtr LiveHistory::tail(double windowS, double fsHz) const {
     const Eigen::Index count = end - first;
     auto result = std::make_shared<FusionResult>();
     result->request.recording = std::make_shared<const Recording>(recording(first, count, fsHz));
-    const auto series = [&](const std::vector<double>& values) {
-        return std::make_shared<const Eigen::VectorXd>(
-            Eigen::Map<const Eigen::VectorXd>(values.data() + first, count));
+    const auto series = [&]<typename Scalar>(const std::vector<Scalar>& values) {
+        using Vector = Eigen::Matrix<Scalar, Eigen::Dynamic, 1>;
+        return std::make_shared<const Vector>(
+            Eigen::Map<const Vector>(values.data() + first, count));
     };
     result->directDps = series(directDps_);
     result->differencingDps = series(differencingDps_);

@@ -56,7 +56,7 @@ private:
     std::vector<double> directDps_;
     std::vector<double> differencingDps_;
     std::vector<double> adaptiveDps_;
-    std::vector<double> adaptiveQOmegaDegH_;
+    std::vector<float> adaptiveQOmegaDegH_; // float32, see AdaptiveDirectFilter::process
     std::uint64_t dropped_ = 0;
     int segment_ = 1;
     double previousSegmentEndS_ = std::nan("");

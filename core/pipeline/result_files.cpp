@@ -6,6 +6,7 @@
 #include "core/pipeline/provenance.hpp"
 
 #include <array>
+#include <charconv>
 #include <ctime>
 #include <stdexcept>
 
@@ -44,6 +45,19 @@ std::string writtenAt() {
     gmtime_r(&now, &utc);
     std::array<char, 32> text{};
     return {text.data(), std::strftime(text.data(), text.size(), "%Y-%m-%dT%H:%M:%SZ", &utc)};
+}
+
+// Float32 values as the doubles their shortest decimal texts read back as, so that the file
+// shows a float's own digits ("1234.5677"), not its binary expansion ("1234.5677490234375").
+Eigen::VectorXd shortestDecimals(const Eigen::Ref<const Eigen::VectorXf>& values) {
+    Eigen::VectorXd decimals(values.size());
+    std::array<char, 32> text{};
+    for (Eigen::Index k = 0; k < values.size(); ++k) {
+        const char* const end =
+            std::to_chars(text.data(), text.data() + text.size(), values[k]).ptr;
+        std::from_chars(text.data(), end, decimals[k]);
+    }
+    return decimals;
 }
 
 } // namespace
@@ -90,7 +104,9 @@ void writeFusedCsv(const std::string& path, const std::vector<FusionResultPtr>& 
     data.emplace_back("differencing_dps", segment(*first.differencingDps));
     if (first.adaptiveDps) {
         data.emplace_back("adaptive_dps", segment(*first.adaptiveDps));
-        data.emplace_back("adaptive_q_omega_deg_h", segment(*first.adaptiveQOmegaDegH));
+        data.emplace_back(
+            "adaptive_q_omega_deg_h",
+            shortestDecimals(first.adaptiveQOmegaDegH->segment(part.first, part.count)));
     }
     data.emplace_back(
         "mean_of_gyros_dps",

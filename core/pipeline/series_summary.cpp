@@ -129,7 +129,11 @@ void SummaryBuilder::extend(std::ptrdiff_t end) {
     const double* const y = view_.y;
     const std::ptrdiff_t stride = view_.yStride;
     std::vector<EnvelopeBin>& envelope = summary_->envelope;
-    if (const double* const subtrahend = view_.subtrahend) {
+    if (const float* const values = view_.yFloat) {
+        summarizeSamples(
+            view_.x, end_, end, [=](std::ptrdiff_t i) { return double{values[i * stride]}; },
+            envelope, bounds_);
+    } else if (const double* const subtrahend = view_.subtrahend) {
         summarizeSamples(
             view_.x, end_, end, [=](std::ptrdiff_t i) { return y[i * stride] - subtrahend[i]; },
             envelope, bounds_);

@@ -77,7 +77,11 @@ struct SeriesSummary {
                     if (view.x.values != nullptr) { // a uniform axis is computed
                         __builtin_prefetch(view.x.values + i);
                     }
-                    __builtin_prefetch(view.y + i * view.yStride);
+                    if (view.yFloat != nullptr) {
+                        __builtin_prefetch(view.yFloat + i * view.yStride);
+                    } else {
+                        __builtin_prefetch(view.y + i * view.yStride);
+                    }
                     if (view.subtrahend != nullptr) {
                         __builtin_prefetch(view.subtrahend + i);
                     }

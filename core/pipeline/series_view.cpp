@@ -30,6 +30,16 @@ SeriesView SeriesView::owning(std::vector<double> x, std::vector<double> y) {
     return view;
 }
 
+SeriesView SeriesView::ofFloats(std::shared_ptr<const void> keepAlive, const AxisRef& x,
+                                const float* values, std::ptrdiff_t count) {
+    SeriesView view;
+    view.keepAlive = std::move(keepAlive);
+    view.x = x;
+    view.count = count;
+    view.yFloat = values;
+    return view;
+}
+
 std::ptrdiff_t nearestSampleIndex(const AxisRef& x, std::ptrdiff_t count, double at) {
     if (count <= 0) {
         return -1;

@@ -23,11 +23,20 @@ struct SeriesView {
     // gyro's error against the reference, shown without a stored copy of it (the same bits
     // as the stored difference: one subtraction per value either way).
     const double* subtrahend = nullptr;
+    // When set instead of y: float32 y values (yStride apart, no subtrahend), such as the
+    // adaptive model's effective q_omega.
+    const float* yFloat = nullptr;
 
     double xAt(std::ptrdiff_t i) const { return x(i); }
     double yAt(std::ptrdiff_t i) const {
+        if (yFloat != nullptr) {
+            return yFloat[i * yStride];
+        }
         return subtrahend ? y[i * yStride] - subtrahend[i] : y[i * yStride];
     }
+    // A view of float32 values over x.
+    static SeriesView ofFloats(std::shared_ptr<const void> keepAlive, const AxisRef& x,
+                               const float* values, std::ptrdiff_t count);
     bool empty() const { return count <= 0; }
     // True when `at` lies within the first and last x (an ascending x).
     bool spans(double at) const { return count > 0 && at >= x(0) && at <= x(count - 1); }

@@ -286,7 +286,7 @@ TEST(AdaptiveDirectFilter, OneModelBankIsTheDirectModel) {
             DirectFilter direct(array, qOmega, options);
             AdaptiveDirectFilter adaptive(array, singleModel(qOmega), options);
             ASSERT_EQ(adaptive.bankQOmegaDegH().size(), 1);
-            Eigen::VectorXd qOmegaDegH(recording.sampleCount());
+            Eigen::VectorXf qOmegaDegH(recording.sampleCount());
             Eigen::VectorXd out(recording.sampleCount());
             adaptive.process(recording.ratesDps, out, qOmegaDegH);
             const Eigen::VectorXd expected = run(direct, recording);
@@ -354,7 +354,7 @@ TEST(AdaptiveDirectFilter, NoticesAStepAtOnce) {
     ASSERT_EQ(truth(step), 40.0);
     AdaptiveDirectFilter adaptive(mixed.preset.spec.array);
     Eigen::VectorXd out(mixed.recording.sampleCount());
-    Eigen::VectorXd qOmegaDegH(mixed.recording.sampleCount());
+    Eigen::VectorXf qOmegaDegH(mixed.recording.sampleCount());
     adaptive.process(mixed.recording.ratesDps, out, qOmegaDegH);
     DirectFilter fixed(mixed.preset.spec.array, 1e3);
     const Eigen::VectorXd fixedOut = run(fixed, mixed.recording);
@@ -369,8 +369,9 @@ TEST(AdaptiveDirectFilter, NoticesAStepAtOnce) {
     EXPECT_GT(worst(fixedOut, step + 20, step + 200), 10.0);
     std::printf("step at 90 s: q_omega %.3g -> %.3g -> %.3g deg/h (samples -1, 0, +199); worst "
                 "error 0.1-1 s after: adaptive %.3f, direct q_omega 1e3 %.3f deg/s\n",
-                qOmegaDegH(step - 1), qOmegaDegH(step), qOmegaDegH(step + 199),
-                worst(out, step + 20, step + 200), worst(fixedOut, step + 20, step + 200));
+                double{qOmegaDegH(step - 1)}, double{qOmegaDegH(step)},
+                double{qOmegaDegH(step + 199)}, worst(out, step + 20, step + 200),
+                worst(fixedOut, step + 20, step + 200));
 }
 
 // ---------------------------------------------------------------- limits
@@ -382,7 +383,7 @@ TEST(AdaptiveDirectFilter, NoticesAStepAtOnce) {
 TEST(AdaptiveDirectFilter, AWrongArwMisleadsTheBank) {
     const MixedRecord mixed(1);
     const FixedModelFigures fixed = fixedModelFigures(mixed);
-    const auto adaptiveWithArw = [&](double arwDegPerSqrtHour, Eigen::VectorXd& qOmegaDegH) {
+    const auto adaptiveWithArw = [&](double arwDegPerSqrtHour, Eigen::VectorXf& qOmegaDegH) {
         AdaptiveDirectFilter adaptive(
             GyroArrayModel::identical(6, 200.0, arwDegPerSqrtHour, 100.0));
         Eigen::VectorXd out(mixed.recording.sampleCount());
@@ -390,7 +391,7 @@ TEST(AdaptiveDirectFilter, AWrongArwMisleadsTheBank) {
         adaptive.process(mixed.recording.ratesDps, out, qOmegaDegH);
         return mixed.sigmas(out);
     };
-    Eigen::VectorXd qOmegaDegH;
+    Eigen::VectorXf qOmegaDegH;
     const std::vector<double> understated = adaptiveWithArw(3.1, qOmegaDegH);
     const SampleRange still = mixed.ranges[kStill2];
     std::vector<double> stillQ(qOmegaDegH.data() + still.first, qOmegaDegH.data() + still.end);
@@ -489,7 +490,7 @@ TEST(AdaptiveDirectFilter, InvalidOptionsAndBlocksThrow) {
     Eigen::VectorXd out(10);
     EXPECT_THROW(filter.process(Eigen::MatrixXd::Zero(5, 10), out), std::invalid_argument);
     EXPECT_THROW(filter.process(Eigen::MatrixXd::Zero(6, 9), out), std::invalid_argument);
-    Eigen::VectorXd shortQ(3);
+    Eigen::VectorXf shortQ(3);
     try {
         filter.process(Eigen::MatrixXd::Zero(6, 10), out, shortQ);
         FAIL() << "expected std::invalid_argument";
@@ -503,12 +504,12 @@ TEST(AdaptiveDirectFilter, InvalidOptionsAndBlocksThrow) {
 
 struct Output {
     Eigen::VectorXd estimateDps;
-    Eigen::VectorXd qOmegaDegH;
+    Eigen::VectorXf qOmegaDegH;
 };
 
 Output runInBlocks(AdaptiveDirectFilter& filter, const Eigen::MatrixXd& ratesDps,
                    const std::vector<Eigen::Index>& blockSizes) {
-    Output out{Eigen::VectorXd(ratesDps.cols()), Eigen::VectorXd(ratesDps.cols())};
+    Output out{Eigen::VectorXd(ratesDps.cols()), Eigen::VectorXf(ratesDps.cols())};
     Eigen::Index start = 0;
     std::size_t next = 0;
     while (start < ratesDps.cols()) {

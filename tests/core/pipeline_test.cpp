@@ -361,8 +361,10 @@ TEST(FusionComputation, TheAdaptiveSummariesMadeBesideItsBankAreThoseOfTheWholeS
         const Recording& recording = *request.recording;
         expectSameSummary(*result->summaries.adaptiveDps,
                           *summarize(recording.timeS, *result->adaptiveDps));
-        expectSameSummary(*result->summaries.adaptiveQOmegaDegH,
-                          *summarize(recording.timeS, *result->adaptiveQOmegaDegH));
+        const Eigen::VectorXf& q = *result->adaptiveQOmegaDegH;
+        expectSameSummary(
+            *result->summaries.adaptiveQOmegaDegH,
+            *summarize(SeriesView::ofFloats(nullptr, recording.timeS.ref(), q.data(), q.size())));
         EXPECT_EQ(result->summaries.adaptiveQOmegaDegH->bounds.maxY,
                   result->adaptiveQOmegaDegH->maxCoeff());
         if (!withReference) {
@@ -577,8 +579,8 @@ std::pair<std::vector<std::string>, std::string> readCsvHead(std::ifstream& in) 
     return {comments, {}};
 }
 
-double maxAbsDifference(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
-    return (a - b).cwiseAbs().maxCoeff();
+template <typename Vector> double maxAbsDifference(const Vector& a, const Vector& b) {
+    return static_cast<double>((a - b).cwiseAbs().maxCoeff());
 }
 
 FusionRequest adaptiveRequest(const Swing& swing, double qOmega) {
@@ -739,7 +741,7 @@ TEST(LiveComputation, TheAdaptiveModelRunsIncrementallyToo) {
     ASSERT_EQ(frame->adaptiveDps->size(), recording.sampleCount());
     AdaptiveDirectFilter batch(*swing.array, options, {});
     Eigen::VectorXd estimateDps(recording.sampleCount());
-    Eigen::VectorXd qOmegaDegH(recording.sampleCount());
+    Eigen::VectorXf qOmegaDegH(recording.sampleCount());
     batch.process(recording.ratesDps, estimateDps, qOmegaDegH);
     // Blocks of any size give the filter's bits (docs/adaptive-model.md).
     EXPECT_EQ(maxAbsDifference(*frame->adaptiveDps, estimateDps), 0.0);
@@ -849,7 +851,7 @@ TEST(FusionComputation, TheAdaptiveSeriesIsTheFilterRunDirectly) {
     // The filter in one block: the pipeline's blocks must give the same bits.
     AdaptiveDirectFilter filter(*swing.array, AdaptiveOptions{}, {});
     Eigen::VectorXd estimateDps(recording.sampleCount());
-    Eigen::VectorXd qOmegaDegH(recording.sampleCount());
+    Eigen::VectorXf qOmegaDegH(recording.sampleCount());
     filter.process(recording.ratesDps, estimateDps, qOmegaDegH);
     EXPECT_EQ(maxAbsDifference(*result->adaptiveDps, estimateDps), 0.0);
     EXPECT_EQ(maxAbsDifference(*result->adaptiveQOmegaDegH, qOmegaDegH), 0.0);
@@ -926,13 +928,21 @@ TEST(ResultFiles, FusedCsvHasTheAdaptiveColumnsAndOptions) {
     in.close();
     std::filesystem::remove(path);
     std::vector<double> row;
+    std::vector<std::string> texts;
     std::istringstream fields(line);
     for (std::string field; std::getline(fields, field, ',');) {
         row.push_back(std::strtod(field.c_str(), nullptr));
+        texts.push_back(field);
     }
     ASSERT_EQ(row.size(), 10U);
     EXPECT_EQ(row[4], (*result->adaptiveDps)(40));
-    EXPECT_EQ(row[5], (*result->adaptiveQOmegaDegH)(40));
+    // The float32 q_omega as a float's digits (at most 9 significant ones), which read back as
+    // that float.
+    EXPECT_EQ(std::strtof(texts[5].c_str(), nullptr), (*result->adaptiveQOmegaDegH)(40));
+    const std::string digits = texts[5].substr(0, texts[5].find_first_of("eE"));
+    EXPECT_LE(std::count_if(digits.begin(), digits.end(), [](char c) { return std::isdigit(c); }),
+              9)
+        << texts[5];
     EXPECT_EQ(row[9], (*result->adaptiveDps)(40) - (*swing.recording->referenceDps)(40));
 }
 

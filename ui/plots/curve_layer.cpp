@@ -21,7 +21,7 @@ CurveLayer::Key::Key(const SeriesView& series, const QPen& curvePen, const QwtSc
                      const QwtScaleMap& yMap, const QRectF& rect, const QPainter& painter)
     : owner(series.keepAlive)
     , x(series.x)
-    , y(series.y)
+    , y(series.yFloat != nullptr ? static_cast<const void*>(series.yFloat) : series.y)
     , count(series.count)
     , yStride(series.yStride)
     , pen(curvePen)

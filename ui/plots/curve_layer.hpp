@@ -35,7 +35,7 @@ public:
     struct Key {
         std::weak_ptr<const void> owner;
         AxisRef x;
-        const double* y = nullptr;
+        const void* y = nullptr; // the double or float32 values
         std::ptrdiff_t count = 0;
         std::ptrdiff_t yStride = 1;
         QPen pen;

@@ -231,7 +231,9 @@ void TimeSeriesView::showFused() {
 
     std::vector<TimeCurve> qOmega;
     if (r.adaptiveQOmegaDegH) {
-        qOmega.push_back({QStringLiteral("adaptive"), vectorOver(recording, r.adaptiveQOmegaDegH),
+        const std::shared_ptr<const Eigen::VectorXf>& q = r.adaptiveQOmegaDegH;
+        qOmega.push_back({QStringLiteral("adaptive"),
+                          SeriesView::ofFloats(q, recording.timeS.ref(), q->data(), q->size()),
                           PlotStyle::roleColor(SeriesRole::Adaptive), estimateWidthPx_, true,
                           r.summaries.adaptiveQOmegaDegH});
     }
