@@ -131,8 +131,9 @@ void SummaryBuilder::extend(std::ptrdiff_t end) {
     std::vector<EnvelopeBin>& envelope = summary_->envelope;
     if (const float* const values = view_.yFloat) {
         summarizeSamples(
-            view_.x, end_, end, [=](std::ptrdiff_t i) { return double{values[i * stride]}; },
-            envelope, bounds_);
+            view_.x, end_, end,
+            [=](std::ptrdiff_t i) { return static_cast<double>(values[i * stride]); }, envelope,
+            bounds_);
     } else if (const double* const subtrahend = view_.subtrahend) {
         summarizeSamples(
             view_.x, end_, end, [=](std::ptrdiff_t i) { return y[i * stride] - subtrahend[i]; },

@@ -30,7 +30,7 @@ struct SeriesView {
     double xAt(std::ptrdiff_t i) const { return x(i); }
     double yAt(std::ptrdiff_t i) const {
         if (yFloat != nullptr) {
-            return yFloat[i * yStride];
+            return static_cast<double>(yFloat[i * yStride]);
         }
         return subtrahend ? y[i * yStride] - subtrahend[i] : y[i * yStride];
     }

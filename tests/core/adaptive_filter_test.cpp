@@ -369,8 +369,8 @@ TEST(AdaptiveDirectFilter, NoticesAStepAtOnce) {
     EXPECT_GT(worst(fixedOut, step + 20, step + 200), 10.0);
     std::printf("step at 90 s: q_omega %.3g -> %.3g -> %.3g deg/h (samples -1, 0, +199); worst "
                 "error 0.1-1 s after: adaptive %.3f, direct q_omega 1e3 %.3f deg/s\n",
-                double{qOmegaDegH(step - 1)}, double{qOmegaDegH(step)},
-                double{qOmegaDegH(step + 199)}, worst(out, step + 20, step + 200),
+                static_cast<double>(qOmegaDegH(step - 1)), static_cast<double>(qOmegaDegH(step)),
+                static_cast<double>(qOmegaDegH(step + 199)), worst(out, step + 20, step + 200),
                 worst(fixedOut, step + 20, step + 200));
 }
 
