@@ -527,7 +527,11 @@ private slots:
         TimePlot& qOmega = *time.qOmegaPlot();
         QCOMPARE(qOmega.curveTitles(), QStringList{QStringLiteral("adaptive")});
         QVERIFY(dynamic_cast<const QwtLogScaleEngine*>(qOmega.axisScaleEngine(QwtAxis::YLeft)));
-        QVERIFY(qOmega.axisTitle(QwtAxis::YLeft).text().contains(QStringLiteral("[deg/h]")));
+        // Its unit in its title, and on the axis where the axis is long enough to show it.
+        QVERIFY(qOmega.title().text().contains(QStringLiteral("[deg/h]")));
+        const QString axisTitle = qOmega.axisTitle(QwtAxis::YLeft).text();
+        QVERIFY2(axisTitle.isEmpty() || axisTitle.contains(QStringLiteral("deg/h")),
+                 qPrintable(axisTitle));
         const QwtPlotCurve* curve = qOmega.curve(QStringLiteral("adaptive"));
         QVERIFY(curve && curve->dataSize() > 0);
         QVERIFY(!qOmega.isShowingEmptyText());

@@ -15,6 +15,7 @@
 #include "ui/plots/time_axis_group.hpp"
 #include "ui/plots/time_plot.hpp"
 
+#include <QFontMetrics>
 #include <QImage>
 #include <QPainter>
 #include <QPen>
@@ -379,6 +380,33 @@ private Q_SLOTS:
             tallTicks = static_cast<int>(ticks.size());
         }
         QVERIFY(tallTicks >= 5); // a tall canvas keeps a fine scale
+    }
+
+    void theYAxisTitleIsOneLineThatFitsItsAxis() {
+        // Tall: "rate [deg/s]"; shorter: "deg/s", smaller where needed; never wrapped, never
+        // longer than the canvas (measured with the title's own font).
+        TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
+        showAndWait(plot);
+        QStringList seen;
+        for (const int heightPx : {400, 110, 70, 55, 40}) {
+            plot.resize(500, heightPx);
+            QCoreApplication::processEvents();
+            const QwtText title = plot.axisTitle(QwtAxis::YLeft);
+            QVERIFY((title.renderFlags() & Qt::TextWordWrap) == 0);
+            QVERIFY2(QFontMetrics(title.font()).horizontalAdvance(title.text()) <=
+                         plot.canvas()->height(),
+                     qPrintable(QStringLiteral("'%1' on a %2 px canvas")
+                                    .arg(title.text())
+                                    .arg(plot.canvas()->height())));
+            QVERIFY(title.font().pointSizeF() >= 6.0);
+            seen << title.text();
+        }
+        QCOMPARE(seen.front(), QStringLiteral("rate [deg/s]"));
+        QVERIFY(seen.contains(QStringLiteral("deg/s")));
+        plot.resize(500, 400);
+        QCoreApplication::processEvents();
+        QCOMPARE(plot.axisTitle(QwtAxis::YLeft).text(), QStringLiteral("rate [deg/s]"));
+        QCOMPARE(plot.axisTitle(QwtAxis::YLeft).font(), plot.font());
     }
 
     void emptyStateTextShowsWithoutData() {

@@ -5,6 +5,7 @@
 #include "ui/plots/polyline_stroke.hpp"
 #include "ui/plots/series_data.hpp"
 
+#include <QFontMetrics>
 #include <QHash>
 #include <QPainter>
 #include <QPen>
@@ -28,6 +29,8 @@ namespace {
 // axis rounds out to twice the data's range), at most Qwt's default of 8.
 constexpr double kYTickSpacingLines = 1.5;
 constexpr int kMinYSteps = 2;
+constexpr double kMinAxisTitlePt = 6.0; // a y axis title shrinks to fit down to this size
+constexpr int kAxisTitleMarginPx = 4;   // kept free at either end of it
 constexpr int kMaxYSteps = 8;
 // The canvas note: its background lets the curves behind show a little, as the readout's.
 constexpr int kNoteBackgroundAlpha = 225;
@@ -136,6 +139,7 @@ private:
 
 TimePlot::TimePlot(const QString& yQuantity, const QString& yUnit, QWidget* parent)
     : InteractivePlot(parent)
+    , yQuantity_(yQuantity)
     , yUnit_(yUnit)
     , note_(new QwtPlotTextLabel()) {
     note_->setZ(kNoteZ);
@@ -359,6 +363,35 @@ void TimePlot::resizeEvent(QResizeEvent* event) {
     if (steps != axisMaxMajor(QwtAxis::YLeft)) {
         setAxisMaxMajor(QwtAxis::YLeft, steps);
         replot();
+    }
+    fitYAxisTitle();
+}
+
+void TimePlot::fitYAxisTitle() {
+    const QString full = QStringLiteral("%1 [%2]").arg(yQuantity_, yUnit_);
+    const int lengthPx = canvas()->height() - 2 * kAxisTitleMarginPx; // the scale's length
+    QFont fitting = font();
+    QString text = full;
+    if (QFontMetrics(fitting).horizontalAdvance(full) > lengthPx) {
+        // The unit alone, smaller down to a readable size; none where even that is cut (a
+        // canvas a few lines high: the plot's own title names what it shows).
+        text = yUnit_;
+        const int widthPx = QFontMetrics(fitting).horizontalAdvance(text);
+        if (widthPx > lengthPx) {
+            fitting.setPointSizeF(std::max(kMinAxisTitlePt, fitting.pointSizeF() * lengthPx /
+                                                                static_cast<double>(widthPx)));
+        }
+        if (QFontMetrics(fitting).horizontalAdvance(text) > lengthPx) {
+            text.clear();
+        }
+    }
+    QwtText title = axisTitle(QwtAxis::YLeft);
+    if (title.text() != text || title.font() != fitting ||
+        (title.renderFlags() & Qt::TextWordWrap) != 0) {
+        title.setText(text);
+        title.setFont(fitting);
+        title.setRenderFlags(title.renderFlags() & ~Qt::TextWordWrap); // cut, never split
+        setAxisTitle(QwtAxis::YLeft, title);
     }
 }
 

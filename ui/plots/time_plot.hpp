@@ -100,7 +100,12 @@ private:
     // New plot items (and legend entries) for `curves`; titles shown before keep their
     // visibility.
     void replaceCurves(std::vector<TimeCurve> curves);
+    // "quantity [unit]" on a y axis long enough for it, else the unit alone (smaller, or none
+    // on a canvas a few lines high), on one line: Qwt wraps a title longer than its axis onto
+    // two lines, cut at both ends.
+    void fitYAxisTitle();
 
+    QString yQuantity_;
     QString yUnit_;
     QwtPlotTextLabel* note_;            // owned by the plot
     std::vector<QwtPlotCurve*> curves_; // in setCurves order, owned as plot entries
