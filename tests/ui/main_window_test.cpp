@@ -341,7 +341,7 @@ private slots:
                 QRegularExpression(QStringLiteral("^direct: q_omega = (\\S+) deg/h$")).match(note);
             QVERIFY2(match.hasMatch(), qPrintable(note));
             QVERIFY2(std::abs(match.captured(1).toDouble() / q - 1.0) < 5e-4, qPrintable(note));
-            QCOMPARE(fused.title().text(), QStringLiteral("Fused rates"));
+            QCOMPARE(fused.title().text(), QStringLiteral("Fused rates [deg/s]"));
             QCoreApplication::processEvents(); // a posted layout request would arrive now
         }
         QVERIFY(window.lastResult()->request.qOmega == window.filterPanel()->qOmega());

@@ -383,26 +383,27 @@ private Q_SLOTS:
     }
 
     void theYAxisTitleIsOneLineThatFitsItsAxis() {
-        // Tall: "rate [deg/s]"; shorter: "deg/s", smaller where needed; never wrapped, never
-        // longer than the canvas (measured with the title's own font).
+        // Tall: "rate [deg/s]"; shorter: "deg/s", smaller where needed, or none; never wrapped,
+        // never longer than the length Qwt draws it in (the scale less its border distances),
+        // measured with the title's own font.
         TimePlot plot(QStringLiteral("rate"), QStringLiteral("deg/s"));
         showAndWait(plot);
         QStringList seen;
-        for (const int heightPx : {400, 110, 70, 55, 40}) {
+        for (const int heightPx : {400, 110, 80, 70, 55, 40}) {
             plot.resize(500, heightPx);
             QCoreApplication::processEvents();
             const QwtText title = plot.axisTitle(QwtAxis::YLeft);
+            const QwtScaleWidget* scale = plot.axisWidget(QwtAxis::YLeft);
+            const int lengthPx =
+                scale->height() - scale->startBorderDist() - scale->endBorderDist();
             QVERIFY((title.renderFlags() & Qt::TextWordWrap) == 0);
-            QVERIFY2(QFontMetrics(title.font()).horizontalAdvance(title.text()) <=
-                         plot.canvas()->height(),
-                     qPrintable(QStringLiteral("'%1' on a %2 px canvas")
-                                    .arg(title.text())
-                                    .arg(plot.canvas()->height())));
+            QVERIFY2(QFontMetrics(title.font()).horizontalAdvance(title.text()) <= lengthPx,
+                     qPrintable(QStringLiteral("'%1' in %2 px").arg(title.text()).arg(lengthPx)));
             QVERIFY(title.font().pointSizeF() >= 6.0);
             seen << title.text();
         }
         QCOMPARE(seen.front(), QStringLiteral("rate [deg/s]"));
-        QVERIFY(seen.contains(QStringLiteral("deg/s")));
+        QVERIFY2(seen.contains(QStringLiteral("deg/s")), qPrintable(seen.join(QLatin1Char('|'))));
         plot.resize(500, 400);
         QCoreApplication::processEvents();
         QCOMPARE(plot.axisTitle(QwtAxis::YLeft).text(), QStringLiteral("rate [deg/s]"));

@@ -30,7 +30,7 @@ namespace {
 constexpr double kYTickSpacingLines = 1.5;
 constexpr int kMinYSteps = 2;
 constexpr double kMinAxisTitlePt = 6.0; // a y axis title shrinks to fit down to this size
-constexpr int kAxisTitleMarginPx = 4;   // kept free at either end of it
+constexpr int kAxisTitleMarginPx = 2;   // kept free at either end of it
 constexpr int kMaxYSteps = 8;
 // The canvas note: its background lets the curves behind show a little, as the readout's.
 constexpr int kNoteBackgroundAlpha = 225;
@@ -369,7 +369,10 @@ void TimePlot::resizeEvent(QResizeEvent* event) {
 
 void TimePlot::fitYAxisTitle() {
     const QString full = QStringLiteral("%1 [%2]").arg(yQuantity_, yUnit_);
-    const int lengthPx = canvas()->height() - 2 * kAxisTitleMarginPx; // the scale's length
+    // The length Qwt draws the title in: the scale widget's, less its border distances.
+    const QwtScaleWidget* scale = axisWidget(QwtAxis::YLeft);
+    const int lengthPx = scale->height() - scale->startBorderDist() - scale->endBorderDist() -
+                         2 * kAxisTitleMarginPx;
     QFont fitting = font();
     QString text = full;
     if (QFontMetrics(fitting).horizontalAdvance(full) > lengthPx) {

@@ -56,9 +56,10 @@ TimeSeriesView::TimeSeriesView(QWidget* parent)
     , axes_(new TimeAxisGroup(this))
     , aligner_(new CanvasAligner(this))
     , comparedGyro_(new QComboBox) {
-    raw_->setTitle(QStringLiteral("Raw gyro channels"));
-    fused_->setTitle(QStringLiteral("Fused rates"));
-    errors_->setTitle(QStringLiteral("Errors against the reference"));
+    // The unit in every title too: a y axis a few lines long has no room for its own.
+    raw_->setTitle(QStringLiteral("Raw gyro channels [deg/s]"));
+    fused_->setTitle(QStringLiteral("Fused rates [deg/s]"));
+    errors_->setTitle(QStringLiteral("Errors against the reference [deg/s]"));
     raw_->setEmptyText(QStringLiteral("no data: open a file or simulate an array"));
     fused_->setEmptyText(QStringLiteral("filtering..."));
     errors_->setEmptyText(QStringLiteral("no reference: errors need a reference"));
