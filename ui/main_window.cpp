@@ -367,7 +367,7 @@ void MainWindow::chooseSessionToSave() {
 
 void MainWindow::restoreSettings() {
     const WindowSettings settings = WindowSettings::load();
-    restoreGeometry(settings.geometry);
+    restoreWindowGeometry(*this, settings.geometry);
     if (restoreState(settings.state)) {
         defaultDockSizes_ = nullptr; // the user's own layout
     }

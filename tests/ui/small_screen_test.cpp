@@ -1,17 +1,21 @@
-// The main window on laptop screens: it opens at 1024 x 640, and at 1280 x 720 (and at
-// 1024 x 640) every label and button in the docks and the source toolbar shows its whole
-// text: no widget narrower than it asks to be, none cut off by the dock's right edge.
+// The main window on laptop screens: a first start opens within the screen at 1024 x 640 or
+// more, and at 1280 x 720 (and at 1024 x 640) every label and button in the docks and the
+// source toolbar shows its whole text: no widget narrower than it asks to be, none cut off.
 #include "ui/main_window.hpp"
+#include "ui/window/window_settings.hpp"
 
 #include <QAbstractButton>
 #include <QAction>
 #include <QDockWidget>
 #include <QLabel>
+#include <QScreen>
 #include <QScrollArea>
+#include <QSettings>
 #include <QStandardPaths>
 #include <QToolBar>
 #include <QtTest>
 
+using vgyro::ui::firstStartSize;
 using vgyro::ui::MainWindow;
 
 namespace {
@@ -103,6 +107,18 @@ class SmallScreenTest : public QObject {
 
 private slots:
     void initTestCase() { QStandardPaths::setTestModeEnabled(true); }
+
+    void aFirstStartOpensAtLeast1024x640WithinTheScreen() {
+        // 85 % of the available area, at least 1024 x 640, at most 1600 x 1000, within it.
+        QCOMPARE(firstStartSize(QSize(1280, 720)), QSize(1088, 640));
+        QCOMPARE(firstStartSize(QSize(1920, 1080)), QSize(1600, 918));
+        QCOMPARE(firstStartSize(QSize(3840, 2160)), QSize(1600, 1000));
+        QCOMPARE(firstStartSize(QSize(800, 600)), QSize(800, 600));
+        QSettings().clear(); // no stored geometry: a first start
+        MainWindow window;
+        QVERIFY(window.screen() != nullptr);
+        QCOMPARE(window.size(), firstStartSize(window.screen()->availableGeometry().size()));
+    }
 
     void theWindowFitsALaptop() {
         MainWindow window;

@@ -1,7 +1,9 @@
 #include "ui/window/window_settings.hpp"
 
+#include <QScreen>
 #include <QSettings>
 #include <QString>
+#include <QWidget>
 #include <stdexcept>
 
 namespace vgyro::ui {
@@ -17,6 +19,19 @@ const QString kP0BiasKey = QStringLiteral("filter/p0BiasDps2");
 const QString kP0RateKey = QStringLiteral("filter/p0RateDps2");
 
 } // namespace
+
+QSize firstStartSize(const QSize& availablePx) {
+    constexpr double kShareOfScreen = 0.85;
+    const QSize share(static_cast<int>(kShareOfScreen * availablePx.width()),
+                      static_cast<int>(kShareOfScreen * availablePx.height()));
+    return share.expandedTo(QSize(1024, 640)).boundedTo(QSize(1600, 1000)).boundedTo(availablePx);
+}
+
+void restoreWindowGeometry(QWidget& window, const QByteArray& geometry) {
+    if (!window.restoreGeometry(geometry) && window.screen() != nullptr) {
+        window.resize(firstStartSize(window.screen()->availableGeometry().size()));
+    }
+}
 
 WindowSettings WindowSettings::load() {
     const QSettings settings;
