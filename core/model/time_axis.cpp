@@ -26,12 +26,9 @@ std::ptrdiff_t partitionIndex(const AxisRef& x, std::ptrdiff_t count, const Befo
     return first;
 }
 
-// True when every stamp is (firstIndex + k) / fsHz to the bit.
-bool followsRule(const Eigen::VectorXd& stampsS, double firstIndex, double fsHz) {
-    const auto rule = Eigen::ArrayXd::NullaryExpr(stampsS.size(), [=](Eigen::Index k) {
-        return (firstIndex + static_cast<double>(k)) / fsHz;
-    });
-    return (stampsS.array() == rule).all();
+// True when every stamp is the rule's to the bit.
+bool followsRule(const Eigen::VectorXd& stampsS, const AxisRef& rule) {
+    return (stampsS.array() == Eigen::ArrayXd::NullaryExpr(stampsS.size(), rule)).all();
 }
 
 // fsHz rounded to 12 significant digits: a rate estimated from rounded stamps (1 / the median
@@ -64,8 +61,7 @@ TimeAxis TimeAxis::uniform(Eigen::Index count, double fsHz, double firstIndex) {
     TimeAxis axis;
     axis.uniform_ = true;
     axis.count_ = count;
-    axis.firstIndex_ = firstIndex;
-    axis.fsHz_ = fsHz;
+    axis.rule_ = AxisRef(firstIndex, fsHz);
     return axis;
 }
 
@@ -77,7 +73,8 @@ bool TimeAxis::compact(double fsHz) {
     }
     for (const double rateHz : {fsHz, roundedRate(fsHz)}) {
         const double firstIndex = std::round(stored_[0] * rateHz);
-        if (std::abs(firstIndex) < kLargestFirstIndex && followsRule(stored_, firstIndex, rateHz)) {
+        if (std::abs(firstIndex) < kLargestFirstIndex &&
+            followsRule(stored_, AxisRef(firstIndex, rateHz))) {
             *this = uniform(stored_.size(), rateHz, firstIndex);
             return true;
         }
@@ -91,7 +88,7 @@ TimeAxis TimeAxis::segment(Eigen::Index first, Eigen::Index count) const {
                                 std::to_string(count) + " of " + std::to_string(size()));
     }
     if (uniform_) {
-        return uniform(count, fsHz_, firstIndex_ + static_cast<double>(first));
+        return uniform(count, rule_.rateHz, rule_.firstIndex + static_cast<double>(first));
     }
     return TimeAxis(Eigen::VectorXd(stored_.segment(first, count)));
 }
@@ -100,7 +97,7 @@ Eigen::VectorXd TimeAxis::values() const {
     if (!uniform_) {
         return stored_;
     }
-    return Eigen::VectorXd::NullaryExpr(count_, [this](Eigen::Index k) { return (*this)(k); });
+    return Eigen::VectorXd::NullaryExpr(count_, rule_);
 }
 
 Eigen::VectorXd TimeAxis::intoValues() && {

@@ -50,16 +50,13 @@ public:
     bool compact(double fsHz);
 
     Eigen::Index size() const { return uniform_ ? count_ : stored_.size(); }
-    double operator()(Eigen::Index k) const {
-        return uniform_ ? (firstIndex_ + static_cast<double>(k)) / fsHz_ : stored_[k];
-    }
+    double operator()(Eigen::Index k) const { return uniform_ ? rule_(k) : stored_[k]; }
     double operator[](Eigen::Index k) const { return (*this)(k); }
     bool isUniform() const { return uniform_; }
-    AxisRef ref() const { return uniform_ ? AxisRef(firstIndex_, fsHz_) : AxisRef(stored_.data()); }
+    AxisRef ref() const { return uniform_ ? rule_ : AxisRef(stored_.data()); }
 
     // Stamps first .. first + count - 1 (a uniform axis stays uniform).
     TimeAxis segment(Eigen::Index first, Eigen::Index count) const;
-    TimeAxis head(Eigen::Index count) const { return segment(0, count); }
     // The stamps as a vector (a copy of a stored axis, the rule evaluated for a uniform one).
     Eigen::VectorXd values() const;
     // The same, moving a stored axis's stamps out (no copy).
@@ -77,9 +74,8 @@ public:
 private:
     Eigen::VectorXd stored_;
     bool uniform_ = false;
-    Eigen::Index count_ = 0;
-    double firstIndex_ = 0.0;
-    double fsHz_ = 1.0;
+    Eigen::Index count_ = 0; // of a uniform axis
+    AxisRef rule_;           // of a uniform axis: no stored values
 };
 
 } // namespace vgyro

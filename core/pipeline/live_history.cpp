@@ -102,7 +102,7 @@ void LiveHistory::trim() {
 Recording LiveHistory::recording(Eigen::Index first, Eigen::Index count, double fsHz) const {
     Recording r;
     r.fsHz = fsHz;
-    r.timeS = Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(timeS_.data() + first, count));
+    r.timeS = Eigen::Map<const Eigen::VectorXd>(timeS_.data() + first, count);
     r.ratesDps =
         Eigen::Map<const Eigen::MatrixXd>(ratesDps_.data() + first * gyroCount_, gyroCount_, count);
     if (hasReference_) {

@@ -961,6 +961,16 @@ struct SerialParseOfBadLines {
         options.parseThreads = 1;
         serial = parseCsv(text, path, options);
     }
+    // The text and its serial parse are what the test built: more than minBytes, the bad
+    // lines skipped, every sample read up to the last stamp.
+    void expectBuilt(std::size_t minBytes, std::size_t badLineCount, Eigen::Index samples,
+                     double lastStampS) const {
+        ASSERT_GT(text.size(), minBytes);
+        ASSERT_EQ(badLines.size(), badLineCount);
+        ASSERT_EQ(serial.recording.sampleCount(), samples);
+        ASSERT_EQ(serial.report.skippedLines, badLineCount);
+        EXPECT_EQ(serial.recording.timeS[samples - 1], lastStampS);
+    }
     std::vector<std::size_t> badLines;
     std::string text;
     std::string path;
@@ -972,14 +982,10 @@ TEST(CsvReader, AParallelParseGivesTheSerialParsesSamplesAndReport) {
     TempDir dir;
     const SerialParseOfBadLines reference(dir, "parallel.csv", 60000, 3001);
     CsvReadOptions options = reference.options;
-    ASSERT_GT(reference.text.size(), 1U << 20U);
-    ASSERT_EQ(reference.badLines.size(), 19U);
-    ASSERT_EQ(reference.serial.recording.sampleCount(), 60000);
-    ASSERT_EQ(reference.serial.report.skippedLines, 19U);
+    ASSERT_NO_FATAL_FAILURE(reference.expectBuilt(1U << 20U, 19, 60000, 599.99));
     EXPECT_EQ(
         reference.serial.report.firstSkippedLineNumbers,
         std::vector<std::size_t>(reference.badLines.begin(), reference.badLines.begin() + 10));
-    EXPECT_EQ(reference.serial.recording.timeS[59999], 599.99);
     for (const std::size_t threads : {2UL, 3UL, kMaxCsvParseThreads}) {
         options.parseThreads = threads;
         for (const std::size_t blockBytes : {std::size_t{300000}, kDefaultCsvBlockBytes}) {
@@ -1030,11 +1036,7 @@ TEST(CsvReader, WindowsMergedWhileTheNextIsParsedGiveTheSerialParse) {
     TempDir dir;
     const SerialParseOfBadLines reference(dir, "windows.csv", 200000, 9001);
     CsvReadOptions options = reference.options;
-    ASSERT_GT(reference.text.size(), 6U << 20U);
-    ASSERT_EQ(reference.badLines.size(), 22U);
-    ASSERT_EQ(reference.serial.recording.sampleCount(), 200000);
-    EXPECT_EQ(reference.serial.report.skippedLines, 22U);
-    EXPECT_EQ(reference.serial.recording.timeS[199999], 1999.99);
+    ASSERT_NO_FATAL_FAILURE(reference.expectBuilt(6U << 20U, 22, 200000, 1999.99));
     for (const std::size_t threads : {2UL, 3UL}) {
         options.parseThreads = threads;
         for (const CsvReadResult& parallel : {parseCsv(reference.text, reference.path, options),
